@@ -1,0 +1,1 @@
+//! Fluid-power component library.

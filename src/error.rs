@@ -1,0 +1,90 @@
+//! Errors: each says what went wrong and where, in one line (file, field, value).
+
+use std::fmt;
+
+/// Everything that can go wrong when loading the model or checking input.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A file could not be read.
+    #[error("{file}: cannot read: {source}")]
+    Io {
+        file: String,
+        source: std::io::Error,
+    },
+    /// A file is not valid TOML, or does not match the schema (unknown field, wrong type).
+    #[error("{file}:{line}: {message}")]
+    Syntax {
+        file: String,
+        line: usize,
+        message: String,
+    },
+    /// The URDF is malformed or lacks something the gangway needs.
+    #[error("{file}: {message}")]
+    Urdf { file: String, message: String },
+    /// A value parsed but is out of range or inconsistent.
+    #[error("{file}: {field} = {value}: {reason}")]
+    Invalid {
+        file: String,
+        field: String,
+        value: String,
+        reason: String,
+    },
+    /// A command-line argument is out of range.
+    #[error("{argument} = {value}: {reason}")]
+    Argument {
+        argument: String,
+        value: String,
+        reason: String,
+    },
+    /// A computation has no answer at this input (a singular Jacobian, an unreachable point).
+    #[error("{0}")]
+    Domain(String),
+}
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    pub fn invalid(
+        file: &str,
+        field: impl Into<String>,
+        value: impl fmt::Display,
+        reason: impl Into<String>,
+    ) -> Self {
+        Error::Invalid {
+            file: file.to_string(),
+            field: field.into(),
+            value: value.to_string(),
+            reason: reason.into(),
+        }
+    }
+
+    pub fn argument(
+        argument: impl Into<String>,
+        value: impl fmt::Display,
+        reason: impl Into<String>,
+    ) -> Self {
+        Error::Argument {
+            argument: argument.into(),
+            value: value.to_string(),
+            reason: reason.into(),
+        }
+    }
+
+    /// A TOML error, with the line its span starts on and its message folded to one line.
+    pub fn toml(file: &str, text: &str, error: &toml::de::Error) -> Self {
+        let line = error
+            .span()
+            .map(|span| text[..span.start.min(text.len())].matches('\n').count() + 1)
+            .unwrap_or(1);
+        Error::Syntax {
+            file: file.to_string(),
+            line,
+            message: one_line(error.message()),
+        }
+    }
+}
+
+/// Folds a multi-line message into one line.
+pub fn one_line(message: &str) -> String {
+    message.split_whitespace().collect::<Vec<_>>().join(" ")
+}

@@ -1,0 +1,29 @@
+//! gangway: a digital twin of a 3D motion-compensated offshore gangway.
+//!
+//! The spec is the master's thesis in `../shared/seeds/000_fc3de8abb60f742c.txt`; doc
+//! comments cite its equations (eq. 2.x), tables and appendices.
+//!
+//! - [`model`]: the mechanism (`model/gangway.urdf`) and parameters (`model/gangway.toml`).
+//! - [`kinematics`], [`luff_geometry`]: chapter 2.1.1.
+//! - [`joint_space_dynamics`]: mass matrix and gravity load from the URDF, independent of
+//!   any physics engine.
+//! - [`equivalent_inertia`]: the spec's hand model (appendix C.4).
+//! - [`sizing`]: Table 3.4 (appendix D).
+
+pub mod equivalent_inertia;
+pub mod error;
+pub mod inertia_report;
+pub mod joint_space_dynamics;
+pub mod joints;
+pub mod kinematics;
+pub mod luff_geometry;
+pub mod mechanism;
+pub mod model;
+pub mod params;
+pub mod sizing;
+pub mod units;
+pub mod validate;
+
+pub use error::{Error, Result};
+pub use joints::JointPositions;
+pub use model::Model;

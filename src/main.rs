@@ -1,0 +1,207 @@
+//! The `gangway` command line. Bad input gets one line on stderr and exit code 2.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use gangway::inertia_report::{inertia_report, InertiaReport};
+use gangway::sizing::{size, Sizing};
+use gangway::{Error, JointPositions, Model, Result};
+
+#[derive(Parser)]
+#[command(
+    name = "gangway",
+    version,
+    about = "Digital twin of a 3D motion-compensated offshore gangway"
+)]
+struct Cli {
+    /// Folder holding gangway.urdf and gangway.toml (default: the model compiled in).
+    #[arg(long, global = true, value_name = "DIR")]
+    model: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Table 3.4: pressure and speed of each axis from the sizing method of appendix D.
+    Sizing {
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Joint-space mass matrix and gravity load at a pose, beside the spec's hand model.
+    Inertia(InertiaArgs),
+}
+
+#[derive(Args)]
+struct InertiaArgs {
+    /// Slew angle, in degrees.
+    #[arg(long, allow_hyphen_values = true)]
+    slew_deg: f64,
+    /// Luff (boom) angle, positive = tip up, in degrees.
+    #[arg(long, allow_hyphen_values = true)]
+    luff_deg: f64,
+    /// Telescope extension, in m.
+    #[arg(long, allow_hyphen_values = true)]
+    tele_m: f64,
+    /// Vessel heel (roll, positive = starboard down), in degrees.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    heel_deg: f64,
+    /// Vessel trim (pitch, positive = bow down), in degrees.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    trim_deg: f64,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<()> {
+    let model = match &cli.model {
+        Some(dir) => Model::load_dir(dir)?,
+        None => Model::embedded()?,
+    };
+    match cli.command {
+        Command::Sizing { json } => {
+            let s = size(&model)?;
+            if json {
+                println!("{}", to_json(&s));
+            } else {
+                print_sizing(&s);
+            }
+        }
+        Command::Inertia(a) => {
+            let q = JointPositions::new(a.slew_deg.to_radians(), a.luff_deg.to_radians(), a.tele_m);
+            let deg = 180.0 / std::f64::consts::PI;
+            model.mechanism.check_limits(
+                &q,
+                [("--slew-deg", deg), ("--luff-deg", deg), ("--tele-m", 1.0)],
+            )?;
+            for (name, v) in [("--heel-deg", a.heel_deg), ("--trim-deg", a.trim_deg)] {
+                if !v.is_finite() || v.abs() > 45.0 {
+                    return Err(Error::argument(
+                        name,
+                        v,
+                        "must be a finite angle within [-45, 45]",
+                    ));
+                }
+            }
+            let r = inertia_report(&model, &q, a.heel_deg.to_radians(), a.trim_deg.to_radians())?;
+            if a.json {
+                println!("{}", to_json(&r));
+            } else {
+                print_inertia(&r);
+            }
+        }
+    }
+    Ok(())
+}
+
+fn to_json<T: serde::Serialize>(value: &T) -> String {
+    serde_json::to_string_pretty(value).expect("reports serialize")
+}
+
+fn print_sizing(s: &Sizing) {
+    println!("Table 3.4 by the method of appendix D (spec values in brackets)");
+    println!(
+        "  slew       dp {:7.1} bar [244]  {:.4} rad/s [0.113]  {:.3} m/s [2.27]",
+        s.slew.delta_p_bar, s.slew.angular_speed_rad_s, s.slew.linear_speed_m_s
+    );
+    println!(
+        "  luffing    dp {:7.1} bar [235]  {:.4} rad/s [0.106]  {:.3} m/s [2.12]",
+        s.luffing.delta_p_bar, s.luffing.angular_speed_rad_s, s.luffing.linear_speed_m_s
+    );
+    println!(
+        "  telescope  dp {:7.1} bar [235]                      {:.3} m/s [2.15]",
+        s.telescope.delta_p_bar, s.telescope.linear_speed_m_s
+    );
+    let a = &s.assumptions;
+    println!("Assumptions (appendix D is partial; section 3.1.3):");
+    println!(
+        "  tip speed {} m/s per axis, ramp {} s -> {} m/s2; heel {} deg; daf {}; g {} m/s2",
+        a.tip_speed_m_s,
+        a.ramp_time_s,
+        a.tip_acceleration_m_s2,
+        a.heel_deg,
+        a.dynamic_amplification_factor,
+        a.gravity_m_s2
+    );
+    println!(
+        "  tip load (x, y, z) = ({}, {}, {}) N at max radius {:.3} m (min {:.3} m)",
+        a.tip_load_n[0], a.tip_load_n[1], a.tip_load_n[2], a.max_radius_m, a.min_radius_m
+    );
+    println!(
+        "  joint speeds {:.5?} and accelerations {:.5?} at the {} pose",
+        a.joint_speeds_for_tip_speed, a.joint_accelerations, a.joint_speed_pose
+    );
+    println!(
+        "  slew inertia {:.0} kg m2, luff inertia {:.0} kg m2 (telescope extended)",
+        a.slew_inertia_kgm2, a.luff_inertia_kgm2
+    );
+    println!("  levers: boom {:.3} m / telescope {:.3} m from the slew axis, {:.3} / {:.3} m from the luff pivot",
+        a.boom_lever_from_slew_axis_m, a.telescope_lever_from_slew_axis_m,
+        a.boom_lever_from_luff_pivot_m, a.telescope_lever_from_luff_pivot_m);
+    println!(
+        "  telescope inclination {:.1} deg; luff cylinders {:.5} m2, lever {:.4} m",
+        a.telescope_inclination_deg, a.luff_cylinder_area_m2, a.luff_cylinder_lever_m
+    );
+    for n in &a.notes {
+        println!("  - {n}");
+    }
+}
+
+fn print_inertia(r: &InertiaReport) {
+    let p = &r.pose;
+    println!(
+        "pose: slew {} deg, luff {} deg, telescope {} m, heel {} deg, trim {} deg",
+        p.slew_deg, p.luff_deg, p.telescope_m, p.heel_deg, p.trim_deg
+    );
+    println!("joint-space mass matrix (slew, luff, telescope; kg m2, kg m, kg):");
+    for row in &r.mass_matrix {
+        println!("  [{:14.1} {:14.1} {:14.1}]", row[0], row[1], row[2]);
+    }
+    let g = &r.gravity_load;
+    println!(
+        "gravity load to hold the pose: slew {:.1} N m, luff {:.1} N m, telescope {:.1} N",
+        g[0], g[1], g[2]
+    );
+    let e = &r.equivalent;
+    let d = &r.relative_difference;
+    println!("spec hand model (appendix C.4)          value   vs mass matrix");
+    println!(
+        "  slew inertia        {:14.1} kg m2   {:+.3} %",
+        e.slew_inertia_kgm2,
+        100.0 * d.slew_inertia
+    );
+    println!(
+        "  luff inertia        {:14.1} kg m2   {:+.3} %",
+        e.luff_inertia_kgm2,
+        100.0 * d.luff_inertia
+    );
+    println!(
+        "  luff cylinder mass  {:14.1} kg      {:+.3} %",
+        e.luff_cylinder_mass_kg,
+        100.0 * d.luff_cylinder_mass
+    );
+    println!(
+        "  telescope mass      {:14.1} kg      {:+.3} %",
+        e.telescope_mass_kg,
+        100.0 * d.telescope_mass
+    );
+    println!(
+        "  winch inertia       {:14.2} kg m2 (at the drum, eq. 2.47)",
+        e.telescope_winch_inertia_kgm2
+    );
+}

@@ -1,0 +1,168 @@
+//! The gangway model: the mechanism (`gangway.urdf`) and its parameters (`gangway.toml`),
+//! loaded together and checked against each other.
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::{Point3, Vector3};
+
+use crate::error::{Error, Result};
+use crate::joints::JointPositions;
+use crate::kinematics::DhChain;
+use crate::luff_geometry::LuffGeometry;
+use crate::mechanism::Mechanism;
+use crate::params::Params;
+
+/// The default model, compiled in so the binary runs from anywhere.
+pub const EMBEDDED_URDF: &str = include_str!("../model/gangway.urdf");
+pub const EMBEDDED_PARAMS: &str = include_str!("../model/gangway.toml");
+
+/// URDF link names the gangway relies on.
+pub const TIP_LINK: &str = "tip";
+pub const KING_ANCHOR_LINK: &str = "luff_cylinder_king_anchor";
+pub const BOOM_ANCHOR_LINK: &str = "luff_cylinder_boom_anchor";
+
+/// How far the URDF may disagree with the TOML lengths before loading fails, in m.
+const CONSISTENCY_TOLERANCE_M: f64 = 1e-6;
+
+/// Mechanism and parameters.
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub mechanism: Mechanism,
+    pub params: Params,
+    /// Folder the URDF's relative mesh paths resolve against (None when embedded).
+    pub dir: Option<PathBuf>,
+}
+
+impl Model {
+    /// The model compiled into the binary (`model/` at build time).
+    pub fn embedded() -> Result<Model> {
+        Self::from_sources(
+            "model/gangway.urdf (embedded)",
+            EMBEDDED_URDF,
+            "model/gangway.toml (embedded)",
+            EMBEDDED_PARAMS,
+            None,
+        )
+    }
+
+    /// `DIR/gangway.urdf` and `DIR/gangway.toml`.
+    pub fn load_dir(dir: &Path) -> Result<Model> {
+        let read = |name: &str| -> Result<(String, String)> {
+            let path = dir.join(name);
+            let shown = path.display().to_string();
+            let text = std::fs::read_to_string(&path).map_err(|source| Error::Io {
+                file: shown.clone(),
+                source,
+            })?;
+            Ok((shown, text))
+        };
+        let (urdf_file, urdf) = read("gangway.urdf")?;
+        let (params_file, params) = read("gangway.toml")?;
+        Self::from_sources(
+            &urdf_file,
+            &urdf,
+            &params_file,
+            &params,
+            Some(dir.to_path_buf()),
+        )
+    }
+
+    /// Parses both documents and checks that they agree.
+    pub fn from_sources(
+        urdf_file: &str,
+        urdf: &str,
+        params_file: &str,
+        params: &str,
+        dir: Option<PathBuf>,
+    ) -> Result<Model> {
+        let mechanism = Mechanism::from_urdf(urdf_file, urdf)?;
+        let params = Params::from_toml(params_file, params)?;
+        if params.telescope.drum_radius_m.is_none() {
+            return Err(Error::invalid(
+                params_file,
+                "telescope.drum_radius_m",
+                "(missing)",
+                "the telescope winch needs a drum radius",
+            ));
+        }
+        if params.telescope.end_stop.is_none() {
+            return Err(Error::invalid(
+                params_file,
+                "telescope.end_stop",
+                "(missing)",
+                "the telescope needs end stops",
+            ));
+        }
+        if params.slew.drum_radius_m.is_some() || params.slew.end_stop.is_some() {
+            return Err(Error::invalid(
+                params_file,
+                "slew.drum_radius_m / slew.end_stop",
+                "(present)",
+                "only the telescope has a winch drum and end stops",
+            ));
+        }
+        let model = Model {
+            mechanism,
+            params,
+            dir,
+        };
+        model.check_consistency(params_file)?;
+        Ok(model)
+    }
+
+    pub fn dh(&self) -> DhChain {
+        self.params.kinematics.into()
+    }
+
+    pub fn luff_geometry(&self) -> LuffGeometry {
+        self.params.luff_cylinder_geometry.into()
+    }
+
+    /// Position of a link's origin in the king (gangway) frame at `q`.
+    pub fn point_in_king(&self, link: &str, q: &JointPositions) -> Result<Vector3<f64>> {
+        let m = &self.mechanism;
+        let pose = m.relative_pose(m.link_index("king")?, m.link_index(link)?, q);
+        Ok((pose * Point3::origin()).coords)
+    }
+
+    /// The URDF must place the tip and the luff cylinder anchors where the TOML's
+    /// Table 2.1 and 2.3 lengths say.
+    fn check_consistency(&self, params_file: &str) -> Result<()> {
+        let dh = self.dh();
+        let g = &self.params.luff_cylinder_geometry;
+        let home = JointPositions::default();
+        let pivot = Vector3::new(dh.l2_m, 0.0, dh.l1_m);
+        let expected = [
+            (
+                TIP_LINK,
+                Vector3::new(dh.l2_m + dh.l3_m, 0.0, dh.l1_m + dh.l4_m),
+                "kinematics (l2_m + l3_m, 0, l1_m + l4_m)",
+            ),
+            (
+                KING_ANCHOR_LINK,
+                pivot + Vector3::new(g.l1_m, 0.0, -g.l2_m),
+                "kinematics + luff_cylinder_geometry (l2_m + l1_m, 0, l1_m - l2_m)",
+            ),
+            (
+                BOOM_ANCHOR_LINK,
+                pivot + Vector3::new(g.l4_m, 0.0, -g.l3_m),
+                "kinematics + luff_cylinder_geometry (l2_m + l4_m, 0, l1_m - l3_m)",
+            ),
+        ];
+        for (link, want, source) in expected {
+            let got = self.point_in_king(link, &home)?;
+            if (got - want).norm() > CONSISTENCY_TOLERANCE_M {
+                return Err(Error::invalid(
+                    &self.mechanism.file,
+                    format!("link {link} (parked, in the king frame)"),
+                    format!("({:.4}, {:.4}, {:.4}) m", got.x, got.y, got.z),
+                    format!(
+                        "disagrees with {params_file} {source} = ({:.4}, {:.4}, {:.4}) m",
+                        want.x, want.y, want.z
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,207 @@
+//! `model/gangway.toml`: every parameter that is not mechanism geometry or mass, typed.
+//!
+//! Field names carry the file's units (bar, l/min, cm3/rev, degrees at this edge); the
+//! `*_pa`, `*_m3_s` … accessors give SI. Unknown fields are rejected, and
+//! [`Params::validate`] checks ranges with errors that name file, field and value.
+
+mod hydraulic;
+
+pub use hydraulic::*;
+
+use serde::Deserialize;
+
+use crate::error::{Error, Result};
+use crate::validate::Checker;
+
+/// The whole parameter file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Params {
+    pub kinematics: DhLengths,
+    pub luff_cylinder_geometry: LuffCylinderAnchors,
+    pub fluid: Fluid,
+    pub directional_valve: ValveDynamics,
+    pub slew: SlewCircuit,
+    pub luffing: LuffingCircuit,
+    pub telescope: TelescopeCircuit,
+    pub turbine: Turbine,
+    pub contact: Contact,
+    pub sizing: SizingRequirements,
+}
+
+/// Table 2.1: the DH lengths (eq. 2.14-2.16).
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DhLengths {
+    /// Slew bearing to luff pivot, vertical, in m.
+    pub l1_m: f64,
+    /// Slew axis to luff pivot, horizontal, in m.
+    pub l2_m: f64,
+    /// Luff pivot to tip along the boom with the telescope retracted, in m.
+    pub l3_m: f64,
+    /// Boom axis to tip, normal to the boom, in m.
+    pub l4_m: f64,
+}
+
+/// Table 2.3 and fig. 2.7: the luff cylinder anchors, measured from the luff pivot.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LuffCylinderAnchors {
+    /// King anchor, outboard of the pivot, in m.
+    pub l1_m: f64,
+    /// King anchor, below the pivot, in m.
+    pub l2_m: f64,
+    /// Boom anchor, below the boom axis, in m.
+    pub l3_m: f64,
+    /// Boom anchor, along the boom, in m.
+    pub l4_m: f64,
+}
+
+/// The tip-turbine contact, eq. 2.38-2.40.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Contact {
+    /// Contact spring k_s (eq. 2.38), in N/m.
+    pub stiffness_n_per_m: f64,
+    /// Contact damping along the normal, in N·s/m.
+    pub damping_n_s_per_m: f64,
+    /// Sliding friction coefficient (eq. 2.40 reads as coefficient 1).
+    pub friction_coefficient: f64,
+    /// Velocity scale v0 of the tanh friction (eq. 2.40), in m/s.
+    pub friction_velocity_m_s: f64,
+    /// Radius of the bumper at the tip, in m.
+    pub tip_radius_m: f64,
+}
+
+/// The wind turbine: a vertical cylinder in the world frame.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Turbine {
+    /// World x, y of the cylinder axis, in m.
+    pub axis_position_m: [f64; 2],
+    /// Cylinder radius, in m.
+    pub radius_m: f64,
+    /// World z of the cylinder's bottom, in m.
+    pub bottom_z_m: f64,
+    /// World z of the cylinder's top, in m.
+    pub top_z_m: f64,
+}
+
+/// Section 3.1.3 and appendix D: the design requirements behind Table 3.4.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SizingRequirements {
+    /// Tip speed required along each axis, in m/s.
+    pub tip_speed_m_s: f64,
+    /// Time from zero to full speed, in s.
+    pub ramp_time_s: f64,
+    /// Maximum heel, in degrees.
+    pub heel_deg: f64,
+    /// External tip load in the gangway frame (eq. 3.1), in N.
+    pub tip_load_n: [f64; 3],
+    /// Dynamic amplification factor (eq. 3.1).
+    pub dynamic_amplification_factor: f64,
+    /// The physical luffing cylinders (Table 3.3).
+    pub luffing_cylinders: PhysicalCylinders,
+}
+
+/// A set of identical cylinders acting in parallel.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PhysicalCylinders {
+    pub count: u32,
+    /// Bore diameter of each cylinder, in m.
+    pub bore_diameter_m: f64,
+    /// Rod diameter of each cylinder, in m.
+    pub rod_diameter_m: f64,
+}
+
+impl PhysicalCylinders {
+    /// Total piston-side area of all cylinders, in m².
+    pub fn piston_area_m2(&self) -> f64 {
+        self.count as f64 * std::f64::consts::FRAC_PI_4 * self.bore_diameter_m.powi(2)
+    }
+}
+
+impl Params {
+    /// Parses and validates `text`, read from `file` (the name is used in errors).
+    pub fn from_toml(file: &str, text: &str) -> Result<Params> {
+        let params: Params = toml::from_str(text).map_err(|e| Error::toml(file, text, &e))?;
+        params.validate(file)?;
+        Ok(params)
+    }
+
+    /// Range and consistency checks.
+    pub fn validate(&self, file: &str) -> Result<()> {
+        let c = Checker::new(file);
+        let k = c.table("kinematics");
+        let dh = &self.kinematics;
+        k.non_negative("l1_m", dh.l1_m)?;
+        k.non_negative("l2_m", dh.l2_m)?;
+        k.positive("l3_m", dh.l3_m)?;
+        k.non_negative("l4_m", dh.l4_m)?;
+        let g = c.table("luff_cylinder_geometry");
+        let a = &self.luff_cylinder_geometry;
+        for (name, value) in [
+            ("l1_m", a.l1_m),
+            ("l2_m", a.l2_m),
+            ("l3_m", a.l3_m),
+            ("l4_m", a.l4_m),
+        ] {
+            g.non_negative(name, value)?;
+        }
+        g.positive("l4_m", a.l4_m)?;
+        g.positive("l2_m", a.l2_m)?;
+
+        self.fluid.validate(&c.table("fluid"))?;
+        self.directional_valve
+            .validate(&c.table("directional_valve"))?;
+        self.slew.validate(&c.table("slew"))?;
+        self.luffing.validate(&c.table("luffing"))?;
+        self.telescope.validate(&c.table("telescope"))?;
+
+        let t = c.table("turbine");
+        t.finite("axis_position_m[0]", self.turbine.axis_position_m[0])?;
+        t.finite("axis_position_m[1]", self.turbine.axis_position_m[1])?;
+        t.positive("radius_m", self.turbine.radius_m)?;
+        t.finite("bottom_z_m", self.turbine.bottom_z_m)?;
+        t.less(
+            ("bottom_z_m", self.turbine.bottom_z_m),
+            ("top_z_m", self.turbine.top_z_m),
+        )?;
+
+        let ct = c.table("contact");
+        ct.positive("stiffness_n_per_m", self.contact.stiffness_n_per_m)?;
+        ct.non_negative("damping_n_s_per_m", self.contact.damping_n_s_per_m)?;
+        ct.non_negative("friction_coefficient", self.contact.friction_coefficient)?;
+        ct.positive("friction_velocity_m_s", self.contact.friction_velocity_m_s)?;
+        ct.positive("tip_radius_m", self.contact.tip_radius_m)?;
+
+        let s = c.table("sizing");
+        let z = &self.sizing;
+        s.positive("tip_speed_m_s", z.tip_speed_m_s)?;
+        s.positive("ramp_time_s", z.ramp_time_s)?;
+        s.within("heel_deg", z.heel_deg, 0.0, 45.0)?;
+        for (i, f) in z.tip_load_n.iter().enumerate() {
+            s.finite(&format!("tip_load_n[{i}]"), *f)?;
+        }
+        s.within(
+            "dynamic_amplification_factor",
+            z.dynamic_amplification_factor,
+            1.0,
+            10.0,
+        )?;
+        let lc = s.table("luffing_cylinders");
+        let cyl = &z.luffing_cylinders;
+        if cyl.count == 0 {
+            return Err(lc.fail("count", 0.0, "must be at least 1"));
+        }
+        lc.positive("bore_diameter_m", cyl.bore_diameter_m)?;
+        lc.positive("rod_diameter_m", cyl.rod_diameter_m)?;
+        lc.less(
+            ("rod_diameter_m", cyl.rod_diameter_m),
+            ("bore_diameter_m", cyl.bore_diameter_m),
+        )?;
+        Ok(())
+    }
+}
