@@ -6,10 +6,10 @@
 //!   boom from the pivot (eq. 2.45); it drops the centres' offsets normal to the boom.
 //!   Appendix C.4 omits the telescope's centre; we read it as the telescope origin plus its
 //!   centre (Table 3.2 plus Table 3.1: 0.2 + 10.852 m).
-//! - Slew: Izz_king + (Izz_boom + Izz_tel)·cos²θ + (Ixx_boom + Ixx_tel)·sin²θ
-//!   + (m_boom·x_boom² + m_tel·(x_tel + d)²)·cos²θ. C.4 writes cos θ and sin θ on the
-//!   principal inertias; a principal inertia tilted by θ projects with cos² and sin², which
-//!   is what we use. It drops the king's centre offset and the pivot's offset L2.
+//! - Slew: Izz_king + (Izz_boom + Izz_tel)·cos²θ + (Ixx_boom + Ixx_tel)·sin²θ +
+//!   (m_boom·x_boom² + m_tel·(x_tel + d)²)·cos²θ. C.4 writes cos θ and sin θ on the
+//!   principal inertias; a principal inertia tilted by θ projects with cos² and sin²,
+//!   which is what we use. It drops the king's centre offset and the pivot's offset L2.
 //! - Luff cylinder: M_eq = J (a² + b² − 2ab cos α)/(ab sin α)², eq. 2.44.
 //! - Telescope: its mass, and the winch's equivalent inertia m r² (eq. 2.47).
 

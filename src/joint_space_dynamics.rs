@@ -62,11 +62,11 @@ fn motion_subspace(mech: &Mechanism, i: usize, poses: &[Isometry3<f64>]) -> Vect
 /// Composite inertia Iᶜ of each actuated coordinate: everything its joint carries.
 fn composite_inertias(mech: &Mechanism, poses: &[Isometry3<f64>]) -> [Matrix6<f64>; 3] {
     let mut composite = [Matrix6::zeros(); 3];
-    for l in 0..mech.links.len() {
+    for (l, pose) in poses.iter().enumerate() {
         if mech.links[l].mass_kg == 0.0 {
             continue;
         }
-        let inertia = spatial_inertia(mech, l, &poses[l]);
+        let inertia = spatial_inertia(mech, l, pose);
         for (i, c) in composite.iter_mut().enumerate() {
             if mech.joint_moves_link(mech.actuated[i], l) {
                 *c += inertia;

@@ -157,7 +157,7 @@ impl DhChain {
     }
 
     /// Joint velocities for a tip velocity, eq. 2.28. The Jacobian's determinant is
-    /// −r·(L3 + d): it is singular only with the tip on the slew axis or the telescope
+    /// r·(L3 + d): it is singular only with the tip on the slew axis or the telescope
     /// retracted past the pivot; the guard refuses |det| below `1e-9` of its scale.
     pub fn joint_velocity(
         &self,

@@ -325,6 +325,13 @@ impl Mechanism {
         false
     }
 
+    /// Pose of `link` in the gangway frame (DH frame 0: the slew joint's frame before its
+    /// motion, at the slew bearing centre, fixed to the tower) at joint positions `q`.
+    pub fn pose_in_gangway_frame(&self, link: usize, q: &JointPositions) -> Isometry3<f64> {
+        let poses = self.link_poses(q);
+        self.joint_frame(self.actuated[0], &poses).inverse() * poses[link]
+    }
+
     /// Pose of `link` relative to `base`, both at joint positions `q`.
     pub fn relative_pose(&self, base: usize, link: usize, q: &JointPositions) -> Isometry3<f64> {
         let poses = self.link_poses(q);

@@ -118,10 +118,10 @@ impl Model {
         self.params.luff_cylinder_geometry.into()
     }
 
-    /// Position of a link's origin in the king (gangway) frame at `q`.
-    pub fn point_in_king(&self, link: &str, q: &JointPositions) -> Result<Vector3<f64>> {
+    /// Position of a link's origin in the gangway frame (DH frame 0) at `q`.
+    pub fn point_in_gangway_frame(&self, link: &str, q: &JointPositions) -> Result<Vector3<f64>> {
         let m = &self.mechanism;
-        let pose = m.relative_pose(m.link_index("king")?, m.link_index(link)?, q);
+        let pose = m.pose_in_gangway_frame(m.link_index(link)?, q);
         Ok((pose * Point3::origin()).coords)
     }
 
@@ -150,11 +150,11 @@ impl Model {
             ),
         ];
         for (link, want, source) in expected {
-            let got = self.point_in_king(link, &home)?;
+            let got = self.point_in_gangway_frame(link, &home)?;
             if (got - want).norm() > CONSISTENCY_TOLERANCE_M {
                 return Err(Error::invalid(
                     &self.mechanism.file,
-                    format!("link {link} (parked, in the king frame)"),
+                    format!("link {link} (parked, in the gangway frame)"),
                     format!("({:.4}, {:.4}, {:.4}) m", got.x, got.y, got.z),
                     format!(
                         "disagrees with {params_file} {source} = ({:.4}, {:.4}, {:.4}) m",

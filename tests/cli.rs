@@ -1,0 +1,189 @@
+//! The `gangway` binary: JSON forms, and bad input as one line on stderr with exit code 2.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn gangway(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = gangway(args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// Exit code 2, no panic, and exactly one line on stderr, which is returned.
+fn refused(args: &[&str]) -> String {
+    let out = gangway(args);
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "one line: {stderr}");
+    stderr
+}
+
+#[test]
+fn sizing_json_has_the_documented_keys() {
+    let v = json(&["sizing", "--json"]);
+    for axis in ["slew", "luffing"] {
+        for key in ["delta_p_bar", "angular_speed_rad_s", "linear_speed_m_s"] {
+            assert!(v[axis][key].is_f64(), "{axis}.{key}");
+        }
+    }
+    assert!(v["telescope"]["delta_p_bar"].is_f64() && v["telescope"]["linear_speed_m_s"].is_f64());
+    assert!(v["assumptions"]["heel_deg"].is_f64());
+    assert!((v["luffing"]["delta_p_bar"].as_f64().unwrap() - 235.0).abs() < 2.35);
+}
+
+#[test]
+fn inertia_json_has_the_documented_keys() {
+    let v = json(&[
+        "inertia",
+        "--slew-deg",
+        "30",
+        "--luff-deg",
+        "-10",
+        "--tele-m",
+        "5",
+        "--heel-deg",
+        "3",
+        "--json",
+    ]);
+    assert_eq!(v["pose"]["luff_deg"].as_f64().unwrap(), -10.0);
+    let m = v["mass_matrix"].as_array().unwrap();
+    assert_eq!(m.len(), 3);
+    assert!((m[2][2].as_f64().unwrap() - 2911.0).abs() < 1e-6);
+    assert_eq!(m[0][1], m[1][0]);
+    assert_eq!(v["gravity_load"].as_array().unwrap().len(), 3);
+    for key in [
+        "slew_inertia_kgm2",
+        "luff_inertia_kgm2",
+        "luff_cylinder_mass_kg",
+        "telescope_mass_kg",
+    ] {
+        assert!(v["equivalent"][key].is_f64(), "{key}");
+    }
+    for key in [
+        "slew_inertia",
+        "luff_inertia",
+        "luff_cylinder_mass",
+        "telescope_mass",
+    ] {
+        assert!(v["relative_difference"][key].is_f64(), "{key}");
+    }
+}
+
+#[test]
+fn pose_outside_the_limits_is_refused() {
+    let e = refused(&[
+        "inertia",
+        "--slew-deg",
+        "0",
+        "--luff-deg",
+        "20",
+        "--tele-m",
+        "0",
+    ]);
+    assert!(
+        e.contains("--luff-deg = 20") && e.contains("[-15, 15]"),
+        "{e}"
+    );
+    let e = refused(&[
+        "inertia",
+        "--slew-deg",
+        "0",
+        "--luff-deg",
+        "0",
+        "--tele-m",
+        "10.5",
+    ]);
+    assert!(
+        e.contains("--tele-m = 10.5") && e.contains("[0, 10]"),
+        "{e}"
+    );
+    let e = refused(&[
+        "inertia",
+        "--slew-deg",
+        "NaN",
+        "--luff-deg",
+        "0",
+        "--tele-m",
+        "0",
+    ]);
+    assert!(e.contains("--slew-deg = NaN"), "{e}");
+    let e = refused(&[
+        "inertia",
+        "--slew-deg",
+        "0",
+        "--luff-deg",
+        "0",
+        "--tele-m",
+        "0",
+        "--heel-deg",
+        "inf",
+    ]);
+    assert!(e.contains("--heel-deg = inf"), "{e}");
+    refused(&[
+        "inertia",
+        "--slew-deg",
+        "zero",
+        "--luff-deg",
+        "0",
+        "--tele-m",
+        "0",
+    ]);
+}
+
+/// A copy of `model/` in a temporary folder, with `edit` applied to the named file.
+fn edited_model(name: &str, file: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("model");
+    let dir = std::env::temp_dir().join(format!("gangway-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in ["gangway.urdf", "gangway.toml"] {
+        let text = std::fs::read_to_string(src.join(f)).unwrap();
+        let text = if f == file { edit(text) } else { text };
+        std::fs::write(dir.join(f), text).unwrap();
+    }
+    dir
+}
+
+#[test]
+fn bad_model_files_are_refused_with_file_field_and_value() {
+    let dir = edited_model("rod", "gangway.toml", |t| {
+        t.replace("rod_diameter_m = 0.175", "rod_diameter_m = 0.25")
+    });
+    let e = refused(&["--model", dir.to_str().unwrap(), "sizing"]);
+    assert!(
+        e.contains("gangway.toml: luffing.cylinder.rod_diameter_m = 0.25: must be smaller"),
+        "{e}"
+    );
+
+    let dir = edited_model("typo", "gangway.toml", |t| {
+        t.replace("[contact]", "[contact]\nstifness = 1")
+    });
+    let e = refused(&["--model", dir.to_str().unwrap(), "sizing"]);
+    assert!(e.contains("gangway.toml:") && e.contains("stifness"), "{e}");
+
+    let dir = edited_model("urdf", "gangway.urdf", |t| {
+        t.replace("<mass value=\"4114\"/>", "<mass value=\"-4114\"/>")
+    });
+    let e = refused(&["--model", dir.to_str().unwrap(), "sizing"]);
+    assert!(
+        e.contains("gangway.urdf: link boom inertial mass = -4114"),
+        "{e}"
+    );
+
+    let e = refused(&["--model", "/nonexistent/model", "sizing"]);
+    assert!(
+        e.contains("/nonexistent/model/gangway.urdf: cannot read"),
+        "{e}"
+    );
+}
