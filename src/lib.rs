@@ -12,6 +12,7 @@
 
 pub mod equivalent_inertia;
 pub mod error;
+pub mod hydraulic_circuits;
 pub mod inertia_report;
 pub mod joint_space_dynamics;
 pub mod joints;

@@ -16,6 +16,8 @@ pub struct Fluid {
     pub supply_pressure_bar: f64,
     /// Tank pressure, in bar.
     pub tank_pressure_bar: f64,
+    /// Volume fraction of free air at 1 bar (0: constant bulk modulus, as the spec).
+    pub entrained_air_fraction: f64,
 }
 
 impl Fluid {
@@ -28,6 +30,7 @@ impl Fluid {
     pub(crate) fn validate(&self, c: &Checker) -> Result<()> {
         c.positive("bulk_modulus_pa", self.bulk_modulus_pa)?;
         c.non_negative("tank_pressure_bar", self.tank_pressure_bar)?;
+        c.within("entrained_air_fraction", self.entrained_air_fraction, 0.0, 0.3)?;
         c.less(
             ("tank_pressure_bar", self.tank_pressure_bar),
             ("supply_pressure_bar", self.supply_pressure_bar),
@@ -108,6 +111,8 @@ pub struct CounterbalanceParams {
     pub check_cracking_pressure_bar: f64,
     /// Spring band of the check, in bar.
     pub check_spring_band_bar: f64,
+    /// Laminar seat leakage, in l/min per bar.
+    pub leakage_l_min_per_bar: f64,
 }
 
 /// Relief valve, eq. 2.61.
@@ -164,6 +169,10 @@ pub struct CylinderParams {
     pub static_friction_pressure_bar: f64,
     /// Velocity scale of the tanh in eq. 2.75, in m/s.
     pub friction_velocity_m_s: f64,
+    /// End-of-stroke stiffness, in N/m.
+    pub end_stop_stiffness_n_per_m: f64,
+    /// End-of-stroke damping, in N·s/m.
+    pub end_stop_damping_n_s_per_m: f64,
 }
 
 impl CylinderParams {
@@ -234,7 +243,8 @@ fn validate_counterbalance(c: &Checker, p: &CounterbalanceParams) -> Result<()> 
     c.non_negative("pilot_pressure_limit_bar", p.pilot_pressure_limit_bar)?;
     c.positive("spring_band_bar", p.spring_band_bar)?;
     c.non_negative("check_cracking_pressure_bar", p.check_cracking_pressure_bar)?;
-    c.positive("check_spring_band_bar", p.check_spring_band_bar)
+    c.positive("check_spring_band_bar", p.check_spring_band_bar)?;
+    c.non_negative("leakage_l_min_per_bar", p.leakage_l_min_per_bar)
 }
 
 fn validate_relief(c: &Checker, p: &ReliefParams) -> Result<()> {
@@ -318,6 +328,8 @@ impl LuffingCircuit {
             "static_friction_pressure_bar",
             cyl.static_friction_pressure_bar,
         )?;
-        k.positive("friction_velocity_m_s", cyl.friction_velocity_m_s)
+        k.positive("friction_velocity_m_s", cyl.friction_velocity_m_s)?;
+        k.positive("end_stop_stiffness_n_per_m", cyl.end_stop_stiffness_n_per_m)?;
+        k.non_negative("end_stop_damping_n_s_per_m", cyl.end_stop_damping_n_s_per_m)
     }
 }

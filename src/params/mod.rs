@@ -26,7 +26,16 @@ pub struct Params {
     pub telescope: TelescopeCircuit,
     pub turbine: Turbine,
     pub contact: Contact,
+    pub simulation: Simulation,
     pub sizing: SizingRequirements,
+}
+
+/// Time stepping.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Simulation {
+    /// Step of the hydraulic circuits, in s.
+    pub hydraulic_step_s: f64,
 }
 
 /// Table 2.1: the DH lengths (eq. 2.14-2.16).
@@ -176,6 +185,9 @@ impl Params {
         ct.non_negative("friction_coefficient", self.contact.friction_coefficient)?;
         ct.positive("friction_velocity_m_s", self.contact.friction_velocity_m_s)?;
         ct.positive("tip_radius_m", self.contact.tip_radius_m)?;
+
+        let sim = c.table("simulation");
+        sim.within("hydraulic_step_s", self.simulation.hydraulic_step_s, 1e-7, 0.01)?;
 
         let s = c.table("sizing");
         let z = &self.sizing;

@@ -1,0 +1,51 @@
+//! Check valve (eq. 2.58): a variable orifice opening as α = (Δp − p*)/k_s.
+
+use crate::error::{Check, ParamError};
+use crate::flow::{spring_opening, PortFlow};
+use crate::orifice::Orifice;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CheckValve {
+    pub orifice: Orifice,
+    /// Opening pressure p*, in Pa.
+    pub cracking_pressure_pa: f64,
+    /// Spring band k_s (1 bar in the spec), in Pa.
+    pub spring_band_pa: f64,
+}
+
+impl CheckValve {
+    pub fn new(
+        component: &str,
+        orifice: Orifice,
+        cracking_pressure_pa: f64,
+        spring_band_pa: f64,
+    ) -> Result<CheckValve, ParamError> {
+        let c = Check { component };
+        c.non_negative("check_cracking_pressure_pa", cracking_pressure_pa)?;
+        c.positive("check_spring_band_pa", spring_band_pa)?;
+        Ok(CheckValve {
+            orifice,
+            cracking_pressure_pa,
+            spring_band_pa,
+        })
+    }
+
+    /// Flow from inlet (`p_in`) to outlet; none backwards.
+    #[inline]
+    pub fn flow(&self, p_in: f64, p_out: f64) -> PortFlow {
+        let dp = p_in - p_out;
+        let (alpha, d_alpha) = spring_opening(dp, self.cracking_pressure_pa, self.spring_band_pa);
+        if alpha == 0.0 {
+            return PortFlow::default();
+        }
+        let f = self.orifice.flow(alpha, dp);
+        let d = f.conductance + f.per_opening * d_alpha;
+        PortFlow {
+            flow_m3_s: f.flow_m3_s,
+            d_from: d,
+            d_to: -d,
+            d_pilot: 0.0,
+            opening: alpha,
+        }
+    }
+}

@@ -1,0 +1,743 @@
+//! One valve-controlled actuator circuit, assembled from parameters; the gangway uses it
+//! three times (slew, luffing, telescope: section 3.2.2, appendix C.5-C.7).
+//!
+//! ```text
+//! supply ─ pressure compensator ─(P)─ 4/3 valve ─(valve A)─ [counterbalance A] ─(actuator A)─┐
+//!                 ▲ load sense ────────┘   │     └(valve B)─ [counterbalance B] ─(actuator B)─┤ motor or
+//!                                         tank                  [cross-port reliefs A⇄B] ─────┘ cylinder
+//! ```
+//!
+//! A line without a counterbalance valve joins its valve port to the actuator directly
+//! (one node). Each step follows the spec's five steps (section 3.3.2): port pressures from
+//! the nodes, the spool, the component flows, the flow balance, the pressure update (see
+//! [`crate::network`] for the update).
+
+use crate::check_valve::CheckValve;
+use crate::counterbalance_valve::CounterbalanceValve;
+use crate::cylinder::{Cylinder, CylinderParams};
+use crate::directional_valve::{DirectionalValve, LoadSense};
+use crate::error::{Check, ParamError, StateError};
+use crate::flow::PortFlow;
+use crate::fluid::{Fluid, CAVITATION_FLOOR_PA};
+use crate::motor::{Motor, MotorParams, Transmission};
+use crate::network::{solve_shifted, Balance, FIXED, MAX_NODES};
+use crate::orifice::Orifice;
+use crate::pressure_compensator::PressureCompensator;
+use crate::relief_valve::ReliefValve;
+use crate::spool::Spool;
+use crate::volume::Volume;
+
+/// A flow path sized by its nominal point (eq. 2.50), in SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NominalFlow {
+    pub nominal_flow_m3_s: f64,
+    pub nominal_pressure_drop_pa: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DirectionalValveParams {
+    pub nominal: NominalFlow,
+    pub bandwidth_hz: f64,
+    pub damping_ratio: f64,
+    pub lap: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CompensatorParams {
+    pub nominal: NominalFlow,
+    pub setting_pa: f64,
+    pub spring_band_pa: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CounterbalanceParams {
+    pub nominal: NominalFlow,
+    pub cracking_pressure_pa: f64,
+    pub pilot_area_ratio: f64,
+    pub pilot_limit_pa: f64,
+    pub spring_band_pa: f64,
+    pub check_cracking_pressure_pa: f64,
+    pub check_spring_band_pa: f64,
+    /// Seat leakage, in m³/s/Pa (0: none).
+    pub leakage_m3_s_pa: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReliefParams {
+    pub nominal: NominalFlow,
+    pub cracking_pressure_pa: f64,
+    pub spring_band_pa: f64,
+}
+
+/// What the circuit drives.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ActuatorParams {
+    /// A motor through a gear (and a winch drum for a linear output).
+    Motor {
+        motor: MotorParams,
+        transmission: Transmission,
+    },
+    /// A double-acting cylinder; its position is the stroke.
+    Cylinder(CylinderParams),
+}
+
+/// Everything a circuit is built from, in SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CircuitParams {
+    /// Name used in errors and signal paths ("slew", "luffing", "telescope").
+    pub name: String,
+    pub fluid: Fluid,
+    pub supply_pressure_pa: f64,
+    pub tank_pressure_pa: f64,
+    /// Volume of every fixed node (valve block, lines), in m³.
+    pub node_volume_m3: f64,
+    pub directional_valve: DirectionalValveParams,
+    pub compensator: CompensatorParams,
+    pub counterbalance_a: Option<CounterbalanceParams>,
+    pub counterbalance_b: Option<CounterbalanceParams>,
+    /// Cross-port reliefs between the actuator ports, both directions.
+    pub cross_relief: Option<ReliefParams>,
+    pub actuator: ActuatorParams,
+}
+
+/// How the node pressures are advanced.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Integrator {
+    /// Implicit Euler solved by Newton's method on the analytic Jacobian. A step whose
+    /// Newton iteration has not converged after `max_iterations` (it can cycle across a
+    /// valve's saturation) is split into two half steps, down to `1/2^max_splits` of it.
+    Implicit {
+        max_iterations: u32,
+        /// Converged when no node pressure changes by more than this, in Pa.
+        tolerance_pa: f64,
+        max_splits: u32,
+    },
+    /// The spec's explicit Euler (section 3.3.2): needs steps near 1 µs.
+    Explicit,
+}
+
+impl Default for Integrator {
+    fn default() -> Self {
+        Integrator::Implicit {
+            max_iterations: 6,
+            tolerance_pa: 100.0,
+            max_splits: 8,
+        }
+    }
+}
+
+/// Work counters, for benchmarks and tests.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Work {
+    /// Steps taken (calls of [`Circuit::step`]).
+    pub steps: u64,
+    /// Newton iterations (flow evaluations with a linear solve).
+    pub iterations: u64,
+    /// Sub-steps added by splitting.
+    pub splits: u64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Actuator {
+    Motor { motor: Motor, transmission: Transmission },
+    Cylinder(Cylinder),
+}
+
+/// Roles of the nodes; a line without counterbalance valve has valve_x == actuator_x.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Nodes {
+    n: usize,
+    compensator_outlet: usize,
+    valve_a: usize,
+    valve_b: usize,
+    actuator_a: usize,
+    actuator_b: usize,
+}
+
+/// The actuator's state, given by the mechanics each step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ActuatorMotion {
+    /// Output position: rad or m at the gear/drum output; m of stroke for a cylinder.
+    pub position: f64,
+    /// Output velocity: rad/s or m/s.
+    pub velocity: f64,
+}
+
+/// Flows of the last step (evaluated at its start), in m³/s.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Flows {
+    pub supply: f64,
+    pub valve_a: f64,
+    pub valve_b: f64,
+    pub actuator_a: f64,
+    pub actuator_b: f64,
+    pub relief_a_to_b: f64,
+}
+
+/// The actuator's load on the mechanics, split so that a caller may treat friction
+/// implicitly: effort(v) = pressure_effort − coulomb·tanh(v/friction_velocity) − viscous·v.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActuatorLoad {
+    /// Pressure force or torque at the output, in N or N·m.
+    pub pressure_effort: f64,
+    /// Coulomb friction magnitude at the output, in N or N·m.
+    pub coulomb_friction: f64,
+    /// Velocity scale of the friction's tanh, in m/s or rad/s.
+    pub friction_velocity: f64,
+    /// Viscous friction at the output, in N·s/m or N·m·s/rad.
+    pub viscous_friction: f64,
+}
+
+impl ActuatorLoad {
+    /// Total effort at output velocity `v`.
+    #[inline]
+    pub fn effort(&self, v: f64) -> f64 {
+        self.pressure_effort
+            - self.coulomb_friction * (v / self.friction_velocity).tanh()
+            - self.viscous_friction * v
+    }
+
+    /// The velocity after `dt` of a mass `mass` moving at `v0` under this load plus
+    /// `other_force`, with the friction taken implicitly:
+    /// m (v − v₀)/dt = F + pressure_effort − F_c tanh(v/v_s) − c v.
+    ///
+    /// The friction's tanh is far too steep for an explicit step (the slew's is 10 kN·m
+    /// over 2 µrad/s): explicitly, a held joint chatters. The residual is increasing in v, so
+    /// a Newton iteration kept inside its bracket always converges.
+    pub fn implicit_velocity(&self, mass: f64, v0: f64, other_force: f64, dt: f64) -> f64 {
+        let m_dt = mass / dt;
+        let drive = m_dt * v0 + other_force + self.pressure_effort;
+        let denom = m_dt + self.viscous_friction;
+        let fc = self.coulomb_friction;
+        let (mut lo, mut hi) = ((drive - fc) / denom, (drive + fc) / denom);
+        if fc == 0.0 {
+            return lo;
+        }
+        let vs = self.friction_velocity;
+        let residual = |v: f64| denom * v - drive + fc * (v / vs).tanh();
+        let mut v = (drive / denom).clamp(lo, hi);
+        for _ in 0..60 {
+            let t = (v / vs).tanh();
+            let r = denom * v - drive + fc * t;
+            if r > 0.0 {
+                hi = v;
+            } else {
+                lo = v;
+            }
+            let slope = denom + fc * (1.0 - t * t) / vs;
+            let mut next = v - r / slope;
+            if !(next > lo && next < hi) {
+                next = 0.5 * (lo + hi);
+            }
+            if (next - v).abs() <= 1e-14 * (1.0 + v.abs()) || hi - lo <= 1e-15 * (1.0 + v.abs()) {
+                return next;
+            }
+            v = next;
+        }
+        debug_assert!(residual(v).is_finite());
+        v
+    }
+}
+
+/// A valve-controlled actuator circuit.
+#[derive(Debug, Clone)]
+pub struct Circuit {
+    name: String,
+    fluid: Fluid,
+    supply_pa: f64,
+    tank_pa: f64,
+    node_volume: Volume,
+    compensator: PressureCompensator,
+    valve: DirectionalValve,
+    counterbalance: [Option<CounterbalanceValve>; 2],
+    relief: Option<ReliefValve>,
+    actuator: Actuator,
+    nodes: Nodes,
+    pressure: [f64; MAX_NODES],
+    integrator: Integrator,
+    time_s: f64,
+    command: f64,
+    motion: ActuatorMotion,
+    flows: Flows,
+    work: Work,
+    /// The node that moved most in the last Newton iteration.
+    unsettled: usize,
+    /// Pressure change per second over the last step, for the Newton predictor.
+    rate: [f64; MAX_NODES],
+}
+
+fn orifice(component: &str, n: &NominalFlow) -> Result<Orifice, ParamError> {
+    Orifice::from_nominal(component, n.nominal_flow_m3_s, n.nominal_pressure_drop_pa)
+}
+
+fn counterbalance(component: &str, p: &CounterbalanceParams) -> Result<CounterbalanceValve, ParamError> {
+    let o = orifice(component, &p.nominal)?;
+    let check = CheckValve::new(component, o, p.check_cracking_pressure_pa, p.check_spring_band_pa)?;
+    CounterbalanceValve::new(
+        component,
+        o,
+        p.cracking_pressure_pa,
+        p.pilot_area_ratio,
+        p.pilot_limit_pa,
+        p.spring_band_pa,
+        check,
+        p.leakage_m3_s_pa,
+    )
+}
+
+/// Node names, by role, for signals and errors.
+const NODE_NAMES: [&str; 5] = ["compensator_outlet", "valve_a", "valve_b", "actuator_a", "actuator_b"];
+
+impl Circuit {
+    pub fn new(p: &CircuitParams) -> Result<Circuit, ParamError> {
+        let name = p.name.as_str();
+        let c = Check { component: name };
+        c.positive("supply_pressure_pa", p.supply_pressure_pa)?;
+        c.non_negative("tank_pressure_pa", p.tank_pressure_pa)?;
+        c.less("tank_pressure_pa", p.tank_pressure_pa, p.supply_pressure_pa, "must be below the supply pressure")?;
+        let node_volume = Volume::new(name, p.node_volume_m3)?;
+        let dv = &p.directional_valve;
+        let valve = DirectionalValve::new(
+            orifice(&format!("{name}.directional_valve"), &dv.nominal)?,
+            dv.lap,
+            Spool::new(dv.bandwidth_hz, dv.damping_ratio)?,
+        )?;
+        let pc = &p.compensator;
+        let comp_name = format!("{name}.pressure_compensator");
+        let compensator = PressureCompensator::new(&comp_name, orifice(&comp_name, &pc.nominal)?, pc.setting_pa, pc.spring_band_pa)?;
+        let cbv_a = p.counterbalance_a.as_ref().map(|q| counterbalance(&format!("{name}.counterbalance_a"), q)).transpose()?;
+        let cbv_b = p.counterbalance_b.as_ref().map(|q| counterbalance(&format!("{name}.counterbalance_b"), q)).transpose()?;
+        let relief = match &p.cross_relief {
+            Some(r) => {
+                let rn = format!("{name}.relief");
+                Some(ReliefValve::new(&rn, orifice(&rn, &r.nominal)?, r.cracking_pressure_pa, r.spring_band_pa)?)
+            }
+            None => None,
+        };
+        let actuator = match &p.actuator {
+            ActuatorParams::Motor { motor, transmission } => {
+                Check { component: &format!("{name}.transmission") }.positive("gear_ratio", transmission.gear_ratio)?;
+                if let Some(r) = transmission.drum_radius_m {
+                    Check { component: &format!("{name}.transmission") }.positive("drum_radius_m", r)?;
+                }
+                Actuator::Motor {
+                    motor: Motor::new(motor)?,
+                    transmission: *transmission,
+                }
+            }
+            ActuatorParams::Cylinder(cp) => Actuator::Cylinder(Cylinder::new(cp)?),
+        };
+        // Nodes: P, valve A, [actuator A], valve B, [actuator B].
+        let mut n = 0;
+        let mut next = || {
+            n += 1;
+            n - 1
+        };
+        let compensator_outlet = next();
+        let valve_a = next();
+        let actuator_a = if cbv_a.is_some() { next() } else { valve_a };
+        let valve_b = next();
+        let actuator_b = if cbv_b.is_some() { next() } else { valve_b };
+        let nodes = Nodes {
+            n,
+            compensator_outlet,
+            valve_a,
+            valve_b,
+            actuator_a,
+            actuator_b,
+        };
+        Ok(Circuit {
+            name: p.name.clone(),
+            fluid: p.fluid,
+            supply_pa: p.supply_pressure_pa,
+            tank_pa: p.tank_pressure_pa,
+            node_volume,
+            compensator,
+            valve,
+            counterbalance: [cbv_a, cbv_b],
+            relief,
+            actuator,
+            nodes,
+            pressure: [p.tank_pressure_pa; MAX_NODES],
+            integrator: Integrator::default(),
+            time_s: 0.0,
+            command: 0.0,
+            motion: ActuatorMotion::default(),
+            flows: Flows::default(),
+            work: Work::default(),
+            unsettled: 0,
+            rate: [0.0; MAX_NODES],
+        })
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    pub fn set_integrator(&mut self, integrator: Integrator) {
+        self.integrator = integrator;
+    }
+
+    /// Simulated time of this circuit, in s.
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+
+    fn role_index(&self, role: usize) -> usize {
+        let n = &self.nodes;
+        [n.compensator_outlet, n.valve_a, n.valve_b, n.actuator_a, n.actuator_b][role]
+    }
+
+    /// Pressures by role: compensator outlet, valve A, valve B, actuator A, actuator B, in Pa.
+    pub fn pressures(&self) -> [f64; 5] {
+        std::array::from_fn(|r| self.pressure[self.role_index(r)])
+    }
+
+    pub fn actuator_a_pressure_pa(&self) -> f64 {
+        self.pressure[self.nodes.actuator_a]
+    }
+
+    pub fn actuator_b_pressure_pa(&self) -> f64 {
+        self.pressure[self.nodes.actuator_b]
+    }
+
+    pub fn spool_position(&self) -> f64 {
+        self.valve.spool.position
+    }
+
+    pub fn flows(&self) -> Flows {
+        self.flows
+    }
+
+    /// Sets every node to `p_pa`.
+    pub fn set_all_pressures(&mut self, p_pa: f64) {
+        self.pressure = [p_pa; MAX_NODES];
+    }
+
+    /// Sets the actuator port pressures so that the pressure effort at rest is `effort`
+    /// (N or N·m at the output), the other side at tank: a held load's initial state.
+    pub fn preload(&mut self, effort: f64) {
+        let t = self.tank_pa;
+        let (a, b) = match &self.actuator {
+            Actuator::Cylinder(c) => {
+                if effort >= 0.0 {
+                    ((effort + t * c.annulus_area_m2) / c.piston_area_m2, t)
+                } else {
+                    (t, (-effort + t * c.piston_area_m2) / c.annulus_area_m2)
+                }
+            }
+            Actuator::Motor { motor, transmission } => {
+                let dp = effort / transmission.output_effort(motor.displacement_m3_rad);
+                if dp >= 0.0 {
+                    (t + dp, t)
+                } else {
+                    (t, t - dp)
+                }
+            }
+        };
+        self.pressure[self.nodes.actuator_a] = a;
+        self.pressure[self.nodes.actuator_b] = b;
+    }
+
+    /// The mechanical load of the actuator at the current pressures, for `motion`.
+    pub fn actuator_load(&self, motion: &ActuatorMotion) -> ActuatorLoad {
+        let (pa, pb) = (self.actuator_a_pressure_pa(), self.actuator_b_pressure_pa());
+        match &self.actuator {
+            Actuator::Cylinder(c) => {
+                let f = c.pressure_force(pa, pb);
+                ActuatorLoad {
+                    pressure_effort: f + c.end_stops.force(motion.position, motion.velocity),
+                    coulomb_friction: c.friction_scale(f),
+                    friction_velocity: c.friction_velocity_m_s,
+                    viscous_friction: 0.0,
+                }
+            }
+            Actuator::Motor { motor, transmission } => {
+                let k = transmission.shaft_speed(1.0);
+                let w = transmission.shaft_speed(motion.velocity);
+                ActuatorLoad {
+                    pressure_effort: transmission.output_effort(motor.pressure_torque(w, pa - pb)),
+                    coulomb_friction: transmission.output_effort(motor.static_friction_nm),
+                    friction_velocity: motor.friction_velocity_rad_s / k,
+                    viscous_friction: k * k * motor.viscous_friction_nm_s,
+                }
+            }
+        }
+    }
+
+    /// Capacitance of each node at pressures `p`.
+    fn capacitances(&self, p: &[f64; MAX_NODES]) -> [f64; MAX_NODES] {
+        let mut c = [0.0; MAX_NODES];
+        for (i, ci) in c.iter_mut().enumerate().take(self.nodes.n) {
+            *ci = self.node_volume.capacitance(&self.fluid, p[i]);
+        }
+        if let Actuator::Cylinder(cyl) = &self.actuator {
+            let (va, vb) = cyl.volumes(self.motion.position);
+            let (a, b) = (self.nodes.actuator_a, self.nodes.actuator_b);
+            c[a] = va / self.fluid.effective_bulk_modulus(p[a]);
+            c[b] = vb / self.fluid.effective_bulk_modulus(p[b]);
+        }
+        c
+    }
+
+    /// Net node inflows and their Jacobian at node pressures `p` (node order, `node_count`
+    /// of them) with the circuit's current spool and motion: for checking the slopes.
+    pub fn balance_at(&self, p: &[f64; MAX_NODES]) -> Balance {
+        self.balance(p, &mut Flows::default())
+    }
+
+    /// Number of pressure nodes.
+    pub fn node_count(&self) -> usize {
+        self.nodes.n
+    }
+
+    /// Node pressures in node order, in Pa.
+    pub fn node_pressures(&self) -> [f64; MAX_NODES] {
+        self.pressure
+    }
+
+    /// Steps 1, 3 and 4: every component's flow at pressures `p`, and the balance.
+    fn balance(&self, p: &[f64; MAX_NODES], flows: &mut Flows) -> Balance {
+        let nd = &self.nodes;
+        let mut bal = Balance::new(nd.n);
+        let (pp, pva, pvb, paa, pab) = (
+            p[nd.compensator_outlet],
+            p[nd.valve_a],
+            p[nd.valve_b],
+            p[nd.actuator_a],
+            p[nd.actuator_b],
+        );
+        let (p_ls, ls_node) = match self.valve.load_sense() {
+            LoadSense::A => (pva, nd.valve_a),
+            LoadSense::B => (pvb, nd.valve_b),
+            LoadSense::Tank => (self.tank_pa, FIXED),
+        };
+        let supply = self.compensator.flow(self.supply_pa, pp, p_ls);
+        bal.add(FIXED, nd.compensator_outlet, ls_node, &supply);
+
+        let v = self.valve.flows(pp, self.tank_pa, pva, pvb);
+        let path = |o: &crate::orifice::OrificeFlow| PortFlow {
+            flow_m3_s: o.flow_m3_s,
+            d_from: o.conductance,
+            d_to: -o.conductance,
+            d_pilot: 0.0,
+            opening: 0.0,
+        };
+        bal.add(nd.compensator_outlet, nd.valve_a, FIXED, &path(&v.pa));
+        bal.add(nd.compensator_outlet, nd.valve_b, FIXED, &path(&v.pb));
+        bal.add(nd.valve_a, FIXED, FIXED, &path(&v.at));
+        bal.add(nd.valve_b, FIXED, FIXED, &path(&v.bt));
+
+        let mut into_actuator = [v.pa.flow_m3_s - v.at.flow_m3_s, v.pb.flow_m3_s - v.bt.flow_m3_s];
+        let lines = [(nd.actuator_a, nd.valve_a, nd.valve_b), (nd.actuator_b, nd.valve_b, nd.valve_a)];
+        for (k, cbv) in self.counterbalance.iter().enumerate() {
+            if let Some(cbv) = cbv {
+                let (load, valve, pilot) = lines[k];
+                let f = cbv.flow(p[load], p[valve], p[pilot]);
+                bal.add(load, valve, pilot, &f.main);
+                bal.add(valve, load, FIXED, &f.check);
+                into_actuator[k] = f.check.flow_m3_s - f.main.flow_m3_s;
+            }
+        }
+        let mut relief_ab = 0.0;
+        if let Some(r) = &self.relief {
+            let ab = r.flow(paa, pab);
+            let ba = r.flow(pab, paa);
+            bal.add(nd.actuator_a, nd.actuator_b, FIXED, &ab);
+            bal.add(nd.actuator_b, nd.actuator_a, FIXED, &ba);
+            relief_ab = ab.flow_m3_s - ba.flow_m3_s;
+        }
+        match &self.actuator {
+            Actuator::Motor { motor, transmission } => {
+                let w = transmission.shaft_speed(self.motion.velocity);
+                let f = motor.flow(w, paa - pab);
+                bal.add(nd.actuator_a, nd.actuator_b, FIXED, &f);
+            }
+            Actuator::Cylinder(c) => {
+                // eq. 2.68-2.69: the piston displaces A_A ẋ out of A and into B.
+                bal.add_inflow(nd.actuator_a, -c.piston_area_m2 * self.motion.velocity);
+                bal.add_inflow(nd.actuator_b, c.annulus_area_m2 * self.motion.velocity);
+            }
+        }
+        *flows = Flows {
+            supply: supply.flow_m3_s,
+            valve_a: v.pa.flow_m3_s - v.at.flow_m3_s,
+            valve_b: v.pb.flow_m3_s - v.bt.flow_m3_s,
+            actuator_a: into_actuator[0],
+            actuator_b: into_actuator[1],
+            relief_a_to_b: relief_ab,
+        };
+        bal
+    }
+
+    /// Work done so far.
+    pub fn work(&self) -> Work {
+        self.work
+    }
+
+    /// Advances the circuit by `dt` with valve command `command` ∈ [−1, 1] and the actuator
+    /// motion given by the mechanics (held over the step).
+    pub fn step(&mut self, command: f64, motion: ActuatorMotion, dt: f64) -> Result<(), StateError> {
+        self.command = command;
+        self.motion = motion;
+        self.work.steps += 1;
+        match self.integrator {
+            Integrator::Explicit => {
+                self.valve.spool.advance(command, dt); // step 2
+                let mut p = self.pressure;
+                let mut flows = Flows::default();
+                let bal = self.balance(&p, &mut flows);
+                let c = self.capacitances(&p);
+                for i in 0..self.nodes.n {
+                    p[i] += dt * bal.net[i] / c[i]; // step 5, eq. 2.51
+                }
+                self.work.iterations += 1;
+                self.clamp_and_check(&mut p, dt)?;
+                self.pressure = p;
+                self.flows = flows;
+                self.time_s += dt;
+            }
+            Integrator::Implicit { max_iterations, tolerance_pa, max_splits } => {
+                self.implicit_step(command, dt, max_iterations, tolerance_pa, max_splits)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn implicit_step(&mut self, command: f64, dt: f64, iterations: u32, tol: f64, splits: u32) -> Result<(), StateError> {
+        let spool = self.valve.spool;
+        self.valve.spool.advance(command, dt); // step 2
+        if self.try_implicit(dt, iterations, tol)? {
+            self.time_s += dt;
+            return Ok(());
+        }
+        self.rate = [0.0; MAX_NODES];
+        if splits == 0 {
+            let node = self.unsettled;
+            return Err(self.state_error(node, self.pressure[node], dt, "pressure update did not converge"));
+        }
+        self.valve.spool = spool;
+        self.work.splits += 1;
+        self.implicit_step(command, 0.5 * dt, iterations, tol, splits - 1)?;
+        self.implicit_step(command, 0.5 * dt, iterations, tol, splits - 1)
+    }
+
+    /// One implicit Euler step by Newton's method; false if it did not converge.
+    fn try_implicit(&mut self, dt: f64, iterations: u32, tol: f64) -> Result<bool, StateError> {
+        let n = self.nodes.n;
+        let old = self.pressure;
+        let c = self.capacitances(&old);
+        let mut c_dt = [0.0; MAX_NODES];
+        for i in 0..n {
+            c_dt[i] = c[i] / dt;
+        }
+        // Predictor: extrapolate the last step's rate, so a smooth stretch converges at once.
+        let mut p = old;
+        for i in 0..n {
+            p[i] = (old[i] + self.rate[i] * dt).max(CAVITATION_FLOOR_PA);
+        }
+        let mut flows = Flows::default();
+        let mut previous = f64::INFINITY;
+        for it in 0..iterations.max(1) {
+            self.work.iterations += 1;
+            let mut scratch = Flows::default();
+            let bal = self.balance(&p, if it == 0 { &mut flows } else { &mut scratch });
+            if let Some(i) = (0..n).find(|&i| !bal.net[i].is_finite()) {
+                return Err(self.state_error(i, p[i], dt, "its net inflow is not finite (m³/s)"));
+            }
+            let mut delta = [0.0; MAX_NODES];
+            for i in 0..n {
+                delta[i] = bal.net[i] - c_dt[i] * (p[i] - old[i]);
+            }
+            if !solve_shifted(n, &c_dt, &bal.jacobian, &mut delta) {
+                return Err(self.state_error(0, f64::NAN, dt, "singular pressure update"));
+            }
+            let before = p;
+            // A step that does not contract is halved: it breaks the two-cycles Newton can
+            // fall into next to a valve's corner.
+            let largest_delta = (0..n).fold(0.0f64, |m, i| m.max(delta[i].abs()));
+            let scale = if it >= 2 && largest_delta > 0.5 * previous { 0.5 } else { 1.0 };
+            previous = largest_delta * scale;
+            for i in 0..n {
+                p[i] += scale * delta[i];
+            }
+            self.clamp_and_check(&mut p, dt)?;
+            // The change actually made: a node held at the cavitation floor has converged.
+            let (mut largest, mut worst) = (0.0f64, 0);
+            for i in 0..n {
+                let change = (p[i] - before[i]).abs();
+                if change > largest {
+                    (largest, worst) = (change, i);
+                }
+            }
+            self.unsettled = worst;
+            if largest <= tol {
+                for i in 0..n {
+                    self.rate[i] = (p[i] - old[i]) / dt;
+                }
+                self.pressure = p;
+                self.flows = flows;
+                return Ok(true);
+            }
+        }
+        Ok(false)
+    }
+
+    fn state_error(&self, node: usize, value: f64, dt: f64, reason: &'static str) -> StateError {
+        let role = (0..5).find(|&r| self.role_index(r) == node).unwrap_or(0);
+        StateError {
+            circuit: self.name.clone(),
+            node: NODE_NAMES[role],
+            value,
+            time_s: self.time_s + dt,
+            reason,
+        }
+    }
+
+    /// Holds pressures at the cavitation floor and refuses NaN or runaway values
+    /// (above ten times the supply pressure).
+    fn clamp_and_check(&self, p: &mut [f64; MAX_NODES], dt: f64) -> Result<(), StateError> {
+        for (i, pi) in p.iter_mut().enumerate().take(self.nodes.n) {
+            if !pi.is_finite() {
+                return Err(self.state_error(i, *pi, dt, "not finite"));
+            }
+            if *pi > 10.0 * self.supply_pa {
+                return Err(self.state_error(i, *pi, dt, "runaway (over ten times the supply pressure)"));
+            }
+            if *pi < CAVITATION_FLOOR_PA {
+                *pi = CAVITATION_FLOOR_PA;
+            }
+        }
+        Ok(())
+    }
+
+    /// Every output with its name (SI units in the name), for plots and logs.
+    pub fn for_each_signal(&self, mut f: impl FnMut(&'static str, f64)) {
+        const PRESSURES: [&str; 5] = [
+            "compensator_outlet_pressure_pa",
+            "valve_a_pressure_pa",
+            "valve_b_pressure_pa",
+            "actuator_a_pressure_pa",
+            "actuator_b_pressure_pa",
+        ];
+        for (r, name) in PRESSURES.iter().enumerate() {
+            let node = self.role_index(r);
+            // A line without counterbalance valve has one node: report it once.
+            let duplicate = (r == 3 && node == self.nodes.valve_a) || (r == 4 && node == self.nodes.valve_b);
+            if !duplicate {
+                f(name, self.pressure[node]);
+            }
+        }
+        f("valve_command", self.command);
+        f("spool_position", self.valve.spool.position);
+        let fl = &self.flows;
+        f("supply_flow_m3_s", fl.supply);
+        f("valve_a_flow_m3_s", fl.valve_a);
+        f("valve_b_flow_m3_s", fl.valve_b);
+        f("actuator_a_flow_m3_s", fl.actuator_a);
+        f("actuator_b_flow_m3_s", fl.actuator_b);
+        if self.relief.is_some() {
+            f("relief_a_to_b_flow_m3_s", fl.relief_a_to_b);
+        }
+    }
+}

@@ -1,0 +1,150 @@
+//! Hydraulic motor (eq. 2.62-2.66) behind a gear and, optionally, a winch drum.
+//!
+//! - Flow: the motor needs Q = ω D/η_v when it drives its load. Eq. 2.62 prints
+//!   Q = ω D η_v, but the sizing (appendix D: speed = Q η_v/D) and the test "steady speed is
+//!   Q·η_v/D" need the quotient. When the load drives the motor (pumping) the loss turns
+//!   around: Q = ω D η_v. The two are joined smoothly by s = σ(ω/ω_s)·σ(Δp/p_s) ∈ [−1, 1],
+//!   σ(x) = x/√(1 + x²): Q = ω D (c₀ + c₁ s) with c₀ ± c₁ = 1/η_v, η_v, so the volumetric
+//!   loss always dissipates.
+//! - Torque: T = Δp D (c₀' − c₁' s) − T_f (eq. 2.63), the same turn-around for η_mh.
+//! - Friction (eq. 2.64-2.66): μ_s = Δp_creep D, μ_d = (Δp_max − Δp_creep) D/ω_max (eq. 2.65
+//!   prints the difference the other way round, which would be negative), and
+//!   T_f = μ_s tanh(ω/0.001) + μ_d ω.
+//!
+//! D is the displacement per radian (the spec's V_g), so that T = Δp·D.
+
+use crate::error::{Check, ParamError};
+use crate::flow::PortFlow;
+
+/// Speed scale of the tanh that joins motoring and pumping, in rad/s.
+const TURNAROUND_SPEED_RAD_S: f64 = 0.01;
+/// Pressure scale of the same tanh, in Pa.
+const TURNAROUND_PRESSURE_PA: f64 = 1.0e5;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Motor {
+    /// Displacement per radian D, in m³/rad.
+    pub displacement_m3_rad: f64,
+    pub volumetric_efficiency: f64,
+    pub mechanical_efficiency: f64,
+    /// Static friction torque μ_s, in N·m.
+    pub static_friction_nm: f64,
+    /// Viscous friction μ_d, in N·m·s/rad.
+    pub viscous_friction_nm_s: f64,
+    /// Velocity scale of the friction's tanh (eq. 2.66: 0.001), in rad/s.
+    pub friction_velocity_rad_s: f64,
+}
+
+/// Motor shaft per output unit: output position = shaft angle / ratio × drum radius.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Transmission {
+    /// Motor speed over gear output speed.
+    pub gear_ratio: f64,
+    /// Winch drum radius, in m, or None for a rotary output.
+    pub drum_radius_m: Option<f64>,
+}
+
+impl Transmission {
+    /// Motor shaft speed for an output speed (rad/s or m/s).
+    #[inline]
+    pub fn shaft_speed(&self, output_speed: f64) -> f64 {
+        self.gear_ratio * output_speed / self.drum_radius_m.unwrap_or(1.0)
+    }
+
+    /// Output torque (N·m) or force (N) for a shaft torque.
+    #[inline]
+    pub fn output_effort(&self, shaft_torque_nm: f64) -> f64 {
+        self.gear_ratio * shaft_torque_nm / self.drum_radius_m.unwrap_or(1.0)
+    }
+}
+
+/// Motor parameters in SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotorParams {
+    pub displacement_m3_rad: f64,
+    pub volumetric_efficiency: f64,
+    pub mechanical_efficiency: f64,
+    /// Δp at creep speed (eq. 2.64), in Pa.
+    pub creep_pressure_drop_pa: f64,
+    /// Δp at maximum speed (eq. 2.65), in Pa.
+    pub max_speed_pressure_drop_pa: f64,
+    /// Maximum speed (eq. 2.65), in rad/s.
+    pub max_speed_rad_s: f64,
+}
+
+impl Motor {
+    pub fn new(p: &MotorParams) -> Result<Motor, ParamError> {
+        let c = Check { component: "motor" };
+        let d = c.positive("displacement_m3_rad", p.displacement_m3_rad)?;
+        c.fraction("volumetric_efficiency", p.volumetric_efficiency)?;
+        c.fraction("mechanical_efficiency", p.mechanical_efficiency)?;
+        c.non_negative("creep_pressure_drop_pa", p.creep_pressure_drop_pa)?;
+        c.non_negative("max_speed_pressure_drop_pa", p.max_speed_pressure_drop_pa)?;
+        c.positive("max_speed_rad_s", p.max_speed_rad_s)?;
+        if p.max_speed_pressure_drop_pa < p.creep_pressure_drop_pa {
+            return Err(ParamError {
+                component: "motor".into(),
+                parameter: "max_speed_pressure_drop_pa",
+                value: p.max_speed_pressure_drop_pa,
+                reason: "must not be below creep_pressure_drop_pa (eq. 2.65)",
+            });
+        }
+        Ok(Motor {
+            displacement_m3_rad: d,
+            volumetric_efficiency: p.volumetric_efficiency,
+            mechanical_efficiency: p.mechanical_efficiency,
+            static_friction_nm: p.creep_pressure_drop_pa * d,
+            viscous_friction_nm_s: (p.max_speed_pressure_drop_pa - p.creep_pressure_drop_pa) * d
+                / p.max_speed_rad_s,
+            friction_velocity_rad_s: 0.001,
+        })
+    }
+
+    /// Motoring (+1) or pumping (−1), smoothly, and ∂s/∂Δp.
+    #[inline]
+    fn sense(speed_rad_s: f64, dp_pa: f64) -> (f64, f64) {
+        let smooth_sign = |x: f64| x / (1.0 + x * x).sqrt();
+        let ts = smooth_sign(speed_rad_s / TURNAROUND_SPEED_RAD_S);
+        let x = dp_pa / TURNAROUND_PRESSURE_PA;
+        let r = 1.0 / (1.0 + x * x).sqrt();
+        (ts * x * r, ts * r * r * r / TURNAROUND_PRESSURE_PA)
+    }
+
+    /// `1/η` when motoring (s = 1), `η` when pumping (s = −1), linear between.
+    #[inline]
+    fn loss_factor(eta: f64, s: f64) -> f64 {
+        let (hi, lo) = (1.0 / eta, eta);
+        0.5 * (hi + lo) + 0.5 * (hi - lo) * s
+    }
+
+    /// Flow through the motor from port A to port B at shaft speed ω and Δp = p_A − p_B.
+    #[inline]
+    pub fn flow(&self, speed_rad_s: f64, dp_pa: f64) -> PortFlow {
+        let (s, ds) = Self::sense(speed_rad_s, dp_pa);
+        let eta = self.volumetric_efficiency;
+        let wd = speed_rad_s * self.displacement_m3_rad;
+        let q = wd * Self::loss_factor(eta, s);
+        let dq = wd * 0.5 * (1.0 / eta - eta) * ds;
+        PortFlow {
+            flow_m3_s: q,
+            d_from: dq,
+            d_to: -dq,
+            d_pilot: 0.0,
+            opening: 1.0,
+        }
+    }
+
+    /// Torque from the pressures, before friction (eq. 2.63 without T_f), in N·m.
+    #[inline]
+    pub fn pressure_torque(&self, speed_rad_s: f64, dp_pa: f64) -> f64 {
+        let (s, _) = Self::sense(speed_rad_s, dp_pa);
+        dp_pa * self.displacement_m3_rad * Self::loss_factor(self.mechanical_efficiency, -s)
+    }
+
+    /// Friction torque T_f (eq. 2.66), opposing ω, in N·m.
+    #[inline]
+    pub fn friction_torque(&self, speed_rad_s: f64) -> f64 {
+        self.static_friction_nm * (speed_rad_s / self.friction_velocity_rad_s).tanh()
+            + self.viscous_friction_nm_s * speed_rad_s
+    }
+}

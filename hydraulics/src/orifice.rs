@@ -1,0 +1,71 @@
+//! Turbulent orifice with a laminar transition (eq. 2.48-2.50).
+//!
+//! The spec's `Q = α K_v √Δp` has an infinite slope at Δp = 0, which makes small volumes
+//! stiff without bound. We use the smooth form of Simscape's orifice,
+//!
+//! ```text
+//! Q = α K_v Δp / (Δp² + p_cr²)^¼
+//! ```
+//!
+//! which is turbulent (`α K_v sign(Δp) √|Δp|`) for |Δp| ≫ p_cr, laminar
+//! (`α K_v Δp / √p_cr`) for |Δp| ≪ p_cr, and has the finite slope α K_v/√p_cr at zero.
+//! At the nominal point its error is (1 + p_cr²/Δp²)^(−¼) − 1 ≈ −p_cr²/(4 Δp²).
+
+use crate::error::{Check, ParamError};
+
+/// Fraction of the nominal pressure drop below which the orifice turns laminar.
+pub const DEFAULT_LAMINAR_FRACTION: f64 = 0.01;
+
+/// A flow path sized by its nominal flow at its nominal pressure drop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Orifice {
+    /// Flow constant K_v (eq. 2.50), in m³/s/√Pa.
+    pub flow_constant: f64,
+    /// Laminar transition pressure p_cr, in Pa.
+    pub laminar_pressure_pa: f64,
+}
+
+/// A flow and its slope.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OrificeFlow {
+    /// Flow from the high to the low side, in m³/s (sign of Δp).
+    pub flow_m3_s: f64,
+    /// ∂Q/∂Δp at constant opening, in m³/s/Pa.
+    pub conductance: f64,
+    /// ∂Q/∂α at constant Δp, in m³/s.
+    pub per_opening: f64,
+}
+
+impl Orifice {
+    /// K_v = Q_nom / √Δp_nom (eq. 2.50), laminar below 1 % of Δp_nom.
+    pub fn from_nominal(
+        component: &str,
+        nominal_flow_m3_s: f64,
+        nominal_pressure_drop_pa: f64,
+    ) -> Result<Orifice, ParamError> {
+        let c = Check { component };
+        let q = c.positive("nominal_flow_m3_s", nominal_flow_m3_s)?;
+        let dp = c.positive("nominal_pressure_drop_pa", nominal_pressure_drop_pa)?;
+        Ok(Orifice {
+            flow_constant: q / dp.sqrt(),
+            laminar_pressure_pa: DEFAULT_LAMINAR_FRACTION * dp,
+        })
+    }
+
+    /// Flow at opening `opening` (clamped to [0, 1]) and pressure drop `dp_pa`.
+    #[inline]
+    pub fn flow(&self, opening: f64, dp_pa: f64) -> OrificeFlow {
+        let alpha = opening.clamp(0.0, 1.0);
+        let pcr2 = self.laminar_pressure_pa * self.laminar_pressure_pa;
+        let s = dp_pa * dp_pa + pcr2;
+        let root4 = s.sqrt().sqrt(); // (Δp² + p_cr²)^¼
+        let full = self.flow_constant * dp_pa / root4;
+        // d/dΔp [Δp s^-¼] = s^-¼ − ½ Δp² s^-5/4 = (½Δp² + p_cr²) / s^5/4
+        let slope = self.flow_constant * (0.5 * dp_pa * dp_pa + pcr2) / (s * root4);
+        OrificeFlow {
+            flow_m3_s: alpha * full,
+            conductance: alpha * slope,
+            per_opening: if opening > 0.0 && opening < 1.0 { full } else { 0.0 },
+        }
+    }
+}

@@ -1,0 +1,59 @@
+//! Pressure compensator (eq. 2.60): keeps the directional valve's Δp (outlet p₂ minus the
+//! load-sense pressure) at its setting, so that flow depends on the spool opening only.
+//!
+//! α = (p_LS − p₂ + p* + k_s)/k_s: fully open while p₂ ≤ p_LS + p*, closed at
+//! p₂ ≥ p_LS + p* + k_s.
+
+use crate::error::{Check, ParamError};
+use crate::flow::{spring_opening, PortFlow};
+use crate::orifice::Orifice;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PressureCompensator {
+    pub orifice: Orifice,
+    /// The Δp it holds over the directional valve, p*, in Pa.
+    pub setting_pa: f64,
+    /// Spring band k_s (1 bar in the spec), in Pa.
+    pub spring_band_pa: f64,
+}
+
+impl PressureCompensator {
+    pub fn new(
+        component: &str,
+        orifice: Orifice,
+        setting_pa: f64,
+        spring_band_pa: f64,
+    ) -> Result<PressureCompensator, ParamError> {
+        let c = Check { component };
+        c.non_negative("setting_pa", setting_pa)?;
+        c.positive("spring_band_pa", spring_band_pa)?;
+        Ok(PressureCompensator {
+            orifice,
+            setting_pa,
+            spring_band_pa,
+        })
+    }
+
+    /// Flow from the supply (`p_in`) to the outlet `p_out`, with load sense `p_ls`.
+    #[inline]
+    pub fn flow(&self, p_in: f64, p_out: f64, p_ls: f64) -> PortFlow {
+        // α = (p_LS + p* + k_s − p₂)/k_s = spring_opening(p_LS − p₂, −(p* + k_s), k_s)
+        let (alpha, d_alpha) = spring_opening(
+            p_ls - p_out,
+            -(self.setting_pa + self.spring_band_pa),
+            self.spring_band_pa,
+        );
+        if alpha == 0.0 {
+            return PortFlow::default();
+        }
+        let f = self.orifice.flow(alpha, p_in - p_out);
+        let per = f.per_opening * d_alpha;
+        PortFlow {
+            flow_m3_s: f.flow_m3_s,
+            d_from: f.conductance,
+            d_to: -f.conductance - per,
+            d_pilot: per,
+            opening: alpha,
+        }
+    }
+}

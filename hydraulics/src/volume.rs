@@ -1,0 +1,31 @@
+//! Hydraulic capacitance: the pressure of a node from its flow balance (eq. 2.51),
+//! `ṗ = β/V (Q_in − Q_out − V̇)`.
+
+use crate::error::{Check, ParamError};
+use crate::fluid::Fluid;
+
+/// A fixed volume (a line or a valve block).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Volume {
+    /// Volume, in m³.
+    pub volume_m3: f64,
+}
+
+impl Volume {
+    pub fn new(component: &str, volume_m3: f64) -> Result<Volume, ParamError> {
+        Check { component }.positive("volume_m3", volume_m3)?;
+        Ok(Volume { volume_m3 })
+    }
+
+    /// Capacitance V/β at pressure `p_pa`, in m³/Pa.
+    #[inline]
+    pub fn capacitance(&self, fluid: &Fluid, p_pa: f64) -> f64 {
+        self.volume_m3 / fluid.effective_bulk_modulus(p_pa)
+    }
+
+    /// Pressure rate for a net inflow (eq. 2.51 with V̇ = 0), in Pa/s.
+    #[inline]
+    pub fn pressure_rate(&self, fluid: &Fluid, p_pa: f64, net_inflow_m3_s: f64) -> f64 {
+        net_inflow_m3_s / self.capacitance(fluid, p_pa)
+    }
+}

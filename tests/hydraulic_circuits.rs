@@ -1,0 +1,286 @@
+//! The gangway's three circuits (model/gangway.toml) on fixed equivalent loads, against
+//! hand values, eq. 2.76-2.77, a fine-step reference and the spec's explicit update.
+
+mod common;
+
+use common::assert_close;
+use gangway::hydraulic_circuits::Circuits;
+use gangway::params::Params;
+use hydraulics::mass_load::MassLoad;
+use hydraulics::{ActuatorMotion, Circuit, Integrator};
+
+const BAR: f64 = 1e5;
+
+fn circuits(params: &Params) -> Circuits {
+    Circuits::new(params, "gangway.toml").unwrap()
+}
+
+/// Luffing on the parked equivalent mass: gravity on the cylinder through eq. 2.32,
+/// the cylinder mass of eq. 2.44 (mass matrix at the parked pose).
+struct LuffRig {
+    circuit: Circuit,
+    mass: MassLoad,
+    gravity_force_n: f64,
+}
+
+impl LuffRig {
+    fn new(params: &Params) -> LuffRig {
+        let model = common::model();
+        let luff = model.luff_geometry();
+        let q = gangway::JointPositions::default();
+        let mm = gangway::joint_space_dynamics::mass_matrix(&model.mechanism, &q);
+        let g = gangway::joint_space_dynamics::vessel_gravity(0.0, 0.0, 9.81);
+        let torque = gangway::joint_space_dynamics::gravity_load(&model.mechanism, &q, &g)[1];
+        let gravity_force_n = luff.force_from_torque(torque, 0.0);
+        let stroke = luff.length(0.0) - params.luffing.cylinder.retracted_length_m;
+        let mut circuit = circuits(params).luffing;
+        circuit.preload(gravity_force_n);
+        LuffRig {
+            circuit,
+            mass: MassLoad::new(luff.equivalent_mass(mm[(1, 1)], 0.0), stroke),
+            gravity_force_n,
+        }
+    }
+
+    fn step(&mut self, command: f64, dt: f64) {
+        let motion = ActuatorMotion { position: self.mass.position, velocity: self.mass.velocity };
+        let load = self.circuit.actuator_load(&motion);
+        self.mass.step_with(&load, -self.gravity_force_n, dt);
+        let motion = ActuatorMotion { position: self.mass.position, velocity: self.mass.velocity };
+        self.circuit.step(command, motion, dt).unwrap();
+    }
+}
+
+/// The spec's luffing verification (fig. 4.5): from the parked load, half command from
+/// 1 s to 4 s, then centred. Returns the piston-side pressure at each step, in bar.
+fn luff_step_response(params: &Params, dt: f64, integrator: Integrator, duration_s: f64) -> Vec<f64> {
+    let mut rig = LuffRig::new(params);
+    rig.circuit.set_integrator(integrator);
+    let n = (duration_s / dt).round() as usize;
+    (0..n)
+        .map(|k| {
+            let t = k as f64 * dt;
+            rig.step(if (1.0..4.0).contains(&t) { 0.5 } else { 0.0 }, dt);
+            rig.circuit.actuator_a_pressure_pa() / BAR
+        })
+        .collect()
+}
+
+#[test]
+fn parked_luff_chamber_pressure_is_the_hand_value_and_the_load_is_held() {
+    let params = common::model().params;
+    let mut rig = LuffRig::new(&params);
+    let x0 = rig.mass.position;
+    for _ in 0..10_000 {
+        rig.step(0.0, 1e-3);
+    }
+    // 717 297.5 N·m / (dl/dθ = 2.1252 m) on A_A = π/4·0.25² with 1 bar tank on A_B.
+    let a_a = std::f64::consts::FRAC_PI_4 * 0.25f64.powi(2);
+    let a_b = a_a - std::f64::consts::FRAC_PI_4 * 0.175f64.powi(2);
+    let hand = (717_297.5 / 2.125_202 + 1.0 * BAR * a_b) / a_a / BAR;
+    assert_close("p_A", rig.circuit.actuator_a_pressure_pa() / BAR, hand, 1e-4, 1.0);
+    assert!((rig.mass.position - x0).abs() < 1e-6, "drift {} m", rig.mass.position - x0);
+    // The static force is p_A A_A − p_B A_B.
+    let load = rig.circuit.actuator_load(&ActuatorMotion { position: x0, velocity: 0.0 });
+    let p = rig.circuit.pressures();
+    assert_close("force", load.pressure_effort, p[3] * a_a - p[4] * a_b, 1e-9, 1.0);
+}
+
+#[test]
+fn counterbalance_drift_is_bounded_by_its_leakage() {
+    let mut params = common::model().params;
+    params.luffing.counterbalance.leakage_l_min_per_bar = 0.01;
+    let mut rig = LuffRig::new(&params);
+    for _ in 0..2000 {
+        rig.step(0.0, 1e-3);
+    }
+    let (x0, p_a, p_valve) = (rig.mass.position, rig.circuit.actuator_a_pressure_pa(), rig.circuit.pressures()[1]);
+    for _ in 0..10_000 {
+        rig.step(0.0, 1e-3);
+    }
+    // Leakage 0.01 l/min/bar across the seat at (p_A − p_valve) out of A_A.
+    let a_a = std::f64::consts::FRAC_PI_4 * 0.25f64.powi(2);
+    let rate = 0.01 / 60_000.0 / BAR * (p_a - p_valve) / a_a;
+    let drift = (x0 - rig.mass.position) / 10.0;
+    assert_close("drift rate", drift, rate, 0.02, 1.0);
+}
+
+#[test]
+fn luffing_step_has_converged_at_the_default_step() {
+    let params = common::model().params;
+    let dt = params.simulation.hydraulic_step_s;
+    let fine = luff_step_response(&params, dt / 16.0, Integrator::default(), 6.0);
+    let coarse = luff_step_response(&params, dt, Integrator::default(), 6.0);
+    let peak = fine.iter().cloned().fold(0.0, f64::max);
+    let worst = coarse
+        .iter()
+        .enumerate()
+        .map(|(k, p)| (p - fine[(k + 1) * 16 - 1]).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 0.005 * peak, "max error {worst} bar of peak {peak} bar");
+    let (settled, settled_fine) = (coarse.last().unwrap(), fine.last().unwrap());
+    assert!((settled - settled_fine).abs() < 0.002 * settled_fine, "{settled} vs {settled_fine}");
+    assert!(peak > 100.0, "the step excites the load: peak {peak} bar");
+}
+
+#[test]
+fn implicit_update_agrees_with_the_spec_explicit_update_at_a_tiny_step() {
+    let params = common::model().params;
+    let explicit = luff_step_response(&params, 1e-6, Integrator::Explicit, 1.6);
+    let implicit = luff_step_response(&params, 1e-4, Integrator::default(), 1.6);
+    let peak = explicit.iter().cloned().fold(0.0, f64::max);
+    let worst = implicit
+        .iter()
+        .enumerate()
+        .map(|(k, p)| (p - explicit[(k + 1) * 100 - 1]).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 0.01 * peak, "max difference {worst} bar of peak {peak} bar");
+}
+
+#[test]
+fn luffing_natural_frequency_matches_eq_2_76() {
+    // Both chambers closed (zero lap), no friction, B preloaded so neither cavitates.
+    let mut params = common::model().params;
+    params.directional_valve.lap = 0.0;
+    params.luffing.cylinder.pressure_friction_fraction = 0.0;
+    params.luffing.cylinder.static_friction_pressure_bar = 0.0;
+    let mut rig = LuffRig::new(&params);
+    let cyl = &params.luffing.cylinder;
+    let (a_a, a_b) = (cyl.piston_area_m2(), cyl.annulus_area_m2());
+    let p_b = 20.0 * BAR;
+    rig.circuit.set_all_pressures(p_b);
+    rig.circuit.preload(rig.gravity_force_n + p_b * a_b - 1.0 * BAR * a_b); // A side for the load with B at p_b
+    let mut circuit_p = rig.circuit.clone();
+    circuit_p.set_all_pressures(p_b);
+    rig.mass.velocity = 0.01;
+    let dt = 1e-4;
+    let mut crossings = vec![];
+    let mut last = rig.mass.velocity;
+    for k in 0..30_000 {
+        rig.step(0.0, dt);
+        let v = rig.mass.velocity;
+        if last > 0.0 && v <= 0.0 {
+            crossings.push(k as f64 * dt);
+        }
+        last = v;
+    }
+    let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    // Eq. 2.76-2.77 with the chamber volumes plus dead volume at the parked stroke.
+    let x = rig.mass.position;
+    let v_a = a_a * x + cyl.dead_volume_m3();
+    let v_b = a_b * (cyl.stroke_m - x) + cyl.dead_volume_m3();
+    let beta = params.fluid.bulk_modulus_pa;
+    let k_x = beta * a_a * a_a / v_a + beta * a_b * a_b / v_b;
+    let f_hand = (k_x / rig.mass.mass).sqrt() / (2.0 * std::f64::consts::PI);
+    assert_close("f_mh", 1.0 / period, f_hand, 0.05, 1.0);
+    assert!((2.5..3.5).contains(&f_hand), "about 3 Hz, as section 4.3 says: {f_hand}");
+}
+
+/// The slew at full command on its parked inertia until steady; returns the circuit and
+/// the output speed (rad/s).
+fn steady_slew(params: &Params) -> (Circuit, f64) {
+    let model = common::model();
+    let inertia = gangway::joint_space_dynamics::mass_matrix(&model.mechanism, &Default::default())[(0, 0)];
+    let mut c = circuits(params).slew;
+    let mut m = MassLoad::new(inertia, 0.0);
+    for _ in 0..15_000 {
+        let load = c.actuator_load(&ActuatorMotion { position: m.position, velocity: m.velocity });
+        m.step_with(&load, 0.0, 1e-3);
+        c.step(1.0, ActuatorMotion { position: m.position, velocity: m.velocity }, 1e-3).unwrap();
+    }
+    (c, m.velocity)
+}
+
+#[test]
+fn compensator_keeps_the_slew_speed_across_supply_pressures() {
+    let mut speeds = vec![];
+    for supply in [150.0, 200.0, 250.0, 300.0] {
+        let mut params = common::model().params;
+        params.fluid.supply_pressure_bar = supply;
+        let (c, w) = steady_slew(&params);
+        let p = c.pressures();
+        let valve_dp = p[0] - p[1];
+        assert!((5.0 * BAR..=6.05 * BAR).contains(&valve_dp), "supply {supply}: valve dp {} bar", valve_dp / BAR);
+        speeds.push(w);
+    }
+    let spread = speeds.iter().cloned().fold(0.0, f64::max) / speeds.iter().cloned().fold(f64::INFINITY, f64::min) - 1.0;
+    assert!(spread < 0.02, "speed varies by {spread}: {speeds:?}");
+}
+
+#[test]
+fn motor_steady_speed_is_flow_times_volumetric_efficiency_over_displacement() {
+    let params = common::model().params;
+    let (c, w) = steady_slew(&params);
+    let m = &params.slew.motor;
+    let shaft = w * params.slew.gear_ratio;
+    let q = c.flows().actuator_a;
+    assert_close("motor speed", shaft, q * m.volumetric_efficiency / m.displacement_m3_per_rad(), 0.002, 1.0);
+    // Table 3.4 sizing speed, scaled by the compensator's Δp over the nominal 5 bar.
+    let p = c.pressures();
+    let scale = ((p[0] - p[1]) / (5.0 * BAR)).sqrt();
+    assert_close("slew speed", w, 0.113_278 * scale, 0.01, 1.0);
+}
+
+#[test]
+fn cross_port_relief_holds_its_setting_within_its_band_on_a_stalled_motor() {
+    let mut params = common::model().params;
+    params.fluid.supply_pressure_bar = 320.0;
+    let mut c = circuits(&params).slew;
+    for _ in 0..5000 {
+        c.step(1.0, ActuatorMotion::default(), 1e-3).unwrap();
+    }
+    let dp = c.actuator_a_pressure_pa() - c.actuator_b_pressure_pa();
+    assert!((250.0 * BAR..=255.0 * BAR).contains(&dp), "motor dp {} bar", dp / BAR);
+    assert!(c.flows().relief_a_to_b > 0.0);
+}
+
+#[test]
+fn no_circuit_goes_unstable_anywhere_in_the_operating_range() {
+    let params = common::model().params;
+    let model = common::model();
+    let mm = gangway::joint_space_dynamics::mass_matrix(&model.mechanism, &Default::default());
+    let supply = params.fluid.supply_pressure_pa();
+    for dt in [2.5e-4, 1e-3, 2e-3] {
+        for u in [-1.0, -0.5, -0.05, 0.0, 0.02, 0.5, 1.0] {
+            let cs = circuits(&params);
+            for (mut c, mass, load) in [(cs.slew, mm[(0, 0)], 0.0), (cs.telescope, mm[(2, 2)], 5e3)] {
+                let mut m = MassLoad::new(mass, 0.0);
+                for k in 0..(3.0 / dt) as usize {
+                    let cmd = if k as f64 * dt < 2.0 { u } else { 0.0 };
+                    let l = c.actuator_load(&ActuatorMotion { position: m.position, velocity: m.velocity });
+                    m.step_with(&l, -load, dt);
+                    c.step(cmd, ActuatorMotion { position: m.position, velocity: m.velocity }, dt)
+                        .unwrap_or_else(|e| panic!("{} u {u} dt {dt}: {e}", c.name()));
+                    for p in c.pressures() {
+                        assert!(p <= 1.1 * supply + 10.0 * BAR, "{} u {u} dt {dt}: {} bar", c.name(), p / BAR);
+                    }
+                }
+            }
+            let mut rig = LuffRig::new(&params);
+            for k in 0..(3.0 / dt) as usize {
+                rig.step(if k as f64 * dt < 2.0 { u } else { 0.0 }, dt);
+                assert!(rig.circuit.pressures().iter().all(|p| *p <= 1.1 * supply + 10.0 * BAR));
+            }
+        }
+    }
+}
+
+#[test]
+fn a_non_finite_state_is_an_error_naming_node_and_time() {
+    let params = common::model().params;
+    let mut c = circuits(&params).luffing;
+    for _ in 0..10 {
+        c.step(0.0, ActuatorMotion::default(), 1e-3).unwrap();
+    }
+    let e = c.step(0.0, ActuatorMotion { position: 0.5, velocity: f64::NAN }, 1e-3).unwrap_err();
+    let msg = e.to_string();
+    assert!(msg.starts_with("luffing: node actuator_a pressure = ") && msg.ends_with("Pa at t = 0.011000 s: its net inflow is not finite (m³/s)"), "{msg}");
+}
+
+#[test]
+fn a_bad_circuit_parameter_names_its_component() {
+    let mut params = common::model().params;
+    params.slew.node_volume_l = 0.0;
+    let e = Circuits::new(&params, "gangway.toml").unwrap_err().to_string();
+    assert_eq!(e, "gangway.toml: slew.volume_m3 = 0: must be a positive, finite number");
+}
