@@ -69,7 +69,11 @@ fn fluid(p: &Params) -> std::result::Result<Fluid, ParamError> {
 }
 
 /// A motor circuit (slew or telescope).
-fn motor_circuit(p: &Params, name: &str, c: &params::MotorCircuit) -> std::result::Result<CircuitParams, ParamError> {
+fn motor_circuit(
+    p: &Params,
+    name: &str,
+    c: &params::MotorCircuit,
+) -> std::result::Result<CircuitParams, ParamError> {
     let m = &c.motor;
     Ok(CircuitParams {
         name: name.to_string(),
@@ -82,7 +86,10 @@ fn motor_circuit(p: &Params, name: &str, c: &params::MotorCircuit) -> std::resul
         counterbalance_a: Some(counterbalance(&c.counterbalance)),
         counterbalance_b: Some(counterbalance(&c.counterbalance)),
         cross_relief: Some(ReliefParams {
-            nominal: nominal(c.relief.nominal_flow_l_min, c.relief.nominal_pressure_drop_bar),
+            nominal: nominal(
+                c.relief.nominal_flow_l_min,
+                c.relief.nominal_pressure_drop_bar,
+            ),
             cracking_pressure_pa: bar_to_pa(c.relief.cracking_pressure_bar),
             spring_band_pa: bar_to_pa(c.relief.spring_band_bar),
         }),
@@ -144,7 +151,14 @@ pub fn circuit_params(p: &Params) -> std::result::Result<[CircuitParams; 3], Par
 impl Circuits {
     /// Builds the three circuits; `file` names the parameter file in errors.
     pub fn new(p: &Params, file: &str) -> Result<Circuits> {
-        let wrap = |e: ParamError| Error::invalid(file, format!("{}.{}", e.component, e.parameter), e.value, e.reason);
+        let wrap = |e: ParamError| {
+            Error::invalid(
+                file,
+                format!("{}.{}", e.component, e.parameter),
+                e.value,
+                e.reason,
+            )
+        };
         let [slew, luffing, telescope] = circuit_params(p).map_err(wrap)?;
         Ok(Circuits {
             slew: Circuit::new(&slew).map_err(wrap)?,

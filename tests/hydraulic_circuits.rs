@@ -43,17 +43,28 @@ impl LuffRig {
     }
 
     fn step(&mut self, command: f64, dt: f64) {
-        let motion = ActuatorMotion { position: self.mass.position, velocity: self.mass.velocity };
+        let motion = ActuatorMotion {
+            position: self.mass.position,
+            velocity: self.mass.velocity,
+        };
         let load = self.circuit.actuator_load(&motion);
         self.mass.step_with(&load, -self.gravity_force_n, dt);
-        let motion = ActuatorMotion { position: self.mass.position, velocity: self.mass.velocity };
+        let motion = ActuatorMotion {
+            position: self.mass.position,
+            velocity: self.mass.velocity,
+        };
         self.circuit.step(command, motion, dt).unwrap();
     }
 }
 
 /// The spec's luffing verification (fig. 4.5): from the parked load, half command from
 /// 1 s to 4 s, then centred. Returns the piston-side pressure at each step, in bar.
-fn luff_step_response(params: &Params, dt: f64, integrator: Integrator, duration_s: f64) -> Vec<f64> {
+fn luff_step_response(
+    params: &Params,
+    dt: f64,
+    integrator: Integrator,
+    duration_s: f64,
+) -> Vec<f64> {
     let mut rig = LuffRig::new(params);
     rig.circuit.set_integrator(integrator);
     let n = (duration_s / dt).round() as usize;
@@ -78,12 +89,31 @@ fn parked_luff_chamber_pressure_is_the_hand_value_and_the_load_is_held() {
     let a_a = std::f64::consts::FRAC_PI_4 * 0.25f64.powi(2);
     let a_b = a_a - std::f64::consts::FRAC_PI_4 * 0.175f64.powi(2);
     let hand = (717_297.5 / 2.125_202 + 1.0 * BAR * a_b) / a_a / BAR;
-    assert_close("p_A", rig.circuit.actuator_a_pressure_pa() / BAR, hand, 1e-4, 1.0);
-    assert!((rig.mass.position - x0).abs() < 1e-6, "drift {} m", rig.mass.position - x0);
+    assert_close(
+        "p_A",
+        rig.circuit.actuator_a_pressure_pa() / BAR,
+        hand,
+        1e-4,
+        1.0,
+    );
+    assert!(
+        (rig.mass.position - x0).abs() < 1e-6,
+        "drift {} m",
+        rig.mass.position - x0
+    );
     // The static force is p_A A_A − p_B A_B.
-    let load = rig.circuit.actuator_load(&ActuatorMotion { position: x0, velocity: 0.0 });
+    let load = rig.circuit.actuator_load(&ActuatorMotion {
+        position: x0,
+        velocity: 0.0,
+    });
     let p = rig.circuit.pressures();
-    assert_close("force", load.pressure_effort, p[3] * a_a - p[4] * a_b, 1e-9, 1.0);
+    assert_close(
+        "force",
+        load.pressure_effort,
+        p[3] * a_a - p[4] * a_b,
+        1e-9,
+        1.0,
+    );
 }
 
 #[test]
@@ -94,7 +124,11 @@ fn counterbalance_drift_is_bounded_by_its_leakage() {
     for _ in 0..2000 {
         rig.step(0.0, 1e-3);
     }
-    let (x0, p_a, p_valve) = (rig.mass.position, rig.circuit.actuator_a_pressure_pa(), rig.circuit.pressures()[1]);
+    let (x0, p_a, p_valve) = (
+        rig.mass.position,
+        rig.circuit.actuator_a_pressure_pa(),
+        rig.circuit.pressures()[1],
+    );
     for _ in 0..10_000 {
         rig.step(0.0, 1e-3);
     }
@@ -117,9 +151,15 @@ fn luffing_step_has_converged_at_the_default_step() {
         .enumerate()
         .map(|(k, p)| (p - fine[(k + 1) * 16 - 1]).abs())
         .fold(0.0, f64::max);
-    assert!(worst < 0.005 * peak, "max error {worst} bar of peak {peak} bar");
+    assert!(
+        worst < 0.005 * peak,
+        "max error {worst} bar of peak {peak} bar"
+    );
     let (settled, settled_fine) = (coarse.last().unwrap(), fine.last().unwrap());
-    assert!((settled - settled_fine).abs() < 0.002 * settled_fine, "{settled} vs {settled_fine}");
+    assert!(
+        (settled - settled_fine).abs() < 0.002 * settled_fine,
+        "{settled} vs {settled_fine}"
+    );
     assert!(peak > 100.0, "the step excites the load: peak {peak} bar");
 }
 
@@ -134,7 +174,10 @@ fn implicit_update_agrees_with_the_spec_explicit_update_at_a_tiny_step() {
         .enumerate()
         .map(|(k, p)| (p - explicit[(k + 1) * 100 - 1]).abs())
         .fold(0.0, f64::max);
-    assert!(worst < 0.01 * peak, "max difference {worst} bar of peak {peak} bar");
+    assert!(
+        worst < 0.01 * peak,
+        "max difference {worst} bar of peak {peak} bar"
+    );
 }
 
 #[test]
@@ -149,7 +192,8 @@ fn luffing_natural_frequency_matches_eq_2_76() {
     let (a_a, a_b) = (cyl.piston_area_m2(), cyl.annulus_area_m2());
     let p_b = 20.0 * BAR;
     rig.circuit.set_all_pressures(p_b);
-    rig.circuit.preload(rig.gravity_force_n + p_b * a_b - 1.0 * BAR * a_b); // A side for the load with B at p_b
+    rig.circuit
+        .preload(rig.gravity_force_n + p_b * a_b - 1.0 * BAR * a_b); // A side for the load with B at p_b
     let mut circuit_p = rig.circuit.clone();
     circuit_p.set_all_pressures(p_b);
     rig.mass.velocity = 0.01;
@@ -173,20 +217,35 @@ fn luffing_natural_frequency_matches_eq_2_76() {
     let k_x = beta * a_a * a_a / v_a + beta * a_b * a_b / v_b;
     let f_hand = (k_x / rig.mass.mass).sqrt() / (2.0 * std::f64::consts::PI);
     assert_close("f_mh", 1.0 / period, f_hand, 0.05, 1.0);
-    assert!((2.5..3.5).contains(&f_hand), "about 3 Hz, as section 4.3 says: {f_hand}");
+    assert!(
+        (2.5..3.5).contains(&f_hand),
+        "about 3 Hz, as section 4.3 says: {f_hand}"
+    );
 }
 
 /// The slew at full command on its parked inertia until steady; returns the circuit and
 /// the output speed (rad/s).
 fn steady_slew(params: &Params) -> (Circuit, f64) {
     let model = common::model();
-    let inertia = gangway::joint_space_dynamics::mass_matrix(&model.mechanism, &Default::default())[(0, 0)];
+    let inertia =
+        gangway::joint_space_dynamics::mass_matrix(&model.mechanism, &Default::default())[(0, 0)];
     let mut c = circuits(params).slew;
     let mut m = MassLoad::new(inertia, 0.0);
     for _ in 0..15_000 {
-        let load = c.actuator_load(&ActuatorMotion { position: m.position, velocity: m.velocity });
+        let load = c.actuator_load(&ActuatorMotion {
+            position: m.position,
+            velocity: m.velocity,
+        });
         m.step_with(&load, 0.0, 1e-3);
-        c.step(1.0, ActuatorMotion { position: m.position, velocity: m.velocity }, 1e-3).unwrap();
+        c.step(
+            1.0,
+            ActuatorMotion {
+                position: m.position,
+                velocity: m.velocity,
+            },
+            1e-3,
+        )
+        .unwrap();
     }
     (c, m.velocity)
 }
@@ -200,10 +259,16 @@ fn compensator_keeps_the_slew_speed_across_supply_pressures() {
         let (c, w) = steady_slew(&params);
         let p = c.pressures();
         let valve_dp = p[0] - p[1];
-        assert!((5.0 * BAR..=6.05 * BAR).contains(&valve_dp), "supply {supply}: valve dp {} bar", valve_dp / BAR);
+        assert!(
+            (5.0 * BAR..=6.05 * BAR).contains(&valve_dp),
+            "supply {supply}: valve dp {} bar",
+            valve_dp / BAR
+        );
         speeds.push(w);
     }
-    let spread = speeds.iter().cloned().fold(0.0, f64::max) / speeds.iter().cloned().fold(f64::INFINITY, f64::min) - 1.0;
+    let spread = speeds.iter().cloned().fold(0.0, f64::max)
+        / speeds.iter().cloned().fold(f64::INFINITY, f64::min)
+        - 1.0;
     assert!(spread < 0.02, "speed varies by {spread}: {speeds:?}");
 }
 
@@ -214,7 +279,13 @@ fn motor_steady_speed_is_flow_times_volumetric_efficiency_over_displacement() {
     let m = &params.slew.motor;
     let shaft = w * params.slew.gear_ratio;
     let q = c.flows().actuator_a;
-    assert_close("motor speed", shaft, q * m.volumetric_efficiency / m.displacement_m3_per_rad(), 0.002, 1.0);
+    assert_close(
+        "motor speed",
+        shaft,
+        q * m.volumetric_efficiency / m.displacement_m3_per_rad(),
+        0.002,
+        1.0,
+    );
     // Table 3.4 sizing speed, scaled by the compensator's Δp over the nominal 5 bar.
     let p = c.pressures();
     let scale = ((p[0] - p[1]) / (5.0 * BAR)).sqrt();
@@ -230,7 +301,11 @@ fn cross_port_relief_holds_its_setting_within_its_band_on_a_stalled_motor() {
         c.step(1.0, ActuatorMotion::default(), 1e-3).unwrap();
     }
     let dp = c.actuator_a_pressure_pa() - c.actuator_b_pressure_pa();
-    assert!((250.0 * BAR..=255.0 * BAR).contains(&dp), "motor dp {} bar", dp / BAR);
+    assert!(
+        (250.0 * BAR..=255.0 * BAR).contains(&dp),
+        "motor dp {} bar",
+        dp / BAR
+    );
     assert!(c.flows().relief_a_to_b > 0.0);
 }
 
@@ -243,23 +318,43 @@ fn no_circuit_goes_unstable_anywhere_in_the_operating_range() {
     for dt in [2.5e-4, 1e-3, 2e-3] {
         for u in [-1.0, -0.5, -0.05, 0.0, 0.02, 0.5, 1.0] {
             let cs = circuits(&params);
-            for (mut c, mass, load) in [(cs.slew, mm[(0, 0)], 0.0), (cs.telescope, mm[(2, 2)], 5e3)] {
+            for (mut c, mass, load) in [(cs.slew, mm[(0, 0)], 0.0), (cs.telescope, mm[(2, 2)], 5e3)]
+            {
                 let mut m = MassLoad::new(mass, 0.0);
                 for k in 0..(3.0 / dt) as usize {
                     let cmd = if k as f64 * dt < 2.0 { u } else { 0.0 };
-                    let l = c.actuator_load(&ActuatorMotion { position: m.position, velocity: m.velocity });
+                    let l = c.actuator_load(&ActuatorMotion {
+                        position: m.position,
+                        velocity: m.velocity,
+                    });
                     m.step_with(&l, -load, dt);
-                    c.step(cmd, ActuatorMotion { position: m.position, velocity: m.velocity }, dt)
-                        .unwrap_or_else(|e| panic!("{} u {u} dt {dt}: {e}", c.name()));
+                    c.step(
+                        cmd,
+                        ActuatorMotion {
+                            position: m.position,
+                            velocity: m.velocity,
+                        },
+                        dt,
+                    )
+                    .unwrap_or_else(|e| panic!("{} u {u} dt {dt}: {e}", c.name()));
                     for p in c.pressures() {
-                        assert!(p <= 1.1 * supply + 10.0 * BAR, "{} u {u} dt {dt}: {} bar", c.name(), p / BAR);
+                        assert!(
+                            p <= 1.1 * supply + 10.0 * BAR,
+                            "{} u {u} dt {dt}: {} bar",
+                            c.name(),
+                            p / BAR
+                        );
                     }
                 }
             }
             let mut rig = LuffRig::new(&params);
             for k in 0..(3.0 / dt) as usize {
                 rig.step(if k as f64 * dt < 2.0 { u } else { 0.0 }, dt);
-                assert!(rig.circuit.pressures().iter().all(|p| *p <= 1.1 * supply + 10.0 * BAR));
+                assert!(rig
+                    .circuit
+                    .pressures()
+                    .iter()
+                    .all(|p| *p <= 1.1 * supply + 10.0 * BAR));
             }
         }
     }
@@ -272,15 +367,33 @@ fn a_non_finite_state_is_an_error_naming_node_and_time() {
     for _ in 0..10 {
         c.step(0.0, ActuatorMotion::default(), 1e-3).unwrap();
     }
-    let e = c.step(0.0, ActuatorMotion { position: 0.5, velocity: f64::NAN }, 1e-3).unwrap_err();
+    let e = c
+        .step(
+            0.0,
+            ActuatorMotion {
+                position: 0.5,
+                velocity: f64::NAN,
+            },
+            1e-3,
+        )
+        .unwrap_err();
     let msg = e.to_string();
-    assert!(msg.starts_with("luffing: node actuator_a pressure = ") && msg.ends_with("Pa at t = 0.011000 s: its net inflow is not finite (m³/s)"), "{msg}");
+    assert!(
+        msg.starts_with("luffing: node actuator_a pressure = ")
+            && msg.ends_with("Pa at t = 0.011000 s: its net inflow is not finite (m³/s)"),
+        "{msg}"
+    );
 }
 
 #[test]
 fn a_bad_circuit_parameter_names_its_component() {
     let mut params = common::model().params;
     params.slew.node_volume_l = 0.0;
-    let e = Circuits::new(&params, "gangway.toml").unwrap_err().to_string();
-    assert_eq!(e, "gangway.toml: slew.volume_m3 = 0: must be a positive, finite number");
+    let e = Circuits::new(&params, "gangway.toml")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "gangway.toml: slew.volume_m3 = 0: must be a positive, finite number"
+    );
 }

@@ -139,7 +139,10 @@ pub struct Work {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Actuator {
-    Motor { motor: Motor, transmission: Transmission },
+    Motor {
+        motor: Motor,
+        transmission: Transmission,
+    },
     Cylinder(Cylinder),
 }
 
@@ -215,10 +218,20 @@ impl ActuatorLoad {
         }
         let vs = self.friction_velocity;
         let residual = |v: f64| denom * v - drive + fc * (v / vs).tanh();
-        let mut v = (drive / denom).clamp(lo, hi);
+        // Start where the answer is: stuck (tanh linear) or sliding (tanh saturated).
+        let stuck = drive / (denom + fc / vs);
+        let mut v = if stuck.abs() < vs {
+            stuck
+        } else {
+            (drive - fc * drive.signum()) / denom
+        }
+        .clamp(lo, hi);
         for _ in 0..60 {
             let t = (v / vs).tanh();
             let r = denom * v - drive + fc * t;
+            if r == 0.0 {
+                return v;
+            }
             if r > 0.0 {
                 hi = v;
             } else {
@@ -226,7 +239,7 @@ impl ActuatorLoad {
             }
             let slope = denom + fc * (1.0 - t * t) / vs;
             let mut next = v - r / slope;
-            if !(next > lo && next < hi) {
+            if !(next >= lo && next <= hi) {
                 next = 0.5 * (lo + hi);
             }
             if (next - v).abs() <= 1e-14 * (1.0 + v.abs()) || hi - lo <= 1e-15 * (1.0 + v.abs()) {
@@ -270,9 +283,17 @@ fn orifice(component: &str, n: &NominalFlow) -> Result<Orifice, ParamError> {
     Orifice::from_nominal(component, n.nominal_flow_m3_s, n.nominal_pressure_drop_pa)
 }
 
-fn counterbalance(component: &str, p: &CounterbalanceParams) -> Result<CounterbalanceValve, ParamError> {
+fn counterbalance(
+    component: &str,
+    p: &CounterbalanceParams,
+) -> Result<CounterbalanceValve, ParamError> {
     let o = orifice(component, &p.nominal)?;
-    let check = CheckValve::new(component, o, p.check_cracking_pressure_pa, p.check_spring_band_pa)?;
+    let check = CheckValve::new(
+        component,
+        o,
+        p.check_cracking_pressure_pa,
+        p.check_spring_band_pa,
+    )?;
     CounterbalanceValve::new(
         component,
         o,
@@ -286,7 +307,13 @@ fn counterbalance(component: &str, p: &CounterbalanceParams) -> Result<Counterba
 }
 
 /// Node names, by role, for signals and errors.
-const NODE_NAMES: [&str; 5] = ["compensator_outlet", "valve_a", "valve_b", "actuator_a", "actuator_b"];
+const NODE_NAMES: [&str; 5] = [
+    "compensator_outlet",
+    "valve_a",
+    "valve_b",
+    "actuator_a",
+    "actuator_b",
+];
 
 impl Circuit {
     pub fn new(p: &CircuitParams) -> Result<Circuit, ParamError> {
@@ -294,7 +321,12 @@ impl Circuit {
         let c = Check { component: name };
         c.positive("supply_pressure_pa", p.supply_pressure_pa)?;
         c.non_negative("tank_pressure_pa", p.tank_pressure_pa)?;
-        c.less("tank_pressure_pa", p.tank_pressure_pa, p.supply_pressure_pa, "must be below the supply pressure")?;
+        c.less(
+            "tank_pressure_pa",
+            p.tank_pressure_pa,
+            p.supply_pressure_pa,
+            "must be below the supply pressure",
+        )?;
         let node_volume = Volume::new(name, p.node_volume_m3)?;
         let dv = &p.directional_valve;
         let valve = DirectionalValve::new(
@@ -304,21 +336,48 @@ impl Circuit {
         )?;
         let pc = &p.compensator;
         let comp_name = format!("{name}.pressure_compensator");
-        let compensator = PressureCompensator::new(&comp_name, orifice(&comp_name, &pc.nominal)?, pc.setting_pa, pc.spring_band_pa)?;
-        let cbv_a = p.counterbalance_a.as_ref().map(|q| counterbalance(&format!("{name}.counterbalance_a"), q)).transpose()?;
-        let cbv_b = p.counterbalance_b.as_ref().map(|q| counterbalance(&format!("{name}.counterbalance_b"), q)).transpose()?;
+        let compensator = PressureCompensator::new(
+            &comp_name,
+            orifice(&comp_name, &pc.nominal)?,
+            pc.setting_pa,
+            pc.spring_band_pa,
+        )?;
+        let cbv_a = p
+            .counterbalance_a
+            .as_ref()
+            .map(|q| counterbalance(&format!("{name}.counterbalance_a"), q))
+            .transpose()?;
+        let cbv_b = p
+            .counterbalance_b
+            .as_ref()
+            .map(|q| counterbalance(&format!("{name}.counterbalance_b"), q))
+            .transpose()?;
         let relief = match &p.cross_relief {
             Some(r) => {
                 let rn = format!("{name}.relief");
-                Some(ReliefValve::new(&rn, orifice(&rn, &r.nominal)?, r.cracking_pressure_pa, r.spring_band_pa)?)
+                Some(ReliefValve::new(
+                    &rn,
+                    orifice(&rn, &r.nominal)?,
+                    r.cracking_pressure_pa,
+                    r.spring_band_pa,
+                )?)
             }
             None => None,
         };
         let actuator = match &p.actuator {
-            ActuatorParams::Motor { motor, transmission } => {
-                Check { component: &format!("{name}.transmission") }.positive("gear_ratio", transmission.gear_ratio)?;
+            ActuatorParams::Motor {
+                motor,
+                transmission,
+            } => {
+                Check {
+                    component: &format!("{name}.transmission"),
+                }
+                .positive("gear_ratio", transmission.gear_ratio)?;
                 if let Some(r) = transmission.drum_radius_m {
-                    Check { component: &format!("{name}.transmission") }.positive("drum_radius_m", r)?;
+                    Check {
+                        component: &format!("{name}.transmission"),
+                    }
+                    .positive("drum_radius_m", r)?;
                 }
                 Actuator::Motor {
                     motor: Motor::new(motor)?,
@@ -385,7 +444,13 @@ impl Circuit {
 
     fn role_index(&self, role: usize) -> usize {
         let n = &self.nodes;
-        [n.compensator_outlet, n.valve_a, n.valve_b, n.actuator_a, n.actuator_b][role]
+        [
+            n.compensator_outlet,
+            n.valve_a,
+            n.valve_b,
+            n.actuator_a,
+            n.actuator_b,
+        ][role]
     }
 
     /// Pressures by role: compensator outlet, valve A, valve B, actuator A, actuator B, in Pa.
@@ -426,7 +491,10 @@ impl Circuit {
                     (t, (-effort + t * c.piston_area_m2) / c.annulus_area_m2)
                 }
             }
-            Actuator::Motor { motor, transmission } => {
+            Actuator::Motor {
+                motor,
+                transmission,
+            } => {
                 let dp = effort / transmission.output_effort(motor.displacement_m3_rad);
                 if dp >= 0.0 {
                     (t + dp, t)
@@ -452,7 +520,10 @@ impl Circuit {
                     viscous_friction: 0.0,
                 }
             }
-            Actuator::Motor { motor, transmission } => {
+            Actuator::Motor {
+                motor,
+                transmission,
+            } => {
                 let k = transmission.shaft_speed(1.0);
                 let w = transmission.shaft_speed(motion.velocity);
                 ActuatorLoad {
@@ -528,8 +599,14 @@ impl Circuit {
         bal.add(nd.valve_a, FIXED, FIXED, &path(&v.at));
         bal.add(nd.valve_b, FIXED, FIXED, &path(&v.bt));
 
-        let mut into_actuator = [v.pa.flow_m3_s - v.at.flow_m3_s, v.pb.flow_m3_s - v.bt.flow_m3_s];
-        let lines = [(nd.actuator_a, nd.valve_a, nd.valve_b), (nd.actuator_b, nd.valve_b, nd.valve_a)];
+        let mut into_actuator = [
+            v.pa.flow_m3_s - v.at.flow_m3_s,
+            v.pb.flow_m3_s - v.bt.flow_m3_s,
+        ];
+        let lines = [
+            (nd.actuator_a, nd.valve_a, nd.valve_b),
+            (nd.actuator_b, nd.valve_b, nd.valve_a),
+        ];
         for (k, cbv) in self.counterbalance.iter().enumerate() {
             if let Some(cbv) = cbv {
                 let (load, valve, pilot) = lines[k];
@@ -548,7 +625,10 @@ impl Circuit {
             relief_ab = ab.flow_m3_s - ba.flow_m3_s;
         }
         match &self.actuator {
-            Actuator::Motor { motor, transmission } => {
+            Actuator::Motor {
+                motor,
+                transmission,
+            } => {
                 let w = transmission.shaft_speed(self.motion.velocity);
                 let f = motor.flow(w, paa - pab);
                 bal.add(nd.actuator_a, nd.actuator_b, FIXED, &f);
@@ -577,7 +657,12 @@ impl Circuit {
 
     /// Advances the circuit by `dt` with valve command `command` ∈ [−1, 1] and the actuator
     /// motion given by the mechanics (held over the step).
-    pub fn step(&mut self, command: f64, motion: ActuatorMotion, dt: f64) -> Result<(), StateError> {
+    pub fn step(
+        &mut self,
+        command: f64,
+        motion: ActuatorMotion,
+        dt: f64,
+    ) -> Result<(), StateError> {
         self.command = command;
         self.motion = motion;
         self.work.steps += 1;
@@ -597,14 +682,25 @@ impl Circuit {
                 self.flows = flows;
                 self.time_s += dt;
             }
-            Integrator::Implicit { max_iterations, tolerance_pa, max_splits } => {
+            Integrator::Implicit {
+                max_iterations,
+                tolerance_pa,
+                max_splits,
+            } => {
                 self.implicit_step(command, dt, max_iterations, tolerance_pa, max_splits)?;
             }
         }
         Ok(())
     }
 
-    fn implicit_step(&mut self, command: f64, dt: f64, iterations: u32, tol: f64, splits: u32) -> Result<(), StateError> {
+    fn implicit_step(
+        &mut self,
+        command: f64,
+        dt: f64,
+        iterations: u32,
+        tol: f64,
+        splits: u32,
+    ) -> Result<(), StateError> {
         let spool = self.valve.spool;
         self.valve.spool.advance(command, dt); // step 2
         if self.try_implicit(dt, iterations, tol)? {
@@ -614,7 +710,12 @@ impl Circuit {
         self.rate = [0.0; MAX_NODES];
         if splits == 0 {
             let node = self.unsettled;
-            return Err(self.state_error(node, self.pressure[node], dt, "pressure update did not converge"));
+            return Err(self.state_error(
+                node,
+                self.pressure[node],
+                dt,
+                "pressure update did not converge",
+            ));
         }
         self.valve.spool = spool;
         self.work.splits += 1;
@@ -649,6 +750,12 @@ impl Circuit {
             for i in 0..n {
                 delta[i] = bal.net[i] - c_dt[i] * (p[i] - old[i]);
             }
+            // Quiescent: the Jacobi estimate of the Newton step is below 1 % of the
+            // tolerance at every node, so the step has converged without a solve.
+            if (0..n).all(|i| delta[i].abs() <= 0.01 * tol * (c_dt[i] - bal.jacobian[i][i])) {
+                self.accept(&p, &old, dt, flows);
+                return Ok(true);
+            }
             if !solve_shifted(n, &c_dt, &bal.jacobian, &mut delta) {
                 return Err(self.state_error(0, f64::NAN, dt, "singular pressure update"));
             }
@@ -656,7 +763,11 @@ impl Circuit {
             // A step that does not contract is halved: it breaks the two-cycles Newton can
             // fall into next to a valve's corner.
             let largest_delta = (0..n).fold(0.0f64, |m, i| m.max(delta[i].abs()));
-            let scale = if it >= 2 && largest_delta > 0.5 * previous { 0.5 } else { 1.0 };
+            let scale = if it >= 2 && largest_delta > 0.5 * previous {
+                0.5
+            } else {
+                1.0
+            };
             previous = largest_delta * scale;
             for i in 0..n {
                 p[i] += scale * delta[i];
@@ -672,15 +783,22 @@ impl Circuit {
             }
             self.unsettled = worst;
             if largest <= tol {
-                for i in 0..n {
-                    self.rate[i] = (p[i] - old[i]) / dt;
-                }
-                self.pressure = p;
-                self.flows = flows;
+                self.accept(&p, &old, dt, flows);
                 return Ok(true);
             }
         }
         Ok(false)
+    }
+
+    /// Takes the converged pressures and remembers the rate for the next predictor.
+    fn accept(&mut self, p: &[f64; MAX_NODES], old: &[f64; MAX_NODES], dt: f64, flows: Flows) {
+        for i in 0..self.nodes.n {
+            let rate = (p[i] - old[i]) / dt;
+            // Negligible rates are dropped: they would decay into subnormal floats.
+            self.rate[i] = if rate.abs() < 1e-6 { 0.0 } else { rate };
+        }
+        self.pressure = *p;
+        self.flows = flows; // evaluated at the first iteration: the step's start
     }
 
     fn state_error(&self, node: usize, value: f64, dt: f64, reason: &'static str) -> StateError {
@@ -702,7 +820,12 @@ impl Circuit {
                 return Err(self.state_error(i, *pi, dt, "not finite"));
             }
             if *pi > 10.0 * self.supply_pa {
-                return Err(self.state_error(i, *pi, dt, "runaway (over ten times the supply pressure)"));
+                return Err(self.state_error(
+                    i,
+                    *pi,
+                    dt,
+                    "runaway (over ten times the supply pressure)",
+                ));
             }
             if *pi < CAVITATION_FLOOR_PA {
                 *pi = CAVITATION_FLOOR_PA;
@@ -723,7 +846,8 @@ impl Circuit {
         for (r, name) in PRESSURES.iter().enumerate() {
             let node = self.role_index(r);
             // A line without counterbalance valve has one node: report it once.
-            let duplicate = (r == 3 && node == self.nodes.valve_a) || (r == 4 && node == self.nodes.valve_b);
+            let duplicate =
+                (r == 3 && node == self.nodes.valve_a) || (r == 4 && node == self.nodes.valve_b);
             if !duplicate {
                 f(name, self.pressure[node]);
             }

@@ -78,7 +78,11 @@ impl CounterbalanceValve {
     #[inline]
     pub fn flow(&self, p_load: f64, p_valve: f64, p_pilot: f64) -> CounterbalanceFlow {
         let limited = p_pilot < self.pilot_limit_pa;
-        let pilot = if limited { p_pilot } else { self.pilot_limit_pa };
+        let pilot = if limited {
+            p_pilot
+        } else {
+            self.pilot_limit_pa
+        };
         let x = p_load + self.pilot_area_ratio * pilot;
         let (alpha, d_alpha) = spring_opening(x, self.cracking_pressure_pa, self.spring_band_pa);
         let dp = p_load - p_valve;
@@ -95,7 +99,11 @@ impl CounterbalanceValve {
             main.flow_m3_s += f.flow_m3_s;
             main.d_from += f.conductance + per;
             main.d_to -= f.conductance;
-            main.d_pilot = if limited { per * self.pilot_area_ratio } else { 0.0 };
+            main.d_pilot = if limited {
+                per * self.pilot_area_ratio
+            } else {
+                0.0
+            };
         }
         CounterbalanceFlow {
             main,

@@ -46,10 +46,17 @@ pub struct CylinderParams {
 
 impl Cylinder {
     pub fn new(p: &CylinderParams) -> Result<Cylinder, ParamError> {
-        let c = Check { component: "cylinder" };
+        let c = Check {
+            component: "cylinder",
+        };
         let bore = c.positive("bore_diameter_m", p.bore_diameter_m)?;
         let rod = c.positive("rod_diameter_m", p.rod_diameter_m)?;
-        c.less("rod_diameter_m", rod, bore, "must be smaller than bore_diameter_m")?;
+        c.less(
+            "rod_diameter_m",
+            rod,
+            bore,
+            "must be smaller than bore_diameter_m",
+        )?;
         let stroke = c.positive("stroke_m", p.stroke_m)?;
         let area = |d: f64| std::f64::consts::FRAC_PI_4 * d * d;
         Ok(Cylinder {
@@ -57,8 +64,10 @@ impl Cylinder {
             annulus_area_m2: area(bore) - area(rod),
             stroke_m: stroke,
             dead_volume_m3: c.positive("dead_volume_m3", p.dead_volume_m3)?,
-            pressure_friction_fraction: c.non_negative("pressure_friction_fraction", p.pressure_friction_fraction)?,
-            static_friction_pressure_pa: c.non_negative("static_friction_pressure_pa", p.static_friction_pressure_pa)?,
+            pressure_friction_fraction: c
+                .non_negative("pressure_friction_fraction", p.pressure_friction_fraction)?,
+            static_friction_pressure_pa: c
+                .non_negative("static_friction_pressure_pa", p.static_friction_pressure_pa)?,
             friction_velocity_m_s: c.positive("friction_velocity_m_s", p.friction_velocity_m_s)?,
             end_stops: EndStops::new(
                 "cylinder",

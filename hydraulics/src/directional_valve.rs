@@ -44,10 +44,16 @@ pub enum LoadSense {
 
 impl DirectionalValve {
     pub fn new(orifice: Orifice, lap: f64, spool: Spool) -> Result<DirectionalValve, ParamError> {
-        let c = Check { component: "directional_valve" };
+        let c = Check {
+            component: "directional_valve",
+        };
         c.non_negative("lap", lap)?;
         c.less("lap", lap, 0.5, "must be below 0.5")?;
-        Ok(DirectionalValve { orifice, lap, spool })
+        Ok(DirectionalValve {
+            orifice,
+            lap,
+            spool,
+        })
     }
 
     /// Path openings (α_PA, α_PB, α_AT, α_BT) at the current spool position.

@@ -24,7 +24,12 @@ impl EndStops {
         damping: f64,
     ) -> Result<EndStops, ParamError> {
         let c = Check { component };
-        c.less("end_stop_lower", lower, upper, "must be below the upper limit")?;
+        c.less(
+            "end_stop_lower",
+            lower,
+            upper,
+            "must be below the upper limit",
+        )?;
         c.positive("end_stop_stiffness", stiffness)?;
         c.non_negative("end_stop_damping", damping)?;
         Ok(EndStops {

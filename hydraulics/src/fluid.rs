@@ -28,7 +28,12 @@ impl Fluid {
         let c = Check { component: "fluid" };
         c.positive("bulk_modulus_pa", bulk_modulus_pa)?;
         c.non_negative("air_fraction_at_atmospheric", air_fraction)?;
-        c.less("air_fraction_at_atmospheric", air_fraction, 0.5, "must be below 0.5")?;
+        c.less(
+            "air_fraction_at_atmospheric",
+            air_fraction,
+            0.5,
+            "must be below 0.5",
+        )?;
         Ok(Fluid {
             bulk_modulus_pa,
             air_fraction_at_atmospheric: air_fraction,

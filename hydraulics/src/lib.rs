@@ -40,6 +40,8 @@ pub mod relief_valve;
 pub mod spool;
 pub mod volume;
 
-pub use circuit::{ActuatorLoad, ActuatorMotion, ActuatorParams, Circuit, CircuitParams, Integrator, Work};
+pub use circuit::{
+    ActuatorLoad, ActuatorMotion, ActuatorParams, Circuit, CircuitParams, Integrator, Work,
+};
 pub use error::{ParamError, StateError};
 pub use fluid::Fluid;

@@ -69,49 +69,101 @@ impl Balance {
     }
 }
 
-/// Solves (diag(c) − J) x = b in place for x (b is overwritten), with partial pivoting.
-/// Returns false if the matrix is singular.
+/// Solves (diag(c) − J) x = b in place for x (b is overwritten). Returns false if the
+/// matrix is singular.
+///
+/// The matrix is nearly always diagonally dominant (capacitance over dt plus the
+/// conductances, against the same conductances off the diagonal), so elimination runs
+/// without pivoting, with constant loop bounds that unroll and keep the matrix in
+/// registers; if a pivot comes out small against its column, it starts over with
+/// partial pivoting. Nodes past `n` are padded with identity rows.
 #[inline]
-pub fn solve_shifted(n: usize, c: &[f64; MAX_NODES], jac: &[[f64; MAX_NODES]; MAX_NODES], b: &mut [f64; MAX_NODES]) -> bool {
-    let mut a = [[0.0; MAX_NODES]; MAX_NODES];
-    for i in 0..n {
-        for j in 0..n {
-            a[i][j] = -jac[i][j];
-        }
-        a[i][i] += c[i];
+pub fn solve_shifted(
+    n: usize,
+    c: &[f64; MAX_NODES],
+    jac: &[[f64; MAX_NODES]; MAX_NODES],
+    b: &mut [f64; MAX_NODES],
+) -> bool {
+    let a = shifted(n, c, jac);
+    let mut x = *b;
+    x[n..].fill(0.0);
+    if eliminate::<false>(a, &mut x) {
+        *b = x;
+        return true;
     }
-    for k in 0..n {
-        let mut piv = k;
-        for i in (k + 1)..n {
-            if a[i][k].abs() > a[piv][k].abs() {
-                piv = i;
+    b[n..].fill(0.0);
+    eliminate::<true>(a, b)
+}
+
+fn shifted(
+    n: usize,
+    c: &[f64; MAX_NODES],
+    jac: &[[f64; MAX_NODES]; MAX_NODES],
+) -> [[f64; MAX_NODES]; MAX_NODES] {
+    let mut a = [[0.0; MAX_NODES]; MAX_NODES];
+    for i in 0..MAX_NODES {
+        if i < n {
+            for j in 0..n {
+                a[i][j] = -jac[i][j];
             }
+            a[i][i] += c[i];
+        } else {
+            a[i][i] = 1.0;
         }
-        if a[piv][k] == 0.0 || !a[piv][k].is_finite() {
+    }
+    a
+}
+
+/// Gaussian elimination and back substitution. Without pivoting it gives up (false) on a
+/// pivot that is not positive or fell below 1e-6 of its starting diagonal (the matrix is
+/// an M-matrix when diagonally dominant, and then its pivots stay positive); with
+/// pivoting it fails only on a singular matrix.
+#[inline]
+fn eliminate<const PIVOT: bool>(
+    mut a: [[f64; MAX_NODES]; MAX_NODES],
+    b: &mut [f64; MAX_NODES],
+) -> bool {
+    const N: usize = MAX_NODES;
+    let mut inv_diag = [0.0; N];
+    let diag0: [f64; N] = std::array::from_fn(|i| a[i][i].abs());
+    for k in 0..N {
+        if PIVOT {
+            let mut piv = k;
+            for i in (k + 1)..N {
+                if a[i][k].abs() > a[piv][k].abs() {
+                    piv = i;
+                }
+            }
+            if piv != k {
+                a.swap(piv, k);
+                b.swap(piv, k);
+            }
+        } else if a[k][k].partial_cmp(&(1e-6 * diag0[k])) != Some(std::cmp::Ordering::Greater) {
+            // A pivot that lost its diagonal dominance: start over with pivoting.
             return false;
         }
-        if piv != k {
-            a.swap(piv, k);
-            b.swap(piv, k);
+        let d = a[k][k];
+        if !(d != 0.0 && d.is_finite()) {
+            return false;
         }
-        let inv = 1.0 / a[k][k];
-        for i in (k + 1)..n {
+        let inv = 1.0 / d;
+        inv_diag[k] = inv;
+        let pivot_row = a[k];
+        let bk = b[k];
+        for i in (k + 1)..N {
             let f = a[i][k] * inv;
-            if f != 0.0 {
-                let pivot_row = a[k];
-                for (x, y) in a[i][(k + 1)..n].iter_mut().zip(&pivot_row[(k + 1)..n]) {
-                    *x -= f * y;
-                }
-                b[i] -= f * b[k];
+            for j in (k + 1)..N {
+                a[i][j] -= f * pivot_row[j];
             }
+            b[i] -= f * bk;
         }
     }
-    for k in (0..n).rev() {
+    for k in (0..N).rev() {
         let mut s = b[k];
-        for j in (k + 1)..n {
+        for j in (k + 1)..N {
             s -= a[k][j] * b[j];
         }
-        b[k] = s / a[k][k];
+        b[k] = s * inv_diag[k];
     }
     true
 }

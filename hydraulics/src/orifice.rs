@@ -59,13 +59,18 @@ impl Orifice {
         let pcr2 = self.laminar_pressure_pa * self.laminar_pressure_pa;
         let s = dp_pa * dp_pa + pcr2;
         let root4 = s.sqrt().sqrt(); // (Δp² + p_cr²)^¼
-        let full = self.flow_constant * dp_pa / root4;
+        let inv = self.flow_constant / (s * root4); // K_v s^-5/4: one division
+        let full = dp_pa * s * inv;
         // d/dΔp [Δp s^-¼] = s^-¼ − ½ Δp² s^-5/4 = (½Δp² + p_cr²) / s^5/4
-        let slope = self.flow_constant * (0.5 * dp_pa * dp_pa + pcr2) / (s * root4);
+        let slope = (0.5 * dp_pa * dp_pa + pcr2) * inv;
         OrificeFlow {
             flow_m3_s: alpha * full,
             conductance: alpha * slope,
-            per_opening: if opening > 0.0 && opening < 1.0 { full } else { 0.0 },
+            per_opening: if opening > 0.0 && opening < 1.0 {
+                full
+            } else {
+                0.0
+            },
         }
     }
 }

@@ -23,7 +23,9 @@ pub struct Spool {
 
 impl Spool {
     pub fn new(bandwidth_hz: f64, damping_ratio: f64) -> Result<Spool, ParamError> {
-        let c = Check { component: "directional_valve" };
+        let c = Check {
+            component: "directional_valve",
+        };
         c.positive("bandwidth_hz", bandwidth_hz)?;
         c.positive("damping_ratio", damping_ratio)?;
         Ok(Spool {
@@ -41,7 +43,7 @@ impl Spool {
         let (w, z) = (self.omega_rad_s, self.damping_ratio);
         let s = -z * w; // half the trace
         let q2 = s * s - w * w; // discriminant
-        // e^{At} = e^{st} [c(t) I + g(t) (A − sI)], with c = cosh(qt), g = sinh(qt)/q
+                                // e^{At} = e^{st} [c(t) I + g(t) (A − sI)], with c = cosh(qt), g = sinh(qt)/q
         let (c, g) = if q2 > 1e-12 * w * w {
             let q = q2.sqrt();
             ((q * dt).cosh(), (q * dt).sinh() / q)
@@ -67,6 +69,13 @@ impl Spool {
         }
         let u = command.clamp(-1.0, 1.0);
         let (dx, dv) = (self.position - u, self.velocity);
+        // Arrived: snap onto the target. The decay would otherwise run into subnormal
+        // floats, which cost a hundred times more per operation.
+        if dx.abs() < 1e-12 && (dv * self.omega_rad_s.recip()).abs() < 1e-12 {
+            self.position = u;
+            self.velocity = 0.0;
+            return;
+        }
         let p = &self.phi;
         self.position = u + p[0][0] * dx + p[0][1] * dv;
         self.velocity = p[1][0] * dx + p[1][1] * dv;

@@ -44,7 +44,10 @@ fn orifice_is_laminar_near_zero_with_a_finite_slope_equal_to_its_derivative() {
     for dp in [-3e5f64, -2e3, 0.0, 500.0, 1e4, 7e5, 3e7] {
         let h = 1e-3 * (dp.abs() + 100.0);
         let fd = (o.flow(0.7, dp + h).flow_m3_s - o.flow(0.7, dp - h).flow_m3_s) / (2.0 * h);
-        assert!((o.flow(0.7, dp).conductance / fd - 1.0).abs() < 1e-5, "dp {dp}");
+        assert!(
+            (o.flow(0.7, dp).conductance / fd - 1.0).abs() < 1e-5,
+            "dp {dp}"
+        );
     }
 }
 
@@ -54,16 +57,23 @@ fn entrained_air_bulk_modulus_equals_minus_v_dp_dv_of_oil_and_isothermal_air() {
     let eps0 = 0.01;
     let fluid = Fluid::with_air(beta, eps0).unwrap();
     // 1 m³ at 1 bar: oil compresses at β (ln V = −Δp/β), air isothermally (pV constant).
-    let volume = |p: f64| (1.0 - eps0) * (-(p - ATMOSPHERIC_PA) / beta).exp() + eps0 * ATMOSPHERIC_PA / p;
+    let volume =
+        |p: f64| (1.0 - eps0) * (-(p - ATMOSPHERIC_PA) / beta).exp() + eps0 * ATMOSPHERIC_PA / p;
     for p in [2.0 * BAR, 10.0 * BAR, 100.0 * BAR, 300.0 * BAR] {
         let h = 1e-4 * p;
         let dv_dp = (volume(p + h) - volume(p - h)) / (2.0 * h);
         let expected = -volume(p) / dv_dp;
         let got = fluid.effective_bulk_modulus(p);
-        assert!((got / expected - 1.0).abs() < 2e-3, "p {p}: {got} vs {expected}");
+        assert!(
+            (got / expected - 1.0).abs() < 2e-3,
+            "p {p}: {got} vs {expected}"
+        );
     }
     assert!(fluid.effective_bulk_modulus(300.0 * BAR) > fluid.effective_bulk_modulus(10.0 * BAR));
-    assert_eq!(Fluid::new(beta).unwrap().effective_bulk_modulus(5.0 * BAR), beta);
+    assert_eq!(
+        Fluid::new(beta).unwrap().effective_bulk_modulus(5.0 * BAR),
+        beta
+    );
 }
 
 /// Analytic unit-step response of a second-order system.
@@ -85,7 +95,10 @@ fn spool_step_has_the_overshoot_and_rise_time_of_a_second_order_system() {
             s.advance(0.5, dt);
             let t = k as f64 * dt;
             // Exact discretisation: the samples lie on the analytic response.
-            assert!((s.position - 0.5 * second_order_step(w, z, t)).abs() < 1e-12, "dt {dt} t {t}");
+            assert!(
+                (s.position - 0.5 * second_order_step(w, z, t)).abs() < 1e-12,
+                "dt {dt} t {t}"
+            );
             peak = peak.max(s.position);
             if t10.is_none() && s.position >= 0.05 {
                 t10 = Some(t);
@@ -97,19 +110,29 @@ fn spool_step_has_the_overshoot_and_rise_time_of_a_second_order_system() {
         // Overshoot e^(−πξ/√(1−ξ²)) = 1.516 % for ξ = 0.8.
         let overshoot = (peak / 0.5 - 1.0) * 100.0;
         let expected = 100.0 * (-std::f64::consts::PI * z / (1.0 - z * z).sqrt()).exp();
-        assert!((overshoot - expected).abs() < 0.02 + 2.0 * (w * dt).powi(2) * 100.0, "dt {dt}: {overshoot} %");
+        assert!(
+            (overshoot - expected).abs() < 0.02 + 2.0 * (w * dt).powi(2) * 100.0,
+            "dt {dt}: {overshoot} %"
+        );
         // Rise time 10-90 % from bisection of the analytic response.
         let crossing = |level: f64| {
             let (mut lo, mut hi) = (0.0, std::f64::consts::PI / (w * (1.0 - z * z).sqrt()));
             for _ in 0..100 {
                 let mid = 0.5 * (lo + hi);
-                if second_order_step(w, z, mid) < level { lo = mid } else { hi = mid }
+                if second_order_step(w, z, mid) < level {
+                    lo = mid
+                } else {
+                    hi = mid
+                }
             }
             lo
         };
         let rise = crossing(0.9) - crossing(0.1);
         let measured = t90.unwrap() - t10.unwrap();
-        assert!((measured - rise).abs() <= dt, "dt {dt}: rise {measured} vs {rise}");
+        assert!(
+            (measured - rise).abs() <= dt,
+            "dt {dt}: rise {measured} vs {rise}"
+        );
     }
 }
 
@@ -128,7 +151,11 @@ fn pressure_for_flow(flow: impl Fn(f64) -> f64, q: f64, hi: f64) -> f64 {
     let (mut lo, mut hi) = (0.0, hi);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
-        if flow(mid) < q { lo = mid } else { hi = mid }
+        if flow(mid) < q {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     lo
 }
@@ -136,12 +163,20 @@ fn pressure_for_flow(flow: impl Fn(f64) -> f64, q: f64, hi: f64) -> f64 {
 #[test]
 fn relief_valve_holds_its_setting_within_its_spring_band() {
     let r = ReliefValve::new("relief", orifice(150.0, 5.0), 250.0 * BAR, 5.0 * BAR).unwrap();
-    assert_eq!(r.flow(249.0 * BAR, 0.0).flow_m3_s, 0.0, "closed below its setting");
+    assert_eq!(
+        r.flow(249.0 * BAR, 0.0).flow_m3_s,
+        0.0,
+        "closed below its setting"
+    );
     // Any flow up to what it passes fully open at its band's top stays within the band.
     let full = r.orifice.flow(1.0, 255.0 * BAR).flow_m3_s;
     for fraction in [0.01, 0.1, 0.5, 0.9, 0.99] {
         let p = pressure_for_flow(|p| r.flow(p, 0.0).flow_m3_s, fraction * full, 400.0 * BAR);
-        assert!(p >= 250.0 * BAR - 0.05 * BAR && p <= 255.0 * BAR + 0.05 * BAR, "{fraction}: {} bar", p / BAR);
+        assert!(
+            (249.95 * BAR..=255.05 * BAR).contains(&p),
+            "{fraction}: {} bar",
+            p / BAR
+        );
     }
 }
 
@@ -159,9 +194,22 @@ fn check_valve_passes_only_forward_above_its_cracking_pressure() {
 #[test]
 fn counterbalance_valve_opens_on_load_plus_area_ratio_times_limited_pilot() {
     let check = CheckValve::new("cbv", orifice(650.0, 16.0), 1.0 * BAR, 1.0 * BAR).unwrap();
-    let cbv = CounterbalanceValve::new("cbv", orifice(650.0, 16.0), 200.0 * BAR, 4.0, 50.0 * BAR, 295.0 * BAR, check, 0.0).unwrap();
+    let cbv = CounterbalanceValve::new(
+        "cbv",
+        orifice(650.0, 16.0),
+        200.0 * BAR,
+        4.0,
+        50.0 * BAR,
+        295.0 * BAR,
+        check,
+        0.0,
+    )
+    .unwrap();
     // Load 70 bar, no pilot: 70 < 200, closed: an overrunning load is held.
-    assert_eq!(cbv.flow(70.0 * BAR, 1.0 * BAR, 1.0 * BAR).main.flow_m3_s, 0.0);
+    assert_eq!(
+        cbv.flow(70.0 * BAR, 1.0 * BAR, 1.0 * BAR).main.flow_m3_s,
+        0.0
+    );
     // Pilot 40 bar: 70 + 4·40 − 200 = 30 bar of 295: α = 0.1017.
     let f = cbv.flow(70.0 * BAR, 1.0 * BAR, 40.0 * BAR).main;
     assert!((f.opening - 30.0 / 295.0).abs() < 1e-12);
@@ -183,17 +231,30 @@ fn compensator_holds_the_valve_pressure_drop_between_its_setting_and_band() {
     // equilibrium outlet pressure, for several supplies.
     let mut flows = vec![];
     for supply in [120.0, 200.0, 250.0, 350.0] {
-        let balance = |p: f64| pc.flow(supply * BAR, p, 70.0 * BAR).flow_m3_s - valve.flow(0.5, p - 70.0 * BAR).flow_m3_s;
+        let balance = |p: f64| {
+            pc.flow(supply * BAR, p, 70.0 * BAR).flow_m3_s
+                - valve.flow(0.5, p - 70.0 * BAR).flow_m3_s
+        };
         let (mut lo, mut hi) = (70.0 * BAR, supply * BAR);
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
-            if balance(mid) > 0.0 { lo = mid } else { hi = mid }
+            if balance(mid) > 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
         }
         let dp_valve = lo - 70.0 * BAR;
-        assert!((5.0 * BAR..=6.0 * BAR).contains(&dp_valve), "supply {supply}: valve dp {} bar", dp_valve / BAR);
+        assert!(
+            (5.0 * BAR..=6.0 * BAR).contains(&dp_valve),
+            "supply {supply}: valve dp {} bar",
+            dp_valve / BAR
+        );
         flows.push(valve.flow(0.5, dp_valve).flow_m3_s);
     }
-    let spread = flows.iter().cloned().fold(0.0, f64::max) / flows.iter().cloned().fold(f64::INFINITY, f64::min) - 1.0;
+    let spread = flows.iter().cloned().fold(0.0, f64::max)
+        / flows.iter().cloned().fold(f64::INFINITY, f64::min)
+        - 1.0;
     // The spring band bounds it by √((p* + k_s)/p*) − 1 = 9.5 %; without a compensator the
     // same valve would pass √((350 − 70)/(120 − 70)) = 2.4 times more at 350 than at 120 bar.
     assert!(spread < 0.02, "flow varies by {spread} across supplies");
@@ -248,8 +309,14 @@ fn cylinder_static_force_and_chamber_volumes() {
         end_stop_damping_n_s_m: 1e6,
     })
     .unwrap();
-    let (aa, ab) = (std::f64::consts::PI * 0.01, std::f64::consts::PI * (0.01 - 0.0025));
-    assert!((c.pressure_force(100.0 * BAR, 20.0 * BAR) - (100.0 * BAR * aa - 20.0 * BAR * ab)).abs() < 1e-6);
+    let (aa, ab) = (
+        std::f64::consts::PI * 0.01,
+        std::f64::consts::PI * (0.01 - 0.0025),
+    );
+    assert!(
+        (c.pressure_force(100.0 * BAR, 20.0 * BAR) - (100.0 * BAR * aa - 20.0 * BAR * ab)).abs()
+            < 1e-6
+    );
     let (va, vb) = c.volumes(0.5);
     assert!((va - (aa * 0.5 + 1e-3)).abs() < 1e-15 && (vb - (ab * 1.0 + 1e-3)).abs() < 1e-15);
     // Friction scale k_pf |F| + k_sf A_A.
@@ -270,11 +337,17 @@ fn end_stops_are_a_spring_and_damper_beyond_the_limits() {
 #[test]
 fn bad_parameters_are_refused_naming_the_parameter_and_value() {
     let e = Orifice::from_nominal("luffing.directional_valve", f64::NAN, 5e5).unwrap_err();
-    assert_eq!(e.to_string(), "luffing.directional_valve.nominal_flow_m3_s = NaN: must be a positive, finite number");
+    assert_eq!(
+        e.to_string(),
+        "luffing.directional_valve.nominal_flow_m3_s = NaN: must be a positive, finite number"
+    );
     let e = Orifice::from_nominal("x", -0.01, 5e5).unwrap_err();
     assert!(e.to_string().contains("nominal_flow_m3_s = -0.01"));
     let e = hydraulics::volume::Volume::new("slew", 0.0).unwrap_err();
-    assert_eq!(e.to_string(), "slew.volume_m3 = 0: must be a positive, finite number");
+    assert_eq!(
+        e.to_string(),
+        "slew.volume_m3 = 0: must be a positive, finite number"
+    );
     let mut p = CylinderParams {
         bore_diameter_m: 0.2,
         rod_diameter_m: 0.2,
@@ -286,8 +359,14 @@ fn bad_parameters_are_refused_naming_the_parameter_and_value() {
         end_stop_stiffness_n_m: 1e8,
         end_stop_damping_n_s_m: 0.0,
     };
-    assert_eq!(Cylinder::new(&p).unwrap_err().to_string(), "cylinder.rod_diameter_m = 0.2: must be smaller than bore_diameter_m");
+    assert_eq!(
+        Cylinder::new(&p).unwrap_err().to_string(),
+        "cylinder.rod_diameter_m = 0.2: must be smaller than bore_diameter_m"
+    );
     p.rod_diameter_m = 0.1;
     p.dead_volume_m3 = -1.0;
-    assert!(Cylinder::new(&p).unwrap_err().to_string().contains("dead_volume_m3 = -1"));
+    assert!(Cylinder::new(&p)
+        .unwrap_err()
+        .to_string()
+        .contains("dead_volume_m3 = -1"));
 }

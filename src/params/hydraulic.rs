@@ -30,7 +30,12 @@ impl Fluid {
     pub(crate) fn validate(&self, c: &Checker) -> Result<()> {
         c.positive("bulk_modulus_pa", self.bulk_modulus_pa)?;
         c.non_negative("tank_pressure_bar", self.tank_pressure_bar)?;
-        c.within("entrained_air_fraction", self.entrained_air_fraction, 0.0, 0.3)?;
+        c.within(
+            "entrained_air_fraction",
+            self.entrained_air_fraction,
+            0.0,
+            0.3,
+        )?;
         c.less(
             ("tank_pressure_bar", self.tank_pressure_bar),
             ("supply_pressure_bar", self.supply_pressure_bar),

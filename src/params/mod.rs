@@ -187,7 +187,12 @@ impl Params {
         ct.positive("tip_radius_m", self.contact.tip_radius_m)?;
 
         let sim = c.table("simulation");
-        sim.within("hydraulic_step_s", self.simulation.hydraulic_step_s, 1e-7, 0.01)?;
+        sim.within(
+            "hydraulic_step_s",
+            self.simulation.hydraulic_step_s,
+            1e-7,
+            0.01,
+        )?;
 
         let s = c.table("sizing");
         let z = &self.sizing;
