@@ -397,3 +397,23 @@ fn a_bad_circuit_parameter_names_its_component() {
         "gangway.toml: slew.volume_m3 = 0: must be a positive, finite number"
     );
 }
+
+#[test]
+fn every_circuit_names_each_output_once_with_its_unit() {
+    let params = common::model().params;
+    let cs = circuits(&params);
+    for (c, nodes) in [(&cs.slew, 5), (&cs.luffing, 4), (&cs.telescope, 5)] {
+        let mut names = vec![];
+        c.for_each_signal(|name, value| {
+            assert!(value.is_finite());
+            names.push(name);
+        });
+        let pressures = names.iter().filter(|n| n.ends_with("_pressure_pa")).count();
+        assert_eq!(pressures, nodes, "{}: {names:?}", c.name());
+        let mut unique = names.clone();
+        unique.sort();
+        unique.dedup();
+        assert_eq!(unique.len(), names.len(), "{names:?}");
+        assert!(names.contains(&"spool_position") && names.contains(&"actuator_a_flow_m3_s"));
+    }
+}
