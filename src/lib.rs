@@ -10,6 +10,7 @@
 //! - [`equivalent_inertia`]: the spec's hand model (appendix C.4).
 //! - [`sizing`]: Table 3.4 (appendix D).
 
+pub mod contact;
 pub mod equivalent_inertia;
 pub mod error;
 pub mod hydraulic_circuits;
@@ -21,9 +22,12 @@ pub mod luff_geometry;
 pub mod mechanism;
 pub mod model;
 pub mod params;
+pub mod plant;
+pub mod simulation;
 pub mod sizing;
 pub mod units;
 pub mod validate;
+pub mod vessel_motion;
 
 pub use error::{Error, Result};
 pub use joints::JointPositions;

@@ -4,9 +4,10 @@
 //!   Q = ω D η_v, but the sizing (appendix D: speed = Q η_v/D) and the test "steady speed is
 //!   Q·η_v/D" need the quotient. When the load drives the motor (pumping) the loss turns
 //!   around: Q = ω D η_v. The two are joined smoothly by s = σ(ω/ω_s)·σ(Δp/p_s) ∈ [−1, 1],
-//!   σ(x) = x/√(1 + x²): Q = ω D (c₀ + c₁ s) with c₀ ± c₁ = 1/η_v, η_v, so the volumetric
-//!   loss always dissipates.
-//! - Torque: T = Δp D (c₀' − c₁' s) − T_f (eq. 2.63), the same turn-around for η_mh.
+//!   σ(x) = x/√(1 + x²): Q = ω D f(1/η_v, s), f linear in s from 1 at s = 0 (standstill) to
+//!   1/η_v at s = 1 and η_v at s = −1, so the volumetric loss always dissipates.
+//! - Torque: T = Δp D f(η_mh, s) − T_f (eq. 2.63), the same turn-around for η_mh; at
+//!   standstill T = Δp D.
 //! - Friction (eq. 2.64-2.66): μ_s = Δp_creep D, μ_d = (Δp_max − Δp_creep) D/ω_max (eq. 2.65
 //!   prints the difference the other way round, which would be negative), and
 //!   T_f = μ_s tanh(ω/0.001) + μ_d ω.
@@ -110,11 +111,24 @@ impl Motor {
         (ts * x * r, ts * r * r * r / TURNAROUND_PRESSURE_PA)
     }
 
-    /// `1/η` when motoring (s = 1), `η` when pumping (s = −1), linear between.
+    /// `motoring` at s = 1, 1 at s = 0, `1/motoring` at s = −1, linear in between.
     #[inline]
-    fn loss_factor(eta: f64, s: f64) -> f64 {
-        let (hi, lo) = (1.0 / eta, eta);
-        0.5 * (hi + lo) + 0.5 * (hi - lo) * s
+    fn loss_factor(motoring: f64, s: f64) -> f64 {
+        if s >= 0.0 {
+            1.0 + s * (motoring - 1.0)
+        } else {
+            1.0 - s * (1.0 / motoring - 1.0)
+        }
+    }
+
+    /// ∂(loss_factor)/∂s.
+    #[inline]
+    fn loss_slope(motoring: f64, s: f64) -> f64 {
+        if s >= 0.0 {
+            motoring - 1.0
+        } else {
+            1.0 - 1.0 / motoring
+        }
     }
 
     /// Flow through the motor from port A to port B at shaft speed ω and Δp = p_A − p_B.
@@ -123,8 +137,8 @@ impl Motor {
         let (s, ds) = Self::sense(speed_rad_s, dp_pa);
         let eta = self.volumetric_efficiency;
         let wd = speed_rad_s * self.displacement_m3_rad;
-        let q = wd * Self::loss_factor(eta, s);
-        let dq = wd * 0.5 * (1.0 / eta - eta) * ds;
+        let q = wd * Self::loss_factor(1.0 / eta, s);
+        let dq = wd * Self::loss_slope(1.0 / eta, s) * ds;
         PortFlow {
             flow_m3_s: q,
             d_from: dq,
@@ -138,7 +152,7 @@ impl Motor {
     #[inline]
     pub fn pressure_torque(&self, speed_rad_s: f64, dp_pa: f64) -> f64 {
         let (s, _) = Self::sense(speed_rad_s, dp_pa);
-        dp_pa * self.displacement_m3_rad * Self::loss_factor(self.mechanical_efficiency, -s)
+        dp_pa * self.displacement_m3_rad * Self::loss_factor(self.mechanical_efficiency, s)
     }
 
     /// Friction torque T_f (eq. 2.66), opposing ω, in N·m.

@@ -28,14 +28,82 @@ pub struct Params {
     pub contact: Contact,
     pub simulation: Simulation,
     pub sizing: SizingRequirements,
+    /// Named vessel motions (sums of sinusoids).
+    pub sea_states: std::collections::BTreeMap<String, SeaState>,
+}
+
+/// One sinusoid: amplitude · sin(frequency · t + phase).
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wave {
+    /// In m (surge, sway, heave) or degrees (roll, pitch, yaw), as the key says.
+    pub amplitude: f64,
+    /// Angular frequency, in rad/s.
+    pub frequency_rad_s: f64,
+    /// Phase, in rad.
+    #[serde(default)]
+    pub phase_rad: f64,
+}
+
+/// A vessel motion: sinusoids per degree of freedom (fig. 2.3 axes, z up).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeaState {
+    #[serde(default)]
+    pub surge_m: Vec<Wave>,
+    #[serde(default)]
+    pub sway_m: Vec<Wave>,
+    #[serde(default)]
+    pub heave_m: Vec<Wave>,
+    #[serde(default)]
+    pub roll_deg: Vec<Wave>,
+    #[serde(default)]
+    pub pitch_deg: Vec<Wave>,
+    #[serde(default)]
+    pub yaw_deg: Vec<Wave>,
+}
+
+impl SeaState {
+    /// The six lists in degree-of-freedom order, with their key names.
+    pub fn dofs(&self) -> [(&'static str, &[Wave]); 6] {
+        [
+            ("surge_m", &self.surge_m),
+            ("sway_m", &self.sway_m),
+            ("heave_m", &self.heave_m),
+            ("roll_deg", &self.roll_deg),
+            ("pitch_deg", &self.pitch_deg),
+            ("yaw_deg", &self.yaw_deg),
+        ]
+    }
+
+    pub(crate) fn validate(&self, c: &Checker) -> Result<()> {
+        for (key, waves) in self.dofs() {
+            for (i, w) in waves.iter().enumerate() {
+                let t = c.table(&format!("{key}[{i}]"));
+                t.finite("amplitude", w.amplitude)?;
+                t.non_negative("frequency_rad_s", w.frequency_rad_s)?;
+                t.finite("phase_rad", w.phase_rad)?;
+                if key.ends_with("_deg") {
+                    t.within("amplitude", w.amplitude, -45.0, 45.0)?;
+                }
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Time stepping.
 #[derive(Debug, Clone, Copy, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Simulation {
-    /// Step of the hydraulic circuits, in s.
+    /// Step of the hydraulic circuits on their own (tests, examples), in s.
     pub hydraulic_step_s: f64,
+    /// Step of the plant (multibody or equivalent), in s.
+    pub mechanics_step_s: f64,
+    /// Hydraulic steps per plant step.
+    pub hydraulic_substeps: usize,
+    /// rapier solver iterations (substeps) per plant step.
+    pub solver_iterations: usize,
 }
 
 /// Table 2.1: the DH lengths (eq. 2.14-2.16).
@@ -186,6 +254,9 @@ impl Params {
         ct.positive("friction_velocity_m_s", self.contact.friction_velocity_m_s)?;
         ct.positive("tip_radius_m", self.contact.tip_radius_m)?;
 
+        for (name, sea) in &self.sea_states {
+            sea.validate(&c.table(&format!("sea_states.{name}")))?;
+        }
         let sim = c.table("simulation");
         sim.within(
             "hydraulic_step_s",

@@ -1,0 +1,98 @@
+//! Tip–turbine contact: parry finds penetration, point and normal between a ball at the
+//! tip and the turbine, a vertical cylinder (the spec used a sphere, eq. 2.36-2.37); our
+//! own law gives the force:
+//!
+//! - normal: the spring of eq. 2.38, F_n = k δ, plus damping −c v_n, never pulling;
+//! - friction: the tanh of eq. 2.40, F_f = −μ F_n tanh(|v_t|/v₀) along the sliding
+//!   direction. Eq. 2.40 has no coefficient (μ = 1); `friction_coefficient` is ours.
+
+use nalgebra::{UnitQuaternion, Vector3};
+use parry3d_f64::math::Pose;
+use parry3d_f64::query;
+use parry3d_f64::shape::{Ball, Cylinder};
+
+use crate::params::{Contact, Turbine};
+use crate::plant::convert::{pose_to_glam, to_na};
+
+/// The turbine and the contact law.
+#[derive(Debug, Clone)]
+pub struct TurbineContact {
+    turbine_pose: Pose,
+    turbine: Cylinder,
+    tip: Ball,
+    law: Contact,
+}
+
+/// The contact at one instant, in the world frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactState {
+    /// Force on the tip, in N.
+    pub force_n: Vector3<f64>,
+    /// Contact point on the turbine surface, in m.
+    pub point_m: Vector3<f64>,
+    /// Unit normal from the turbine toward the tip.
+    pub normal: Vector3<f64>,
+    /// Penetration depth (positive in contact), in m.
+    pub penetration_m: f64,
+    /// Gap between tip and turbine surface (negative in contact), in m.
+    pub distance_m: f64,
+}
+
+impl TurbineContact {
+    pub fn new(turbine: &Turbine, law: &Contact) -> TurbineContact {
+        let half_height = 0.5 * (turbine.top_z_m - turbine.bottom_z_m);
+        let centre = Vector3::new(
+            turbine.axis_position_m[0],
+            turbine.axis_position_m[1],
+            0.5 * (turbine.top_z_m + turbine.bottom_z_m),
+        );
+        // parry's cylinder stands along its y axis: turn y up to z.
+        let up = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2);
+        TurbineContact {
+            turbine_pose: pose_to_glam(&nalgebra::Isometry3::from_parts(centre.into(), up)),
+            turbine: Cylinder::new(half_height, turbine.radius_m),
+            tip: Ball::new(law.tip_radius_m),
+            law: *law,
+        }
+    }
+
+    /// Contact of a tip at `tip_m` moving at `tip_velocity_m_s` (world frame).
+    pub fn evaluate(&self, tip_m: &Vector3<f64>, tip_velocity_m_s: &Vector3<f64>) -> ContactState {
+        let tip_pose = Pose::from_translation(crate::plant::convert::to_glam(tip_m));
+        let c = query::contact(&tip_pose, &self.tip, &self.turbine_pose, &self.turbine, 0.0)
+            .expect("ball against cylinder is supported");
+        let Some(c) = c else {
+            return ContactState {
+                distance_m: f64::INFINITY,
+                ..ContactState::default()
+            };
+        };
+        let normal = to_na(c.normal2); // outward from the turbine, toward the tip
+        let mut state = ContactState {
+            point_m: to_na(c.point2),
+            normal,
+            distance_m: c.dist,
+            ..ContactState::default()
+        };
+        if c.dist >= 0.0 {
+            return state;
+        }
+        let depth = -c.dist;
+        let vn = tip_velocity_m_s.dot(&normal);
+        let fn_ = (self.law.stiffness_n_per_m * depth - self.law.damping_n_s_per_m * vn).max(0.0);
+        let vt = tip_velocity_m_s - vn * normal;
+        let speed = vt.norm();
+        let friction = if speed > 0.0 {
+            -self.law.friction_coefficient
+                * fn_
+                * (speed / self.law.friction_velocity_m_s).tanh()
+                * vt
+                / speed
+        } else {
+            Vector3::zeros()
+        };
+        state.penetration_m = depth;
+        state.force_n = fn_ * normal + friction;
+        state
+    }
+}

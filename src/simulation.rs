@@ -1,0 +1,224 @@
+//! One simulation: vessel motion, the three hydraulic circuits, the plant (multibody or
+//! equivalent) and the turbine contact, stepped together. One step reads top to bottom:
+//! vessel pose → valve commands → hydraulics' loads → contact → plant → actuator motions →
+//! hydraulics.
+//!
+//! Multi-rate: the plant steps at `mechanics_step_s`, the hydraulics `hydraulic_substeps`
+//! times within it, seeing the actuator positions interpolated across the step and the
+//! new velocities.
+
+use hydraulics::{ActuatorLoad, ActuatorMotion};
+use nalgebra::{Point3, Vector3};
+
+use crate::contact::{ContactState, TurbineContact};
+use crate::error::{Error, Result};
+use crate::hydraulic_circuits::Circuits;
+use crate::joint_space_dynamics::{gravity_load, vessel_gravity, STANDARD_GRAVITY_M_S2};
+use crate::joints::JointPositions;
+use crate::model::Model;
+use crate::plant::equivalent::EquivalentPlant;
+use crate::plant::multibody::MultibodyPlant;
+use crate::plant::{ActuatorEfforts, ActuatorMotions, Backend, Plant};
+use crate::vessel_motion::{MotionSource, VesselState};
+use hydraulics::end_stop::EndStops;
+
+/// How to step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stepping {
+    /// Plant step, in s.
+    pub mechanics_step_s: f64,
+    /// Hydraulic steps per plant step.
+    pub hydraulic_substeps: usize,
+    /// rapier solver iterations per plant step.
+    pub solver_iterations: usize,
+}
+
+impl Stepping {
+    pub fn from_model(model: &Model) -> Stepping {
+        let s = &model.params.simulation;
+        Stepping {
+            mechanics_step_s: s.mechanics_step_s,
+            hydraulic_substeps: s.hydraulic_substeps,
+            solver_iterations: s.solver_iterations,
+        }
+    }
+
+    pub fn hydraulic_step_s(&self) -> f64 {
+        self.mechanics_step_s / self.hydraulic_substeps as f64
+    }
+}
+
+/// A running simulation.
+pub struct Simulation {
+    pub time_s: f64,
+    pub circuits: Circuits,
+    pub plant: Box<dyn Plant>,
+    pub motion: MotionSource,
+    pub contact: TurbineContact,
+    pub stepping: Stepping,
+    telescope_stops: EndStops,
+    /// The vessel frame in the world at the last step.
+    pub vessel: VesselState,
+    /// The contact at the last step.
+    pub contact_state: ContactState,
+    /// The actuator loads applied at the last step.
+    pub efforts: ActuatorEfforts,
+    motions: ActuatorMotions,
+}
+
+impl Simulation {
+    /// A simulation from pose `q`, the circuits preloaded to hold it against gravity at
+    /// the vessel's initial attitude (from the URDF's mass data, independent of the plant).
+    pub fn new(
+        model: &Model,
+        backend: Backend,
+        q: &JointPositions,
+        motion: MotionSource,
+        stepping: Stepping,
+    ) -> Result<Simulation> {
+        let p = &model.params;
+        let mut circuits = Circuits::new(p, "model/gangway.toml")?;
+        for c in [
+            &mut circuits.slew,
+            &mut circuits.luffing,
+            &mut circuits.telescope,
+        ] {
+            c.set_integrator(hydraulics::Integrator::default());
+        }
+        let vessel = motion.state(0.0);
+        let [phi, theta, _] = [vessel.dofs[3], vessel.dofs[4], vessel.dofs[5]];
+        let hold = gravity_load(
+            &model.mechanism,
+            q,
+            &vessel_gravity(phi, theta, STANDARD_GRAVITY_M_S2),
+        );
+        let luff = model.luff_geometry();
+        circuits.slew.preload(hold[0]);
+        circuits
+            .luffing
+            .preload(luff.force_from_torque(hold[1], q.luff_angle_rad));
+        circuits.telescope.preload(hold[2]);
+        let plant: Box<dyn Plant> = match backend {
+            Backend::Multibody => {
+                Box::new(MultibodyPlant::new(model, q, stepping.solver_iterations)?)
+            }
+            Backend::Equivalent => Box::new(EquivalentPlant::new(model, q)?),
+        };
+        let tel = model.mechanism.actuated_joint(2);
+        let stop = p.telescope.end_stop.expect("checked at load");
+        let telescope_stops = EndStops::new(
+            "telescope",
+            tel.lower,
+            tel.upper,
+            stop.stiffness_n_per_m,
+            stop.damping_n_s_per_m,
+        )
+        .map_err(|e| {
+            Error::invalid(
+                "model/gangway.toml",
+                "telescope.end_stop",
+                e.value,
+                e.reason,
+            )
+        })?;
+        let motions = plant.actuator_motions();
+        let efforts = Self::loads(&circuits, &telescope_stops, &motions);
+        Ok(Simulation {
+            time_s: 0.0,
+            circuits,
+            plant,
+            motion,
+            contact: TurbineContact::new(&p.turbine, &p.contact),
+            stepping,
+            telescope_stops,
+            vessel,
+            contact_state: ContactState::default(),
+            efforts,
+            motions,
+        })
+    }
+
+    fn loads(c: &Circuits, stops: &EndStops, m: &ActuatorMotions) -> ActuatorEfforts {
+        let mut telescope: ActuatorLoad = c.telescope.actuator_load(&m.telescope);
+        telescope.pressure_effort += stops.force(m.telescope.position, m.telescope.velocity);
+        ActuatorEfforts {
+            slew: c.slew.actuator_load(&m.slew),
+            luff: c.luffing.actuator_load(&m.luff),
+            telescope,
+        }
+    }
+
+    /// The tip in the world frame: position and velocity.
+    pub fn tip_in_world(&self, vessel: &VesselState) -> (Vector3<f64>, Vector3<f64>) {
+        let tip = self.plant.tip();
+        let r = vessel.attitude * tip.position_m;
+        let w = vessel.attitude * vessel.angular_velocity_rad_s;
+        (
+            vessel.position_m + r,
+            vessel.velocity_m_s + w.cross(&r) + vessel.attitude * tip.velocity_m_s,
+        )
+    }
+
+    /// Advances one plant step with valve commands (slew, luff, telescope) in [−1, 1].
+    pub fn step(&mut self, commands: [f64; 3]) -> Result<()> {
+        let dt = self.stepping.mechanics_step_s;
+        let vessel = self.motion.state(self.time_s);
+        let efforts = Self::loads(&self.circuits, &self.telescope_stops, &self.motions);
+        let (tip, tip_velocity) = self.tip_in_world(&vessel);
+        let contact = self.contact.evaluate(&tip, &tip_velocity);
+        let tip_force_vessel = vessel.attitude.inverse() * contact.force_n;
+        self.plant.step(&efforts, &tip_force_vessel, &vessel, dt);
+        let before = self.motions;
+        let after = self.plant.actuator_motions();
+        let n = self.stepping.hydraulic_substeps;
+        let h = dt / n as f64;
+        for k in 1..=n {
+            let s = k as f64 / n as f64;
+            let at = |a: &ActuatorMotion, b: &ActuatorMotion| ActuatorMotion {
+                position: a.position + s * (b.position - a.position),
+                velocity: b.velocity,
+            };
+            self.circuits
+                .slew
+                .step(commands[0], at(&before.slew, &after.slew), h)?;
+            self.circuits
+                .luffing
+                .step(commands[1], at(&before.luff, &after.luff), h)?;
+            self.circuits.telescope.step(
+                commands[2],
+                at(&before.telescope, &after.telescope),
+                h,
+            )?;
+        }
+        self.motions = after;
+        self.vessel = vessel;
+        self.contact_state = contact;
+        self.efforts = efforts;
+        self.time_s += dt;
+        let j = self.plant.joints();
+        let values = j.positions.as_vector();
+        if !(values
+            .iter()
+            .chain(j.velocities.iter())
+            .all(|v| v.is_finite()))
+        {
+            return Err(Error::Domain(format!(
+                "{} plant state is not finite at t = {:.6} s: q = {values:?}",
+                self.plant.backend().name(),
+                self.time_s
+            )));
+        }
+        Ok(())
+    }
+
+    /// The world position of a point given in the vessel frame.
+    pub fn vessel_to_world(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        (self.vessel.attitude * Point3::from(*p)).coords + self.vessel.position_m
+    }
+}
+
+impl From<hydraulics::StateError> for Error {
+    fn from(e: hydraulics::StateError) -> Self {
+        Error::Domain(e.to_string())
+    }
+}

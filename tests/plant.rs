@@ -1,0 +1,342 @@
+//! The plant on both backends against independent values: hand calculations from the
+//! spec's tables, the URDF-based mass matrix (CRBA), the cosine rule, and the vessel's
+//! kinematics by finite differences.
+
+mod common;
+
+use common::assert_close;
+use gangway::contact::TurbineContact;
+use gangway::joint_space_dynamics::mass_matrix;
+use gangway::params::Params;
+use gangway::plant::multibody::MultibodyPlant;
+use gangway::plant::{ActuatorEfforts, Backend, Plant};
+use gangway::simulation::{Simulation, Stepping};
+use gangway::vessel_motion::{MotionSource, Sinusoid, HEAVE};
+use gangway::{JointPositions, Model};
+use hydraulics::ActuatorLoad;
+use nalgebra::Vector3;
+
+const BAR: f64 = 1e5;
+
+fn no_friction(model: &mut Model) {
+    let c = &mut model.params.luffing.cylinder;
+    c.pressure_friction_fraction = 0.0;
+    c.static_friction_pressure_bar = 0.0;
+}
+
+fn sim(model: &Model, backend: Backend, q: JointPositions, motion: MotionSource) -> Simulation {
+    Simulation::new(model, backend, &q, motion, Stepping::from_model(model)).unwrap()
+}
+
+/// Load pressure p_A − p_B/μ_c (eq. 2.78), in bar.
+fn load_pressure_bar(params: &Params, s: &Simulation) -> f64 {
+    let c = &params.luffing.cylinder;
+    let mu = c.piston_area_m2() / c.annulus_area_m2();
+    (s.circuits.luffing.actuator_a_pressure_pa() - s.circuits.luffing.actuator_b_pressure_pa() / mu)
+        / BAR
+}
+
+/// Hand value: g Σ m x over boom and telescope (Tables 3.1, 3.2) through eq. 2.29-2.32 on
+/// the 250 mm equivalent bore: 717 297.5 N·m / 2.1252 m / 0.049087 m² = 68.76 bar.
+fn parked_hand_value_bar() -> f64 {
+    let torque = 9.81 * (4114.0 * 9.953 + 2911.0 * (0.2 + 10.852));
+    let (a, b) = (2.12695f64, 3.65134f64);
+    let alpha =
+        std::f64::consts::FRAC_PI_2 - (1060.0f64 / 1844.0).atan() - (215.0f64 / 3645.0).atan();
+    let l = (a * a + b * b - 2.0 * a * b * alpha.cos()).sqrt();
+    let lever = a * b * alpha.sin() / l;
+    torque / lever / (std::f64::consts::FRAC_PI_4 * 0.25 * 0.25) / BAR
+}
+
+#[test]
+fn parked_luff_pressure_matches_hand_calculation_on_both_backends() {
+    let mut model = common::model();
+    no_friction(&mut model);
+    let hand = parked_hand_value_bar();
+    assert!((hand - 68.76).abs() < 0.01, "{hand}");
+    for backend in [Backend::Multibody, Backend::Equivalent] {
+        let mut s = sim(
+            &model,
+            backend,
+            JointPositions::default(),
+            MotionSource::fixed(0.0, 0.0),
+        );
+        let mut worst: f64 = 0.0;
+        for _ in 0..3000 {
+            s.step([0.0; 3]).unwrap();
+            worst = worst.max(s.plant.joints().positions.luff_angle_rad.abs());
+        }
+        let p = load_pressure_bar(&model.params, &s);
+        assert_close(&format!("{backend:?} load pressure"), p, hand, 0.01, 1.0);
+        // The fig. 4.5 start is about 70 bar.
+        assert!((p - 70.0).abs() < 2.0);
+        // No friction holds it: the plant's gravity torque is the URDF's to well under 0.1 %.
+        assert!(worst < 2e-6, "{backend:?} moved {worst} rad");
+    }
+}
+
+#[test]
+fn heel_loads_the_slew_with_weight_times_lever() {
+    let mut model = common::model();
+    // Only viscous motor friction, to let the slew find its own equilibrium.
+    for m in [&mut model.params.slew.motor] {
+        m.creep_pressure_drop_bar = 0.0;
+    }
+    let heel = 5.0f64.to_radians();
+    let mut s = sim(
+        &model,
+        Backend::Multibody,
+        JointPositions::default(),
+        MotionSource::fixed(heel, 0.0),
+    );
+    s.circuits
+        .slew
+        .set_all_pressures(model.params.fluid.tank_pressure_pa());
+    for _ in 0..90_000 {
+        s.step([0.0; 3]).unwrap();
+    }
+    // Σ m g sin(heel) x, x from the slew axis (Tables 3.1, 3.2), through gear and motor.
+    let torque = 9.81
+        * heel.sin()
+        * (11999.0 * 0.16 + 4114.0 * (0.04 + 9.953) + 2911.0 * (0.04 + 0.2 + 10.852));
+    let d = 200e-6 / (2.0 * std::f64::consts::PI);
+    let hand = torque / 624.0 / d / BAR;
+    let dp =
+        (s.circuits.slew.actuator_a_pressure_pa() - s.circuits.slew.actuator_b_pressure_pa()) / BAR;
+    assert_close("slew dp", dp, hand, 0.01, 1.0);
+}
+
+#[test]
+fn heave_acceleration_changes_the_luff_force_on_the_multibody_only() {
+    let mut model = common::model();
+    no_friction(&mut model);
+    // Heave 3 m at 0.1π rad/s (eq. 4.1): at t = 5 s the vessel accelerates at −Aω² = −0.296 m/s².
+    let (a, w) = (3.0, 0.1 * std::f64::consts::PI);
+    let motion = MotionSource::Sinusoids {
+        offset: [0.0; 6],
+        waves: vec![Sinusoid {
+            dof: HEAVE,
+            amplitude: a,
+            frequency_rad_s: w,
+            phase_rad: 0.0,
+        }],
+    };
+    let hand = parked_hand_value_bar();
+    for backend in [Backend::Multibody, Backend::Equivalent] {
+        let mut s = sim(&model, backend, JointPositions::default(), motion.clone());
+        while s.time_s < 5.0 - 1e-9 {
+            s.step([0.0; 3]).unwrap();
+        }
+        let p = load_pressure_bar(&model.params, &s);
+        match backend {
+            // Quasi-static (0.05 Hz against the 3 Hz luff mode): weight scales by (g + a)/g.
+            Backend::Multibody => {
+                assert_close("heaving", p, hand * (9.81 - a * w * w) / 9.81, 0.003, 1.0)
+            }
+            // The spec's model feels gravity's direction only: the heave does not reach it.
+            Backend::Equivalent => assert_close("heaving, equivalent", p, hand, 0.001, 1.0),
+        }
+    }
+}
+
+#[test]
+fn rapier_mass_matrix_equals_the_composite_rigid_body_matrix() {
+    let model = common::model();
+    let zero = ActuatorLoad {
+        pressure_effort: 0.0,
+        coulomb_friction: 0.0,
+        friction_velocity: 1e-3,
+        viscous_friction: 0.0,
+    };
+    let efforts = ActuatorEfforts {
+        slew: zero,
+        luff: zero,
+        telescope: zero,
+    };
+    let vessel = MotionSource::fixed(0.0, 0.0).state(0.0);
+    for q in [
+        JointPositions::default(),
+        JointPositions::new(0.5, 0.2, 7.0),
+        JointPositions::new(-1.2, -0.25, 3.0),
+        JointPositions::new(1.7, 0.1, 10.0),
+    ] {
+        let mut p = MultibodyPlant::new(&model, &q, 1).unwrap();
+        p.step(&efforts, &Vector3::zeros(), &vessel, 1e-9);
+        let rapier = p.mass_matrix();
+        let crba = mass_matrix(&model.mechanism, &q);
+        for i in 0..3 {
+            let scale = (crba[(i, i)] * crba[(i, i)]).sqrt();
+            for j in 0..3 {
+                let s = (crba[(i, i)] * crba[(j, j)]).sqrt();
+                assert!(
+                    (rapier[(i, j)] - crba[(i, j)]).abs() < 0.005 * s.max(scale * 1e-6),
+                    "M[{i}][{j}] at {q:?}: {} vs {}",
+                    rapier[(i, j)],
+                    crba[(i, j)]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn cylinder_length_and_rate_from_link_poses_agree_with_the_cosine_rule() {
+    let model = common::model();
+    let luff = model.luff_geometry();
+    let retracted = model.params.luffing.cylinder.retracted_length_m;
+    let mut s = sim(
+        &model,
+        Backend::Multibody,
+        JointPositions::new(0.3, -0.1, 2.0),
+        MotionSource::fixed(0.0, 0.0),
+    );
+    let mut checked = 0;
+    for k in 0..3000 {
+        s.step([0.3, if k < 1500 { 0.6 } else { -0.6 }, 0.2])
+            .unwrap();
+        let j = s.plant.joints();
+        let m = s.plant.actuator_motions();
+        let theta = j.positions.luff_angle_rad;
+        let length = luff.length(theta);
+        assert!(
+            (m.luff.position + retracted - length).abs() < 1e-6 * length,
+            "length at {theta}"
+        );
+        let rate = luff.speed(theta, j.velocities[1]);
+        assert!(
+            (m.luff.velocity - rate).abs() < 1e-6 * rate.abs().max(1e-3),
+            "rate {} vs {rate}",
+            m.luff.velocity
+        );
+        checked += (j.velocities[1].abs() > 1e-3) as usize;
+    }
+    assert!(checked > 1000, "the boom moved");
+}
+
+#[test]
+fn contact_spring_gives_penetration_f_over_k_and_friction_opposes_sliding() {
+    let p = common::model().params;
+    let contact = TurbineContact::new(&p.turbine, &p.contact);
+    let k = p.contact.stiffness_n_per_m;
+    // Tip on the x axis, inside the surface by 2 cm.
+    let surface_x = p.turbine.axis_position_m[0] - p.turbine.radius_m;
+    let tip = Vector3::new(
+        surface_x - p.contact.tip_radius_m + 0.02,
+        p.turbine.axis_position_m[1],
+        5.0,
+    );
+    let still = contact.evaluate(&tip, &Vector3::zeros());
+    assert_close("penetration", still.penetration_m, 0.02, 1e-9, 1.0);
+    assert_close("spring force", -still.force_n.x, k * 0.02, 1e-9, 1.0);
+    assert!(still.force_n.y.abs() < 1e-9 && still.force_n.z.abs() < 1e-9);
+    // Sliding up, then down: friction reverses, bounded by μ F_n.
+    for vz in [0.5, -0.5] {
+        let f = contact.evaluate(&tip, &Vector3::new(0.0, 0.0, vz)).force_n;
+        assert!(f.z * vz < 0.0, "friction opposes sliding at {vz}");
+        assert!(f.z.abs() <= p.contact.friction_coefficient * k * 0.02 + 1e-9);
+    }
+    // Apart: no force.
+    let apart = contact.evaluate(&(tip - Vector3::new(0.5, 0.0, 0.0)), &Vector3::zeros());
+    assert_eq!(apart.force_n, Vector3::zeros());
+    assert!(apart.distance_m > 0.0);
+}
+
+#[test]
+fn a_static_push_against_the_turbine_settles_at_winch_force_over_stiffness() {
+    let model = common::model();
+    for backend in [Backend::Multibody, Backend::Equivalent] {
+        let mut s = sim(
+            &model,
+            backend,
+            JointPositions::new(0.0, 0.0, 2.5),
+            MotionSource::fixed(0.0, 0.0),
+        );
+        for k in 0..20_000 {
+            // Extend gently into the turbine, then hold the valve slightly open.
+            s.step([0.0, 0.0, if k < 8000 { 0.1 } else { 0.02 }])
+                .unwrap();
+        }
+        let c = s.contact_state;
+        assert!(c.penetration_m > 0.0, "{backend:?} reached the turbine");
+        // Statics along the boom: the winch's force (pressure, no motion) equals the
+        // contact force along the boom; the penetration is that force over k.
+        let along = s.efforts.telescope.pressure_effort;
+        let k = model.params.contact.stiffness_n_per_m;
+        assert_close(
+            &format!("{backend:?} penetration"),
+            c.penetration_m,
+            along / k,
+            0.02,
+            1.0,
+        );
+        assert_close(
+            "contact force",
+            c.force_n.norm(),
+            k * c.penetration_m,
+            0.02,
+            1.0,
+        );
+    }
+}
+
+#[test]
+fn vessel_rates_are_the_derivatives_of_its_attitude() {
+    let model = common::model();
+    let motion = MotionSource::sea_state(&model.params.sea_states["local"], 0.03, -0.01);
+    let h = 1e-4;
+    for t in [0.0, 3.7, 12.1, 40.0] {
+        let s = motion.state(t);
+        // ω from the attitude's change, in the vessel frame.
+        let dq = motion.state(t - h).attitude.inverse() * motion.state(t + h).attitude;
+        let w_fd = dq.scaled_axis() / (2.0 * h);
+        assert!((s.angular_velocity_rad_s - w_fd).norm() < 1e-7, "ω at {t}");
+        let a_fd = (motion.state(t + h).angular_velocity_rad_s
+            - motion.state(t - h).angular_velocity_rad_s)
+            / (2.0 * h);
+        assert!(
+            (s.angular_acceleration_rad_s2 - a_fd).norm() < 1e-7,
+            "α at {t}"
+        );
+        let v_fd = (motion.state(t + h).position_m - motion.state(t - h).position_m) / (2.0 * h);
+        assert!((s.velocity_m_s - v_fd).norm() < 1e-7);
+    }
+}
+
+#[test]
+fn multi_rate_coupling_has_converged() {
+    let model = common::model();
+    let run = |mechanics: f64, substeps: usize| {
+        let stepping = Stepping {
+            mechanics_step_s: mechanics,
+            hydraulic_substeps: substeps,
+            solver_iterations: 1,
+        };
+        let mut s = Simulation::new(
+            &model,
+            Backend::Multibody,
+            &JointPositions::default(),
+            MotionSource::sea_state(&model.params.sea_states["local"], 0.0, 0.0),
+            stepping,
+        )
+        .unwrap();
+        let mut peak: f64 = 0.0;
+        while s.time_s < 6.0 - 1e-9 {
+            let u = if s.time_s < 3.0 { 0.5 } else { 0.0 };
+            s.step([0.3 * u, u, 0.0]).unwrap();
+            peak = peak.max(s.circuits.luffing.actuator_a_pressure_pa());
+        }
+        (peak, s.plant.joints().positions)
+    };
+    let stepping = Stepping::from_model(&model);
+    let (p1, q1) = run(stepping.mechanics_step_s, stepping.hydraulic_substeps);
+    let (p2, q2) = run(stepping.mechanics_step_s / 2.0, stepping.hydraulic_substeps);
+    assert!(
+        (p1 - p2).abs() < 0.005 * p2,
+        "peak {} vs {} bar",
+        p1 / BAR,
+        p2 / BAR
+    );
+    assert!((q1.slew_angle_rad - q2.slew_angle_rad).abs().to_degrees() < 0.01);
+    assert!((q1.luff_angle_rad - q2.luff_angle_rad).abs().to_degrees() < 0.01);
+    assert!((q1.telescope_extension_m - q2.telescope_extension_m).abs() < 1e-3);
+}
