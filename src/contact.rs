@@ -5,6 +5,9 @@
 //! - normal: the spring of eq. 2.38, F_n = k δ, plus damping −c v_n, never pulling;
 //! - friction: the tanh of eq. 2.40, F_f = −μ F_n tanh(|v_t|/v₀) along the sliding
 //!   direction. Eq. 2.40 has no coefficient (μ = 1); `friction_coefficient` is ours.
+//!   Applied explicitly, its slope μ F_n/v₀ on the tip's effective mass is unstable at
+//!   millisecond steps, so it is capped at the force that stops the sliding within one
+//!   step, m_eff |v_t|/dt (m_eff: the tip's effective mass along the sliding direction).
 
 use nalgebra::{UnitQuaternion, Vector3};
 use parry3d_f64::math::Pose;
@@ -56,8 +59,15 @@ impl TurbineContact {
         }
     }
 
-    /// Contact of a tip at `tip_m` moving at `tip_velocity_m_s` (world frame).
-    pub fn evaluate(&self, tip_m: &Vector3<f64>, tip_velocity_m_s: &Vector3<f64>) -> ContactState {
+    /// Contact of a tip at `tip_m` moving at `tip_velocity_m_s` (world frame). With
+    /// `stabilise` = (effective mass along a direction, step), the friction is capped as the
+    /// module docs say; `None` gives eq. 2.40 as it is.
+    pub fn evaluate(
+        &self,
+        tip_m: &Vector3<f64>,
+        tip_velocity_m_s: &Vector3<f64>,
+        stabilise: Option<(&dyn Fn(&Vector3<f64>) -> f64, f64)>,
+    ) -> ContactState {
         let tip_pose = Pose::from_translation(crate::plant::convert::to_glam(tip_m));
         let c = query::contact(&tip_pose, &self.tip, &self.turbine_pose, &self.turbine, 0.0)
             .expect("ball against cylinder is supported");

@@ -13,8 +13,12 @@ use nalgebra::{Point3, Vector3};
 use crate::contact::{ContactState, TurbineContact};
 use crate::error::{Error, Result};
 use crate::hydraulic_circuits::Circuits;
-use crate::joint_space_dynamics::{gravity_load, vessel_gravity, STANDARD_GRAVITY_M_S2};
+use crate::joint_space_dynamics::{
+    gravity_load, mass_matrix, vessel_gravity, STANDARD_GRAVITY_M_S2,
+};
 use crate::joints::JointPositions;
+use crate::kinematics::DhChain;
+use crate::mechanism::Mechanism;
 use crate::model::Model;
 use crate::plant::equivalent::EquivalentPlant;
 use crate::plant::multibody::MultibodyPlant;
@@ -64,6 +68,10 @@ pub struct Simulation {
     /// The actuator loads applied at the last step.
     pub efforts: ActuatorEfforts,
     motions: ActuatorMotions,
+    mechanism: Mechanism,
+    dh: DhChain,
+    /// Rotation of the gangway frame in the vessel frame.
+    gangway_in_vessel: nalgebra::UnitQuaternion<f64>,
 }
 
 impl Simulation {
@@ -135,6 +143,15 @@ impl Simulation {
             contact_state: ContactState::default(),
             efforts,
             motions,
+            mechanism: model.mechanism.clone(),
+            dh: model.dh(),
+            gangway_in_vessel: {
+                let poses = model.mechanism.link_poses(&JointPositions::default());
+                model
+                    .mechanism
+                    .joint_frame(model.mechanism.actuated[0], &poses)
+                    .rotation
+            },
         })
     }
 
@@ -165,7 +182,19 @@ impl Simulation {
         let vessel = self.motion.state(self.time_s);
         let efforts = Self::loads(&self.circuits, &self.telescope_stops, &self.motions);
         let (tip, tip_velocity) = self.tip_in_world(&vessel);
-        let contact = self.contact.evaluate(&tip, &tip_velocity);
+        let q = self.plant.joints().positions;
+        let (mech, dh, gangway) = (&self.mechanism, &self.dh, self.gangway_in_vessel);
+        // The tip's effective mass along a world direction: 1/(tᵀ J M⁻¹ Jᵀ t).
+        let mass_along = |t: &Vector3<f64>| {
+            let m = mass_matrix(mech, &q);
+            let j = (vessel.attitude * gangway).to_rotation_matrix().matrix() * dh.jacobian(&q);
+            let jt = j.transpose() * t;
+            m.cholesky()
+                .map_or(f64::INFINITY, |c| 1.0 / jt.dot(&c.solve(&jt)))
+        };
+        let contact = self
+            .contact
+            .evaluate(&tip, &tip_velocity, Some((&mass_along, dt)));
         let tip_force_vessel = vessel.attitude.inverse() * contact.force_n;
         self.plant.step(&efforts, &tip_force_vessel, &vessel, dt);
         let before = self.motions;

@@ -78,10 +78,11 @@ fn parked_luff_pressure_matches_hand_calculation_on_both_backends() {
 #[test]
 fn heel_loads_the_slew_with_weight_times_lever() {
     let mut model = common::model();
-    // Only viscous motor friction, to let the slew find its own equilibrium.
-    for m in [&mut model.params.slew.motor] {
-        m.creep_pressure_drop_bar = 0.0;
-    }
+    // No Coulomb friction (static or hydraulic-mechanical), only viscous: the slew finds
+    // its own equilibrium.
+    let m = &mut model.params.slew.motor;
+    m.creep_pressure_drop_bar = 0.0;
+    m.mechanical_efficiency = 1.0;
     let heel = 5.0f64.to_radians();
     let mut s = sim(
         &model,
@@ -225,18 +226,24 @@ fn contact_spring_gives_penetration_f_over_k_and_friction_opposes_sliding() {
         p.turbine.axis_position_m[1],
         5.0,
     );
-    let still = contact.evaluate(&tip, &Vector3::zeros());
+    let still = contact.evaluate(&tip, &Vector3::zeros(), None);
     assert_close("penetration", still.penetration_m, 0.02, 1e-9, 1.0);
     assert_close("spring force", -still.force_n.x, k * 0.02, 1e-9, 1.0);
     assert!(still.force_n.y.abs() < 1e-9 && still.force_n.z.abs() < 1e-9);
     // Sliding up, then down: friction reverses, bounded by μ F_n.
     for vz in [0.5, -0.5] {
-        let f = contact.evaluate(&tip, &Vector3::new(0.0, 0.0, vz)).force_n;
+        let f = contact
+            .evaluate(&tip, &Vector3::new(0.0, 0.0, vz), None)
+            .force_n;
         assert!(f.z * vz < 0.0, "friction opposes sliding at {vz}");
         assert!(f.z.abs() <= p.contact.friction_coefficient * k * 0.02 + 1e-9);
     }
     // Apart: no force.
-    let apart = contact.evaluate(&(tip - Vector3::new(0.5, 0.0, 0.0)), &Vector3::zeros());
+    let apart = contact.evaluate(
+        &(tip - Vector3::new(0.5, 0.0, 0.0)),
+        &Vector3::zeros(),
+        None,
+    );
     assert_eq!(apart.force_n, Vector3::zeros());
     assert!(apart.distance_m > 0.0);
 }
@@ -251,31 +258,39 @@ fn a_static_push_against_the_turbine_settles_at_winch_force_over_stiffness() {
             JointPositions::new(0.0, 0.0, 2.5),
             MotionSource::fixed(0.0, 0.0),
         );
-        for k in 0..20_000 {
+        while s.time_s < 20.0 {
             // Extend gently into the turbine, then hold the valve slightly open.
-            s.step([0.0, 0.0, if k < 8000 { 0.1 } else { 0.02 }])
-                .unwrap();
+            let u = if s.time_s < 8.0 { 0.1 } else { 0.02 };
+            s.step([0.0, 0.0, u]).unwrap();
         }
         let c = s.contact_state;
         assert!(c.penetration_m > 0.0, "{backend:?} reached the turbine");
-        // Statics along the boom: the winch's force (pressure, no motion) equals the
-        // contact force along the boom; the penetration is that force over k.
-        let along = s.efforts.telescope.pressure_effort;
+        // At rest the spring alone carries the push: penetration = F/k (the equivalent
+        // model creeps, its tanh friction having no true stiction: 1e-4).
         let k = model.params.contact.stiffness_n_per_m;
         assert_close(
             &format!("{backend:?} penetration"),
             c.penetration_m,
-            along / k,
-            0.02,
+            c.force_n.norm() / k,
+            1e-4,
             1.0,
         );
-        assert_close(
-            "contact force",
-            c.force_n.norm(),
-            k * c.penetration_m,
-            0.02,
-            1.0,
+        // Statics along the boom: the contact force equals the winch's pressure force,
+        // give or take the winch's Coulomb friction, which can hold any load up to its
+        // limit at rest.
+        let winch = s.efforts.telescope.pressure_effort;
+        let friction = s.efforts.telescope.coulomb_friction;
+        let q = s.plant.joints().positions;
+        let boom = gangway::kinematics::DhChain::from(model.params.kinematics)
+            .jacobian(&q)
+            .column(2)
+            .into_owned();
+        let along = c.force_n.dot(&(s.vessel.attitude * boom)).abs();
+        assert!(
+            (along - winch).abs() <= friction + 0.01 * winch,
+            "{backend:?}: contact along the boom {along} N, winch {winch} N, friction {friction} N"
         );
+        assert!(along > 0.5 * winch, "the winch pushes");
     }
 }
 

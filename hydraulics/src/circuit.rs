@@ -277,6 +277,8 @@ pub struct Circuit {
     unsettled: usize,
     /// Pressure change per second over the last step, for the Newton predictor.
     rate: [f64; MAX_NODES],
+    /// Why the last Newton iteration gave up, if it left the physical range.
+    last_failure: Option<StateError>,
 }
 
 fn orifice(component: &str, n: &NominalFlow) -> Result<Orifice, ParamError> {
@@ -426,6 +428,7 @@ impl Circuit {
             work: Work::default(),
             unsettled: 0,
             rate: [0.0; MAX_NODES],
+            last_failure: None,
         })
     }
 
@@ -525,10 +528,9 @@ impl Circuit {
                 transmission,
             } => {
                 let k = transmission.shaft_speed(1.0);
-                let w = transmission.shaft_speed(motion.velocity);
                 ActuatorLoad {
-                    pressure_effort: transmission.output_effort(motor.pressure_torque(w, pa - pb)),
-                    coulomb_friction: transmission.output_effort(motor.static_friction_nm),
+                    pressure_effort: transmission.output_effort(motor.pressure_torque(pa - pb)),
+                    coulomb_friction: transmission.output_effort(motor.coulomb_torque(pa - pb)),
                     friction_velocity: motor.friction_velocity_rad_s / k,
                     viscous_friction: k * k * motor.viscous_friction_nm_s,
                 }
@@ -772,7 +774,15 @@ impl Circuit {
             for i in 0..n {
                 p[i] += scale * delta[i];
             }
-            self.clamp_and_check(&mut p, dt)?;
+            // An iterate that leaves the physical range has not converged: split the step
+            // (the error is reported only if the finest split fails too).
+            if let Err(e) = self.clamp_and_check(&mut p, dt) {
+                self.unsettled = (0..n)
+                    .find(|&i| NODE_NAMES[self.role_of(i)] == e.node)
+                    .unwrap_or(0);
+                self.last_failure = Some(e);
+                return Ok(false);
+            }
             // The change actually made: a node held at the cavitation floor has converged.
             let (mut largest, mut worst) = (0.0f64, 0);
             for i in 0..n {
@@ -801,8 +811,13 @@ impl Circuit {
         self.flows = flows; // evaluated at the first iteration: the step's start
     }
 
+    /// The role of node `node` (its first role, for a node shared by two).
+    fn role_of(&self, node: usize) -> usize {
+        (0..5).find(|&r| self.role_index(r) == node).unwrap_or(0)
+    }
+
     fn state_error(&self, node: usize, value: f64, dt: f64, reason: &'static str) -> StateError {
-        let role = (0..5).find(|&r| self.role_index(r) == node).unwrap_or(0);
+        let role = self.role_of(node);
         StateError {
             circuit: self.name.clone(),
             node: NODE_NAMES[role],

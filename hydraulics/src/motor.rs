@@ -6,8 +6,11 @@
 //!   around: Q = ω D η_v. The two are joined smoothly by s = σ(ω/ω_s)·σ(Δp/p_s) ∈ [−1, 1],
 //!   σ(x) = x/√(1 + x²): Q = ω D f(1/η_v, s), f linear in s from 1 at s = 0 (standstill) to
 //!   1/η_v at s = 1 and η_v at s = −1, so the volumetric loss always dissipates.
-//! - Torque: T = Δp D f(η_mh, s) − T_f (eq. 2.63), the same turn-around for η_mh; at
-//!   standstill T = Δp D.
+//! - Torque: the hydraulic-mechanical loss is friction proportional to the pressure (as
+//!   the cylinder's, eq. 2.73): T = Δp D − [(1 − η_mh) |Δp| D + T_f] sign(ω). Motoring
+//!   that is eq. 2.63, T = Δp D η_mh − T_f; pumping it dissipates too; at rest it can hold
+//!   anything in that band. As friction it is taken implicitly by the mechanics (a
+//!   speed-dependent efficiency applied explicitly makes a stalled motor chatter).
 //! - Friction (eq. 2.64-2.66): μ_s = Δp_creep D, μ_d = (Δp_max − Δp_creep) D/ω_max (eq. 2.65
 //!   prints the difference the other way round, which would be negative), and
 //!   T_f = μ_s tanh(ω/0.001) + μ_d ω.
@@ -148,11 +151,18 @@ impl Motor {
         }
     }
 
-    /// Torque from the pressures, before friction (eq. 2.63 without T_f), in N·m.
+    /// Ideal torque from the pressures, Δp D, in N·m.
     #[inline]
-    pub fn pressure_torque(&self, speed_rad_s: f64, dp_pa: f64) -> f64 {
-        let (s, _) = Self::sense(speed_rad_s, dp_pa);
-        dp_pa * self.displacement_m3_rad * Self::loss_factor(self.mechanical_efficiency, s)
+    pub fn pressure_torque(&self, dp_pa: f64) -> f64 {
+        dp_pa * self.displacement_m3_rad
+    }
+
+    /// Coulomb friction magnitude: the hydraulic-mechanical loss (1 − η_mh)|Δp| D plus the
+    /// static friction μ_s (eq. 2.64), in N·m.
+    #[inline]
+    pub fn coulomb_torque(&self, dp_pa: f64) -> f64 {
+        (1.0 - self.mechanical_efficiency) * dp_pa.abs() * self.displacement_m3_rad
+            + self.static_friction_nm
     }
 
     /// Friction torque T_f (eq. 2.66), opposing ω, in N·m.

@@ -279,7 +279,10 @@ fn motor_flow_speed_torque_and_friction_follow_eq_2_62_to_2_66() {
     // Motoring at 100 rad/s against 100 bar: Q = ω D / η_v, T = Δp D η_mh.
     let q = m.flow(100.0, 100.0 * BAR).flow_m3_s;
     assert!((q / (100.0 * d / 0.9) - 1.0).abs() < 1e-3);
-    assert!((m.pressure_torque(100.0, 100.0 * BAR) / (100.0 * BAR * d * 0.95) - 1.0).abs() < 1e-3);
+    // Motoring torque Δp D η_mh − T_f: the ideal torque less the pressure-proportional loss.
+    let motoring =
+        m.pressure_torque(100.0 * BAR) - (m.coulomb_torque(100.0 * BAR) - m.static_friction_nm);
+    assert!((motoring / (100.0 * BAR * d * 0.95) - 1.0).abs() < 1e-12);
     // Pumping (load drives it against the pressure): the losses turn around.
     let qp = m.flow(-100.0, 100.0 * BAR).flow_m3_s;
     assert!((qp / (-100.0 * d * 0.9) - 1.0).abs() < 1e-3);
