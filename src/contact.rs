@@ -93,11 +93,14 @@ impl TurbineContact {
         let vt = tip_velocity_m_s - vn * normal;
         let speed = vt.norm();
         let friction = if speed > 0.0 {
-            -self.law.friction_coefficient
+            let dir = vt / speed;
+            let mut magnitude = self.law.friction_coefficient
                 * fn_
-                * (speed / self.law.friction_velocity_m_s).tanh()
-                * vt
-                / speed
+                * (speed / self.law.friction_velocity_m_s).tanh();
+            if let Some((mass_along, dt)) = stabilise {
+                magnitude = magnitude.min(mass_along(&dir) * speed / dt);
+            }
+            -magnitude * dir
         } else {
             Vector3::zeros()
         };

@@ -11,6 +11,7 @@
 //! - [`sizing`]: Table 3.4 (appendix D).
 
 pub mod contact;
+pub mod crosscheck;
 pub mod equivalent_inertia;
 pub mod error;
 pub mod hydraulic_circuits;
@@ -25,6 +26,7 @@ pub mod params;
 pub mod plant;
 pub mod simulation;
 pub mod sizing;
+pub mod static_report;
 pub mod units;
 pub mod validate;
 pub mod vessel_motion;

@@ -5,8 +5,11 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
+use gangway::crosscheck::{cross_check, BuiltIn, CrossCheck};
 use gangway::inertia_report::{inertia_report, InertiaReport};
+use gangway::plant::Backend;
 use gangway::sizing::{size, Sizing};
+use gangway::static_report::{settle, StaticReport};
 use gangway::{Error, JointPositions, Model, Result};
 
 #[derive(Parser)]
@@ -33,18 +36,41 @@ enum Command {
     },
     /// Joint-space mass matrix and gravity load at a pose, beside the spec's hand model.
     Inertia(InertiaArgs),
+    /// Settle at a pose with the valves centred; print the steady pressures and joint loads.
+    Static(StaticArgs),
+    /// Run a scenario on both backends with identical inputs; report where they differ.
+    Crosscheck {
+        /// Built-in scenario: luff-step, slew-step, telescope-step, local-waves.
+        #[arg(long, default_value = "luff-step")]
+        scenario: String,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 #[derive(Args)]
-struct InertiaArgs {
+struct StaticArgs {
+    #[command(flatten)]
+    pose: PoseArgs,
+    /// Which mechanics.
+    #[arg(long, value_enum, default_value = "multibody")]
+    dynamics: Backend,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+struct PoseArgs {
     /// Slew angle, in degrees.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     slew_deg: f64,
     /// Luff (boom) angle, positive = tip up, in degrees.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     luff_deg: f64,
     /// Telescope extension, in m.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     tele_m: f64,
     /// Vessel heel (roll, positive = starboard down), in degrees.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -52,6 +78,38 @@ struct InertiaArgs {
     /// Vessel trim (pitch, positive = bow down), in degrees.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     trim_deg: f64,
+}
+
+impl PoseArgs {
+    /// The pose and heel/trim in SI, checked against the URDF limits.
+    fn checked(&self, model: &Model) -> Result<(JointPositions, f64, f64)> {
+        let q = JointPositions::new(
+            self.slew_deg.to_radians(),
+            self.luff_deg.to_radians(),
+            self.tele_m,
+        );
+        let deg = 180.0 / std::f64::consts::PI;
+        model.mechanism.check_limits(
+            &q,
+            [("--slew-deg", deg), ("--luff-deg", deg), ("--tele-m", 1.0)],
+        )?;
+        for (name, v) in [("--heel-deg", self.heel_deg), ("--trim-deg", self.trim_deg)] {
+            if !v.is_finite() || v.abs() > 45.0 {
+                return Err(Error::argument(
+                    name,
+                    v,
+                    "must be a finite angle within [-45, 45]",
+                ));
+            }
+        }
+        Ok((q, self.heel_deg.to_radians(), self.trim_deg.to_radians()))
+    }
+}
+
+#[derive(Args)]
+struct InertiaArgs {
+    #[command(flatten)]
+    pose: PoseArgs,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
@@ -92,26 +150,29 @@ fn run(cli: Cli) -> Result<()> {
             }
         }
         Command::Inertia(a) => {
-            let q = JointPositions::new(a.slew_deg.to_radians(), a.luff_deg.to_radians(), a.tele_m);
-            let deg = 180.0 / std::f64::consts::PI;
-            model.mechanism.check_limits(
-                &q,
-                [("--slew-deg", deg), ("--luff-deg", deg), ("--tele-m", 1.0)],
-            )?;
-            for (name, v) in [("--heel-deg", a.heel_deg), ("--trim-deg", a.trim_deg)] {
-                if !v.is_finite() || v.abs() > 45.0 {
-                    return Err(Error::argument(
-                        name,
-                        v,
-                        "must be a finite angle within [-45, 45]",
-                    ));
-                }
-            }
-            let r = inertia_report(&model, &q, a.heel_deg.to_radians(), a.trim_deg.to_radians())?;
+            let (q, heel, trim) = a.pose.checked(&model)?;
+            let r = inertia_report(&model, &q, heel, trim)?;
             if a.json {
                 println!("{}", to_json(&r));
             } else {
                 print_inertia(&r);
+            }
+        }
+        Command::Static(a) => {
+            let (q, heel, trim) = a.pose.checked(&model)?;
+            let r = settle(&model, a.dynamics, &q, heel, trim)?;
+            if a.json {
+                println!("{}", to_json(&r));
+            } else {
+                print_static(&r);
+            }
+        }
+        Command::Crosscheck { scenario, json } => {
+            let r = cross_check(&model, BuiltIn::find(&scenario)?)?;
+            if json {
+                println!("{}", to_json(&r));
+            } else {
+                print_crosscheck(&r);
             }
         }
     }
@@ -213,4 +274,54 @@ fn print_inertia(r: &InertiaReport) {
         "  winch inertia       {:14.2} kg m2 (at the drum, eq. 2.47)",
         e.telescope_winch_inertia_kgm2
     );
+}
+
+fn print_static(r: &StaticReport) {
+    let p = &r.settled_pose;
+    println!(
+        "{} backend, settled {} after {:.1} s{}",
+        r.backend,
+        r.settled,
+        r.settle_time_s,
+        r.reason
+            .as_ref()
+            .map(|x| format!(" ({x})"))
+            .unwrap_or_default()
+    );
+    println!(
+        "pose: slew {:.4} deg, luff {:.4} deg, telescope {:.4} m, heel {} deg, trim {} deg",
+        p.slew_deg, p.luff_deg, p.telescope_m, p.heel_deg, p.trim_deg
+    );
+    println!(
+        "luff      chamber A {:7.2} bar  chamber B {:7.2} bar  load pressure {:7.2} bar (eq. 2.78)",
+        r.luff.chamber_a_bar, r.luff.chamber_b_bar, r.luff.load_pressure_bar
+    );
+    for (name, m) in [("slew", &r.slew), ("telescope", &r.telescope)] {
+        println!(
+            "{name:9} port A    {:7.2} bar  port B    {:7.2} bar  delta p       {:7.2} bar",
+            m.port_a_bar, m.port_b_bar, m.delta_p_bar
+        );
+    }
+    let j = &r.joint_loads;
+    println!(
+        "joint loads: slew {:.1} N m, luff {:.1} N m, telescope {:.1} N",
+        j.slew_torque_nm, j.luff_torque_nm, j.telescope_force_n
+    );
+}
+
+fn print_crosscheck(r: &CrossCheck) {
+    println!(
+        "scenario {} ({} s, mechanics step {} s, {} hydraulic substeps): equivalent - multibody",
+        r.scenario, r.duration_s, r.mechanics_step_s, r.hydraulic_substeps
+    );
+    println!(
+        "  {:28} {:>12} {:>12} {:>10}",
+        "signal", "max |diff|", "rms", "at (s)"
+    );
+    for d in &r.differences {
+        println!(
+            "  {:28} {:>9.4} {:<3}{:>9.4} {:<3}{:>9.3}",
+            d.signal, d.max_abs, d.unit, d.rms, d.unit, d.time_of_max_s
+        );
+    }
 }

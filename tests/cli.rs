@@ -187,3 +187,62 @@ fn bad_model_files_are_refused_with_file_field_and_value() {
         "{e}"
     );
 }
+
+#[test]
+fn static_json_has_the_documented_keys_and_the_parked_load_pressure() {
+    for dynamics in ["multibody", "equivalent"] {
+        let v = json(&["static", "--dynamics", dynamics, "--json"]);
+        for key in ["chamber_a_bar", "chamber_b_bar", "load_pressure_bar"] {
+            assert!(v["luff"][key].is_f64(), "luff.{key}");
+        }
+        for circuit in ["slew", "telescope"] {
+            for key in ["port_a_bar", "port_b_bar", "delta_p_bar"] {
+                assert!(v[circuit][key].is_f64(), "{circuit}.{key}");
+            }
+        }
+        for key in ["slew_torque_nm", "luff_torque_nm", "telescope_force_n"] {
+            assert!(v["joint_loads"][key].is_f64(), "joint_loads.{key}");
+        }
+        assert_eq!(v["settled"], true);
+        // Eq. 2.78 at the parked pose: 717 297.5 N·m / 2.1252 m / (π/4 · 0.25²) = 68.76 bar.
+        let p = v["luff"]["load_pressure_bar"].as_f64().unwrap();
+        assert!((p - 68.76).abs() < 0.69, "{dynamics}: {p}");
+    }
+}
+
+#[test]
+fn static_on_a_joint_limit_is_settled_false_with_the_reason() {
+    let v = json(&["static", "--luff-deg", "-15", "--json"]);
+    assert_eq!(v["settled"], false);
+    assert!(
+        v["reason"]
+            .as_str()
+            .unwrap()
+            .contains("luff joint rests on its limit"),
+        "{v}"
+    );
+}
+
+#[test]
+fn static_refuses_poses_outside_the_limits_and_unknown_backends() {
+    let e = refused(&["static", "--luff-deg", "16"]);
+    assert!(e.contains("--luff-deg = 16"), "{e}");
+    let e = refused(&["static", "--dynamics", "rigid"]);
+    assert!(e.contains("rigid"), "{e}");
+}
+
+#[test]
+fn crosscheck_reports_every_signal_on_both_backends() {
+    let v = json(&["crosscheck", "--scenario", "luff-step", "--json"]);
+    let d = v["differences"].as_array().unwrap();
+    assert_eq!(d.len(), 9);
+    for row in d {
+        assert!(row["max_abs"].as_f64().unwrap() >= row["rms"].as_f64().unwrap());
+        assert!(row["time_of_max_s"].as_f64().unwrap() <= 10.0 + 1e-6);
+    }
+    let e = refused(&["crosscheck", "--scenario", "nope"]);
+    assert!(
+        e.contains("--scenario = nope") && e.contains("luff-step"),
+        "{e}"
+    );
+}

@@ -355,3 +355,79 @@ fn multi_rate_coupling_has_converged() {
     assert!((q1.luff_angle_rad - q2.luff_angle_rad).abs().to_degrees() < 0.01);
     assert!((q1.telescope_extension_m - q2.telescope_extension_m).abs() < 1e-3);
 }
+
+#[test]
+fn a_moving_vessel_gives_no_start_up_impulse() {
+    let model = common::model();
+    // The C.3 waves start with the vessel already moving (sin at t = 0: velocity, no
+    // acceleration): the bodies must not be kicked at the first step.
+    let motion = MotionSource::sea_state(&model.params.sea_states["local"], 0.0, 0.0);
+    assert!(motion.state(0.0).velocity_m_s.norm() > 0.1);
+    let mut s = sim(
+        &model,
+        Backend::Multibody,
+        JointPositions::default(),
+        motion,
+    );
+    s.step([0.0; 3]).unwrap();
+    let v = s.plant.joints().velocities;
+    // One step of the angular acceleration the waves have after dt is all it may gain.
+    assert!(v.iter().all(|x| x.abs() < 1e-5), "{v:?}");
+}
+
+#[test]
+fn a_csv_time_series_moves_the_vessel_as_its_samples() {
+    let text = "time_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg\n0,0,0,0,0,0,0\n1,0,0,1,2,0,0\n2,0,0,0,0,0,0\n3,0,0,-1,-2,0,0\n";
+    let m = MotionSource::parse_csv("waves.csv", text).unwrap();
+    let s = m.state(1.0);
+    assert!((s.position_m.z - 1.0).abs() < 1e-12);
+    assert!((s.dofs[3] - 2.0f64.to_radians()).abs() < 1e-12);
+    // Catmull-Rom tangent at a peak: (0 − 0)/2 = 0.
+    assert!(s.velocity_m_s.z.abs() < 1e-12);
+    let e = MotionSource::parse_csv(
+        "waves.csv",
+        "time_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg\n0,0,0,0,0,0,0\n0,1,0,0,0,0,0\n",
+    )
+    .unwrap_err();
+    assert_eq!(e.to_string(), "waves.csv:3: time_s = 0 does not increase");
+    let e = MotionSource::parse_csv("waves.csv", "time_s,surge_m\n").unwrap_err();
+    assert!(e.to_string().starts_with("waves.csv:1: header must be"));
+    let e = MotionSource::parse_csv(
+        "w.csv",
+        "time_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg\n0,0,0,x,0,0,0\n",
+    )
+    .unwrap_err();
+    assert_eq!(e.to_string(), "w.csv:2: heave_m = \"x\" is not a number");
+}
+
+#[test]
+fn the_telescope_stops_at_its_end_stop_spring() {
+    let model = common::model();
+    let stop = model.params.telescope.end_stop.unwrap();
+    for backend in [Backend::Multibody, Backend::Equivalent] {
+        let mut s = sim(
+            &model,
+            backend,
+            JointPositions::new(0.0, 0.0, 8.0),
+            MotionSource::fixed(0.0, 0.0),
+        );
+        let mut furthest: f64 = 0.0;
+        while s.time_s < 8.0 {
+            s.step([0.0, 0.0, 1.0]).unwrap();
+            furthest = furthest.max(s.plant.joints().positions.telescope_extension_m);
+        }
+        let d = s.plant.joints().positions.telescope_extension_m;
+        // Held against the spring by the winch: the effort on the telescope, winch plus
+        // stop spring (the simulation adds the stop to it), balances within the winch's
+        // friction, and the spring is compressed by the winch's force over its stiffness.
+        let net = s.efforts.telescope.pressure_effort;
+        assert!(d > 10.0 && d < 10.1, "{backend:?}: {d}");
+        assert!(
+            net.abs() <= 1.01 * s.efforts.telescope.coulomb_friction,
+            "{backend:?}: net {net} N"
+        );
+        let winch = net + stop.stiffness_n_per_m * (d - 10.0);
+        assert!(winch > 10_000.0, "the winch pushes: {winch} N");
+        assert!(furthest < 10.2);
+    }
+}
