@@ -17,6 +17,9 @@ use parry3d_f64::shape::{Ball, Cylinder};
 use crate::params::{Contact, Turbine};
 use crate::plant::convert::{pose_to_glam, to_na};
 
+/// The tip's effective mass along a world direction (kg), for the friction cap, and the step (s).
+pub type Stabiliser<'a> = (&'a dyn Fn(&Vector3<f64>) -> f64, f64);
+
 /// The turbine and the contact law.
 #[derive(Debug, Clone)]
 pub struct TurbineContact {
@@ -66,8 +69,18 @@ impl TurbineContact {
         &self,
         tip_m: &Vector3<f64>,
         tip_velocity_m_s: &Vector3<f64>,
-        stabilise: Option<(&dyn Fn(&Vector3<f64>) -> f64, f64)>,
+        stabilise: Option<Stabiliser>,
     ) -> ContactState {
+        // Far from the turbine (more than a metre beyond touching): no query needed.
+        let axis = self.turbine_pose.translation;
+        let gap =
+            (tip_m.x - axis.x).hypot(tip_m.y - axis.y) - self.turbine.radius - self.tip.radius;
+        if gap > 1.0 {
+            return ContactState {
+                distance_m: gap,
+                ..ContactState::default()
+            };
+        }
         let tip_pose = Pose::from_translation(crate::plant::convert::to_glam(tip_m));
         let c = query::contact(&tip_pose, &self.tip, &self.turbine_pose, &self.turbine, 0.0)
             .expect("ball against cylinder is supported");
