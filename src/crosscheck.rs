@@ -3,84 +3,11 @@
 
 use serde::Serialize;
 
-use crate::error::{Error, Result};
-use crate::joints::JointPositions;
+use crate::error::Result;
 use crate::model::Model;
 use crate::plant::Backend;
-use crate::simulation::{Simulation, Stepping};
-use crate::vessel_motion::MotionSource;
-
-/// A built-in scenario: vessel motion, duration and valve commands over time (until the
-/// scenario files of `model/scenarios/` arrive).
-pub struct BuiltIn {
-    pub name: &'static str,
-    pub description: &'static str,
-    pub duration_s: f64,
-    pub sea_state: Option<&'static str>,
-    /// (start s, end s, slew, luff, telescope commands).
-    pub commands: &'static [(f64, f64, [f64; 3])],
-}
-
-/// The spec's verification tests from the parked position (figs. 4.5-4.7), and the
-/// parked gangway in the appendix C.3 waves.
-pub const SCENARIOS: &[BuiltIn] = &[
-    BuiltIn {
-        name: "luff-step",
-        description: "luffing step from parked, half command 1-4 s (fig. 4.5)",
-        duration_s: 10.0,
-        sea_state: None,
-        commands: &[(1.0, 4.0, [0.0, 0.5, 0.0])],
-    },
-    BuiltIn {
-        name: "slew-step",
-        description: "slew step from parked, half command 1-11 s (fig. 4.6)",
-        duration_s: 20.0,
-        sea_state: None,
-        commands: &[(1.0, 11.0, [0.5, 0.0, 0.0])],
-    },
-    BuiltIn {
-        name: "telescope-step",
-        description: "telescope step from parked, half command 1-6 s (fig. 4.7)",
-        duration_s: 12.0,
-        sea_state: None,
-        commands: &[(1.0, 6.0, [0.0, 0.0, 0.5])],
-    },
-    BuiltIn {
-        name: "local-waves",
-        description:
-            "parked in the appendix C.3 waves with roll, pitch and yaw, with a luff and slew move",
-        duration_s: 30.0,
-        sea_state: Some("local"),
-        commands: &[(5.0, 8.0, [0.3, 0.4, 0.0]), (15.0, 18.0, [-0.3, -0.3, 0.0])],
-    },
-];
-
-impl BuiltIn {
-    pub fn find(name: &str) -> Result<&'static BuiltIn> {
-        SCENARIOS.iter().find(|s| s.name == name).ok_or_else(|| {
-            let names: Vec<&str> = SCENARIOS.iter().map(|s| s.name).collect();
-            Error::argument(
-                "--scenario",
-                name,
-                format!("unknown; built-in scenarios are {}", names.join(", ")),
-            )
-        })
-    }
-
-    pub fn commands_at(&self, t: f64) -> [f64; 3] {
-        self.commands
-            .iter()
-            .find(|(a, b, _)| (*a..*b).contains(&t))
-            .map_or([0.0; 3], |c| c.2)
-    }
-
-    pub fn motion(&self, model: &Model) -> MotionSource {
-        match self.sea_state {
-            Some(name) => MotionSource::sea_state(&model.params.sea_states[name], 0.0, 0.0),
-            None => MotionSource::fixed(0.0, 0.0),
-        }
-    }
-}
+use crate::scenario::Scenario;
+use crate::simulation::Simulation;
 
 /// The difference of one signal between the backends (equivalent − multibody).
 #[derive(Debug, Clone, Serialize)]
@@ -94,7 +21,7 @@ pub struct Difference {
 
 #[derive(Debug, Clone, Serialize)]
 pub struct CrossCheck {
-    pub scenario: &'static str,
+    pub scenario: String,
     pub duration_s: f64,
     pub mechanics_step_s: f64,
     pub hydraulic_substeps: usize,
@@ -130,22 +57,22 @@ fn sample(s: &Simulation) -> [f64; 9] {
     ]
 }
 
-/// Runs `scenario` on both backends from the parked pose.
-pub fn cross_check(model: &Model, scenario: &BuiltIn) -> Result<CrossCheck> {
-    let stepping = Stepping::from_model(model);
-    let q = JointPositions::default();
+/// Runs `scenario` on both backends (whatever backend it names) with identical inputs.
+pub fn cross_check(model: &Model, scenario: &Scenario) -> Result<CrossCheck> {
+    let stepping = scenario.stepping;
+    let q = scenario.initial;
     let mut mb = Simulation::new(
         model,
         Backend::Multibody,
         &q,
-        scenario.motion(model),
+        scenario.motion.clone(),
         stepping,
     )?;
     let mut eq = Simulation::new(
         model,
         Backend::Equivalent,
         &q,
-        scenario.motion(model),
+        scenario.motion.clone(),
         stepping,
     )?;
     let mut stats = [(0.0f64, 0.0f64, 0.0f64); 9]; // max, sum of squares, time of max
@@ -166,7 +93,7 @@ pub fn cross_check(model: &Model, scenario: &BuiltIn) -> Result<CrossCheck> {
         n += 1;
     }
     Ok(CrossCheck {
-        scenario: scenario.name,
+        scenario: scenario.name.clone(),
         duration_s: scenario.duration_s,
         mechanics_step_s: stepping.mechanics_step_s,
         hydraulic_substeps: stepping.hydraulic_substeps,

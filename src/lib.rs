@@ -24,6 +24,7 @@ pub mod mechanism;
 pub mod model;
 pub mod params;
 pub mod plant;
+pub mod scenario;
 pub mod simulation;
 pub mod sizing;
 pub mod static_report;

@@ -5,9 +5,10 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
-use gangway::crosscheck::{cross_check, BuiltIn, CrossCheck};
+use gangway::crosscheck::{cross_check, CrossCheck};
 use gangway::inertia_report::{inertia_report, InertiaReport};
 use gangway::plant::Backend;
+use gangway::scenario::Scenario;
 use gangway::sizing::{size, Sizing};
 use gangway::static_report::{settle, StaticReport};
 use gangway::{Error, JointPositions, Model, Result};
@@ -40,7 +41,8 @@ enum Command {
     Static(StaticArgs),
     /// Run a scenario on both backends with identical inputs; report where they differ.
     Crosscheck {
-        /// Built-in scenario: luff-step, slew-step, telescope-step, local-waves.
+        /// A shipped scenario (luff-step, slew-step, telescope-step, severe-waves,
+        /// normal-waves, heel-sweep, local-waves) or a scenario file.
         #[arg(long, default_value = "luff-step")]
         scenario: String,
         /// Print JSON instead of a table.
@@ -168,7 +170,7 @@ fn run(cli: Cli) -> Result<()> {
             }
         }
         Command::Crosscheck { scenario, json } => {
-            let r = cross_check(&model, BuiltIn::find(&scenario)?)?;
+            let r = cross_check(&model, &Scenario::load(&model, &scenario)?)?;
             if json {
                 println!("{}", to_json(&r));
             } else {

@@ -16,6 +16,30 @@ use crate::params::Params;
 pub const EMBEDDED_URDF: &str = include_str!("../model/gangway.urdf");
 pub const EMBEDDED_PARAMS: &str = include_str!("../model/gangway.toml");
 
+/// The default meshes, compiled in beside the default model.
+const EMBEDDED_MESHES: &[(&str, &[u8])] = &[
+    (
+        "meshes/vessel.obj",
+        include_bytes!("../model/meshes/vessel.obj"),
+    ),
+    (
+        "meshes/tower.obj",
+        include_bytes!("../model/meshes/tower.obj"),
+    ),
+    (
+        "meshes/king.obj",
+        include_bytes!("../model/meshes/king.obj"),
+    ),
+    (
+        "meshes/boom.obj",
+        include_bytes!("../model/meshes/boom.obj"),
+    ),
+    (
+        "meshes/telescope.obj",
+        include_bytes!("../model/meshes/telescope.obj"),
+    ),
+];
+
 /// URDF link names the gangway relies on.
 pub const TIP_LINK: &str = "tip";
 pub const KING_ANCHOR_LINK: &str = "luff_cylinder_king_anchor";
@@ -108,6 +132,27 @@ impl Model {
         };
         model.check_consistency(params_file)?;
         Ok(model)
+    }
+
+    /// The bytes of a mesh the URDF names (relative to the model folder).
+    pub fn mesh_bytes(&self, filename: &str) -> Result<Vec<u8>> {
+        match &self.dir {
+            Some(dir) => {
+                let path = dir.join(filename);
+                std::fs::read(&path).map_err(|source| Error::Io {
+                    file: path.display().to_string(),
+                    source,
+                })
+            }
+            None => EMBEDDED_MESHES
+                .iter()
+                .find(|(name, _)| *name == filename)
+                .map(|(_, bytes)| bytes.to_vec())
+                .ok_or_else(|| Error::Urdf {
+                    file: self.mechanism.file.clone(),
+                    message: format!("names mesh {filename:?}, which is not compiled in"),
+                }),
+        }
     }
 
     pub fn dh(&self) -> DhChain {

@@ -240,6 +240,11 @@ impl Simulation {
         Ok(())
     }
 
+    /// The mechanism (our reading of the URDF) the simulation was built from.
+    pub fn mechanism(&self) -> &Mechanism {
+        &self.mechanism
+    }
+
     /// The world position of a point given in the vessel frame.
     pub fn vessel_to_world(&self, p: &Vector3<f64>) -> Vector3<f64> {
         (self.vessel.attitude * Point3::from(*p)).coords + self.vessel.position_m

@@ -119,6 +119,12 @@ pub enum MotionSource {
     },
     /// A recorded or generated time series; held at its ends.
     TimeSeries(TimeSeries),
+    /// Sinusoids on top of a heel that changes at a constant rate (a heel sweep).
+    HeelRamp {
+        offset: [f64; 6],
+        waves: Vec<Sinusoid>,
+        heel_rate_rad_s: f64,
+    },
 }
 
 /// Degree-of-freedom indices.
@@ -257,6 +263,20 @@ impl MotionSource {
                 m
             }
             MotionSource::TimeSeries(ts) => ts.sample(t_s),
+            MotionSource::HeelRamp {
+                offset,
+                waves,
+                heel_rate_rad_s,
+            } => {
+                let mut m = MotionSource::Sinusoids {
+                    offset: *offset,
+                    waves: waves.clone(),
+                }
+                .sample(t_s);
+                m.value[ROLL] += heel_rate_rad_s * t_s;
+                m.rate[ROLL] += heel_rate_rad_s;
+                m
+            }
         }
     }
 

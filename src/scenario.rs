@@ -1,0 +1,563 @@
+//! Scenario files (`model/scenarios/*.toml`): what to simulate and record.
+//!
+//! ```toml
+//! description = "luffing step from parked (fig. 4.5)"
+//! duration_s = 10.0
+//! dynamics = "multibody"          # or "equivalent"
+//! control = "valves"              # valve efforts from [commands]; later: joystick, amc, force
+//!
+//! [vessel]                        # a sea state of gangway.toml, or a CSV time series
+//! sea_state = "calm"              # "calm" = at rest; or csv = "waves.csv" (beside this file)
+//! heel_deg = 0.0
+//! trim_deg = 0.0
+//!
+//! [initial]
+//! slew_deg = 0.0
+//! luff_deg = 0.0
+//! telescope_m = 0.0
+//!
+//! [commands]                      # piecewise-linear [time_s, effort] per axis, effort in [-1, 1]
+//! luff = [[1.0, 0.0], [1.2, 0.5], [4.0, 0.5], [4.2, 0.0]]
+//!
+//! [steps]                         # optional: defaults from gangway.toml [simulation]
+//! mechanics_step_s = 0.002
+//! hydraulic_substeps = 2
+//!
+//! [record]                        # optional
+//! transforms_hz = 50.0
+//! ```
+//!
+//! `control` and its sections leave room for what comes next (controller modes, setpoints,
+//! an operator's joystick timeline) without changing what is here.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::error::{Error, Result};
+use crate::joints::JointPositions;
+use crate::model::Model;
+use crate::plant::Backend;
+use crate::simulation::Stepping;
+use crate::vessel_motion::MotionSource;
+
+/// Where the scenarios that ship with the model live.
+pub const SCENARIO_DIR: &str = "model/scenarios";
+
+/// The scenarios compiled in, by name.
+pub const EMBEDDED: &[(&str, &str)] = &[
+    (
+        "luff-step",
+        include_str!("../model/scenarios/luff-step.toml"),
+    ),
+    (
+        "slew-step",
+        include_str!("../model/scenarios/slew-step.toml"),
+    ),
+    (
+        "telescope-step",
+        include_str!("../model/scenarios/telescope-step.toml"),
+    ),
+    (
+        "severe-waves",
+        include_str!("../model/scenarios/severe-waves.toml"),
+    ),
+    (
+        "normal-waves",
+        include_str!("../model/scenarios/normal-waves.toml"),
+    ),
+    (
+        "heel-sweep",
+        include_str!("../model/scenarios/heel-sweep.toml"),
+    ),
+    (
+        "local-waves",
+        include_str!("../model/scenarios/local-waves.toml"),
+    ),
+];
+
+/// How the valves are driven.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Control {
+    /// Valve efforts straight from `[commands]`.
+    Valves,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VesselSection {
+    /// A sea state of `gangway.toml`, or "calm".
+    pub sea_state: Option<String>,
+    /// A CSV time series, relative to the scenario file.
+    pub csv: Option<String>,
+    #[serde(default)]
+    pub heel_deg: f64,
+    #[serde(default)]
+    pub trim_deg: f64,
+    /// Heel ramp (heel-sweep): the heel goes from `heel_deg` to this over the duration.
+    pub heel_end_deg: Option<f64>,
+}
+
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialSection {
+    #[serde(default)]
+    pub slew_deg: f64,
+    #[serde(default)]
+    pub luff_deg: f64,
+    #[serde(default)]
+    pub telescope_m: f64,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CommandsSection {
+    #[serde(default)]
+    pub slew: Vec<[f64; 2]>,
+    #[serde(default)]
+    pub luff: Vec<[f64; 2]>,
+    #[serde(default)]
+    pub telescope: Vec<[f64; 2]>,
+}
+
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepsSection {
+    pub mechanics_step_s: Option<f64>,
+    pub hydraulic_substeps: Option<usize>,
+    pub solver_iterations: Option<usize>,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RecordSection {
+    /// Rate of the 3D transforms, in Hz of simulated time.
+    #[serde(default = "default_transforms_hz")]
+    pub transforms_hz: f64,
+}
+
+fn default_transforms_hz() -> f64 {
+    50.0
+}
+
+impl Default for RecordSection {
+    fn default() -> Self {
+        RecordSection {
+            transforms_hz: default_transforms_hz(),
+        }
+    }
+}
+
+/// A scenario file as written.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    #[serde(default)]
+    pub description: String,
+    pub duration_s: f64,
+    pub dynamics: Backend,
+    pub control: Control,
+    pub vessel: VesselSection,
+    #[serde(default)]
+    pub initial: InitialSection,
+    #[serde(default)]
+    pub commands: CommandsSection,
+    #[serde(default)]
+    pub steps: StepsSection,
+    #[serde(default)]
+    pub record: RecordSection,
+}
+
+/// A checked scenario, in SI.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub name: String,
+    pub description: String,
+    pub duration_s: f64,
+    pub backend: Backend,
+    pub motion: MotionSource,
+    pub initial: JointPositions,
+    /// Per axis: (time s, effort) points, piecewise linear, held at the ends.
+    pub commands: [Vec<[f64; 2]>; 3],
+    pub stepping: Stepping,
+    pub transforms_hz: f64,
+    /// Sea state name (or "calm", or the CSV path) for summaries.
+    pub vessel_label: String,
+}
+
+/// The line (1-based) of `key` in `[table]` (or at the top for ""), for error messages.
+fn line_of(text: &str, table: &str, key: &str) -> usize {
+    let mut current = String::new();
+    for (i, line) in text.lines().enumerate() {
+        let t = line.trim();
+        if t.starts_with('[') && !t.starts_with("[[") {
+            current = t.trim_matches(|c| c == '[' || c == ']').trim().to_string();
+            continue;
+        }
+        if current == table {
+            if let Some(rest) = t.strip_prefix(key) {
+                if rest.trim_start().starts_with('=') {
+                    return i + 1;
+                }
+            }
+        }
+    }
+    text.lines()
+        .position(|l| l.trim() == format!("[{table}]"))
+        .map_or(1, |i| i + 1)
+}
+
+/// Piecewise-linear value of `points` at `t`, held at the ends; 0 with no points.
+pub fn interpolate(points: &[[f64; 2]], t: f64) -> f64 {
+    match points {
+        [] => 0.0,
+        [p] => p[1],
+        _ => {
+            if t <= points[0][0] {
+                return points[0][1];
+            }
+            for w in points.windows(2) {
+                let ([t0, u0], [t1, u1]) = (w[0], w[1]);
+                if t <= t1 {
+                    return if t1 > t0 {
+                        u0 + (u1 - u0) * (t - t0) / (t1 - t0)
+                    } else {
+                        u1
+                    };
+                }
+            }
+            points[points.len() - 1][1]
+        }
+    }
+}
+
+impl Scenario {
+    /// A shipped scenario by name, or a file by path.
+    pub fn load(model: &Model, name_or_file: &str) -> Result<Scenario> {
+        if let Some((name, text)) = EMBEDDED.iter().find(|(n, _)| *n == name_or_file) {
+            return Self::parse(
+                model,
+                name,
+                &format!("{SCENARIO_DIR}/{name}.toml (embedded)"),
+                text,
+                None,
+            );
+        }
+        let path = Path::new(name_or_file);
+        if !path.exists() && !name_or_file.ends_with(".toml") {
+            let names: Vec<&str> = EMBEDDED.iter().map(|(n, _)| *n).collect();
+            return Err(Error::argument(
+                "--scenario",
+                name_or_file,
+                format!("no such file or scenario; shipped: {}", names.join(", ")),
+            ));
+        }
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            file: file.clone(),
+            source,
+        })?;
+        let name = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("scenario")
+            .to_string();
+        Self::parse(
+            model,
+            &name,
+            &file,
+            &text,
+            path.parent().map(Path::to_path_buf),
+        )
+    }
+
+    /// Parses and checks `text` (read from `file`); CSV paths resolve against `dir`.
+    pub fn parse(
+        model: &Model,
+        name: &str,
+        file: &str,
+        text: &str,
+        dir: Option<PathBuf>,
+    ) -> Result<Scenario> {
+        let f: ScenarioFile = toml::from_str(text).map_err(|e| Error::toml(file, text, &e))?;
+        let bad =
+            |table: &str, key: &str, value: &dyn std::fmt::Display, reason: &str| Error::Syntax {
+                file: file.to_string(),
+                line: line_of(text, table, key),
+                message: format!(
+                    "{}{key} = {value}: {reason}",
+                    if table.is_empty() {
+                        String::new()
+                    } else {
+                        format!("{table}.")
+                    }
+                ),
+            };
+        if !(f.duration_s.is_finite() && f.duration_s > 0.0 && f.duration_s <= 86_400.0) {
+            return Err(bad(
+                "",
+                "duration_s",
+                &f.duration_s,
+                "must be within (0, 86400] s",
+            ));
+        }
+        for (key, v) in [
+            ("heel_deg", f.vessel.heel_deg),
+            ("trim_deg", f.vessel.trim_deg),
+            ("heel_end_deg", f.vessel.heel_end_deg.unwrap_or(0.0)),
+        ] {
+            if !(v.is_finite() && v.abs() <= 45.0) {
+                return Err(bad(
+                    "vessel",
+                    key,
+                    &v,
+                    "must be a finite angle within [-45, 45] degrees",
+                ));
+            }
+        }
+        let (heel, trim) = (
+            f.vessel.heel_deg.to_radians(),
+            f.vessel.trim_deg.to_radians(),
+        );
+        let (motion, label) = match (&f.vessel.sea_state, &f.vessel.csv) {
+            (Some(_), Some(_)) | (None, None) => {
+                return Err(bad(
+                    "vessel",
+                    "sea_state",
+                    &"(one of sea_state, csv)",
+                    "give exactly one of sea_state and csv",
+                ))
+            }
+            (Some(s), None) if s == "calm" => (MotionSource::fixed(heel, trim), "calm".to_string()),
+            (Some(s), None) => match model.params.sea_states.get(s) {
+                Some(sea) => (MotionSource::sea_state(sea, heel, trim), s.clone()),
+                None => {
+                    let names: Vec<&str> =
+                        model.params.sea_states.keys().map(String::as_str).collect();
+                    return Err(bad(
+                        "vessel",
+                        "sea_state",
+                        &format!("{s:?}"),
+                        &format!("unknown; use calm, {}", names.join(", ")),
+                    ));
+                }
+            },
+            (None, Some(csv)) => {
+                let path = dir.as_deref().unwrap_or(Path::new(".")).join(csv);
+                (MotionSource::from_csv(&path)?, csv.clone())
+            }
+        };
+        let motion = match (f.vessel.heel_end_deg, motion) {
+            (Some(end), MotionSource::Sinusoids { offset, waves }) => MotionSource::HeelRamp {
+                offset,
+                waves,
+                heel_rate_rad_s: (end.to_radians() - heel) / f.duration_s,
+            },
+            (Some(end), _) => {
+                return Err(bad(
+                    "vessel",
+                    "heel_end_deg",
+                    &end,
+                    "a heel ramp needs a sea state, not a CSV",
+                ))
+            }
+            (None, m) => m,
+        };
+        let i = f.initial;
+        let initial = JointPositions::new(
+            i.slew_deg.to_radians(),
+            i.luff_deg.to_radians(),
+            i.telescope_m,
+        );
+        for (k, (key, shown, per_si)) in [
+            ("slew_deg", i.slew_deg, 180.0 / std::f64::consts::PI),
+            ("luff_deg", i.luff_deg, 180.0 / std::f64::consts::PI),
+            ("telescope_m", i.telescope_m, 1.0),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let j = model.mechanism.actuated_joint(k);
+            let v = initial.as_vector()[k];
+            if !v.is_finite() || v < j.lower - 1e-12 || v > j.upper + 1e-12 {
+                return Err(bad(
+                    "initial",
+                    key,
+                    shown,
+                    &format!(
+                        "must be within the {} joint's limits [{:.6}, {:.6}]",
+                        j.name,
+                        j.lower * per_si,
+                        j.upper * per_si
+                    ),
+                ));
+            }
+        }
+        let c = &f.commands;
+        for (key, points) in [
+            ("slew", &c.slew),
+            ("luff", &c.luff),
+            ("telescope", &c.telescope),
+        ] {
+            let mut last = f64::NEG_INFINITY;
+            for [t, u] in points {
+                if !(t.is_finite() && *t >= 0.0 && *t >= last) {
+                    return Err(bad(
+                        "commands",
+                        key,
+                        &format!("[{t}, {u}]"),
+                        "times must be finite, non-negative and in order",
+                    ));
+                }
+                if !(u.is_finite() && (-1.0..=1.0).contains(u)) {
+                    return Err(bad(
+                        "commands",
+                        key,
+                        &format!("[{t}, {u}]"),
+                        "efforts must be within [-1, 1]",
+                    ));
+                }
+                last = *t;
+            }
+        }
+        let mut stepping = Stepping::from_model(model);
+        let s = f.steps;
+        if let Some(dt) = s.mechanics_step_s {
+            if !(dt.is_finite() && (1e-5..=0.02).contains(&dt)) {
+                return Err(bad(
+                    "steps",
+                    "mechanics_step_s",
+                    &dt,
+                    "must be within [1e-5, 0.02] s",
+                ));
+            }
+            stepping.mechanics_step_s = dt;
+        }
+        if let Some(n) = s.hydraulic_substeps {
+            if !(1..=1000).contains(&n) {
+                return Err(bad(
+                    "steps",
+                    "hydraulic_substeps",
+                    &n,
+                    "must be within [1, 1000]",
+                ));
+            }
+            stepping.hydraulic_substeps = n;
+        }
+        if let Some(n) = s.solver_iterations {
+            if !(1..=50).contains(&n) {
+                return Err(bad(
+                    "steps",
+                    "solver_iterations",
+                    &n,
+                    "must be within [1, 50]",
+                ));
+            }
+            stepping.solver_iterations = n;
+        }
+        let hz = f.record.transforms_hz;
+        if !(hz.is_finite() && (1.0..=1000.0).contains(&hz)) {
+            return Err(bad(
+                "record",
+                "transforms_hz",
+                &hz,
+                "must be within [1, 1000] Hz",
+            ));
+        }
+        let Control::Valves = f.control;
+        Ok(Scenario {
+            name: name.to_string(),
+            description: f.description,
+            duration_s: f.duration_s,
+            backend: f.dynamics,
+            motion,
+            initial,
+            commands: [c.slew.clone(), c.luff.clone(), c.telescope.clone()],
+            stepping,
+            transforms_hz: hz,
+            vessel_label: label,
+        })
+    }
+
+    /// Replaces the vessel motion by a sea state of the model (or "calm") and/or sets the
+    /// static heel (degrees), from the command line.
+    pub fn override_vessel(
+        &mut self,
+        model: &Model,
+        sea: Option<&str>,
+        heel_deg: Option<f64>,
+    ) -> Result<()> {
+        if let Some(h) = heel_deg {
+            if !(h.is_finite() && h.abs() <= 45.0) {
+                return Err(Error::argument(
+                    "--heel-deg",
+                    h,
+                    "must be a finite angle within [-45, 45]",
+                ));
+            }
+        }
+        let current = match &self.motion {
+            MotionSource::Sinusoids { offset, .. } | MotionSource::HeelRamp { offset, .. } => {
+                Some(*offset)
+            }
+            MotionSource::TimeSeries(_) => None,
+        };
+        let mut offset = match (current, sea) {
+            (Some(o), _) => o,
+            (None, Some(_)) => [0.0; 6],
+            (None, None) if heel_deg.is_some() => {
+                return Err(Error::argument(
+                    "--heel-deg",
+                    heel_deg.unwrap_or_default(),
+                    "cannot be combined with a CSV vessel motion",
+                ))
+            }
+            (None, None) => return Ok(()),
+        };
+        if let Some(h) = heel_deg {
+            offset[crate::vessel_motion::ROLL] = h.to_radians();
+        }
+        let waves = match sea {
+            Some("calm") => vec![],
+            Some(name) => match model.params.sea_states.get(name) {
+                Some(sea) => match MotionSource::sea_state(sea, 0.0, 0.0) {
+                    MotionSource::Sinusoids { waves, .. } => waves,
+                    _ => unreachable!(),
+                },
+                None => {
+                    return Err(Error::argument(
+                        "--sea",
+                        name,
+                        "unknown sea state; use calm, normal, severe or local",
+                    ))
+                }
+            },
+            None => match &self.motion {
+                MotionSource::Sinusoids { waves, .. } | MotionSource::HeelRamp { waves, .. } => {
+                    waves.clone()
+                }
+                MotionSource::TimeSeries(_) => vec![],
+            },
+        };
+        if let Some(name) = sea {
+            self.vessel_label = name.to_string();
+        }
+        self.motion = match &self.motion {
+            MotionSource::HeelRamp {
+                heel_rate_rad_s, ..
+            } if heel_deg.is_none() => MotionSource::HeelRamp {
+                offset,
+                waves,
+                heel_rate_rad_s: *heel_rate_rad_s,
+            },
+            _ => MotionSource::Sinusoids { offset, waves },
+        };
+        Ok(())
+    }
+
+    /// Valve efforts (slew, luff, telescope) at time `t`.
+    pub fn commands_at(&self, t: f64) -> [f64; 3] {
+        std::array::from_fn(|k| interpolate(&self.commands[k], t))
+    }
+}

@@ -1,0 +1,56 @@
+//! The examples build (cargo test builds them) and run, quickly.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn example(name: &str) -> PathBuf {
+    // target/<profile>/deps/examples-<hash> → target/<profile>/examples/<name>
+    let exe = std::env::current_exe().unwrap();
+    exe.parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("examples")
+        .join(name)
+}
+
+fn run_quick(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("gangway-example-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = Command::new(example(name))
+        .arg("--quick")
+        .current_dir(&dir)
+        .output()
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    assert!(
+        out.status.success(),
+        "{name}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn hydraulic_luff_step_runs_and_lifts_the_boom() {
+    let out = run_quick("hydraulic_luff_step");
+    let last: Vec<f64> = out
+        .lines()
+        .last()
+        .unwrap()
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert!(last[4] > 0.7705, "the stroke grew: {out}");
+}
+
+#[test]
+fn heel_sweep_prints_a_slew_pressure_growing_with_heel() {
+    let out = run_quick("heel_sweep");
+    let rows: Vec<Vec<String>> = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split_whitespace().map(String::from).collect())
+        .collect();
+    let dp: Vec<f64> = rows.iter().map(|r| r[2].parse().unwrap()).collect();
+    assert!(dp[0].abs() < 0.1 && dp[dp.len() - 1] > 30.0, "{out}");
+}

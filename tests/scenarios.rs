@@ -1,0 +1,125 @@
+//! Scenario files: every shipped one loads; mistakes are one-line errors with file, line
+//! and field.
+
+mod common;
+
+use gangway::scenario::{interpolate, Scenario, EMBEDDED};
+
+const LUFF: &str = include_str!("../model/scenarios/luff-step.toml");
+
+fn error(text: &str) -> String {
+    let e = Scenario::parse(&common::model(), "bad", "bad.toml", text, None)
+        .unwrap_err()
+        .to_string();
+    assert!(!e.contains('\n'), "{e}");
+    e
+}
+
+fn line(text: &str, starts: &str) -> usize {
+    text.lines().position(|l| l.starts_with(starts)).unwrap() + 1
+}
+
+#[test]
+fn every_shipped_scenario_loads() {
+    let model = common::model();
+    for (name, _) in EMBEDDED {
+        let s = Scenario::load(&model, name).unwrap();
+        assert!(s.duration_s > 0.0, "{name}");
+    }
+    // And from the folder on disk, as a user would pass it.
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/model/scenarios/luff-step.toml"
+    );
+    assert_eq!(
+        Scenario::load(&model, path).unwrap().commands_at(2.0),
+        [0.0, 0.5, 0.0]
+    );
+}
+
+#[test]
+fn commands_are_piecewise_linear_and_held_at_the_ends() {
+    let p = [[1.0, 0.0], [2.0, 0.5], [4.0, 0.5], [5.0, -1.0]];
+    assert_eq!(interpolate(&p, 0.0), 0.0);
+    assert_eq!(interpolate(&p, 1.5), 0.25);
+    assert_eq!(interpolate(&p, 3.0), 0.5);
+    assert_eq!(interpolate(&p, 4.5), -0.25);
+    assert_eq!(interpolate(&p, 9.0), -1.0);
+    assert_eq!(interpolate(&[], 3.0), 0.0);
+}
+
+#[test]
+fn a_typo_names_the_file_line_and_field() {
+    let text = LUFF.replace("duration_s = 10.0", "duraton_s = 10.0");
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line(&text, "duraton_s"))),
+        "{e}"
+    );
+    assert!(e.contains("duraton_s"), "{e}");
+}
+
+#[test]
+fn a_wrong_type_names_the_file_and_line() {
+    let text = LUFF.replace("duration_s = 10.0", "duration_s = \"ten\"");
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line(&text, "duration_s"))),
+        "{e}"
+    );
+}
+
+#[test]
+fn an_effort_out_of_range_names_the_field_and_value() {
+    let text = LUFF.replace("[1.05, 0.5]", "[1.05, 1.5]");
+    let e = error(&text);
+    assert_eq!(
+        e,
+        format!(
+            "bad.toml:{}: commands.luff = [1.05, 1.5]: efforts must be within [-1, 1]",
+            line(&text, "luff =")
+        )
+    );
+}
+
+#[test]
+fn an_unknown_sea_state_lists_the_known_ones() {
+    let text = LUFF.replace("sea_state = \"calm\"", "sea_state = \"stormy\"");
+    let e = error(&text);
+    assert!(
+        e.contains(&format!(
+            "bad.toml:{}: vessel.sea_state = \"stormy\"",
+            line(&text, "sea_state")
+        )),
+        "{e}"
+    );
+    assert!(e.contains("severe") && e.contains("normal"), "{e}");
+}
+
+#[test]
+fn an_initial_pose_outside_the_limits_is_refused() {
+    let text = format!("{LUFF}\n[initial]\nluff_deg = 20.0\n");
+    let e = error(&text);
+    assert!(
+        e.contains(&format!(
+            "bad.toml:{}: initial.luff_deg = 20",
+            line(&text, "luff_deg")
+        )),
+        "{e}"
+    );
+}
+
+#[test]
+fn out_of_order_times_and_bad_steps_and_backends_are_refused() {
+    let e = error(&LUFF.replace("[1.05, 0.5], [4.0, 0.5]", "[4.0, 0.5], [1.05, 0.5]"));
+    assert!(
+        e.contains("times must be finite, non-negative and in order"),
+        "{e}"
+    );
+    let e = error(&format!("{LUFF}\n[steps]\nmechanics_step_s = 0.5\n"));
+    assert!(e.contains("steps.mechanics_step_s = 0.5"), "{e}");
+    let e = error(&LUFF.replace("dynamics = \"multibody\"", "dynamics = \"rigid\""));
+    assert!(e.contains("rigid"), "{e}");
+    let e = error(&LUFF.replace("duration_s = 10.0", "duration_s = -1.0"));
+    assert!(e.contains("duration_s = -1"), "{e}");
+}
