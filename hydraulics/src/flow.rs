@@ -41,3 +41,27 @@ pub(crate) fn spring_opening(x: f64, x0: f64, band: f64) -> (f64, f64) {
         (1.0, 0.0)
     }
 }
+
+/// The flow of an orifice opened by its own pressure drop against a spring: α = (Δp − p*)/k
+/// (check valve, eq. 2.58; relief valve, eq. 2.61), with ∂Q/∂Δp including the opening's slope.
+#[inline]
+pub(crate) fn pressure_opened_flow(
+    orifice: &crate::orifice::Orifice,
+    dp: f64,
+    cracking: f64,
+    band: f64,
+) -> PortFlow {
+    let (alpha, d_alpha) = spring_opening(dp, cracking, band);
+    if alpha == 0.0 {
+        return PortFlow::default();
+    }
+    let f = orifice.flow(alpha, dp);
+    let d = f.conductance + f.per_opening * d_alpha;
+    PortFlow {
+        flow_m3_s: f.flow_m3_s,
+        d_from: d,
+        d_to: -d,
+        d_pilot: 0.0,
+        opening: alpha,
+    }
+}

@@ -1,7 +1,7 @@
 //! Pressure relief valve (eq. 2.61): opens as α = (p₁ − p*)/k_s.
 
 use crate::error::{Check, ParamError};
-use crate::flow::{spring_opening, PortFlow};
+use crate::flow::{pressure_opened_flow, PortFlow};
 use crate::orifice::Orifice;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,19 +35,11 @@ impl ReliefValve {
     /// between two lines does.
     #[inline]
     pub fn flow(&self, p_in: f64, p_out: f64) -> PortFlow {
-        let dp = p_in - p_out;
-        let (alpha, d_alpha) = spring_opening(dp, self.cracking_pressure_pa, self.spring_band_pa);
-        if alpha == 0.0 {
-            return PortFlow::default();
-        }
-        let f = self.orifice.flow(alpha, dp);
-        let d = f.conductance + f.per_opening * d_alpha;
-        PortFlow {
-            flow_m3_s: f.flow_m3_s,
-            d_from: d,
-            d_to: -d,
-            d_pilot: 0.0,
-            opening: alpha,
-        }
+        pressure_opened_flow(
+            &self.orifice,
+            p_in - p_out,
+            self.cracking_pressure_pa,
+            self.spring_band_pa,
+        )
     }
 }
