@@ -6,6 +6,7 @@ use serde::Serialize;
 use crate::error::Result;
 use crate::model::Model;
 use crate::plant::Backend;
+use crate::recording::Recorder;
 use crate::scenario::Scenario;
 use crate::simulation::Simulation;
 
@@ -57,8 +58,16 @@ fn sample(s: &Simulation) -> [f64; 9] {
     ]
 }
 
-/// Runs `scenario` on both backends (whatever backend it names) with identical inputs.
-pub fn cross_check(model: &Model, scenario: &Scenario) -> Result<CrossCheck> {
+/// Entity roots of the two backends in a cross-check recording.
+pub const ROOTS: [&str; 2] = ["multibody/", "equivalent/"];
+
+/// Runs `scenario` on both backends (whatever backend it names) with identical inputs;
+/// with `recorders` (multibody, equivalent), records both into one recording.
+pub fn cross_check(
+    model: &Model,
+    scenario: &Scenario,
+    mut recorders: Option<[&mut Recorder; 2]>,
+) -> Result<CrossCheck> {
     let stepping = scenario.stepping;
     let q = scenario.initial;
     let mut mb = Simulation::new(
@@ -75,12 +84,22 @@ pub fn cross_check(model: &Model, scenario: &Scenario) -> Result<CrossCheck> {
         scenario.motion.clone(),
         stepping,
     )?;
+    if let Some(rs) = recorders.as_mut() {
+        for (r, s) in rs.iter_mut().zip([&mb, &eq]) {
+            r.record(s)?;
+        }
+    }
     let mut stats = [(0.0f64, 0.0f64, 0.0f64); 9]; // max, sum of squares, time of max
     let mut n = 0usize;
     while mb.time_s < scenario.duration_s - 1e-9 {
         let u = scenario.commands_at(mb.time_s);
         mb.step(u)?;
         eq.step(u)?;
+        if let Some(rs) = recorders.as_mut() {
+            for (r, s) in rs.iter_mut().zip([&mb, &eq]) {
+                r.record(s)?;
+            }
+        }
         let (a, b) = (sample(&mb), sample(&eq));
         for k in 0..9 {
             let d = b[k] - a[k];
@@ -91,6 +110,11 @@ pub fn cross_check(model: &Model, scenario: &Scenario) -> Result<CrossCheck> {
             stats[k].1 += d * d;
         }
         n += 1;
+    }
+    if let Some(rs) = recorders.as_mut() {
+        for r in rs.iter_mut() {
+            r.finish()?;
+        }
     }
     Ok(CrossCheck {
         scenario: scenario.name.clone(),

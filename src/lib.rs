@@ -24,6 +24,8 @@ pub mod mechanism;
 pub mod model;
 pub mod params;
 pub mod plant;
+pub mod recording;
+pub mod run;
 pub mod scenario;
 pub mod simulation;
 pub mod sizing;

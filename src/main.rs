@@ -8,6 +8,7 @@ use clap::{Args, Parser, Subcommand};
 use gangway::crosscheck::{cross_check, CrossCheck};
 use gangway::inertia_report::{inertia_report, InertiaReport};
 use gangway::plant::Backend;
+use gangway::recording::{self, Live, Recorder};
 use gangway::scenario::Scenario;
 use gangway::sizing::{size, Sizing};
 use gangway::static_report::{settle, StaticReport};
@@ -37,6 +38,14 @@ enum Command {
     },
     /// Joint-space mass matrix and gravity load at a pose, beside the spec's hand model.
     Inertia(InertiaArgs),
+    /// Run a scenario and record it to a rerun .rrd file (the main job).
+    Run(RunArgs),
+    /// Real-time factor of each backend on 60 s of severe waves, with and without recording.
+    Bench {
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
     /// Settle at a pose with the valves centred; print the steady pressures and joint loads.
     Static(StaticArgs),
     /// Run a scenario on both backends with identical inputs; report where they differ.
@@ -48,7 +57,49 @@ enum Command {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
+        /// Record both backends into this .rrd, under `multibody/` and `equivalent/`, with
+        /// plots that overlay them.
+        #[arg(long, value_name = "FILE")]
+        out: Option<PathBuf>,
     },
+}
+
+#[derive(Args)]
+struct RunArgs {
+    /// A shipped scenario (luff-step, slew-step, telescope-step, severe-waves, normal-waves,
+    /// heel-sweep, local-waves) or a scenario file.
+    #[arg(long)]
+    scenario: String,
+    /// Recording to write (default: <scenario>.rrd in the current folder).
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+    /// Do not record.
+    #[arg(long, conflicts_with = "out")]
+    no_record: bool,
+    /// Write the summary as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    summary: Option<PathBuf>,
+    /// Override the scenario's backend.
+    #[arg(long, value_enum)]
+    dynamics: Option<Backend>,
+    /// Override the static heel, in degrees.
+    #[arg(long, allow_hyphen_values = true)]
+    heel_deg: Option<f64>,
+    /// Override the vessel motion: calm, normal, severe or local.
+    #[arg(long)]
+    sea: Option<String>,
+    /// Override the duration, in s.
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Also stream to a rerun viewer started for this run.
+    #[arg(long)]
+    spawn: bool,
+    /// Also stream to a running rerun viewer at this URL (rerun+http://127.0.0.1:9876/proxy).
+    #[arg(long, value_name = "URL", conflicts_with = "spawn")]
+    connect: Option<String>,
+    /// Pace simulated time to wall time and count missed deadlines.
+    #[arg(long)]
+    realtime: bool,
 }
 
 #[derive(Args)]
@@ -160,6 +211,8 @@ fn run(cli: Cli) -> Result<()> {
                 print_inertia(&r);
             }
         }
+        Command::Run(a) => run_scenario(&model, a)?,
+        Command::Bench { json } => bench(&model, json)?,
         Command::Static(a) => {
             let (q, heel, trim) = a.pose.checked(&model)?;
             let r = settle(&model, a.dynamics, &q, heel, trim)?;
@@ -169,14 +222,221 @@ fn run(cli: Cli) -> Result<()> {
                 print_static(&r);
             }
         }
-        Command::Crosscheck { scenario, json } => {
-            let r = cross_check(&model, &Scenario::load(&model, &scenario)?)?;
+        Command::Crosscheck {
+            scenario,
+            json,
+            out,
+        } => {
+            let scenario = Scenario::load(&model, &scenario)?;
+            let r = match &out {
+                None => cross_check(&model, &scenario, None)?,
+                Some(path) => {
+                    let roots = gangway::crosscheck::ROOTS;
+                    let rec = recording::to_file("gangway-crosscheck", path, &roots)?;
+                    let mut recorders = roots
+                        .iter()
+                        .map(|root| {
+                            Recorder::new(
+                                rec.clone(),
+                                &model,
+                                root,
+                                scenario.transforms_hz,
+                                recording::FILE_SEND_PERIOD_S,
+                            )
+                        })
+                        .collect::<Result<Vec<_>>>()?;
+                    let [mb, eq] = &mut recorders[..] else {
+                        unreachable!("two roots")
+                    };
+                    cross_check(&model, &scenario, Some([mb, eq]))?
+                }
+            };
             if json {
                 println!("{}", to_json(&r));
             } else {
                 print_crosscheck(&r);
             }
         }
+    }
+    Ok(())
+}
+
+fn run_scenario(model: &Model, a: RunArgs) -> Result<()> {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::Arc;
+    let mut scenario = Scenario::load(model, &a.scenario)?;
+    if let Some(b) = a.dynamics {
+        scenario.backend = b;
+    }
+    if a.sea.is_some() || a.heel_deg.is_some() {
+        scenario.override_vessel(model, a.sea.as_deref(), a.heel_deg)?;
+    }
+    if let Some(d) = a.duration {
+        if !(d.is_finite() && d > 0.0 && d <= 86_400.0) {
+            return Err(Error::argument(
+                "--duration",
+                d,
+                "must be within (0, 86400] s",
+            ));
+        }
+        scenario.duration_s = d;
+    }
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = stop.clone();
+        // A second Ctrl-C (or a failure to install the handler) falls back to the default.
+        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed));
+    }
+    // A file by default; with a live viewer, a file only when --out names one.
+    let live = if a.spawn {
+        Some(Live::Spawn)
+    } else {
+        a.connect.clone().map(Live::Connect)
+    };
+    let out = match (&a.out, &live) {
+        _ if a.no_record => None,
+        (Some(out), _) => Some(out.clone()),
+        (None, None) => Some(PathBuf::from(format!("{}.rrd", scenario.name))),
+        (None, Some(_)) => None,
+    };
+    let mut recorder = if out.is_some() || live.is_some() {
+        let rec = recording::open("gangway", out.as_deref(), live.as_ref(), &[""])?;
+        let period = if live.is_some() {
+            recording::LIVE_SEND_PERIOD_S
+        } else {
+            recording::FILE_SEND_PERIOD_S
+        };
+        Some(Recorder::new(
+            rec,
+            model,
+            "",
+            scenario.transforms_hz,
+            period,
+        )?)
+    } else {
+        None
+    };
+    let opts = gangway::run::RunOptions {
+        recorder: recorder.as_mut(),
+        realtime: a.realtime,
+        progress: true,
+        stop: &stop,
+    };
+    let summary = gangway::run::run(model, &scenario, opts)?;
+    if let Some(path) = &a.summary {
+        std::fs::write(path, to_json(&summary)).map_err(|source| Error::Io {
+            file: path.display().to_string(),
+            source,
+        })?;
+    }
+    let l = &summary.luffing;
+    eprintln!(
+        "{}: {:.1} s simulated in {:.2} s ({:.0}x real time, {}), luff A peak {:.1} bar mean {:.1} bar, peak contact {:.0} N{}{}",
+        summary.scenario,
+        summary.sim_time_s,
+        summary.wall_time_s,
+        summary.real_time_factor,
+        summary.backend,
+        l.port_a.peak_bar,
+        l.port_a.mean_bar,
+        summary.peak_contact_force_n,
+        if summary.interrupted { ", interrupted" } else { "" },
+        out.map(|out| format!(", recorded to {}", out.display())).unwrap_or_default(),
+    );
+    Ok(())
+}
+
+/// `gangway bench`: the severe-waves scenario (60 s, parked, all hydraulics on) per backend,
+/// unrecorded and recorded to a temporary file.
+fn bench(model: &Model, json: bool) -> Result<()> {
+    use std::sync::atomic::AtomicBool;
+    let stop = AtomicBool::new(false);
+    let mut results = serde_json::Map::new();
+    let mut scenario = Scenario::load(model, "severe-waves")?;
+    scenario.duration_s = 60.0;
+    for backend in [Backend::Multibody, Backend::Equivalent] {
+        scenario.backend = backend;
+        let mut walls = [0.0; 2];
+        for recording in [false, true] {
+            // Best of three: the least disturbed run.
+            let mut best: Option<gangway::run::Summary> = None;
+            for _ in 0..3 {
+                let out = std::env::temp_dir().join(format!(
+                    "gangway-bench-{}-{}.rrd",
+                    backend.name(),
+                    std::process::id()
+                ));
+                let mut recorder = if recording {
+                    let rec = recording::to_file("gangway-bench", &out, &[""])?;
+                    Some(Recorder::new(
+                        rec,
+                        model,
+                        "",
+                        scenario.transforms_hz,
+                        recording::FILE_SEND_PERIOD_S,
+                    )?)
+                } else {
+                    None
+                };
+                let opts = gangway::run::RunOptions {
+                    recorder: recorder.as_mut(),
+                    realtime: false,
+                    progress: false,
+                    stop: &stop,
+                };
+                let summary = gangway::run::run(model, &scenario, opts)?;
+                drop(recorder);
+                let _ = std::fs::remove_file(&out);
+                if best
+                    .as_ref()
+                    .is_none_or(|b| summary.wall_time_s < b.wall_time_s)
+                {
+                    best = Some(summary);
+                }
+            }
+            let summary = best.expect("three runs");
+            let key = format!(
+                "{}_rtf{}",
+                backend.name(),
+                if recording { "_recording" } else { "" }
+            );
+            if !json {
+                println!(
+                    "{key:28} {:8.0}x real time ({:.3} s for 60 s)",
+                    summary.real_time_factor, summary.wall_time_s
+                );
+            }
+            results.insert(key, summary.real_time_factor.into());
+            walls[usize::from(recording)] = summary.wall_time_s;
+        }
+        // Recording's share of the recorded run's wall time.
+        let overhead = 100.0 * (1.0 - walls[0] / walls[1]);
+        if !json {
+            println!(
+                "{:28} {overhead:8.1} % of the recorded run",
+                format!("{}_recording_overhead", backend.name())
+            );
+        }
+        results.insert(
+            format!("{}_recording_overhead_percent", backend.name()),
+            overhead.into(),
+        );
+    }
+    results.insert("duration_s".into(), 60.0.into());
+    results.insert(
+        "mechanics_step_s".into(),
+        scenario.stepping.mechanics_step_s.into(),
+    );
+    results.insert(
+        "hydraulic_substeps".into(),
+        scenario.stepping.hydraulic_substeps.into(),
+    );
+    results.insert(
+        "hydraulic_step_s".into(),
+        scenario.stepping.hydraulic_step_s().into(),
+    );
+    if json {
+        println!("{}", to_json(&results));
     }
     Ok(())
 }

@@ -54,3 +54,9 @@ fn heel_sweep_prints_a_slew_pressure_growing_with_heel() {
     let dp: Vec<f64> = rows.iter().map(|r| r[2].parse().unwrap()).collect();
     assert!(dp[0].abs() < 0.1 && dp[dp.len() - 1] > 30.0, "{out}");
 }
+
+#[test]
+fn vessel_motion_records_its_run() {
+    let out = run_quick("vessel_motion");
+    assert!(out.contains("recorded to vessel_motion.rrd"), "{out}");
+}

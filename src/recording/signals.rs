@@ -1,0 +1,208 @@
+//! The plotted signals: a fixed table of plot groups, one entity each, whose series share a
+//! unit and a plot. Values are buffered per step and sent as columns (`send_columns`), one
+//! multi-instance `Scalars` row per step and group, which costs a fraction of one entity
+//! per signal.
+
+use std::sync::Arc;
+
+use rerun::external::arrow::array::{ArrayRef, Float64Array};
+use rerun::{RecordingStream, TimeColumn};
+
+use crate::error::Result;
+use crate::simulation::Simulation;
+
+use super::{rerun_error, TIMELINE};
+
+/// One plot group: an entity whose series are instances of one `Scalars` row.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Group {
+    /// Entity path below the root, e.g. `pressures/luffing`.
+    pub path: String,
+    /// Series names with their unit, e.g. `actuator_a_bar`, in instance order.
+    pub series: Vec<String>,
+}
+
+/// Calls `f(group, series, value)` for every plotted signal of the step, in a fixed order and
+/// in plot units. `group` and `series` are formatted only if `f` calls them.
+pub fn for_each(s: &Simulation, mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn() -> String, f64)) {
+    for (circuit, c) in [
+        ("slew", &s.circuits.slew),
+        ("luffing", &s.circuits.luffing),
+        ("telescope", &s.circuits.telescope),
+    ] {
+        // The circuit reports pressures, then the valve, then flows: three groups.
+        c.for_each_signal(|name, v| {
+            if let Some(base) = name.strip_suffix("_pressure_pa") {
+                f(
+                    &|| format!("pressures/{circuit}"),
+                    &|| format!("{base}_bar"),
+                    v / 1e5,
+                );
+            } else if let Some(base) = name.strip_suffix("_m3_s") {
+                f(
+                    &|| format!("flows/{circuit}"),
+                    &|| format!("{base}_l_min"),
+                    v * 60_000.0,
+                );
+            } else {
+                f(&|| format!("valves/{circuit}"), &|| name.to_string(), v);
+            }
+        });
+    }
+    let j = s.plant.joints();
+    let q = &j.positions;
+    let e = &s.efforts;
+    let d = &s.vessel.dofs;
+    let fixed: [(&str, &str, f64); 16] = [
+        (
+            "joints/angles",
+            "slew_angle_deg",
+            q.slew_angle_rad.to_degrees(),
+        ),
+        (
+            "joints/angles",
+            "luff_angle_deg",
+            q.luff_angle_rad.to_degrees(),
+        ),
+        (
+            "joints/rates",
+            "slew_rate_deg_s",
+            j.velocities[0].to_degrees(),
+        ),
+        (
+            "joints/rates",
+            "luff_rate_deg_s",
+            j.velocities[1].to_degrees(),
+        ),
+        ("joints/telescope", "extension_m", q.telescope_extension_m),
+        ("joints/telescope", "speed_m_s", j.velocities[2]),
+        (
+            "forces/slew",
+            "slew_torque_knm",
+            e.slew.pressure_effort / 1e3,
+        ),
+        (
+            "forces/luff",
+            "cylinder_force_kn",
+            e.luff.pressure_effort / 1e3,
+        ),
+        (
+            "forces/telescope",
+            "telescope_force_kn",
+            e.telescope.pressure_effort / 1e3,
+        ),
+        (
+            "forces/contact",
+            "contact_force_kn",
+            s.contact_state.force_n.norm() / 1e3,
+        ),
+        ("vessel/translation", "surge_m", d[0]),
+        ("vessel/translation", "sway_m", d[1]),
+        ("vessel/translation", "heave_m", d[2]),
+        ("vessel/rotation", "roll_deg", d[3].to_degrees()),
+        ("vessel/rotation", "pitch_deg", d[4].to_degrees()),
+        ("vessel/rotation", "yaw_deg", d[5].to_degrees()),
+    ];
+    for (group, series, v) in fixed {
+        f(&|| group.to_string(), &|| series.to_string(), v);
+    }
+}
+
+/// The groups of `s`, in order: consecutive signals with the same group path form one.
+pub fn groups(s: &Simulation) -> Vec<Group> {
+    let mut groups: Vec<Group> = Vec::new();
+    for_each(s, |group, series, _| {
+        let path = group();
+        match groups.last_mut() {
+            Some(g) if g.path == path => g.series.push(series()),
+            _ => groups.push(Group {
+                path,
+                series: vec![series()],
+            }),
+        }
+    });
+    groups
+}
+
+/// Buffered plot values since the last send: one row of every signal per step.
+pub struct PlotColumns {
+    root: String,
+    groups: Vec<Group>,
+    width: usize,
+    times_s: Vec<f64>,
+    /// Row-major: `width` values per step.
+    values: Vec<f64>,
+}
+
+impl PlotColumns {
+    /// Columns for the signals of `s`, under `root`; names each series in the legend
+    /// (`<root> <series>` under a root, so overlaid runs are told apart).
+    pub fn new(rec: &RecordingStream, root: &str, s: &Simulation) -> Result<PlotColumns> {
+        let groups = groups(s);
+        let label = root.trim_end_matches('/');
+        for g in &groups {
+            let names = g.series.iter().map(|n| {
+                if label.is_empty() {
+                    n.clone()
+                } else {
+                    format!("{label} {n}")
+                }
+            });
+            rec.log_static(
+                format!("{root}{}", g.path),
+                &rerun::SeriesLines::new().with_names(names),
+            )
+            .map_err(rerun_error)?;
+        }
+        Ok(PlotColumns {
+            root: root.to_string(),
+            width: groups.iter().map(|g| g.series.len()).sum(),
+            groups,
+            times_s: vec![],
+            values: vec![],
+        })
+    }
+
+    /// The plot groups, in order.
+    pub fn groups(&self) -> &[Group] {
+        &self.groups
+    }
+
+    /// Appends the step's row.
+    pub fn push(&mut self, s: &Simulation) {
+        let before = self.values.len();
+        for_each(s, |_, _, v| self.values.push(v));
+        debug_assert_eq!(self.values.len() - before, self.width);
+        self.times_s.push(s.time_s);
+    }
+
+    /// Sends the buffered rows, one column chunk per group.
+    pub fn send(&mut self, rec: &RecordingStream) -> Result<()> {
+        let steps = self.times_s.len();
+        if steps == 0 {
+            return Ok(());
+        }
+        let mut first = 0;
+        for g in &self.groups {
+            let n = g.series.len();
+            let mut values = Vec::with_capacity(n * steps);
+            for row in self.values.chunks_exact(self.width) {
+                values.extend_from_slice(&row[first..first + n]);
+            }
+            // The Float64 array straight from the buffer: the same arrow data `Scalars::new`
+            // builds, without its per-value conversion.
+            let array: ArrayRef = Arc::new(Float64Array::from(values));
+            let scalars =
+                rerun::SerializedComponentBatch::new(array, rerun::Scalars::descriptor_scalars())
+                    .partitioned(std::iter::repeat_n(n, steps))
+                    .map_err(rerun_error)?;
+            let time = TimeColumn::new_duration_secs(TIMELINE, self.times_s.iter().copied());
+            rec.send_columns(format!("{}{}", self.root, g.path), [time], [scalars])
+                .map_err(rerun_error)?;
+            first += n;
+        }
+        self.times_s.clear();
+        self.values.clear();
+        Ok(())
+    }
+}

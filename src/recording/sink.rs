@@ -1,0 +1,92 @@
+//! Where a recording goes: a `.rrd` file, a live viewer, or both.
+
+use std::path::Path;
+
+use rerun::RecordingStream;
+
+use crate::error::{Error, Result};
+
+use super::blueprint::blueprint;
+
+/// Where a live copy of the stream goes.
+#[derive(Debug, Clone)]
+pub enum Live {
+    /// Start a rerun viewer (the `rerun` on PATH) and stream to it.
+    Spawn,
+    /// Stream to a viewer already running at this URL (`rerun+http://host:port/proxy`).
+    Connect(String),
+}
+
+/// The URL of a reachable viewer for `live`: a spawned one, or the given one after checking
+/// that something listens there (a missing peer is an error, not a silent retry loop).
+fn live_url(live: &Live) -> Result<String> {
+    match live {
+        Live::Spawn => {
+            let info = rerun::spawn(&rerun::SpawnOptions::default()).map_err(|e| {
+                Error::argument("--spawn", "rerun", format!("cannot start a viewer: {e}"))
+            })?;
+            Ok(format!("rerun+http://127.0.0.1:{}/proxy", info.port))
+        }
+        Live::Connect(url) => {
+            let uri = url
+                .parse::<rerun::external::re_uri::ProxyUri>()
+                .map_err(|e| {
+                    Error::argument("--connect", url, format!("not a rerun proxy URL: {e}"))
+                })?;
+            let host = uri.origin.format_host();
+            let addr = std::net::ToSocketAddrs::to_socket_addrs(&(
+                host.trim_start_matches('[').trim_end_matches(']'),
+                uri.origin.port,
+            ))
+            .ok()
+            .and_then(|mut a| a.next())
+            .ok_or_else(|| Error::argument("--connect", url, "cannot resolve the host"))?;
+            std::net::TcpStream::connect_timeout(&addr, std::time::Duration::from_secs(2))
+                .map_err(|e| Error::argument("--connect", url, format!("no viewer there: {e}")))?;
+            Ok(uri.to_string())
+        }
+    }
+}
+
+/// A recording stream with the blueprint for `roots`, to the file `out`, to a live viewer,
+/// or to both (each gets everything). At least one of them must be given.
+pub fn open(
+    app: &'static str,
+    out: Option<&Path>,
+    live: Option<&Live>,
+    roots: &[&str],
+) -> Result<RecordingStream> {
+    let file_error = |path: &Path, e: &dyn std::fmt::Display| Error::Io {
+        file: path.display().to_string(),
+        source: std::io::Error::other(e.to_string()),
+    };
+    let url = live.map(live_url).transpose()?;
+    let builder = rerun::RecordingStreamBuilder::new(app).with_blueprint(blueprint(roots));
+    let rec = match (out, url) {
+        (Some(path), None) => builder.save(path).map_err(|e| file_error(path, &e))?,
+        (None, Some(url)) => builder
+            .connect_grpc_opts(url.clone())
+            .map_err(|e| Error::argument("--connect", url, e.to_string()))?,
+        (Some(path), Some(url)) => {
+            let uri = url
+                .parse::<rerun::external::re_uri::ProxyUri>()
+                .map_err(|e| Error::argument("--connect", &url, e.to_string()))?;
+            let file = rerun::sink::FileSink::new(path).map_err(|e| file_error(path, &e))?;
+            builder
+                .set_sinks((file, rerun::sink::GrpcSink::new(uri)))
+                .map_err(|e| file_error(path, &e))?
+        }
+        (None, None) => {
+            return Err(Error::Domain(
+                "recording: neither a file nor a live viewer to record to".into(),
+            ))
+        }
+    };
+    rec.set_log_time_enabled(false);
+    Ok(rec)
+}
+
+/// A recording stream to the `.rrd` file `out`, with the blueprint for `roots`.
+pub fn to_file(app: &'static str, out: &Path, roots: &[&str]) -> Result<RecordingStream> {
+    open(app, Some(out), None, roots)
+}

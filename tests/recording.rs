@@ -1,0 +1,344 @@
+//! Recordings read back through rerun's own decoder (ChunkStore): entity paths, the
+//! `sim_time` timeline, logged values equal to the simulation's own at the same time, the
+//! luff cylinder as long as the geometry says, and what a killed or interrupted run leaves.
+
+mod common;
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::atomic::AtomicBool;
+use std::time::Duration;
+
+use gangway::luff_geometry::LuffGeometry;
+use gangway::recording::{self, Recorder};
+use gangway::run::{run, RunOptions};
+use gangway::scenario::Scenario;
+use gangway::simulation::Simulation;
+
+fn temp(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("gangway-test-{}-{name}", std::process::id()))
+}
+
+/// A recording as rerun decodes it.
+struct Readback {
+    store: rerun::ChunkStore,
+}
+
+impl Readback {
+    fn open(path: &Path) -> Readback {
+        let mut file = std::fs::File::open(path).unwrap();
+        let stores =
+            rerun::ChunkStore::from_rrd_reader(&rerun::ChunkStoreConfig::DEFAULT, &mut file)
+                .unwrap();
+        let store = stores
+            .into_values()
+            .find(|s| s.id().kind() == rerun::StoreKind::Recording)
+            .expect("a recording store");
+        Readback { store }
+    }
+
+    fn entities(&self) -> BTreeSet<String> {
+        self.store
+            .all_entities_sorted()
+            .iter()
+            .map(|e| e.to_string())
+            .collect()
+    }
+
+    /// Every (sim time in s, instances of the row) of the component named `component` (a
+    /// substring of its identifier) logged at `entity` on the timeline, sorted by time.
+    fn rows<C: rerun::Component + Clone>(
+        &self,
+        entity: &str,
+        component: &str,
+    ) -> Vec<(f64, Vec<C>)> {
+        let mut out = vec![];
+        for chunk in self.store.physical_chunks() {
+            if chunk.entity_path().to_string() != entity || chunk.is_static() {
+                continue;
+            }
+            let Some(times) = chunk.timelines().get(&recording::TIMELINE.into()) else {
+                continue;
+            };
+            let Some(id) = chunk
+                .component_descriptors()
+                .find(|d| d.component.as_str().contains(component))
+                .map(|d| d.component)
+            else {
+                continue;
+            };
+            // A duration timeline counts nanoseconds.
+            for (t, v) in times.times_raw().iter().zip(chunk.iter_component::<C>(id)) {
+                out.push((*t as f64 * 1e-9, v.to_vec()));
+            }
+        }
+        out.sort_by(|a, b| a.0.total_cmp(&b.0));
+        out
+    }
+
+    /// The series of instance `k` of the scalars at `entity`.
+    fn series(&self, entity: &str, k: usize) -> Vec<(f64, f64)> {
+        self.rows::<rerun::components::Scalar>(entity, "scalars")
+            .into_iter()
+            .map(|(t, v)| (t, v[k].0 .0))
+            .collect()
+    }
+}
+
+/// The instance index of `series` in the plot group `path`.
+fn instance(r: &Recorder, path: &str, series: &str) -> usize {
+    let g = r.groups().iter().find(|g| g.path == path).unwrap();
+    g.series.iter().position(|s| s == series).unwrap()
+}
+
+fn record(scenario: &Scenario, out: &Path) -> Recorder {
+    let model = common::model();
+    let rec = recording::to_file("gangway-test", out, &[""]).unwrap();
+    let mut r = Recorder::new(
+        rec,
+        &model,
+        "",
+        scenario.transforms_hz,
+        recording::FILE_SEND_PERIOD_S,
+    )
+    .unwrap();
+    let stop = AtomicBool::new(false);
+    let options = RunOptions {
+        recorder: Some(&mut r),
+        realtime: false,
+        progress: false,
+        stop: &stop,
+    };
+    run(&model, scenario, options).unwrap();
+    r
+}
+
+/// The value at the sample nearest `t`, and that sample's time.
+fn at(series: &[(f64, f64)], t: f64) -> (f64, f64) {
+    *series
+        .iter()
+        .min_by(|a, b| (a.0 - t).abs().total_cmp(&(b.0 - t).abs()))
+        .unwrap()
+}
+
+#[test]
+fn a_recording_has_the_entities_the_timeline_and_the_simulated_values() {
+    let model = common::model();
+    let mut scenario = Scenario::load(&model, "luff-step").unwrap();
+    scenario.duration_s = 3.0;
+    let out = temp("luff.rrd");
+    let recorder = record(&scenario, &out);
+
+    // The same simulation, unrecorded: its own piston-side pressure and luff angle at 2 s.
+    let mut sim = Simulation::new(
+        &model,
+        scenario.backend,
+        &scenario.initial,
+        scenario.motion.clone(),
+        scenario.stepping,
+    )
+    .unwrap();
+    while sim.time_s < 2.0 - 1e-9 {
+        sim.step(scenario.commands_at(sim.time_s)).unwrap();
+    }
+    let own_bar = sim.circuits.luffing.actuator_a_pressure_pa() / 1e5;
+    let own_luff_deg = sim.plant.joints().positions.luff_angle_rad.to_degrees();
+
+    let r = Readback::open(&out);
+    let entities = r.entities();
+    for e in [
+        "/world/vessel",
+        "/world/vessel/tower/king/boom/telescope",
+        "/world/vessel/tower/king/boom/telescope/mesh",
+        "/world/vessel/luff_cylinder",
+        "/world/turbine",
+        "/world/tip_trail",
+        "/world/contact_force",
+        "/pressures/luffing",
+        "/pressures/slew",
+        "/pressures/telescope",
+        "/valves/luffing",
+        "/flows/telescope",
+        "/joints/angles",
+        "/forces/luff",
+        "/vessel/rotation",
+    ] {
+        assert!(entities.contains(e), "{e} missing from {entities:?}");
+    }
+    let pressures = r.series(
+        "/pressures/luffing",
+        instance(&recorder, "pressures/luffing", "actuator_a_bar"),
+    );
+    let (t, logged) = at(&pressures, 2.0);
+    assert!((t - 2.0).abs() < 1e-6, "a sample at 2 s: {t}");
+    assert!(logged > 50.0, "a real pressure: {logged} bar");
+    assert_eq!(
+        logged, own_bar,
+        "logged pressure equals the simulation's own"
+    );
+    let angles = r.series(
+        "/joints/angles",
+        instance(&recorder, "joints/angles", "luff_angle_deg"),
+    );
+    assert_eq!(at(&angles, 2.0).1, own_luff_deg);
+    // Every step was logged: 3 s at 2 ms plus the initial state, on one timeline.
+    assert_eq!(pressures.len(), 1501);
+    assert!((pressures.last().unwrap().0 - 3.0).abs() < 1e-6);
+    // The 3D scene at its rate: 3 s at 50 Hz plus the initial frame.
+    let frames =
+        r.rows::<rerun::components::Translation3D>("/world/vessel/tower/king/boom", "translation");
+    assert_eq!(frames.len(), 151, "{}", frames.len());
+    let _ = std::fs::remove_file(&out);
+}
+
+#[test]
+fn the_drawn_luff_cylinder_is_as_long_as_the_geometry_says() {
+    let model = common::model();
+    let mut scenario = Scenario::load(&model, "luff-step").unwrap();
+    scenario.duration_s = 4.0;
+    let out = temp("cylinder.rrd");
+    let recorder = record(&scenario, &out);
+    let r = Readback::open(&out);
+    let strips = r.rows::<rerun::components::LineStrip3D>("/world/vessel/luff_cylinder", "strips");
+    let angles = r.series(
+        "/joints/angles",
+        instance(&recorder, "joints/angles", "luff_angle_deg"),
+    );
+    let mut lifted = false;
+    for (t, strip) in strips.iter().step_by(20) {
+        let [a, b] = [strip[0].0[0].0, strip[0].0[1].0];
+        let d = (0..3)
+            .map(|k| f64::from(b[k] - a[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let luff_rad = at(&angles, *t).1.to_radians();
+        let expected = LuffGeometry::from(model.params.luff_cylinder_geometry).length(luff_rad);
+        assert!(
+            (d - expected).abs() < 1e-5,
+            "t = {t}: drawn {d} m, eq. 2.29 gives {expected} m"
+        );
+        lifted |= luff_rad > 1f64.to_radians();
+    }
+    assert!(lifted, "the boom moved during the run");
+    let _ = std::fs::remove_file(&out);
+}
+
+/// The instance of `series` in the plot group `path`, for a run of the luff-step scenario.
+fn instance_in(path: &str, series: &str) -> usize {
+    let model = common::model();
+    let s = Scenario::load(&model, "luff-step").unwrap();
+    let sim = Simulation::new(&model, s.backend, &s.initial, s.motion, s.stepping).unwrap();
+    let groups = recording::signals::groups(&sim);
+    let g = groups.iter().find(|g| g.path == path).unwrap();
+    g.series.iter().position(|s| s == series).unwrap()
+}
+
+/// The luff piston-side pressures of a run's recording at `out`.
+fn luff_pressures(out: &Path) -> Vec<(f64, f64)> {
+    let r = Readback::open(out);
+    assert!(r
+        .entities()
+        .contains("/world/vessel/tower/king/boom/telescope/mesh"));
+    r.series(
+        "/pressures/luffing",
+        instance_in("pressures/luffing", "actuator_a_bar"),
+    )
+}
+
+#[test]
+fn a_killed_run_leaves_a_readable_recording() {
+    let out = temp("killed.rrd");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args(["run", "--scenario", "severe-waves", "--realtime", "--out"])
+        .arg(&out)
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_secs(4));
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let values = luff_pressures(&out);
+    // Paced at real time for 4 s, sent and flushed once per simulated second.
+    let last = values.last().map_or(0.0, |v| v.0);
+    assert!((2.0..4.5).contains(&last), "readable up to {last} s");
+    let _ = std::fs::remove_file(&out);
+}
+
+#[test]
+fn ctrl_c_stops_cleanly_with_a_complete_recording() {
+    let out = temp("interrupted.rrd");
+    let summary = temp("interrupted.json");
+    let child = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args(["run", "--scenario", "severe-waves", "--realtime", "--out"])
+        .arg(&out)
+        .arg("--summary")
+        .arg(&summary)
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(2500));
+    let sent = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let done = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(done.status.success(), "{stderr}");
+    assert!(stderr.contains("interrupted"), "{stderr}");
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+    assert_eq!(s["interrupted"], true);
+    let stopped_at = s["sim_time_s"].as_f64().unwrap();
+    assert!((1.5..20.0).contains(&stopped_at), "{stopped_at}");
+    // Complete up to the stop: the last logged step is the last simulated one.
+    let values = luff_pressures(&out);
+    let last = values.last().unwrap().0;
+    assert!((last - stopped_at).abs() < 1e-6, "{last} vs {stopped_at}");
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+}
+
+#[test]
+fn a_crosscheck_recording_overlays_both_backends() {
+    let model = common::model();
+    let out = temp("both.rrd");
+    let status = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args(["crosscheck", "--scenario", "luff-step", "--out"])
+        .arg(&out)
+        .stdout(Stdio::null())
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let r = Readback::open(&out);
+    let entities = r.entities();
+    for root in ["multibody", "equivalent"] {
+        for e in [
+            "world/vessel/tower/king/boom/telescope",
+            "pressures/luffing",
+        ] {
+            assert!(entities.contains(&format!("/{root}/{e}")), "{root}/{e}");
+        }
+    }
+    // Each root holds its own backend's run: compare with a standalone equivalent run.
+    let scenario = Scenario::load(&model, "luff-step").unwrap();
+    let mut eq = Simulation::new(
+        &model,
+        gangway::plant::Backend::Equivalent,
+        &scenario.initial,
+        scenario.motion.clone(),
+        scenario.stepping,
+    )
+    .unwrap();
+    while eq.time_s < 3.0 - 1e-9 {
+        eq.step(scenario.commands_at(eq.time_s)).unwrap();
+    }
+    let own = eq.circuits.luffing.actuator_a_pressure_pa() / 1e5;
+    let a = instance_in("pressures/luffing", "actuator_a_bar");
+    let logged = at(&r.series("/equivalent/pressures/luffing", a), 3.0).1;
+    assert_eq!(logged, own);
+    let other = at(&r.series("/multibody/pressures/luffing", a), 3.0).1;
+    assert_ne!(other, own, "the two roots hold different backends");
+    let _ = std::fs::remove_file(&out);
+}
