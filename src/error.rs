@@ -11,6 +11,12 @@ pub enum Error {
         file: String,
         source: std::io::Error,
     },
+    /// A file could not be written.
+    #[error("{file}: cannot write: {source}")]
+    Write {
+        file: String,
+        source: std::io::Error,
+    },
     /// A file is not valid TOML, or does not match the schema (unknown field, wrong type).
     #[error("{file}:{line}: {message}")]
     Syntax {

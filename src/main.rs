@@ -89,7 +89,7 @@ struct RunArgs {
     #[arg(long)]
     sea: Option<String>,
     /// Override the duration, in s.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     duration: Option<f64>,
     /// Also stream to a rerun viewer started for this run.
     #[arg(long)]
@@ -281,11 +281,28 @@ fn run_scenario(model: &Model, a: RunArgs) -> Result<()> {
         }
         scenario.duration_s = d;
     }
+    // Created before the run, so a bad path fails before any work is done.
+    let summary_file = a
+        .summary
+        .as_ref()
+        .map(|path| {
+            std::fs::File::create(path).map_err(|source| Error::Write {
+                file: path.display().to_string(),
+                source,
+            })
+        })
+        .transpose()?;
     let stop = Arc::new(AtomicBool::new(false));
     {
         let stop = stop.clone();
-        // A second Ctrl-C (or a failure to install the handler) falls back to the default.
-        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed));
+        // The first Ctrl-C ends the run cleanly (recording finished, summary written); a
+        // second one, for a run that does not stop, exits at once (the file stays readable
+        // up to its last send).
+        let _ = ctrlc::set_handler(move || {
+            if stop.swap(true, Ordering::Relaxed) {
+                std::process::exit(130);
+            }
+        });
     }
     // A file by default; with a live viewer, a file only when --out names one.
     let live = if a.spawn {
@@ -306,13 +323,12 @@ fn run_scenario(model: &Model, a: RunArgs) -> Result<()> {
         } else {
             recording::FILE_SEND_PERIOD_S
         };
-        Some(Recorder::new(
-            rec,
-            model,
-            "",
-            scenario.transforms_hz,
-            period,
-        )?)
+        let recorder = Recorder::new(rec, model, "", scenario.transforms_hz, period)?;
+        Some(if live.is_some() {
+            recorder.with_live_viewer()
+        } else {
+            recorder
+        })
     } else {
         None
     };
@@ -323,11 +339,13 @@ fn run_scenario(model: &Model, a: RunArgs) -> Result<()> {
         stop: &stop,
     };
     let summary = gangway::run::run(model, &scenario, opts)?;
-    if let Some(path) = &a.summary {
-        std::fs::write(path, to_json(&summary)).map_err(|source| Error::Io {
-            file: path.display().to_string(),
-            source,
-        })?;
+    if let (Some(mut file), Some(path)) = (summary_file, &a.summary) {
+        use std::io::Write;
+        file.write_all(to_json(&summary).as_bytes())
+            .map_err(|source| Error::Write {
+                file: path.display().to_string(),
+                source,
+            })?;
     }
     let l = &summary.luffing;
     eprintln!(

@@ -124,7 +124,13 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
             interrupted = true;
             break;
         }
-        sim.step(scenario.commands_at(sim.time_s))?;
+        if let Err(e) = sim.step(scenario.commands_at(sim.time_s)) {
+            // Keep what was simulated: the recording is complete up to the failed step.
+            if let Some(r) = opts.recorder.as_deref_mut() {
+                let _ = r.finish();
+            }
+            return Err(e);
+        }
         n += 1;
         for (k, c) in [
             &sim.circuits.slew,

@@ -74,6 +74,7 @@ pub const EMBEDDED: &[(&str, &str)] = &[
         "local-waves",
         include_str!("../model/scenarios/local-waves.toml"),
     ),
+    ("landing", include_str!("../model/scenarios/landing.toml")),
 ];
 
 /// How the valves are driven.

@@ -246,3 +246,130 @@ fn crosscheck_reports_every_signal_on_both_backends() {
         "{e}"
     );
 }
+
+#[test]
+fn run_writes_scenario_rrd_here_and_a_summary_with_the_documented_keys() {
+    let dir = std::env::temp_dir().join(format!("gangway-cli-run-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args([
+            "run",
+            "--scenario",
+            "luff-step",
+            "--duration",
+            "2",
+            "--summary",
+            "s.json",
+        ])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::metadata(dir.join("luff-step.rrd")).unwrap().len() > 10_000);
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("s.json")).unwrap()).unwrap();
+    let sim = v["sim_time_s"].as_f64().unwrap();
+    let wall = v["wall_time_s"].as_f64().unwrap();
+    assert!((sim - 2.0).abs() < 1e-9, "{sim}");
+    assert!((v["real_time_factor"].as_f64().unwrap() - sim / wall).abs() < 1e-6 * sim / wall);
+    assert_eq!(v["backend"], "multibody");
+    assert_eq!(v["mechanics_step_s"], 0.002);
+    assert_eq!(v["interrupted"], false);
+    for circuit in ["slew", "luffing", "telescope"] {
+        for port in ["port_a", "port_b"] {
+            let p = &v[circuit][port];
+            assert!(p["peak_bar"].as_f64().unwrap() >= p["mean_bar"].as_f64().unwrap());
+        }
+    }
+    // The luff step lifts the boom from the parked 0 deg.
+    let luff = &v["joint_ranges"]["luff_deg"];
+    assert!(luff["min"].as_f64().unwrap().abs() < 0.05 && luff["max"].as_f64().unwrap() > 0.5);
+    assert!(v["peak_contact_force_n"].as_f64().unwrap() >= 0.0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn run_refuses_bad_arguments_and_missing_peers_in_one_line() {
+    let run = |extra: &[&str]| {
+        let mut args = vec!["run", "--scenario", "luff-step", "--no-record"];
+        args.extend_from_slice(extra);
+        refused(&args)
+    };
+    assert!(run(&["--duration", "nan"]).contains("--duration = NaN"));
+    assert!(run(&["--duration", "-1"]).contains("--duration = -1"));
+    assert!(run(&["--heel-deg", "90"]).contains("--heel-deg = 90"));
+    assert!(run(&["--sea", "stormy"]).contains("--sea = stormy"));
+    assert!(run(&["--dynamics", "rigid"]).contains("rigid"));
+    let e = refused(&["run", "--scenario", "luff-step", "--connect", "notaurl"]);
+    assert!(e.contains("--connect = notaurl"), "{e}");
+    // Nothing listens on port 1: a missing viewer is an error, not a silent retry.
+    let e = refused(&[
+        "run",
+        "--scenario",
+        "luff-step",
+        "--connect",
+        "rerun+http://127.0.0.1:1/proxy",
+    ]);
+    assert!(e.contains("no viewer there"), "{e}");
+    let e = refused(&[
+        "run",
+        "--scenario",
+        "luff-step",
+        "--out",
+        "/nonexistent/x.rrd",
+    ]);
+    assert!(e.contains("/nonexistent/x.rrd: cannot write"), "{e}");
+    let e = run(&["--summary", "/nonexistent/s.json"]);
+    assert!(e.contains("/nonexistent/s.json: cannot write"), "{e}");
+    let e = refused(&["run", "--scenario", "no-such-scenario"]);
+    assert!(
+        e.contains("--scenario = no-such-scenario") && e.contains("landing"),
+        "{e}"
+    );
+}
+
+#[test]
+fn bench_json_has_the_documented_keys() {
+    // The full bench takes seconds; its keys are what this checks, not its speed.
+    let v = json(&["bench", "--json"]);
+    for key in [
+        "multibody_rtf",
+        "equivalent_rtf",
+        "multibody_rtf_recording",
+        "equivalent_rtf_recording",
+        "mechanics_step_s",
+        "hydraulic_step_s",
+        "hydraulic_substeps",
+    ] {
+        assert!(v[key].as_f64().unwrap() > 0.0, "{key}: {v}");
+    }
+}
+
+#[test]
+fn realtime_paces_sim_time_to_wall_time() {
+    let dir = std::env::temp_dir().join(format!("gangway-cli-rt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let s = dir.join("s.json");
+    let out = gangway(&[
+        "run",
+        "--scenario",
+        "luff-step",
+        "--duration",
+        "1.5",
+        "--realtime",
+        "--no-record",
+        "--summary",
+        s.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&s).unwrap()).unwrap();
+    // Never ahead of the wall clock: the run cannot end before its simulated time has passed.
+    assert!(v["wall_time_s"].as_f64().unwrap() >= 1.5 - 0.002, "{v}");
+    assert!(v["real_time_factor"].as_f64().unwrap() <= 1.0 + 1e-3, "{v}");
+    assert!(v["missed_deadlines"].as_u64().is_some());
+    let _ = std::fs::remove_dir_all(&dir);
+}

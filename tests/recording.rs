@@ -342,3 +342,63 @@ fn a_crosscheck_recording_overlays_both_backends() {
     assert_ne!(other, own, "the two roots hold different backends");
     let _ = std::fs::remove_file(&out);
 }
+
+#[test]
+fn a_live_viewer_that_goes_away_leaves_the_run_and_its_file_whole() {
+    // A peer that accepts connections and drops them at once, like a viewer closed by its user.
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = listener.local_addr().unwrap().port();
+    std::thread::spawn(move || {
+        for stream in listener.incoming() {
+            drop(stream);
+        }
+    });
+    let out = temp("live.rrd");
+    let done = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args([
+            "run",
+            "--scenario",
+            "luff-step",
+            "--duration",
+            "2",
+            "--connect",
+        ])
+        .arg(format!("rerun+http://127.0.0.1:{port}/proxy"))
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(done.status.success(), "{stderr}");
+    assert!(stderr.contains("live viewer lost"), "{stderr}");
+    // Every step of the 2 s is in the file.
+    assert_eq!(luff_pressures(&out).len(), 1001);
+    let _ = std::fs::remove_file(&out);
+}
+
+#[test]
+fn the_same_run_recorded_twice_logs_the_same_values_bit_for_bit() {
+    let model = common::model();
+    let mut scenario = Scenario::load(&model, "local-waves").unwrap();
+    scenario.duration_s = 7.0; // through the first slew move
+    let logged = |name: &str| {
+        let out = temp(name);
+        let recorder = record(&scenario, &out);
+        let r = Readback::open(&out);
+        let mut all = vec![];
+        for g in recorder.groups() {
+            for k in 0..g.series.len() {
+                all.extend(
+                    r.series(&format!("/{}", g.path), k)
+                        .into_iter()
+                        .map(|(t, v)| (t.to_bits(), v.to_bits())),
+                );
+            }
+        }
+        let _ = std::fs::remove_file(&out);
+        all
+    };
+    let (a, b) = (logged("twice-a.rrd"), logged("twice-b.rrd"));
+    assert!(a.len() > 3501 * 50, "every step of some 50 signals: {}", a.len());
+    assert!(a == b, "the two recordings differ");
+}

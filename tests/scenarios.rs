@@ -123,3 +123,38 @@ fn out_of_order_times_and_bad_steps_and_backends_are_refused() {
     let e = error(&LUFF.replace("duration_s = 10.0", "duration_s = -1.0"));
     assert!(e.contains("duration_s = -1"), "{e}");
 }
+
+#[test]
+fn the_landing_touches_the_turbine_where_the_geometry_says() {
+    // Hand calculation: the tip sits 20 m outboard of the slew axis (Table 2.1 lengths, zero
+    // luff), the slew axis 10 m forward of the vessel origin, the turbine's axis at 36 m with
+    // a 3 m radius, the bumper 0.3 m: first contact at telescope = 36 - 3 - 0.3 - 30 m.
+    let model = common::model();
+    let p = &model.params;
+    let mut s = Scenario::load(&model, "landing").unwrap();
+    s.override_vessel(&model, Some("calm"), None).unwrap();
+    let mut sim = gangway::simulation::Simulation::new(
+        &model,
+        s.backend,
+        &s.initial,
+        s.motion.clone(),
+        s.stepping,
+    )
+    .unwrap();
+    let expected =
+        p.turbine.axis_position_m[0] - p.turbine.radius_m - p.contact.tip_radius_m - 30.0;
+    while sim.contact_state.force_n.norm() == 0.0 {
+        assert!(sim.time_s < 15.0, "no contact by 15 s");
+        sim.step(s.commands_at(sim.time_s)).unwrap();
+    }
+    let at = sim.plant.joints().positions.telescope_extension_m;
+    assert!(
+        (at - expected).abs() < 0.02,
+        "contact at {at} m, expected {expected} m"
+    );
+    // Held against the tower, it pushes: the force grows well beyond the first touch.
+    while sim.time_s < 20.0 {
+        sim.step(s.commands_at(sim.time_s)).unwrap();
+    }
+    assert!(sim.contact_state.force_n.norm() > 10_000.0);
+}

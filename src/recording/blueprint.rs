@@ -1,7 +1,13 @@
 //! The layout a person sees on opening a recording: the 3D view beside the pressure plots of
 //! each circuit, and tabs for the rest.
 
-use rerun::blueprint::{Blueprint, Horizontal, Spatial3DView, Tabs, TimeSeriesView, Vertical};
+use rerun::blueprint::components::{PanelState, PlayState};
+use rerun::blueprint::{
+    Blueprint, BlueprintPanel, Horizontal, SelectionPanel, Spatial3DView, Tabs, TimePanel,
+    TimeSeriesView, Vertical,
+};
+
+use super::TIMELINE;
 
 /// The blueprint for runs under `roots` ("" for one run; two roots overlay in every plot).
 pub fn blueprint(roots: &[&str]) -> Blueprint {
@@ -40,5 +46,15 @@ pub fn blueprint(roots: &[&str]) -> Blueprint {
             .into(),
         ])
         .with_column_shares([0.55, 0.45]),
+    )
+    // The views get the room; the cursor follows the newest data, so a finished file opens
+    // on its last state with every plot whole, and a live run scrolls.
+    .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+    .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
+    .with_time_panel(
+        TimePanel::new()
+            .with_state(PanelState::Collapsed)
+            .with_timeline(TIMELINE)
+            .with_play_state(PlayState::Following),
     )
 }

@@ -19,6 +19,7 @@ mod blueprint;
 mod scene;
 pub mod signals;
 mod sink;
+mod worker;
 
 pub use blueprint::blueprint;
 pub use scene::{CHAIN, LUFF_CYLINDER};
@@ -49,6 +50,10 @@ pub struct Recorder {
     plots: Option<signals::PlotColumns>,
     send_period_s: f64,
     next_send_s: f64,
+    /// The stream also goes to a live viewer: losing it is reported, not fatal.
+    live: bool,
+    /// Started at the first `record`, after the static data is logged.
+    worker: Option<worker::Worker>,
 }
 
 impl Recorder {
@@ -68,38 +73,54 @@ impl Recorder {
             plots: None,
             send_period_s,
             next_send_s: send_period_s,
+            live: false,
+            worker: None,
         })
+    }
+
+    /// Marks the stream as also going to a live viewer: if the viewer goes away (closed by
+    /// its user), the run goes on and the file, if any, stays complete; one line on stderr
+    /// says so.
+    pub fn with_live_viewer(mut self) -> Recorder {
+        self.live = true;
+        self
     }
 
     /// Records the state after a step: plots every step, the 3D scene at its rate.
     pub fn record(&mut self, s: &Simulation) -> Result<()> {
-        let plots = match &mut self.plots {
-            Some(p) => p,
-            None => self
-                .plots
-                .insert(signals::PlotColumns::new(&self.rec, &self.root, s)?),
-        };
-        plots.push(s);
+        if self.plots.is_none() {
+            self.plots = Some(signals::PlotColumns::new(&self.rec, &self.root, s)?);
+            self.worker = Some(worker::Worker::start(&self.rec, self.live)?);
+        }
+        if let Some(p) = &mut self.plots {
+            p.push(s);
+        }
         self.scene.push(s);
         if s.time_s + 1e-12 >= self.next_send_s {
             self.next_send_s += self.send_period_s;
-            self.send()?;
-            self.rec.flush_async().map_err(rerun_error)?;
+            self.submit()?;
         }
         Ok(())
     }
 
-    fn send(&mut self) -> Result<()> {
-        if let Some(p) = &mut self.plots {
-            p.send(&self.rec)?;
+    fn submit(&mut self) -> Result<()> {
+        let batch = worker::Batch {
+            plots: self.plots.as_mut().map(|p| p.take()),
+            scene: self.scene.take(),
+        };
+        match &mut self.worker {
+            Some(w) => w.submit(batch),
+            None => Ok(()),
         }
-        self.scene.send(&self.rec)
     }
 
-    /// Sends what is buffered and waits until it is written.
+    /// Sends what is buffered and waits until everything is written.
     pub fn finish(&mut self) -> Result<()> {
-        self.send()?;
-        self.rec.flush_blocking().map_err(rerun_error)
+        self.submit()?;
+        match &mut self.worker {
+            Some(w) => w.finish(),
+            None => Ok(()),
+        }
     }
 
     /// The plot groups, in order (empty before the first `record`).

@@ -77,7 +77,7 @@ pub struct SceneColumns {
 }
 
 impl SceneColumns {
-    /// Logs the static scene under `root` (flushed at once) and buffers frames at `rate_hz`.
+    /// Logs the static scene under `root` and buffers frames at `rate_hz`.
     pub fn new(
         rec: &RecordingStream,
         model: &Model,
@@ -186,7 +186,7 @@ impl SceneColumns {
                 .with_radii([0.05])
                 .with_colors([rerun::Color::from_rgb(220, 30, 200)]),
         )?;
-        rec.flush_blocking().map_err(rerun_error)
+        Ok(())
     }
 
     /// Buffers a frame if one is due at the state's time.
@@ -221,12 +221,42 @@ impl SceneColumns {
         }
     }
 
-    /// Sends the buffered frames, one column chunk per entity.
-    pub fn send(&mut self, rec: &RecordingStream) -> Result<()> {
+    /// The frames buffered so far; the buffer starts again, empty.
+    pub fn take(&mut self) -> SceneBatch {
+        SceneBatch {
+            root: self.root.clone(),
+            times_s: std::mem::take(&mut self.times_s),
+            poses: std::mem::take(&mut self.poses),
+            cylinder: std::mem::take(&mut self.cylinder),
+            contact: std::mem::take(&mut self.contact),
+            trail_times_s: std::mem::take(&mut self.trail_times_s),
+            trails: std::mem::take(&mut self.trails),
+        }
+    }
+}
+
+/// Frames taken from [`SceneColumns`], to be sent (on any thread).
+pub struct SceneBatch {
+    root: String,
+    times_s: Vec<f64>,
+    poses: Vec<[([f32; 3], [f32; 4]); 5]>,
+    cylinder: Vec<[[f32; 3]; 2]>,
+    contact: Vec<([f32; 3], [f32; 3])>,
+    trail_times_s: Vec<f64>,
+    trails: Vec<Vec<[f32; 3]>>,
+}
+
+impl SceneBatch {
+    fn path(&self, p: &str) -> String {
+        format!("{}{p}", self.root)
+    }
+
+    /// Sends the frames, one column chunk per entity.
+    pub fn send(self, rec: &RecordingStream) -> Result<()> {
         if self.times_s.is_empty() {
             return Ok(());
         }
-        let time = || TimeColumn::new_duration_secs(TIMELINE, self.times_s.iter().copied());
+        let time = TimeColumn::new_duration_secs(TIMELINE, self.times_s.iter().copied());
         for (i, (_, path)) in CHAIN.iter().enumerate() {
             let columns = rerun::Transform3D::update_fields()
                 .with_many_translation(self.poses.iter().map(|f| f[i].0))
@@ -237,32 +267,29 @@ impl SceneColumns {
                 )
                 .columns_of_unit_batches()
                 .map_err(rerun_error)?;
-            rec.send_columns(self.path(path), [time()], columns)
+            rec.send_columns(self.path(path), [time.clone()], columns)
                 .map_err(rerun_error)?;
         }
         let columns = rerun::LineStrips3D::new(self.cylinder.iter().copied())
             .columns_of_unit_batches()
             .map_err(rerun_error)?;
-        rec.send_columns(self.path(LUFF_CYLINDER), [time()], columns)
+        rec.send_columns(self.path(LUFF_CYLINDER), [time.clone()], columns)
             .map_err(rerun_error)?;
         let columns = rerun::Arrows3D::from_vectors(self.contact.iter().map(|c| c.1))
             .with_origins(self.contact.iter().map(|c| c.0))
             .columns_of_unit_batches()
             .map_err(rerun_error)?;
-        rec.send_columns(self.path("world/contact_force"), [time()], columns)
+        rec.send_columns(self.path("world/contact_force"), [time], columns)
             .map_err(rerun_error)?;
         if !self.trails.is_empty() {
-            let columns = rerun::LineStrips3D::new(self.trails.drain(..))
+            let time = TimeColumn::new_duration_secs(TIMELINE, self.trail_times_s.iter().copied());
+            let path = self.path("world/tip_trail");
+            let columns = rerun::LineStrips3D::new(self.trails)
                 .columns_of_unit_batches()
                 .map_err(rerun_error)?;
-            let time = TimeColumn::new_duration_secs(TIMELINE, self.trail_times_s.drain(..));
-            rec.send_columns(self.path("world/tip_trail"), [time], columns)
+            rec.send_columns(path, [time], columns)
                 .map_err(rerun_error)?;
         }
-        self.times_s.clear();
-        self.poses.clear();
-        self.cylinder.clear();
-        self.contact.clear();
         Ok(())
     }
 }

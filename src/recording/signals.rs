@@ -127,10 +127,19 @@ pub fn groups(s: &Simulation) -> Vec<Group> {
 /// Buffered plot values since the last send: one row of every signal per step.
 pub struct PlotColumns {
     root: String,
-    groups: Vec<Group>,
+    groups: Arc<[Group]>,
     width: usize,
     times_s: Vec<f64>,
     /// Row-major: `width` values per step.
+    values: Vec<f64>,
+}
+
+/// Rows taken from [`PlotColumns`], to be sent (on any thread).
+pub struct PlotBatch {
+    root: String,
+    groups: Arc<[Group]>,
+    width: usize,
+    times_s: Vec<f64>,
     values: Vec<f64>,
 }
 
@@ -157,7 +166,7 @@ impl PlotColumns {
         Ok(PlotColumns {
             root: root.to_string(),
             width: groups.iter().map(|g| g.series.len()).sum(),
-            groups,
+            groups: groups.into(),
             times_s: vec![],
             values: vec![],
         })
@@ -176,14 +185,29 @@ impl PlotColumns {
         self.times_s.push(s.time_s);
     }
 
-    /// Sends the buffered rows, one column chunk per group.
-    pub fn send(&mut self, rec: &RecordingStream) -> Result<()> {
+    /// The rows buffered so far; the buffer starts again, empty.
+    pub fn take(&mut self) -> PlotBatch {
+        let capacity = (self.times_s.len(), self.values.len());
+        PlotBatch {
+            root: self.root.clone(),
+            groups: self.groups.clone(),
+            width: self.width,
+            times_s: std::mem::replace(&mut self.times_s, Vec::with_capacity(capacity.0)),
+            values: std::mem::replace(&mut self.values, Vec::with_capacity(capacity.1)),
+        }
+    }
+}
+
+impl PlotBatch {
+    /// Sends the rows, one column chunk per group.
+    pub fn send(&self, rec: &RecordingStream) -> Result<()> {
         let steps = self.times_s.len();
         if steps == 0 {
             return Ok(());
         }
+        let time = TimeColumn::new_duration_secs(TIMELINE, self.times_s.iter().copied());
         let mut first = 0;
-        for g in &self.groups {
+        for g in self.groups.iter() {
             let n = g.series.len();
             let mut values = Vec::with_capacity(n * steps);
             for row in self.values.chunks_exact(self.width) {
@@ -196,13 +220,14 @@ impl PlotColumns {
                 rerun::SerializedComponentBatch::new(array, rerun::Scalars::descriptor_scalars())
                     .partitioned(std::iter::repeat_n(n, steps))
                     .map_err(rerun_error)?;
-            let time = TimeColumn::new_duration_secs(TIMELINE, self.times_s.iter().copied());
-            rec.send_columns(format!("{}{}", self.root, g.path), [time], [scalars])
-                .map_err(rerun_error)?;
+            rec.send_columns(
+                format!("{}{}", self.root, g.path),
+                [time.clone()],
+                [scalars],
+            )
+            .map_err(rerun_error)?;
             first += n;
         }
-        self.times_s.clear();
-        self.values.clear();
         Ok(())
     }
 }

@@ -56,7 +56,7 @@ pub fn open(
     live: Option<&Live>,
     roots: &[&str],
 ) -> Result<RecordingStream> {
-    let file_error = |path: &Path, e: &dyn std::fmt::Display| Error::Io {
+    let file_error = |path: &Path, e: &dyn std::fmt::Display| Error::Write {
         file: path.display().to_string(),
         source: std::io::Error::other(e.to_string()),
     };
