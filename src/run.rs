@@ -99,11 +99,24 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
     }
     let bar = if opts.progress && scenario.duration_s > 1.0 {
         let b = indicatif::ProgressBar::new((scenario.duration_s * 10.0).round() as u64);
+        // Positions count tenths of a simulated second.
+        let sim = |st: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+            let _ = write!(w, "{:.1}", st.pos() as f64 / 10.0);
+        };
+        let total = |st: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+            let _ = write!(w, "{:.1}", st.len().unwrap_or(0) as f64 / 10.0);
+        };
+        let rtf = |st: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+            let _ = write!(w, "{:.0}", st.per_sec() / 10.0);
+        };
         b.set_style(
             indicatif::ProgressStyle::with_template(
-                "{spinner} {msg} [{bar:40}] {pos}/{len} (0.1 s sim) {per_sec} eta {eta}",
+                "{spinner} {msg} [{bar:40}] {sim}/{total} s simulated, {rtf}x real time, eta {eta}",
             )
             .expect("a valid template")
+            .with_key("sim", sim)
+            .with_key("total", total)
+            .with_key("rtf", rtf)
             .progress_chars("=> "),
         );
         b.set_message(scenario.name.clone());

@@ -373,3 +373,26 @@ fn realtime_paces_sim_time_to_wall_time() {
     assert!(v["missed_deadlines"].as_u64().is_some());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn spawn_without_a_viewer_on_path_is_one_line() {
+    let out = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args([
+            "run",
+            "--scenario",
+            "luff-step",
+            "--spawn",
+            "--duration",
+            "1",
+        ])
+        .env("PATH", "/nonexistent")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains("--spawn") && stderr.contains("rerun-sdk==0.36.3"),
+        "{stderr}"
+    );
+}

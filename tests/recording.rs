@@ -399,6 +399,10 @@ fn the_same_run_recorded_twice_logs_the_same_values_bit_for_bit() {
         all
     };
     let (a, b) = (logged("twice-a.rrd"), logged("twice-b.rrd"));
-    assert!(a.len() > 3501 * 50, "every step of some 50 signals: {}", a.len());
+    assert!(
+        a.len() > 3501 * 50,
+        "every step of some 50 signals: {}",
+        a.len()
+    );
     assert!(a == b, "the two recordings differ");
 }

@@ -23,7 +23,17 @@ fn live_url(live: &Live) -> Result<String> {
     match live {
         Live::Spawn => {
             let info = rerun::spawn(&rerun::SpawnOptions::default()).map_err(|e| {
-                Error::argument("--spawn", "rerun", format!("cannot start a viewer: {e}"))
+                // rerun's message goes on with install advice over many lines: keep the
+                // first, and give the advice in one line.
+                let e = e.to_string();
+                let first = e.lines().next().unwrap_or_default().trim();
+                Error::argument(
+                    "--spawn",
+                    "rerun",
+                    format!(
+                        "cannot start a viewer: {first} (install it with `pip install rerun-sdk==0.36.3`)"
+                    ),
+                )
             })?;
             Ok(format!("rerun+http://127.0.0.1:{}/proxy", info.port))
         }
