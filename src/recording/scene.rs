@@ -58,22 +58,16 @@ fn parts(pose: &Isometry3<f64>) -> ([f32; 3], [f32; 4]) {
     )
 }
 
-/// Buffered 3D frames since the last send.
+/// Buffers 3D frames at its rate between sends.
 pub struct SceneColumns {
-    root: String,
     links: [usize; 5],
     anchors: [usize; 2],
     period_s: f64,
     next_s: f64,
     next_trail_s: f64,
     trail: VecDeque<[f32; 3]>,
-    times_s: Vec<f64>,
-    /// Per frame and chain entry: translation, quaternion.
-    poses: Vec<[([f32; 3], [f32; 4]); 5]>,
-    cylinder: Vec<[[f32; 3]; 2]>,
-    contact: Vec<([f32; 3], [f32; 3])>,
-    trail_times_s: Vec<f64>,
-    trails: Vec<Vec<[f32; 3]>>,
+    /// The frames since the last send.
+    pending: SceneBatch,
 }
 
 impl SceneColumns {
@@ -90,7 +84,6 @@ impl SceneColumns {
             *l = m.link_index(name)?;
         }
         let scene = SceneColumns {
-            root: root.to_string(),
             links,
             anchors: [
                 m.link_index(KING_ANCHOR_LINK)?,
@@ -100,19 +93,14 @@ impl SceneColumns {
             next_s: 0.0,
             next_trail_s: 0.0,
             trail: VecDeque::new(),
-            times_s: vec![],
-            poses: vec![],
-            cylinder: vec![],
-            contact: vec![],
-            trail_times_s: vec![],
-            trails: vec![],
+            pending: SceneBatch::empty(root.to_string()),
         };
         scene.log_static(rec, model)?;
         Ok(scene)
     }
 
     fn path(&self, p: &str) -> String {
-        format!("{}{p}", self.root)
+        self.pending.path(p)
     }
 
     /// Meshes with their origins, the turbine, and the styles of the moving primitives.
@@ -125,7 +113,7 @@ impl SceneColumns {
             &rerun::ViewCoordinates::RIGHT_HAND_Z_UP(),
         )?;
         // A second run in the same recording (the cross-check) is drawn translucent.
-        let alpha = if self.root.is_empty() || self.root == "multibody/" {
+        let alpha = if self.pending.root.is_empty() || self.pending.root == "multibody/" {
             255
         } else {
             110
@@ -201,44 +189,42 @@ impl SceneColumns {
         for i in 1..CHAIN.len() {
             frame[i] = parts(&(poses[self.links[i - 1]].inverse() * poses[self.links[i]]));
         }
-        self.poses.push(frame);
-        self.cylinder.push(
+        self.pending.poses.push(frame);
+        self.pending.cylinder.push(
             self.anchors
                 .map(|l| v32(&(poses[l] * Point3::origin()).coords)),
         );
         let c = &s.contact_state;
-        self.contact
+        self.pending
+            .contact
             .push((v32(&c.point_m), v32(&(c.force_n * ARROW_M_PER_N))));
-        self.times_s.push(s.time_s);
+        self.pending.times_s.push(s.time_s);
         if s.time_s + 1e-12 >= self.next_trail_s {
             self.next_trail_s += TRAIL_PERIOD_S;
             self.trail.push_back(v32(&s.tip_in_world(v).0));
             while self.trail.len() as f64 > TRAIL_S / TRAIL_PERIOD_S {
                 self.trail.pop_front();
             }
-            self.trails.push(self.trail.iter().copied().collect());
-            self.trail_times_s.push(s.time_s);
+            self.pending
+                .trails
+                .push(self.trail.iter().copied().collect());
+            self.pending.trail_times_s.push(s.time_s);
         }
     }
 
     /// The frames buffered so far; the buffer starts again, empty.
     pub fn take(&mut self) -> SceneBatch {
-        SceneBatch {
-            root: self.root.clone(),
-            times_s: std::mem::take(&mut self.times_s),
-            poses: std::mem::take(&mut self.poses),
-            cylinder: std::mem::take(&mut self.cylinder),
-            contact: std::mem::take(&mut self.contact),
-            trail_times_s: std::mem::take(&mut self.trail_times_s),
-            trails: std::mem::take(&mut self.trails),
-        }
+        let empty = SceneBatch::empty(self.pending.root.clone());
+        std::mem::replace(&mut self.pending, empty)
     }
 }
 
 /// Frames taken from [`SceneColumns`], to be sent (on any thread).
+#[derive(Default)]
 pub struct SceneBatch {
     root: String,
     times_s: Vec<f64>,
+    /// Per frame and chain entry: translation, quaternion.
     poses: Vec<[([f32; 3], [f32; 4]); 5]>,
     cylinder: Vec<[[f32; 3]; 2]>,
     contact: Vec<([f32; 3], [f32; 3])>,
@@ -247,6 +233,13 @@ pub struct SceneBatch {
 }
 
 impl SceneBatch {
+    fn empty(root: String) -> SceneBatch {
+        SceneBatch {
+            root,
+            ..SceneBatch::default()
+        }
+    }
+
     fn path(&self, p: &str) -> String {
         format!("{}{p}", self.root)
     }

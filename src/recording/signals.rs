@@ -124,22 +124,20 @@ pub fn groups(s: &Simulation) -> Vec<Group> {
     groups
 }
 
-/// Buffered plot values since the last send: one row of every signal per step.
+/// Buffers one row of every signal per step between sends.
 pub struct PlotColumns {
-    root: String,
-    groups: Arc<[Group]>,
-    width: usize,
-    times_s: Vec<f64>,
-    /// Row-major: `width` values per step.
-    values: Vec<f64>,
+    /// The rows since the last send.
+    pending: PlotBatch,
 }
 
 /// Rows taken from [`PlotColumns`], to be sent (on any thread).
 pub struct PlotBatch {
     root: String,
     groups: Arc<[Group]>,
+    /// Signals per row.
     width: usize,
     times_s: Vec<f64>,
+    /// Row-major: `width` values per step.
     values: Vec<f64>,
 }
 
@@ -164,37 +162,41 @@ impl PlotColumns {
             .map_err(rerun_error)?;
         }
         Ok(PlotColumns {
-            root: root.to_string(),
-            width: groups.iter().map(|g| g.series.len()).sum(),
-            groups: groups.into(),
-            times_s: vec![],
-            values: vec![],
+            pending: PlotBatch {
+                root: root.to_string(),
+                width: groups.iter().map(|g| g.series.len()).sum(),
+                groups: groups.into(),
+                times_s: vec![],
+                values: vec![],
+            },
         })
     }
 
     /// The plot groups, in order.
     pub fn groups(&self) -> &[Group] {
-        &self.groups
+        &self.pending.groups
     }
 
     /// Appends the step's row.
     pub fn push(&mut self, s: &Simulation) {
-        let before = self.values.len();
-        for_each(s, |_, _, v| self.values.push(v));
-        debug_assert_eq!(self.values.len() - before, self.width);
-        self.times_s.push(s.time_s);
+        let p = &mut self.pending;
+        let before = p.values.len();
+        for_each(s, |_, _, v| p.values.push(v));
+        debug_assert_eq!(p.values.len() - before, p.width);
+        p.times_s.push(s.time_s);
     }
 
-    /// The rows buffered so far; the buffer starts again, empty.
+    /// The rows buffered so far; the buffer starts again, empty, with room for as many.
     pub fn take(&mut self) -> PlotBatch {
-        let capacity = (self.times_s.len(), self.values.len());
-        PlotBatch {
-            root: self.root.clone(),
-            groups: self.groups.clone(),
-            width: self.width,
-            times_s: std::mem::replace(&mut self.times_s, Vec::with_capacity(capacity.0)),
-            values: std::mem::replace(&mut self.values, Vec::with_capacity(capacity.1)),
-        }
+        let p = &self.pending;
+        let empty = PlotBatch {
+            root: p.root.clone(),
+            groups: p.groups.clone(),
+            width: p.width,
+            times_s: Vec::with_capacity(p.times_s.len()),
+            values: Vec::with_capacity(p.values.len()),
+        };
+        std::mem::replace(&mut self.pending, empty)
     }
 }
 

@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use rerun::external::re_uri::ProxyUri;
 use rerun::RecordingStream;
 
 use crate::error::{Error, Result};
@@ -17,9 +18,9 @@ pub enum Live {
     Connect(String),
 }
 
-/// The URL of a reachable viewer for `live`: a spawned one, or the given one after checking
-/// that something listens there (a missing peer is an error, not a silent retry loop).
-fn live_url(live: &Live) -> Result<String> {
+/// The address of a reachable viewer for `live`: a spawned one, or the given one after
+/// checking that something listens there (a missing peer is an error, not a silent retry loop).
+fn live_uri(live: &Live) -> Result<ProxyUri> {
     match live {
         Live::Spawn => {
             let info = rerun::spawn(&rerun::SpawnOptions::default()).map_err(|e| {
@@ -35,14 +36,14 @@ fn live_url(live: &Live) -> Result<String> {
                     ),
                 )
             })?;
-            Ok(format!("rerun+http://127.0.0.1:{}/proxy", info.port))
+            let url = format!("rerun+http://127.0.0.1:{}/proxy", info.port);
+            url.parse::<ProxyUri>()
+                .map_err(|e| Error::argument("--spawn", url, e.to_string()))
         }
         Live::Connect(url) => {
-            let uri = url
-                .parse::<rerun::external::re_uri::ProxyUri>()
-                .map_err(|e| {
-                    Error::argument("--connect", url, format!("not a rerun proxy URL: {e}"))
-                })?;
+            let uri = url.parse::<ProxyUri>().map_err(|e| {
+                Error::argument("--connect", url, format!("not a rerun proxy URL: {e}"))
+            })?;
             let host = uri.origin.format_host();
             let addr = std::net::ToSocketAddrs::to_socket_addrs(&(
                 host.trim_start_matches('[').trim_end_matches(']'),
@@ -53,7 +54,7 @@ fn live_url(live: &Live) -> Result<String> {
             .ok_or_else(|| Error::argument("--connect", url, "cannot resolve the host"))?;
             std::net::TcpStream::connect_timeout(&addr, std::time::Duration::from_secs(2))
                 .map_err(|e| Error::argument("--connect", url, format!("no viewer there: {e}")))?;
-            Ok(uri.to_string())
+            Ok(uri)
         }
     }
 }
@@ -70,17 +71,14 @@ pub fn open(
         file: path.display().to_string(),
         source: std::io::Error::other(e.to_string()),
     };
-    let url = live.map(live_url).transpose()?;
+    let uri = live.map(live_uri).transpose()?;
     let builder = rerun::RecordingStreamBuilder::new(app).with_blueprint(blueprint(roots));
-    let rec = match (out, url) {
+    let rec = match (out, uri) {
         (Some(path), None) => builder.save(path).map_err(|e| file_error(path, &e))?,
-        (None, Some(url)) => builder
-            .connect_grpc_opts(url.clone())
-            .map_err(|e| Error::argument("--connect", url, e.to_string()))?,
-        (Some(path), Some(url)) => {
-            let uri = url
-                .parse::<rerun::external::re_uri::ProxyUri>()
-                .map_err(|e| Error::argument("--connect", &url, e.to_string()))?;
+        (None, Some(uri)) => builder
+            .connect_grpc_opts(uri.to_string())
+            .map_err(|e| Error::argument("--connect", uri, e.to_string()))?,
+        (Some(path), Some(uri)) => {
             let file = rerun::sink::FileSink::new(path).map_err(|e| file_error(path, &e))?;
             builder
                 .set_sinks((file, rerun::sink::GrpcSink::new(uri)))
