@@ -23,6 +23,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &JointPositions::default(),
             heel.to_radians(),
             0.0,
+            false,
         )?;
         println!(
             "{heel:10.1} {:17.2} {:15.2} {:20.2}   {}",

@@ -71,7 +71,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     circuit.preload(load_n);
     let mut mass = MassLoad::new(227_000.0, 0.7705);
     let dt = 1e-3;
-    let duration = if quick { 2.0 } else { 6.0 };
+    let duration = if quick { 2.0 } else { 12.0 };
     println!("   t (s)   command   p_A (bar)   p_B (bar)   stroke (m)   speed (m/s)");
     for k in 0..(duration / dt) as usize {
         let t = k as f64 * dt;

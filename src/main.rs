@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 
 use gangway::crosscheck::{cross_check, CrossCheck};
 use gangway::inertia_report::{inertia_report, InertiaReport};
@@ -50,8 +50,7 @@ enum Command {
     Static(StaticArgs),
     /// Run a scenario on both backends with identical inputs; report where they differ.
     Crosscheck {
-        /// A shipped scenario (luff-step, slew-step, telescope-step, severe-waves,
-        /// normal-waves, heel-sweep, local-waves) or a scenario file.
+        /// A shipped scenario or a scenario file.
         #[arg(long, default_value = "luff-step")]
         scenario: String,
         /// Print JSON instead of a table.
@@ -66,8 +65,7 @@ enum Command {
 
 #[derive(Args)]
 struct RunArgs {
-    /// A shipped scenario (luff-step, slew-step, telescope-step, severe-waves, normal-waves,
-    /// heel-sweep, local-waves) or a scenario file.
+    /// A shipped scenario or a scenario file.
     #[arg(long)]
     scenario: String,
     /// Recording to write (default: <scenario>.rrd in the current folder).
@@ -109,6 +107,10 @@ struct StaticArgs {
     /// Which mechanics.
     #[arg(long, value_enum, default_value = "multibody")]
     dynamics: Backend,
+    /// Put the turbine in (the gangway is alone by default); the JSON then has the contact
+    /// force.
+    #[arg(long)]
+    turbine: bool,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
@@ -168,8 +170,23 @@ struct InertiaArgs {
     json: bool,
 }
 
+/// The command line, with the shipped scenarios listed from the embedded table, so that
+/// the help cannot go stale.
+fn command() -> clap::Command {
+    let names = gangway::scenario::embedded_names().join(", ");
+    let help = format!("A shipped scenario ({names}) or a scenario file");
+    Cli::command()
+        .mut_subcommand("run", |c| c.mut_arg("scenario", |a| a.help(help.clone())))
+        .mut_subcommand("crosscheck", |c| {
+            c.mut_arg("scenario", |a| a.help(help.clone()))
+        })
+}
+
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let parsed = command()
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => e.exit(), // --help, --version
         Err(e) => {
@@ -215,7 +232,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Bench { json } => bench(&model, json)?,
         Command::Static(a) => {
             let (q, heel, trim) = a.pose.checked(&model)?;
-            let r = settle(&model, a.dynamics, &q, heel, trim)?;
+            let r = settle(&model, a.dynamics, &q, heel, trim, a.turbine)?;
             if a.json {
                 println!("{}", to_json(&r));
             } else {
@@ -587,6 +604,14 @@ fn print_static(r: &StaticReport) {
         "joint loads: slew {:.1} N m, luff {:.1} N m, telescope {:.1} N",
         j.slew_torque_nm, j.luff_torque_nm, j.telescope_force_n
     );
+    let s = &r.stop_loads;
+    println!(
+        "end stops:   slew {:.1} N m, luff {:.1} N m, luff cylinder {:.1} N, telescope {:.1} N",
+        s.slew_torque_nm, s.luff_torque_nm, s.luff_cylinder_force_n, s.telescope_force_n
+    );
+    if let Some(f) = r.contact_force_n {
+        println!("turbine contact: {f:.1} N");
+    }
 }
 
 fn print_crosscheck(r: &CrossCheck) {

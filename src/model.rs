@@ -55,6 +55,8 @@ pub struct Model {
     pub params: Params,
     /// Folder the URDF's relative mesh paths resolve against (None when embedded).
     pub dir: Option<PathBuf>,
+    /// The parameter file as read, for errors found after loading.
+    pub params_file: String,
 }
 
 impl Model {
@@ -129,6 +131,7 @@ impl Model {
             mechanism,
             params,
             dir,
+            params_file: params_file.to_string(),
         };
         model.check_consistency(params_file)?;
         Ok(model)

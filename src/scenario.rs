@@ -34,6 +34,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::contact::TurbineContact;
 use crate::error::{Error, Result};
 use crate::joints::JointPositions;
 use crate::model::Model;
@@ -76,6 +77,11 @@ pub const EMBEDDED: &[(&str, &str)] = &[
     ),
     ("landing", include_str!("../model/scenarios/landing.toml")),
 ];
+
+/// The names of the shipped scenarios, in the order of [`EMBEDDED`].
+pub fn embedded_names() -> Vec<&'static str> {
+    EMBEDDED.iter().map(|(n, _)| *n).collect()
+}
 
 /// How the valves are driven.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -233,6 +239,25 @@ pub fn interpolate(points: &[[f64; 2]], t: f64) -> f64 {
     }
 }
 
+/// How deep the tip's bumper starts inside the turbine at pose `q` and the vessel's pose at
+/// t = 0, in m (≤ 0: clear of it).
+pub fn initial_penetration(model: &Model, motion: &MotionSource, q: &JointPositions) -> f64 {
+    let mech = &model.mechanism;
+    let tip_link = mech
+        .link_index(crate::model::TIP_LINK)
+        .expect("checked at load");
+    let tip = mech.link_poses(q)[tip_link].translation.vector;
+    let vessel = motion.state(0.0);
+    let tip_world = vessel.position_m + vessel.attitude * tip;
+    let p = &model.params;
+    let state = TurbineContact::new(&p.turbine, &p.contact).evaluate(
+        &tip_world,
+        &nalgebra::Vector3::zeros(),
+        None,
+    );
+    -state.distance_m
+}
+
 impl Scenario {
     /// A shipped scenario by name, or a file by path.
     pub fn load(model: &Model, name_or_file: &str) -> Result<Scenario> {
@@ -247,11 +272,13 @@ impl Scenario {
         }
         let path = Path::new(name_or_file);
         if !path.exists() && !name_or_file.ends_with(".toml") {
-            let names: Vec<&str> = EMBEDDED.iter().map(|(n, _)| *n).collect();
             return Err(Error::argument(
                 "--scenario",
                 name_or_file,
-                format!("no such file or scenario; shipped: {}", names.join(", ")),
+                format!(
+                    "no such file or scenario; shipped: {}",
+                    embedded_names().join(", ")
+                ),
             ));
         }
         let file = path.display().to_string();
@@ -394,6 +421,28 @@ impl Scenario {
                     ),
                 ));
             }
+        }
+        let penetration_m = initial_penetration(model, &motion, &initial);
+        if penetration_m > 0.0 {
+            let key = if i.telescope_m > 0.0 {
+                "telescope_m"
+            } else {
+                "luff_deg"
+            };
+            let shown = if i.telescope_m > 0.0 {
+                i.telescope_m
+            } else {
+                i.luff_deg
+            };
+            return Err(bad(
+                "initial",
+                key,
+                &shown,
+                &format!(
+                    "the pose (slew {} deg, luff {} deg, telescope {} m) starts the tip {penetration_m:.3} m inside the turbine",
+                    i.slew_deg, i.luff_deg, i.telescope_m
+                ),
+            ));
         }
         let c = &f.commands;
         for (key, points) in [

@@ -7,7 +7,7 @@
 //! times within it, seeing the actuator positions interpolated across the step and the
 //! new velocities.
 
-use hydraulics::{ActuatorLoad, ActuatorMotion};
+use hydraulics::ActuatorMotion;
 use nalgebra::{Point3, Vector3};
 
 use crate::contact::{ContactState, TurbineContact};
@@ -18,11 +18,12 @@ use crate::joint_space_dynamics::{
 };
 use crate::joints::JointPositions;
 use crate::kinematics::DhChain;
+use crate::luff_geometry::LuffGeometry;
 use crate::mechanism::Mechanism;
 use crate::model::Model;
 use crate::plant::equivalent::EquivalentPlant;
 use crate::plant::multibody::MultibodyPlant;
-use crate::plant::{ActuatorEfforts, ActuatorMotions, Backend, Plant};
+use crate::plant::{ActuatorEfforts, ActuatorMotions, Backend, JointState, Plant};
 use crate::vessel_motion::{MotionSource, VesselState};
 use hydraulics::end_stop::EndStops;
 
@@ -58,15 +59,22 @@ pub struct Simulation {
     pub circuits: Circuits,
     pub plant: Box<dyn Plant>,
     pub motion: MotionSource,
-    pub contact: TurbineContact,
+    /// The turbine and the contact law; `None` for the gangway alone.
+    pub contact: Option<TurbineContact>,
     pub stepping: Stepping,
-    telescope_stops: EndStops,
+    /// The joints' end stops (slew and luff in rad, telescope in m): the URDF limits.
+    joint_stops: [EndStops; 3],
+    luff: LuffGeometry,
     /// The vessel frame in the world at the last step.
     pub vessel: VesselState,
     /// The contact at the last step.
     pub contact_state: ContactState,
-    /// The actuator loads applied at the last step.
+    /// The actuator loads applied at the last step, the end stops' included (a luff stop's
+    /// torque as the cylinder force that gives it).
     pub efforts: ActuatorEfforts,
+    /// The end stops' loads at the last step, in joint space: slew and luff torques (N·m),
+    /// telescope force (N); positive pushes toward the upper limit, zero off the stops.
+    pub stop_loads: [f64; 3],
     motions: ActuatorMotions,
     mechanism: Mechanism,
     dh: DhChain,
@@ -85,7 +93,7 @@ impl Simulation {
         stepping: Stepping,
     ) -> Result<Simulation> {
         let p = &model.params;
-        let mut circuits = Circuits::new(p, "model/gangway.toml")?;
+        let mut circuits = Circuits::new(p, &model.params_file)?;
         for c in [
             &mut circuits.slew,
             &mut circuits.luffing,
@@ -100,11 +108,11 @@ impl Simulation {
             q,
             &vessel_gravity(phi, theta, STANDARD_GRAVITY_M_S2),
         );
-        let luff = model.luff_geometry();
+        let luff_geometry = model.luff_geometry();
         circuits.slew.preload(hold[0]);
         circuits
             .luffing
-            .preload(luff.force_from_torque(hold[1], q.luff_angle_rad));
+            .preload(luff_geometry.force_from_torque(hold[1], q.luff_angle_rad));
         circuits.telescope.preload(hold[2]);
         let plant: Box<dyn Plant> = match backend {
             Backend::Multibody => {
@@ -112,36 +120,24 @@ impl Simulation {
             }
             Backend::Equivalent => Box::new(EquivalentPlant::new(model, q)?),
         };
-        let tel = model.mechanism.actuated_joint(2);
-        let stop = p.telescope.end_stop.expect("checked at load");
-        let telescope_stops = EndStops::new(
-            "telescope",
-            tel.lower,
-            tel.upper,
-            stop.stiffness_n_per_m,
-            stop.damping_n_s_per_m,
-        )
-        .map_err(|e| {
-            Error::invalid(
-                "model/gangway.toml",
-                "telescope.end_stop",
-                e.value,
-                e.reason,
-            )
-        })?;
+        let joint_stops = Self::joint_stops(model)?;
         let motions = plant.actuator_motions();
-        let efforts = Self::loads(&circuits, &telescope_stops, &motions);
+        let luff = model.luff_geometry();
+        let (efforts, stop_loads) =
+            Self::loads(&circuits, &joint_stops, &luff, &plant.joints(), &motions);
         Ok(Simulation {
             time_s: 0.0,
             circuits,
             plant,
             motion,
-            contact: TurbineContact::new(&p.turbine, &p.contact),
+            contact: Some(TurbineContact::new(&p.turbine, &p.contact)),
             stepping,
-            telescope_stops,
+            joint_stops,
+            luff,
             vessel,
             contact_state: ContactState::default(),
             efforts,
+            stop_loads,
             motions,
             mechanism: model.mechanism.clone(),
             dh: model.dh(),
@@ -155,14 +151,71 @@ impl Simulation {
         })
     }
 
-    fn loads(c: &Circuits, stops: &EndStops, m: &ActuatorMotions) -> ActuatorEfforts {
-        let mut telescope: ActuatorLoad = c.telescope.actuator_load(&m.telescope);
-        telescope.pressure_effort += stops.force(m.telescope.position, m.telescope.velocity);
-        ActuatorEfforts {
+    /// The gangway alone: no turbine, no contact.
+    pub fn without_turbine(mut self) -> Simulation {
+        self.contact = None;
+        self
+    }
+
+    /// The end stops at the URDF's joint limits: the slew's and luff's of `[joint_stops]`,
+    /// the telescope's of `[telescope.end_stop]` (appendix C.7).
+    fn joint_stops(model: &Model) -> Result<[EndStops; 3]> {
+        let p = &model.params;
+        let file = &model.params_file;
+        let tel = p.telescope.end_stop.expect("checked at load");
+        let js = &p.joint_stops;
+        let spec = [
+            (
+                "joint_stops.slew",
+                js.slew_stiffness_n_m_per_rad,
+                js.slew_damping_n_m_s_per_rad,
+            ),
+            (
+                "joint_stops.luff",
+                js.luff_stiffness_n_m_per_rad,
+                js.luff_damping_n_m_s_per_rad,
+            ),
+            (
+                "telescope.end_stop",
+                tel.stiffness_n_per_m,
+                tel.damping_n_s_per_m,
+            ),
+        ];
+        let mut stops = Vec::with_capacity(3);
+        for (i, (field, stiffness, damping)) in spec.into_iter().enumerate() {
+            let j = model.mechanism.actuated_joint(i);
+            let stop = EndStops::new(field, j.lower, j.upper, stiffness, damping)
+                .map_err(|e| Error::invalid(file, field, e.value, e.reason))?;
+            stops.push(stop);
+        }
+        Ok([stops[0], stops[1], stops[2]])
+    }
+
+    /// The actuators' loads with the end stops added, and the stops' loads alone.
+    fn loads(
+        c: &Circuits,
+        stops: &[EndStops; 3],
+        luff: &LuffGeometry,
+        joints: &JointState,
+        m: &ActuatorMotions,
+    ) -> (ActuatorEfforts, [f64; 3]) {
+        let q = joints.positions.as_vector();
+        let stop_loads: [f64; 3] =
+            std::array::from_fn(|i| stops[i].force(q[i], joints.velocities[i]));
+        let mut efforts = ActuatorEfforts {
             slew: c.slew.actuator_load(&m.slew),
             luff: c.luffing.actuator_load(&m.luff),
-            telescope,
+            telescope: c.telescope.actuator_load(&m.telescope),
+        };
+        efforts.slew.pressure_effort += stop_loads[0];
+        // A torque about the luff pivot is, for the one luff coordinate, the cylinder force
+        // T / (dl/dθ) (eq. 2.32); the stops are rarely touched, so this costs nothing off them.
+        if stop_loads[1] != 0.0 {
+            efforts.luff.pressure_effort +=
+                stop_loads[1] / luff.length_rate_per_angle(joints.positions.luff_angle_rad);
         }
+        efforts.telescope.pressure_effort += stop_loads[2];
+        (efforts, stop_loads)
     }
 
     /// The tip in the world frame: position and velocity.
@@ -180,7 +233,13 @@ impl Simulation {
     pub fn step(&mut self, commands: [f64; 3]) -> Result<()> {
         let dt = self.stepping.mechanics_step_s;
         let vessel = self.motion.state(self.time_s);
-        let efforts = Self::loads(&self.circuits, &self.telescope_stops, &self.motions);
+        let (efforts, stop_loads) = Self::loads(
+            &self.circuits,
+            &self.joint_stops,
+            &self.luff,
+            &self.plant.joints(),
+            &self.motions,
+        );
         let (tip, tip_velocity) = self.tip_in_world(&vessel);
         let q = self.plant.joints().positions;
         let (mech, dh, gangway) = (&self.mechanism, &self.dh, self.gangway_in_vessel);
@@ -194,7 +253,10 @@ impl Simulation {
         };
         let contact = self
             .contact
-            .evaluate(&tip, &tip_velocity, Some((&mass_along, dt)));
+            .as_ref()
+            .map_or_else(ContactState::default, |c| {
+                c.evaluate(&tip, &tip_velocity, Some((&mass_along, dt)))
+            });
         let tip_force_vessel = vessel.attitude.inverse() * contact.force_n;
         self.plant.step(&efforts, &tip_force_vessel, &vessel, dt);
         let before = self.motions;
@@ -223,6 +285,7 @@ impl Simulation {
         self.vessel = vessel;
         self.contact_state = contact;
         self.efforts = efforts;
+        self.stop_loads = stop_loads;
         self.time_s += dt;
         let j = self.plant.joints();
         let values = j.positions.as_vector();

@@ -1,5 +1,10 @@
 //! `gangway static`: settle the gangway at a pose, held with the valves centred, and report
 //! the steady pressures and joint loads.
+//!
+//! The gangway is alone by default: a turbine where the `landing` scenario needs it would
+//! push a long telescope back and the report would be of another pose. A result counts as
+//! settled only if it is at the pose asked (within [`POSE_TOLERANCE_M`] and
+//! [`POSE_TOLERANCE_DEG`]) and no end stop carries load.
 
 use serde::Serialize;
 
@@ -13,10 +18,17 @@ use crate::vessel_motion::MotionSource;
 
 /// Longest settling run, in s.
 pub const MAX_SETTLE_S: f64 = 60.0;
-/// Settled when every joint moves slower than this (rad/s or m/s) …
+/// Settled when every joint moved slower than this over the last second (rad/s or m/s) …
 const SETTLED_JOINT_RATE: f64 = 1e-5;
-/// … and no actuator pressure changed by more than this over the last second, in Pa.
+/// … and no actuator pressure varied by more than this over the last second, in Pa.
 const SETTLED_PRESSURE_CHANGE_PA: f64 = 0.01e5;
+/// A stop carries load above this (N or N·m): a millionth of a newton-metre on a 1e10 N·m/rad
+/// stop is touching, not resting.
+pub const STOP_LOAD_FLOOR: f64 = 1.0;
+/// How far the telescope may settle from the pose asked, in m.
+pub const POSE_TOLERANCE_M: f64 = 1e-3;
+/// How far slew and luff may settle from the pose asked, in degrees.
+pub const POSE_TOLERANCE_DEG: f64 = 0.01;
 
 #[derive(Debug, Clone, Serialize)]
 pub struct LuffPressures {
@@ -40,6 +52,19 @@ pub struct JointLoads {
     pub telescope_force_n: f64,
 }
 
+/// What the end stops carry at the settled pose (zero off the stops).
+#[derive(Debug, Clone, Serialize)]
+pub struct StopLoads {
+    /// The slew stops' torque, in N·m.
+    pub slew_torque_nm: f64,
+    /// The luff joint stops' torque, in N·m.
+    pub luff_torque_nm: f64,
+    /// The luff cylinder's end-of-stroke stops' force, in N.
+    pub luff_cylinder_force_n: f64,
+    /// The telescope stops' force, in N.
+    pub telescope_force_n: f64,
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct StaticPose {
     pub slew_deg: f64,
@@ -59,7 +84,14 @@ pub struct StaticReport {
     pub luff: LuffPressures,
     pub slew: MotorPressures,
     pub telescope: MotorPressures,
+    /// What the actuators carry (the stops' share left out).
     pub joint_loads: JointLoads,
+    pub stop_loads: StopLoads,
+    /// The turbine was in (`--turbine`).
+    pub turbine: bool,
+    /// The contact force on the tip at the end, in N (with the turbine only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contact_force_n: Option<f64>,
     pub settled: bool,
     /// Why not settled, if so.
     pub reason: Option<String>,
@@ -75,13 +107,14 @@ fn motor(c: &hydraulics::Circuit) -> MotorPressures {
     }
 }
 
-/// Settles at `q` with the vessel heeled and trimmed (rad).
+/// Settles at `q` with the vessel heeled and trimmed (rad); the turbine in or not.
 pub fn settle(
     model: &Model,
     backend: Backend,
     q: &JointPositions,
     heel_rad: f64,
     trim_rad: f64,
+    turbine: bool,
 ) -> Result<StaticReport> {
     let mut sim = Simulation::new(
         model,
@@ -90,62 +123,75 @@ pub fn settle(
         MotionSource::fixed(heel_rad, trim_rad),
         Stepping::from_model(model),
     )?;
+    if !turbine {
+        sim = sim.without_turbine();
+    }
     let dt = sim.stepping.mechanics_step_s;
     let per_second = (1.0 / dt).round() as usize;
     let pressures = |s: &Simulation| {
         [&s.circuits.slew, &s.circuits.luffing, &s.circuits.telescope]
             .map(|c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()])
     };
-    let mut last = pressures(&sim);
+    // Over each second: the range of every actuator pressure and the fastest joint. A
+    // sample once a second could land on the same phase of a whole-hertz oscillation.
+    let start = pressures(&sim);
+    let (mut low, mut high) = (start, start);
+    let mut fastest: f64 = 0.0;
     let mut settled = false;
     let mut steps = 0;
     while sim.time_s < MAX_SETTLE_S {
         sim.step([0.0; 3])?;
         steps += 1;
+        let now = pressures(&sim);
+        for (c, circuit) in now.iter().enumerate() {
+            for (k, p) in circuit.iter().enumerate() {
+                low[c][k] = low[c][k].min(*p);
+                high[c][k] = high[c][k].max(*p);
+            }
+        }
+        let rates = sim.plant.joints().velocities;
+        fastest = rates.iter().fold(fastest, |m, v| m.max(v.abs()));
         if steps % per_second == 0 {
-            let now = pressures(&sim);
-            let change = now
+            let range = high
                 .iter()
                 .flatten()
-                .zip(last.iter().flatten())
-                .map(|(a, b)| (a - b).abs())
+                .zip(low.iter().flatten())
+                .map(|(h, l)| h - l)
                 .fold(0.0, f64::max);
-            let rate = sim
-                .plant
-                .joints()
-                .velocities
-                .iter()
-                .map(|v| v.abs())
-                .fold(0.0, f64::max);
-            last = now;
-            if change < SETTLED_PRESSURE_CHANGE_PA && rate < SETTLED_JOINT_RATE {
+            if range < SETTLED_PRESSURE_CHANGE_PA && fastest < SETTLED_JOINT_RATE {
                 settled = true;
                 break;
             }
+            (low, high, fastest) = (now, now, 0.0);
         }
     }
     let joints = sim.plant.joints().positions;
-    let mut reason = (!settled).then(|| format!("still moving after {MAX_SETTLE_S} s"));
-    for (i, name) in ["slew", "luff"].iter().enumerate() {
-        let j = model.mechanism.actuated_joint(i);
-        let v = joints.as_vector()[i];
-        if (v - j.lower).abs() < 1e-6 || (v - j.upper).abs() < 1e-6 {
-            settled = false;
-            reason = Some(format!(
-                "the {name} joint rests on its limit ({:.3} deg)",
-                v.to_degrees()
-            ));
-        }
+    let lever = model
+        .luff_geometry()
+        .length_rate_per_angle(joints.luff_angle_rad);
+    let stops = StopLoads {
+        slew_torque_nm: sim.stop_loads[0],
+        luff_torque_nm: sim.stop_loads[1],
+        luff_cylinder_force_n: sim
+            .circuits
+            .luffing
+            .end_stop_force(&sim.plant.actuator_motions().luff),
+        telescope_force_n: sim.stop_loads[2],
+    };
+    let mut reasons = Vec::new();
+    if !settled {
+        reasons.push(format!("still moving after {MAX_SETTLE_S} s"));
     }
+    reasons.extend(drift(q, &joints));
+    reasons.extend(resting_on_stops(model, &stops));
+    let settled = reasons.is_empty();
+    let reason = (!settled).then(|| reasons.join("; "));
     let cyl = &model.params.luffing.cylinder;
     let mu = cyl.piston_area_m2() / cyl.annulus_area_m2();
     let (pa, pb) = (
         sim.circuits.luffing.actuator_a_pressure_pa(),
         sim.circuits.luffing.actuator_b_pressure_pa(),
     );
-    let lever = model
-        .luff_geometry()
-        .length_rate_per_angle(joints.luff_angle_rad);
     let pose = |q: &JointPositions| StaticPose {
         slew_deg: q.slew_angle_rad.to_degrees(),
         luff_deg: q.luff_angle_rad.to_degrees(),
@@ -165,12 +211,83 @@ pub fn settle(
         slew: motor(&sim.circuits.slew),
         telescope: motor(&sim.circuits.telescope),
         joint_loads: JointLoads {
-            slew_torque_nm: sim.efforts.slew.pressure_effort,
-            luff_torque_nm: sim.efforts.luff.pressure_effort * lever,
-            telescope_force_n: sim.efforts.telescope.pressure_effort,
+            slew_torque_nm: sim.efforts.slew.pressure_effort - stops.slew_torque_nm,
+            luff_torque_nm: (sim.efforts.luff.pressure_effort - stops.luff_cylinder_force_n)
+                * lever
+                - stops.luff_torque_nm,
+            telescope_force_n: sim.efforts.telescope.pressure_effort - stops.telescope_force_n,
         },
+        stop_loads: stops,
+        turbine,
+        contact_force_n: turbine.then(|| sim.contact_state.force_n.norm()),
         settled,
         reason,
         settle_time_s: sim.time_s,
     })
+}
+
+/// Each joint that settled away from the pose asked, as "telescope drifted 5.000 → 2.535 m".
+fn drift(asked: &JointPositions, settled: &JointPositions) -> Vec<String> {
+    let (a, s) = (asked.as_vector(), settled.as_vector());
+    let mut out = Vec::new();
+    for (i, name) in ["slew", "luff"].iter().enumerate() {
+        let (from, to) = (a[i].to_degrees(), s[i].to_degrees());
+        if (to - from).abs() > POSE_TOLERANCE_DEG {
+            out.push(format!("{name} drifted {from:.3} → {to:.3} deg"));
+        }
+    }
+    if (s[2] - a[2]).abs() > POSE_TOLERANCE_M {
+        out.push(format!("telescope drifted {:.3} → {:.3} m", a[2], s[2]));
+    }
+    out
+}
+
+/// Each end stop that carries load, as "rests on the luff upper stop (15.000 deg): 1234 N·m".
+fn resting_on_stops(model: &Model, stops: &StopLoads) -> Vec<String> {
+    let limits = |i: usize| {
+        let j = model.mechanism.actuated_joint(i);
+        (j.lower, j.upper)
+    };
+    let stroke = model.params.luffing.cylinder.stroke_m;
+    let (slew, luff, tel) = (limits(0), limits(1), limits(2));
+    // A stop's load is positive when it pushes toward the upper limit: from the lower stop.
+    let cases = [
+        (
+            "slew",
+            stops.slew_torque_nm,
+            "N·m",
+            slew.0.to_degrees(),
+            slew.1.to_degrees(),
+            "deg",
+        ),
+        (
+            "luff",
+            stops.luff_torque_nm,
+            "N·m",
+            luff.0.to_degrees(),
+            luff.1.to_degrees(),
+            "deg",
+        ),
+        (
+            "luff cylinder",
+            stops.luff_cylinder_force_n,
+            "N",
+            0.0,
+            stroke,
+            "m stroke",
+        ),
+        ("telescope", stops.telescope_force_n, "N", tel.0, tel.1, "m"),
+    ];
+    cases
+        .iter()
+        .filter(|c| c.1.abs() > STOP_LOAD_FLOOR)
+        .map(|&(name, load, unit, lower, upper, at_unit)| {
+            let (side, at) = if load > 0.0 {
+                ("lower", lower)
+            } else {
+                ("upper", upper)
+            };
+            format!("rests on the {name} {side} stop ({at:.3} {at_unit}): {load:.1} {unit}")
+        })
+        .collect()
 }

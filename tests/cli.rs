@@ -211,16 +211,34 @@ fn static_json_has_the_documented_keys_and_the_parked_load_pressure() {
 }
 
 #[test]
-fn static_on_a_joint_limit_is_settled_false_with_the_reason() {
-    let v = json(&["static", "--luff-deg", "-15", "--json"]);
-    assert_eq!(v["settled"], false);
+fn static_is_the_gangway_alone_unless_the_turbine_is_asked_for() {
+    let pose = ["static", "--luff-deg", "10", "--tele-m", "5", "--json"];
+    let alone = json(&pose);
+    assert_eq!(alone["settled"], true, "{alone}");
+    assert_eq!(alone["turbine"], false);
+    assert!(alone.get("contact_force_n").is_none(), "{alone}");
+    let tele = alone["settled_pose"]["telescope_m"].as_f64().unwrap();
+    assert!((tele - 5.0).abs() <= 1e-3, "{tele}");
+    for key in [
+        "slew_torque_nm",
+        "luff_torque_nm",
+        "luff_cylinder_force_n",
+        "telescope_force_n",
+    ] {
+        assert_eq!(alone["stop_loads"][key], 0.0, "stop_loads.{key}");
+    }
+    // The turbine stands where the landing needs it: the tip reaches into it and is pushed
+    // back, which the report says instead of answering for another pose.
+    let with = json(&[&pose[..], &["--turbine"]].concat());
+    assert_eq!(with["settled"], false, "{with}");
+    assert!(with["contact_force_n"].as_f64().unwrap() >= 0.0, "{with}");
+    // Contact begins at 2.7 m (36 − 3 − 0.3 − 30): it was pushed back to there or beyond.
     assert!(
-        v["reason"]
-            .as_str()
-            .unwrap()
-            .contains("luff joint rests on its limit"),
-        "{v}"
+        with["settled_pose"]["telescope_m"].as_f64().unwrap() <= 2.7,
+        "{with}"
     );
+    let reason = with["reason"].as_str().unwrap();
+    assert!(reason.contains("telescope drifted 5.000 →"), "{reason}");
 }
 
 #[test]
@@ -395,4 +413,21 @@ fn spawn_without_a_viewer_on_path_is_one_line() {
         stderr.contains("--spawn") && stderr.contains("rerun-sdk==0.36.3"),
         "{stderr}"
     );
+}
+
+#[test]
+fn run_help_lists_every_shipped_scenario() {
+    for command in ["run", "crosscheck"] {
+        let out = gangway(&[command, "--help"]);
+        assert!(out.status.success());
+        // Clap wraps long help: compare with the whitespace folded.
+        let help = String::from_utf8(out.stdout).unwrap();
+        let folded: String = help.split_whitespace().collect::<Vec<_>>().join(" ");
+        for (name, _) in gangway::scenario::EMBEDDED {
+            assert!(
+                folded.contains(name),
+                "{command} --help lacks {name}:\n{help}"
+            );
+        }
+    }
 }

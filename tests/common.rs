@@ -25,11 +25,23 @@ pub fn joint_grid(model: &Model, n: usize) -> Vec<JointPositions> {
     out
 }
 
-/// |a − b| ≤ tol·max(|b|, floor).
-pub fn assert_close(what: &str, a: f64, b: f64, rel: f64, floor: f64) {
-    let err = (a - b).abs();
+/// |got − expected| ≤ rel·|expected|: a relative tolerance, nothing absolute hidden in it
+/// (an expected 0 must then be met exactly; use [`assert_abs`] there).
+pub fn assert_rel(what: &str, got: f64, expected: f64, rel: f64) {
+    let err = (got - expected).abs();
     assert!(
-        err <= rel * b.abs().max(floor),
-        "{what}: {a} vs {b} (error {err:e}, allowed {rel:e} relative)"
+        err <= rel * expected.abs(),
+        "{what}: {got} vs {expected} (relative error {:e}, allowed {rel:e})",
+        err / expected.abs()
+    );
+}
+
+/// |got − expected| ≤ `tolerance`, an absolute tolerance in the quantity's own `unit`
+/// (named in the message), for expected values at or near zero.
+pub fn assert_abs(what: &str, got: f64, expected: f64, tolerance: f64, unit: &str) {
+    let err = (got - expected).abs();
+    assert!(
+        err <= tolerance,
+        "{what}: {got} vs {expected} {unit} (error {err:e} {unit}, allowed {tolerance:e} {unit})"
     );
 }

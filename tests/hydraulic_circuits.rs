@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::assert_close;
+use common::assert_rel;
 use gangway::hydraulic_circuits::Circuits;
 use gangway::params::Params;
 use hydraulics::mass_load::MassLoad;
@@ -89,12 +89,11 @@ fn parked_luff_chamber_pressure_is_the_hand_value_and_the_load_is_held() {
     let a_a = std::f64::consts::FRAC_PI_4 * 0.25f64.powi(2);
     let a_b = a_a - std::f64::consts::FRAC_PI_4 * 0.175f64.powi(2);
     let hand = (717_297.5 / 2.125_202 + 1.0 * BAR * a_b) / a_a / BAR;
-    assert_close(
+    assert_rel(
         "p_A",
         rig.circuit.actuator_a_pressure_pa() / BAR,
         hand,
         1e-4,
-        1.0,
     );
     assert!(
         (rig.mass.position - x0).abs() < 1e-6,
@@ -107,13 +106,7 @@ fn parked_luff_chamber_pressure_is_the_hand_value_and_the_load_is_held() {
         velocity: 0.0,
     });
     let p = rig.circuit.pressures();
-    assert_close(
-        "force",
-        load.pressure_effort,
-        p[3] * a_a - p[4] * a_b,
-        1e-9,
-        1.0,
-    );
+    assert_rel("force", load.pressure_effort, p[3] * a_a - p[4] * a_b, 1e-9);
 }
 
 #[test]
@@ -136,26 +129,30 @@ fn counterbalance_drift_is_bounded_by_its_leakage() {
     let a_a = std::f64::consts::FRAC_PI_4 * 0.25f64.powi(2);
     let rate = 0.01 / 60_000.0 / BAR * (p_a - p_valve) / a_a;
     let drift = (x0 - rig.mass.position) / 10.0;
-    assert_close("drift rate", drift, rate, 0.02, 1.0);
+    assert_rel("drift rate", drift, rate, 0.02);
 }
 
 #[test]
 fn luffing_step_has_converged_at_the_default_step() {
     let params = common::model().params;
     let dt = params.simulation.hydraulic_step_s;
-    let fine = luff_step_response(&params, dt / 16.0, Integrator::default(), 6.0);
-    let coarse = luff_step_response(&params, dt, Integrator::default(), 6.0);
+    // 12 s: after the stop at 4 s the boom bounces on chamber A until the void that formed
+    // in B has filled from tank through the valve's underlap (by about 9.5 s).
+    let fine = luff_step_response(&params, dt / 16.0, Integrator::default(), 12.0);
+    let coarse = luff_step_response(&params, dt, Integrator::default(), 12.0);
     let peak = fine.iter().cloned().fold(0.0, f64::max);
     let worst = coarse
         .iter()
         .enumerate()
         .map(|(k, p)| (p - fine[(k + 1) * 16 - 1]).abs())
         .fold(0.0, f64::max);
+    eprintln!("luff step: max error {worst} bar of peak {peak} bar");
     assert!(
         worst < 0.005 * peak,
         "max error {worst} bar of peak {peak} bar"
     );
     let (settled, settled_fine) = (coarse.last().unwrap(), fine.last().unwrap());
+    eprintln!("luff step: settled {settled} vs {settled_fine} bar");
     assert!(
         (settled - settled_fine).abs() < 0.002 * settled_fine,
         "{settled} vs {settled_fine}"
@@ -216,7 +213,7 @@ fn luffing_natural_frequency_matches_eq_2_76() {
     let beta = params.fluid.bulk_modulus_pa;
     let k_x = beta * a_a * a_a / v_a + beta * a_b * a_b / v_b;
     let f_hand = (k_x / rig.mass.mass).sqrt() / (2.0 * std::f64::consts::PI);
-    assert_close("f_mh", 1.0 / period, f_hand, 0.05, 1.0);
+    assert_rel("f_mh", 1.0 / period, f_hand, 0.05);
     assert!(
         (2.5..3.5).contains(&f_hand),
         "about 3 Hz, as section 4.3 says: {f_hand}"
@@ -279,17 +276,16 @@ fn motor_steady_speed_is_flow_times_volumetric_efficiency_over_displacement() {
     let m = &params.slew.motor;
     let shaft = w * params.slew.gear_ratio;
     let q = c.flows().actuator_a;
-    assert_close(
+    assert_rel(
         "motor speed",
         shaft,
         q * m.volumetric_efficiency / m.displacement_m3_per_rad(),
         0.002,
-        1.0,
     );
     // Table 3.4 sizing speed, scaled by the compensator's Δp over the nominal 5 bar.
     let p = c.pressures();
     let scale = ((p[0] - p[1]) / (5.0 * BAR)).sqrt();
-    assert_close("slew speed", w, 0.113_278 * scale, 0.01, 1.0);
+    assert_rel("slew speed", w, 0.113_278 * scale, 0.01);
 }
 
 #[test]
@@ -416,4 +412,60 @@ fn every_circuit_names_each_output_once_with_its_unit() {
         assert_eq!(unique.len(), names.len(), "{names:?}");
         assert!(names.contains(&"spool_position") && names.contains(&"actuator_a_flow_m3_s"));
     }
+}
+
+#[test]
+fn oil_is_conserved_across_cavitation_in_a_closed_chamber() {
+    // The luffing cylinder with counterbalance valves on both lines, centred: both chambers
+    // are closed. Drawing the piston out 5 mm empties chamber A below the cavitation floor;
+    // pushing it back must give the pressure it started with. A floor that made oil would
+    // leave A higher by β·(what it made)/V_A, tens of bar here.
+    let params = common::model().params;
+    let [_, mut luff, _] = gangway::hydraulic_circuits::circuit_params(&params).unwrap();
+    luff.counterbalance_b = luff.counterbalance_a;
+    let mut c = Circuit::new(&luff).unwrap();
+    c.set_all_pressures(20.0 * BAR);
+    let (x0, stroke, dt) = (0.5, 0.005, 1e-3);
+    let at = |x: f64, v: f64| ActuatorMotion {
+        position: x,
+        velocity: v,
+    };
+    for _ in 0..500 {
+        c.step(0.0, at(x0, 0.0), dt).unwrap();
+    }
+    let start = [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()];
+    let speed = 0.005; // m/s: 1 s out, 1 s back
+    let mut x = x0;
+    let mut deepest_void: f64 = 0.0;
+    for k in 0..2000 {
+        let v = if k < 1000 { speed } else { -speed };
+        x += v * dt;
+        c.step(0.0, at(x, v), dt).unwrap();
+        deepest_void = deepest_void.max(c.cavities_m3().iter().cloned().fold(0.0, f64::max));
+    }
+    for _ in 0..500 {
+        c.step(0.0, at(x0, 0.0), dt).unwrap();
+    }
+    assert!((x - x0).abs() < 1e-12);
+    // The void at full stroke: A_A·Δx less what A's oil gave by expanding from its start
+    // down to the floor, C_A (p₀ − p_floor), C_A = V_A/β at the mean volume.
+    let cyl = &params.luffing.cylinder;
+    let a_a = cyl.piston_area_m2();
+    let v_a = a_a * (x0 + 0.5 * stroke) + cyl.dead_volume_m3();
+    let expected_void = a_a * stroke - v_a / params.fluid.bulk_modulus_pa * (start[0] - 0.05 * BAR);
+    assert!(
+        (deepest_void - expected_void).abs() < 0.02 * expected_void,
+        "void {deepest_void} m³, expected {expected_void} m³"
+    );
+    // Back where it started: within the Newton tolerance (100 Pa) times the steps' drift.
+    let end = [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()];
+    for (k, name) in ["A", "B"].iter().enumerate() {
+        assert!(
+            (end[k] - start[k]).abs() < 0.01 * BAR,
+            "chamber {name}: {} bar at the start, {} bar after",
+            start[k] / BAR,
+            end[k] / BAR
+        );
+    }
+    assert!(c.cavities_m3().iter().all(|v| *v == 0.0));
 }

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{assert_close, joint_grid};
+use common::{assert_rel, joint_grid};
 use gangway::inertia_report::inertia_report;
 use gangway::joint_space_dynamics::{gravity_load, mass_matrix, vessel_gravity};
 use gangway::{JointPositions, Model};
@@ -40,7 +40,7 @@ fn mass_matrix_equals_kinetic_energy_of_finite_differenced_motion() {
         let e = |i: usize| Vector3::ith(i, 1.0);
         for i in 0..3 {
             let ti = kinetic_energy(&model, &q, &e(i));
-            assert_close("M_ii", mm[(i, i)], 2.0 * ti, 1e-6, 1.0);
+            assert_rel("M_ii", mm[(i, i)], 2.0 * ti, 1e-6);
             for j in (i + 1)..3 {
                 let tij = kinetic_energy(&model, &q, &(e(i) + e(j)));
                 let tj = kinetic_energy(&model, &q, &e(j));
@@ -70,12 +70,11 @@ fn telescope_mass_matrix_term_equals_its_mass() {
     let model = common::model();
     for q in joint_grid(&model, 4) {
         // Table 3.1: m_telescope = 2911 kg.
-        assert_close(
+        assert_rel(
             "M_tt",
             mass_matrix(&model.mechanism, &q)[(2, 2)],
             2911.0,
             1e-12,
-            1.0,
         );
     }
 }
@@ -132,8 +131,8 @@ fn parked_luff_gravity_torque_matches_hand_calculation() {
     // g · Σ m x over boom and telescope, levers from the luff pivot (Tables 3.1, 3.2):
     // 9.81 · (4114 · 9.953 + 2911 · (0.2 + 10.852)) = 717 297.5 N·m
     let hand = G * (4114.0 * 9.953 + 2911.0 * (0.2 + 10.852));
-    assert_close("luff torque", tau[1], hand, 1e-12, 1.0);
-    assert_close("luff torque", tau[1], 717_297.5, 1e-6, 1.0);
+    assert_rel("luff torque", tau[1], hand, 1e-12);
+    assert_rel("luff torque", tau[1], 717_297.5, 1e-6);
     assert!(tau[0].abs() < 1e-9 && tau[2].abs() < 1e-9);
 }
 
@@ -151,7 +150,7 @@ fn heel_loads_the_slew_with_weight_times_lever() {
     let hand = G
         * heel.sin()
         * (11999.0 * 0.16 + 4114.0 * (0.04 + 9.953) + 2911.0 * (0.04 + 0.2 + 10.852));
-    assert_close("slew torque", tau[0], hand, 1e-12, 1.0);
+    assert_rel("slew torque", tau[0], hand, 1e-12);
 }
 
 #[test]
@@ -165,14 +164,13 @@ fn trim_tilts_the_luff_load_by_the_cosine() {
     let trimmed = gravity_load(&model.mechanism, &q, &vessel_gravity(0.0, trim, G));
     let moment = |x: f64, z: f64, m: f64| m * (x * trim.cos() + z * trim.sin());
     let hand = G * (moment(9.953, 0.089, 4114.0) + moment(0.2 + 10.852, 0.29 + 0.12, 2911.0));
-    assert_close("trimmed luff", trimmed[1], hand, 1e-12, 1.0);
+    assert_rel("trimmed luff", trimmed[1], hand, 1e-12);
     // The level load is the same sum at θ = 0.
-    assert_close(
+    assert_rel(
         "level luff",
         level[1],
         G * (4114.0 * 9.953 + 2911.0 * 11.052),
         1e-12,
-        1.0,
     );
 }
 
@@ -185,14 +183,8 @@ fn hand_model_agrees_with_the_mass_matrix_where_its_assumptions_hold() {
     // The hand model drops the centres' normal offsets (boom 0.089 m, telescope 0.41 m):
     // Σ m z² = 4114·0.089² + 2911·0.41² = 521.9 kg·m² of 1.026e6.
     let dropped = 4114.0 * 0.089f64.powi(2) + 2911.0 * 0.41f64.powi(2);
-    assert_close(
-        "luff",
-        -d.luff_inertia * r.mass_matrix[1][1],
-        dropped,
-        1e-6,
-        1.0,
-    );
-    assert_close("cylinder", d.luff_cylinder_mass, d.luff_inertia, 1e-9, 1.0);
+    assert_rel("luff", -d.luff_inertia * r.mass_matrix[1][1], dropped, 1e-6);
+    assert_rel("cylinder", d.luff_cylinder_mass, d.luff_inertia, 1e-9);
     assert!(
         d.slew_inertia < 0.0 && d.slew_inertia > -0.01,
         "{}",

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{assert_close, joint_grid};
+use common::{assert_rel, joint_grid};
 use gangway::kinematics::{cartesian_to_cylindrical, cylindrical_to_cartesian};
 use gangway::JointPositions;
 use nalgebra::{Point3, Vector3};
@@ -93,12 +93,11 @@ fn inverse_jacobian_maps_tip_velocity_back_and_its_determinant_is_analytic() {
         assert!((dh.jacobian(&q) * qdot - xdot).norm() < 1e-12);
         // det J = r (L3 + d), r the tip's radius from the slew axis.
         let r = dh.tip_position(&q).xy().norm();
-        assert_close(
+        assert_rel(
             "det J",
             dh.jacobian(&q).determinant(),
             r * (dh.l3_m + q.telescope_extension_m),
             1e-12,
-            1.0,
         );
     }
 }
@@ -130,7 +129,7 @@ fn unreachable_points_are_refused_by_ik() {
 fn cylindrical_coordinates_round_trip_and_match_hand_values() {
     let c = cartesian_to_cylindrical(&Vector3::new(3.0, 4.0, -2.0));
     assert_eq!(c.x, 5.0);
-    assert_close("phi", c.y, (4.0f64).atan2(3.0), 1e-15, 1.0);
+    assert_rel("phi", c.y, (4.0f64).atan2(3.0), 1e-15);
     assert_eq!(c.z, -2.0);
     for p in [
         Vector3::new(20.0, -3.0, 2.4),

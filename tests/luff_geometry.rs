@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::assert_close;
+use common::assert_rel;
 use gangway::JointPositions;
 use nalgebra::Point3;
 
@@ -22,13 +22,13 @@ fn urdf_cylinder_length(model: &gangway::Model, luff_rad: f64) -> f64 {
 fn arms_and_parked_length_match_the_cosine_rule_hand_value() {
     let luff = common::model().luff_geometry();
     // Section 2.1.1: a = 2126.95 mm, b = 3651.34 mm.
-    assert_close("a", luff.a_m, 2.12695, 5e-6, 1.0);
-    assert_close("b", luff.b_m, 3.65134, 5e-6, 1.0);
+    assert_rel("a", luff.a_m, 2.12695, 5e-6);
+    assert_rel("b", luff.b_m, 3.65134, 5e-6);
     let (a, b) = (2.12695, 3.65134);
     let alpha =
         std::f64::consts::FRAC_PI_2 - (1060.0f64 / 1844.0).atan() - (215.0f64 / 3645.0).atan();
     let hand = (a * a + b * b - 2.0 * a * b * alpha.cos()).sqrt();
-    assert_close("l_cyl(0)", luff.length(0.0), hand, 1e-5, 1.0);
+    assert_rel("l_cyl(0)", luff.length(0.0), hand, 1e-5);
 }
 
 #[test]
@@ -37,12 +37,11 @@ fn cylinder_length_equals_the_urdf_anchor_distance_over_the_luff_range() {
     let luff = model.luff_geometry();
     for k in -15..=15 {
         let theta = (k as f64).to_radians();
-        assert_close(
+        assert_rel(
             "length",
             luff.length(theta),
             urdf_cylinder_length(&model, theta),
             1e-12,
-            1.0,
         );
     }
 }
@@ -58,7 +57,7 @@ fn cylinder_speed_equals_the_derivative_of_its_length() {
             - urdf_cylinder_length(&model, theta - h))
             / (2.0 * h);
         // eq. 2.30 at θ̇ = 0.1 rad/s
-        assert_close("v_cyl", luff.speed(theta, 0.1), 0.1 * fd, 1e-7, 1.0);
+        assert_rel("v_cyl", luff.speed(theta, 0.1), 0.1 * fd, 1e-7);
     }
 }
 
@@ -74,19 +73,17 @@ fn force_torque_relation_equals_virtual_work() {
             / (2.0 * h);
         let force = 337_000.0;
         // Virtual work: T δθ = F δl.
-        assert_close(
+        assert_rel(
             "torque",
             luff.torque_from_force(force, theta),
             force * dl_dtheta,
             1e-7,
-            1.0,
         );
-        assert_close(
+        assert_rel(
             "force",
             luff.force_from_torque(force * dl_dtheta, theta),
             force,
             1e-7,
-            1.0,
         );
     }
 }
@@ -96,12 +93,11 @@ fn angle_from_length_inverts_eq_2_29() {
     let luff = common::model().luff_geometry();
     for k in -15..=15 {
         let theta = (k as f64).to_radians();
-        assert_close(
+        assert_rel(
             "theta",
             luff.angle_from_length(luff.length(theta)).unwrap(),
             theta,
             1e-12,
-            1.0,
         );
     }
     assert!(luff.angle_from_length(10.0).is_err());
@@ -118,12 +114,11 @@ fn equivalent_mass_conserves_kinetic_energy() {
             * (urdf_cylinder_length(&model, theta + h) - urdf_cylinder_length(&model, theta - h))
             / (2.0 * h);
         // eq. 2.42: ½ M v² = ½ J ω²
-        assert_close(
+        assert_rel(
             "M_eq",
             luff.equivalent_mass(j, theta),
             j * omega * omega / (v * v),
             1e-7,
-            1.0,
         );
     }
 }

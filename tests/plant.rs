@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::assert_close;
+use common::assert_rel;
 use gangway::contact::TurbineContact;
 use gangway::joint_space_dynamics::mass_matrix;
 use gangway::params::Params;
@@ -67,7 +67,7 @@ fn parked_luff_pressure_matches_hand_calculation_on_both_backends() {
             worst = worst.max(s.plant.joints().positions.luff_angle_rad.abs());
         }
         let p = load_pressure_bar(&model.params, &s);
-        assert_close(&format!("{backend:?} load pressure"), p, hand, 0.01, 1.0);
+        assert_rel(&format!("{backend:?} load pressure"), p, hand, 0.01);
         // The fig. 4.5 start is about 70 bar.
         assert!((p - 70.0).abs() < 2.0);
         // No friction holds it: the plant's gravity torque is the URDF's to well under 0.1 %.
@@ -104,7 +104,7 @@ fn heel_loads_the_slew_with_weight_times_lever() {
     let hand = torque / 624.0 / d / BAR;
     let dp =
         (s.circuits.slew.actuator_a_pressure_pa() - s.circuits.slew.actuator_b_pressure_pa()) / BAR;
-    assert_close("slew dp", dp, hand, 0.01, 1.0);
+    assert_rel("slew dp", dp, hand, 0.01);
 }
 
 #[test]
@@ -131,11 +131,9 @@ fn heave_acceleration_changes_the_luff_force_on_the_multibody_only() {
         let p = load_pressure_bar(&model.params, &s);
         match backend {
             // Quasi-static (0.05 Hz against the 3 Hz luff mode): weight scales by (g + a)/g.
-            Backend::Multibody => {
-                assert_close("heaving", p, hand * (9.81 - a * w * w) / 9.81, 0.003, 1.0)
-            }
+            Backend::Multibody => assert_rel("heaving", p, hand * (9.81 - a * w * w) / 9.81, 0.003),
             // The spec's model feels gravity's direction only: the heave does not reach it.
-            Backend::Equivalent => assert_close("heaving, equivalent", p, hand, 0.001, 1.0),
+            Backend::Equivalent => assert_rel("heaving, equivalent", p, hand, 0.001),
         }
     }
 }
@@ -227,8 +225,8 @@ fn contact_spring_gives_penetration_f_over_k_and_friction_opposes_sliding() {
         5.0,
     );
     let still = contact.evaluate(&tip, &Vector3::zeros(), None);
-    assert_close("penetration", still.penetration_m, 0.02, 1e-9, 1.0);
-    assert_close("spring force", -still.force_n.x, k * 0.02, 1e-9, 1.0);
+    assert_rel("penetration", still.penetration_m, 0.02, 1e-9);
+    assert_rel("spring force", -still.force_n.x, k * 0.02, 1e-9);
     assert!(still.force_n.y.abs() < 1e-9 && still.force_n.z.abs() < 1e-9);
     // Sliding up, then down: friction reverses, bounded by μ F_n.
     for vz in [0.5, -0.5] {
@@ -268,12 +266,11 @@ fn a_static_push_against_the_turbine_settles_at_winch_force_over_stiffness() {
         // At rest the spring alone carries the push: penetration = F/k (the equivalent
         // model creeps, its tanh friction having no true stiction: 1e-4).
         let k = model.params.contact.stiffness_n_per_m;
-        assert_close(
+        assert_rel(
             &format!("{backend:?} penetration"),
             c.penetration_m,
             c.force_n.norm() / k,
             1e-4,
-            1.0,
         );
         // Statics along the boom: the contact force equals the winch's pressure force,
         // give or take the winch's Coulomb friction, which can hold any load up to its

@@ -158,3 +158,21 @@ fn the_landing_touches_the_turbine_where_the_geometry_says() {
     }
     assert!(sim.contact_state.force_n.norm() > 10_000.0);
 }
+
+#[test]
+fn a_scenario_that_starts_inside_the_turbine_names_the_field_and_the_penetration() {
+    // Contact begins at a telescope of 36 − 3 − 0.3 − 30 = 2.7 m (turbine axis, its radius,
+    // the bumper, the retracted tip's reach from the world origin): 6 m is 3.3 m inside.
+    let with_pose = |tele: &str| format!("{LUFF}\n[initial]\ntelescope_m = {tele}\n");
+    let text = with_pose("6.0");
+    let e = error(&text);
+    assert!(
+        e.starts_with(&format!("bad.toml:{}:", line(&text, "telescope_m"))),
+        "{e}"
+    );
+    assert!(e.contains("initial.telescope_m = 6"), "{e}");
+    assert!(e.contains("3.300 m inside the turbine"), "{e}");
+    // Just clear of it is accepted.
+    let clear = with_pose("2.69");
+    Scenario::parse(&common::model(), "ok", "ok.toml", &clear, None).unwrap();
+}

@@ -267,6 +267,9 @@ pub struct Circuit {
     actuator: Actuator,
     nodes: Nodes,
     pressure: [f64; MAX_NODES],
+    /// Vapour/air void in each node, in m³: the volume the oil would have needed to stay
+    /// above the cavitation floor. A node with a void sits at the floor until inflow fills it.
+    cavity_m3: [f64; MAX_NODES],
     integrator: Integrator,
     time_s: f64,
     command: f64,
@@ -307,6 +310,10 @@ fn counterbalance(
         p.leakage_m3_s_pa,
     )
 }
+
+/// How much more compliant than its oil a node with a void is: it takes the step's flow at
+/// the floor pressure (the void's volume balance is settled after the step).
+const CAVITY_COMPLIANCE: f64 = 1e9;
 
 /// Node names, by role, for signals and errors.
 const NODE_NAMES: [&str; 5] = [
@@ -420,6 +427,7 @@ impl Circuit {
             actuator,
             nodes,
             pressure: [p.tank_pressure_pa; MAX_NODES],
+            cavity_m3: [0.0; MAX_NODES],
             integrator: Integrator::default(),
             time_s: 0.0,
             command: 0.0,
@@ -480,6 +488,12 @@ impl Circuit {
     /// Sets every node to `p_pa`.
     pub fn set_all_pressures(&mut self, p_pa: f64) {
         self.pressure = [p_pa; MAX_NODES];
+        self.cavity_m3 = [0.0; MAX_NODES];
+    }
+
+    /// The void in each node (node order), in m³: zero unless the node cavitates.
+    pub fn cavities_m3(&self) -> [f64; MAX_NODES] {
+        self.cavity_m3
     }
 
     /// Sets the actuator port pressures so that the pressure effort at rest is `effort`
@@ -508,6 +522,8 @@ impl Circuit {
         };
         self.pressure[self.nodes.actuator_a] = a;
         self.pressure[self.nodes.actuator_b] = b;
+        self.cavity_m3[self.nodes.actuator_a] = 0.0;
+        self.cavity_m3[self.nodes.actuator_b] = 0.0;
     }
 
     /// The mechanical load of the actuator at the current pressures, for `motion`.
@@ -535,6 +551,15 @@ impl Circuit {
                     viscous_friction: k * k * motor.viscous_friction_nm_s,
                 }
             }
+        }
+    }
+
+    /// The force of a cylinder's end-of-stroke stops at `motion` (part of
+    /// [`Circuit::actuator_load`]'s effort), in N; 0 for a motor.
+    pub fn end_stop_force(&self, motion: &ActuatorMotion) -> f64 {
+        match &self.actuator {
+            Actuator::Cylinder(c) => c.end_stops.force(motion.position, motion.velocity),
+            Actuator::Motor { .. } => 0.0,
         }
     }
 
@@ -671,15 +696,20 @@ impl Circuit {
         match self.integrator {
             Integrator::Explicit => {
                 self.valve.spool.advance(command, dt); // step 2
-                let mut p = self.pressure;
+                let old = self.pressure;
+                let mut p = old;
                 let mut flows = Flows::default();
                 let bal = self.balance(&p, &mut flows);
                 let c = self.capacitances(&p);
                 for i in 0..self.nodes.n {
-                    p[i] += dt * bal.net[i] / c[i]; // step 5, eq. 2.51
+                    // A node with a void stays at the floor while the void takes the flow.
+                    if self.cavity_m3[i] == 0.0 {
+                        p[i] += dt * bal.net[i] / c[i]; // step 5, eq. 2.51
+                    }
                 }
                 self.work.iterations += 1;
                 self.clamp_and_check(&mut p, dt)?;
+                self.account_cavities(&mut p, &old, &c, &bal.net, dt);
                 self.pressure = p;
                 self.flows = flows;
                 self.time_s += dt;
@@ -732,7 +762,14 @@ impl Circuit {
         let c = self.capacitances(&old);
         let mut c_dt = [0.0; MAX_NODES];
         for i in 0..n {
-            c_dt[i] = c[i] / dt;
+            // A node with a void is held at the floor: its compliance is the void's, which
+            // takes any flow at the floor pressure.
+            let pinned = if self.cavity_m3[i] > 0.0 {
+                CAVITY_COMPLIANCE
+            } else {
+                1.0
+            };
+            c_dt[i] = pinned * c[i] / dt;
         }
         // Predictor: extrapolate the last step's rate, so a smooth stretch converges at once.
         let mut p = old;
@@ -755,7 +792,7 @@ impl Circuit {
             // Quiescent: the Jacobi estimate of the Newton step is below 1 % of the
             // tolerance at every node, so the step has converged without a solve.
             if (0..n).all(|i| delta[i].abs() <= 0.01 * tol * (c_dt[i] - bal.jacobian[i][i])) {
-                self.accept(&p, &old, dt, flows);
+                self.accept(&mut p, &old, &c, dt, flows);
                 return Ok(true);
             }
             if !solve_shifted(n, &c_dt, &bal.jacobian, &mut delta) {
@@ -793,7 +830,7 @@ impl Circuit {
             }
             self.unsettled = worst;
             if largest <= tol {
-                self.accept(&p, &old, dt, flows);
+                self.accept(&mut p, &old, &c, dt, flows);
                 return Ok(true);
             }
         }
@@ -801,7 +838,19 @@ impl Circuit {
     }
 
     /// Takes the converged pressures and remembers the rate for the next predictor.
-    fn accept(&mut self, p: &[f64; MAX_NODES], old: &[f64; MAX_NODES], dt: f64, flows: Flows) {
+    fn accept(
+        &mut self,
+        p: &mut [f64; MAX_NODES],
+        old: &[f64; MAX_NODES],
+        c: &[f64; MAX_NODES],
+        dt: f64,
+        flows: Flows,
+    ) {
+        let n = self.nodes.n;
+        if (0..n).any(|i| p[i] <= CAVITATION_FLOOR_PA || self.cavity_m3[i] > 0.0) {
+            let net = self.balance(p, &mut Flows::default()).net;
+            self.account_cavities(p, old, c, &net, dt);
+        }
         for i in 0..self.nodes.n {
             let rate = (p[i] - old[i]) / dt;
             // Negligible rates are dropped: they would decay into subnormal floats.
@@ -809,6 +858,32 @@ impl Circuit {
         }
         self.pressure = *p;
         self.flows = flows; // evaluated at the first iteration: the step's start
+    }
+
+    /// The volume balance of the nodes at the cavitation floor (eq. 2.51 with a void):
+    /// net inflow · dt = C Δp − Δ(void). What the floor held up is a void, not oil created;
+    /// inflow fills a void before the pressure rises, and only what is left compresses.
+    fn account_cavities(
+        &mut self,
+        p: &mut [f64; MAX_NODES],
+        old: &[f64; MAX_NODES],
+        c: &[f64; MAX_NODES],
+        net: &[f64; MAX_NODES],
+        dt: f64,
+    ) {
+        for i in 0..self.nodes.n {
+            if p[i] > CAVITATION_FLOOR_PA && self.cavity_m3[i] == 0.0 {
+                continue;
+            }
+            let void = self.cavity_m3[i] + c[i] * (p[i] - old[i]) - net[i] * dt;
+            if void > 0.0 {
+                self.cavity_m3[i] = void;
+                p[i] = CAVITATION_FLOOR_PA;
+            } else {
+                self.cavity_m3[i] = 0.0;
+                p[i] = CAVITATION_FLOOR_PA - void / c[i];
+            }
+        }
     }
 
     /// The role of node `node` (its first role, for a node shared by two).

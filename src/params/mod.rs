@@ -24,6 +24,7 @@ pub struct Params {
     pub slew: SlewCircuit,
     pub luffing: LuffingCircuit,
     pub telescope: TelescopeCircuit,
+    pub joint_stops: JointStops,
     pub turbine: Turbine,
     pub contact: Contact,
     pub simulation: Simulation,
@@ -134,6 +135,23 @@ pub struct LuffCylinderAnchors {
     pub l4_m: f64,
 }
 
+/// The slew and luff limits of the URDF as spring-dampers that act only beyond them, as
+/// appendix C.7 does for the telescope (values not given in the spec). A stop is then a load
+/// that can be read (`gangway static` reports it), where a rigid constraint's reaction could
+/// not: rapier does not write multibody limit impulses back.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointStops {
+    /// Slew stop stiffness beyond a limit, in N·m/rad.
+    pub slew_stiffness_n_m_per_rad: f64,
+    /// Slew stop damping beyond a limit, in N·m·s/rad.
+    pub slew_damping_n_m_s_per_rad: f64,
+    /// Luff stop stiffness beyond a limit, in N·m/rad.
+    pub luff_stiffness_n_m_per_rad: f64,
+    /// Luff stop damping beyond a limit, in N·m·s/rad.
+    pub luff_damping_n_m_s_per_rad: f64,
+}
+
 /// The tip-turbine contact, eq. 2.38-2.40.
 #[derive(Debug, Clone, Copy, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -236,6 +254,25 @@ impl Params {
         self.slew.validate(&c.table("slew"))?;
         self.luffing.validate(&c.table("luffing"))?;
         self.telescope.validate(&c.table("telescope"))?;
+
+        let js = c.table("joint_stops");
+        let stops = &self.joint_stops;
+        js.positive(
+            "slew_stiffness_n_m_per_rad",
+            stops.slew_stiffness_n_m_per_rad,
+        )?;
+        js.non_negative(
+            "slew_damping_n_m_s_per_rad",
+            stops.slew_damping_n_m_s_per_rad,
+        )?;
+        js.positive(
+            "luff_stiffness_n_m_per_rad",
+            stops.luff_stiffness_n_m_per_rad,
+        )?;
+        js.non_negative(
+            "luff_damping_n_m_s_per_rad",
+            stops.luff_damping_n_m_s_per_rad,
+        )?;
 
         let t = c.table("turbine");
         t.finite("axis_position_m[0]", self.turbine.axis_position_m[0])?;

@@ -36,7 +36,6 @@ pub struct EquivalentPlant {
     drum_radius_m: f64,
     /// Gangway frame in the vessel frame (the slew joint's frame).
     gangway_in_vessel: nalgebra::Isometry3<f64>,
-    limits: [(f64, f64); 3],
     q: JointPositions,
     /// Slew rate (rad/s), cylinder speed (m/s), telescope speed (m/s).
     rates: [f64; 3],
@@ -47,10 +46,6 @@ impl EquivalentPlant {
     pub fn new(model: &Model, q: &JointPositions) -> Result<EquivalentPlant> {
         let mech = &model.mechanism;
         let poses = mech.link_poses(&JointPositions::default());
-        let limits = std::array::from_fn(|i| {
-            let j = mech.actuated_joint(i);
-            (j.lower, j.upper)
-        });
         Ok(EquivalentPlant {
             hand: HandModel::from_mechanism(mech)?,
             dh: model.dh(),
@@ -58,7 +53,6 @@ impl EquivalentPlant {
             retracted_length_m: model.params.luffing.cylinder.retracted_length_m,
             drum_radius_m: model.params.telescope.drum_radius(),
             gangway_in_vessel: mech.joint_frame(mech.actuated[0], &poses),
-            limits,
             q: *q,
             rates: [0.0; 3],
             gravity_m_s2: STANDARD_GRAVITY_M_S2,
@@ -145,27 +139,15 @@ impl Plant for EquivalentPlant {
                 .telescope
                 .implicit_velocity(eq.telescope_mass_kg, self.rates[2], tele_load, dt),
         ];
-        let mut slew = q.slew_angle_rad + v[0] * dt;
-        let mut length = self.luff.length(q.luff_angle_rad) + v[1] * dt;
+        // The joints stop at the URDF limits through the simulation's end stops.
+        let slew = q.slew_angle_rad + v[0] * dt;
+        let length = self.luff.length(q.luff_angle_rad) + v[1] * dt;
         let tele = q.telescope_extension_m + v[2] * dt;
         self.rates = v;
-        // Slew and luff stop at the URDF limits.
-        let (lo, hi) = self.limits[0];
-        if !(lo..=hi).contains(&slew) {
-            slew = slew.clamp(lo, hi);
-            self.rates[0] = 0.0;
-        }
-        let mut luff = self
+        let luff = self
             .luff
             .angle_from_length(length)
             .unwrap_or(q.luff_angle_rad);
-        let (lo, hi) = self.limits[1];
-        if !(lo..=hi).contains(&luff) {
-            luff = luff.clamp(lo, hi);
-            length = self.luff.length(luff);
-            self.rates[1] = 0.0;
-        }
-        let _ = length;
         self.q = JointPositions::new(slew, luff, tele);
     }
 }

@@ -141,17 +141,15 @@ impl MultibodyPlant {
             let frame1 =
                 parent_in_body * joint.origin * Isometry3::from_parts(Default::default(), align);
             let frame2 = Isometry3::from_parts(Default::default(), align);
-            let (mask, axis) = match joint.kind {
-                JointKind::Revolute => (JointAxesMask::LOCKED_REVOLUTE_AXES, JointAxis::AngX),
-                _ => (JointAxesMask::LOCKED_PRISMATIC_AXES, JointAxis::LinX),
+            let mask = match joint.kind {
+                JointKind::Revolute => JointAxesMask::LOCKED_REVOLUTE_AXES,
+                _ => JointAxesMask::LOCKED_PRISMATIC_AXES,
             };
-            let mut builder = GenericJointBuilder::new(mask)
+            // No rapier limits: every joint stops at its URDF limits through the
+            // simulation's spring end stops, whose load can be read.
+            let builder = GenericJointBuilder::new(mask)
                 .local_frame1(pose_to_glam(&frame1))
                 .local_frame2(pose_to_glam(&frame2));
-            // Slew and luff stop at the URDF limits; the telescope has its spring end stops.
-            if joint.kind == JointKind::Revolute {
-                builder = builder.limits(axis, [joint.lower, joint.upper]);
-            }
             let h = world
                 .multibody_joints
                 .insert(parent, child, builder.build(), true)
