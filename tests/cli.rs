@@ -1,5 +1,9 @@
 //! The `gangway` binary: JSON forms, and bad input as one line on stderr with exit code 2.
 
+mod common;
+
+use common::{assert_abs, assert_rel};
+use gangway::plant::Backend;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -40,6 +44,7 @@ fn sizing_json_has_the_documented_keys() {
     }
     assert!(v["telescope"]["delta_p_bar"].is_f64() && v["telescope"]["linear_speed_m_s"].is_f64());
     assert!(v["assumptions"]["heel_deg"].is_f64());
+    // Table 3.4 within the README's 1 % (tests/sizing.rs checks every axis).
     assert!((v["luffing"]["delta_p_bar"].as_f64().unwrap() - 235.0).abs() < 2.35);
 }
 
@@ -205,8 +210,9 @@ fn static_json_has_the_documented_keys_and_the_parked_load_pressure() {
         }
         assert_eq!(v["settled"], true);
         // Eq. 2.78 at the parked pose: 717 297.5 N·m / 2.1252 m / (π/4 · 0.25²) = 68.76 bar.
+        // 68.759 bar by hand (tests/plant.rs), to 1e-5 as the README claims.
         let p = v["luff"]["load_pressure_bar"].as_f64().unwrap();
-        assert!((p - 68.76).abs() < 0.69, "{dynamics}: {p}");
+        assert!((p - 68.759).abs() < 1e-3, "{dynamics}: {p}");
     }
 }
 
@@ -254,10 +260,41 @@ fn crosscheck_reports_every_signal_on_both_backends() {
     let v = json(&["crosscheck", "--scenario", "luff-step", "--json"]);
     let d = v["differences"].as_array().unwrap();
     assert_eq!(d.len(), 9);
-    for row in d {
-        assert!(row["max_abs"].as_f64().unwrap() >= row["rms"].as_f64().unwrap());
-        assert!(row["time_of_max_s"].as_f64().unwrap() <= 10.0 + 1e-6);
-    }
+    // The luff angle's row against the two backends stepped here, outside the command.
+    let model = gangway::Model::embedded().unwrap();
+    let scenario = gangway::scenario::Scenario::load(&model, "luff-step").unwrap();
+    let run = |backend| {
+        let mut s = gangway::simulation::Simulation::new(
+            &model,
+            backend,
+            &scenario.initial,
+            scenario.motion.clone(),
+            scenario.stepping,
+        )
+        .unwrap();
+        let mut luff = vec![];
+        while s.time_s < scenario.duration_s - 1e-9 {
+            s.step(scenario.commands_at(s.time_s)).unwrap();
+            luff.push((s.time_s, s.plant.joints().positions.luff_angle_rad.to_degrees()));
+        }
+        luff
+    };
+    let (mb, eq) = (run(Backend::Multibody), run(Backend::Equivalent));
+    let (worst, at) = mb
+        .iter()
+        .zip(&eq)
+        .map(|(m, e)| ((e.1 - m.1).abs(), m.0))
+        .fold((0.0, 0.0), |best, x| if x.0 > best.0 { x } else { best });
+    let rms = (mb.iter().zip(&eq).map(|(m, e)| (e.1 - m.1).powi(2)).sum::<f64>() / mb.len() as f64)
+        .sqrt();
+    let row = d
+        .iter()
+        .find(|r| r["signal"].as_str().unwrap().starts_with("luff"))
+        .unwrap();
+    assert!(worst > 1e-4, "the backends differ: {worst} deg");
+    assert_rel("max |diff|", row["max_abs"].as_f64().unwrap(), worst, 1e-9);
+    assert_rel("rms", row["rms"].as_f64().unwrap(), rms, 1e-9);
+    assert_abs("at", row["time_of_max_s"].as_f64().unwrap(), at, 1e-9, "s");
     let e = refused(&["crosscheck", "--scenario", "nope"]);
     assert!(
         e.contains("--scenario = nope") && e.contains("luff-step"),
@@ -297,16 +334,36 @@ fn run_writes_scenario_rrd_here_and_a_summary_with_the_documented_keys() {
     assert_eq!(v["backend"], "multibody");
     assert_eq!(v["mechanics_step_s"], 0.002);
     assert_eq!(v["interrupted"], false);
-    for circuit in ["slew", "luffing", "telescope"] {
-        for port in ["port_a", "port_b"] {
-            let p = &v[circuit][port];
-            assert!(p["peak_bar"].as_f64().unwrap() >= p["mean_bar"].as_f64().unwrap());
-        }
+    // The same 2 s stepped here, outside the runner: the summary's luff A peak and mean and
+    // the luff range are those of its own steps (the mean over the steps' ends).
+    let model = gangway::Model::embedded().unwrap();
+    let scenario = gangway::scenario::Scenario::load(&model, "luff-step").unwrap();
+    let mut s = gangway::simulation::Simulation::new(
+        &model,
+        scenario.backend,
+        &scenario.initial,
+        scenario.motion.clone(),
+        scenario.stepping,
+    )
+    .unwrap();
+    let (mut peak, mut sum, mut n) = (0.0f64, 0.0, 0);
+    let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
+    while s.time_s < 2.0 - 1e-9 {
+        s.step(scenario.commands_at(s.time_s)).unwrap();
+        let p = s.circuits.luffing.actuator_a_pressure_pa() / 1e5;
+        (peak, sum, n) = (peak.max(p), sum + p, n + 1);
+        let luff = s.plant.joints().positions.luff_angle_rad.to_degrees();
+        (low, high) = (low.min(luff), high.max(luff));
     }
-    // The luff step lifts the boom from the parked 0 deg.
+    let a = &v["luffing"]["port_a"];
+    assert_rel("luff A peak", a["peak_bar"].as_f64().unwrap(), peak, 1e-12);
+    assert_rel("luff A mean", a["mean_bar"].as_f64().unwrap(), sum / n as f64, 1e-9);
     let luff = &v["joint_ranges"]["luff_deg"];
-    assert!(luff["min"].as_f64().unwrap().abs() < 0.05 && luff["max"].as_f64().unwrap() > 0.5);
-    assert!(v["peak_contact_force_n"].as_f64().unwrap() >= 0.0);
+    assert_abs("luff min", luff["min"].as_f64().unwrap(), low, 1e-12, "deg");
+    assert_rel("luff max", luff["max"].as_f64().unwrap(), high, 1e-12);
+    // The step lifts the boom (half command from 1 s), and nothing reaches the turbine.
+    assert!(high > 0.5, "{high}");
+    assert_eq!(v["peak_contact_force_n"], 0.0);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::assert_rel;
+use common::{assert_abs, assert_rel};
 use gangway::hydraulic_circuits::Circuits;
 use gangway::params::Params;
 use hydraulics::mass_load::MassLoad;
@@ -89,12 +89,15 @@ fn parked_luff_chamber_pressure_is_the_hand_value_and_the_load_is_held() {
     let a_a = std::f64::consts::FRAC_PI_4 * 0.25f64.powi(2);
     let a_b = a_a - std::f64::consts::FRAC_PI_4 * 0.175f64.powi(2);
     let hand = (717_297.5 / 2.125_202 + 1.0 * BAR * a_b) / a_a / BAR;
+    // The hand lever is given to seven figures (5e-7); the 1 bar on B to the pascal.
     assert_rel(
         "p_A",
         rig.circuit.actuator_a_pressure_pa() / BAR,
         hand,
-        1e-4,
+        1e-5,
     );
+    // Held: the preload is exact, and the oil's compression for the friction band is
+    // well under a micrometre of stroke.
     assert!(
         (rig.mass.position - x0).abs() < 1e-6,
         "drift {} m",
@@ -129,7 +132,9 @@ fn counterbalance_drift_is_bounded_by_its_leakage() {
     let a_a = std::f64::consts::FRAC_PI_4 * 0.25f64.powi(2);
     let rate = 0.01 / 60_000.0 / BAR * (p_a - p_valve) / a_a;
     let drift = (x0 - rig.mass.position) / 10.0;
-    assert_rel("drift rate", drift, rate, 0.02);
+    // The law is linear in the pressure drop, which the 2.3 mm of drift changes by 0.003 %
+    // (measured): 0.1 % leaves room for that and nothing for a valve that does not leak.
+    assert_rel("drift rate", drift, rate, 1e-3);
 }
 
 #[test]
@@ -146,17 +151,14 @@ fn luffing_step_has_converged_at_the_default_step() {
         .enumerate()
         .map(|(k, p)| (p - fine[(k + 1) * 16 - 1]).abs())
         .fold(0.0, f64::max);
-    eprintln!("luff step: max error {worst} bar of peak {peak} bar");
+    // Measured: 0.56 bar of the 161 bar peak (0.35 %), the settled pressure within 1e-7;
+    // allowed: 1 % and 3e-7.
     assert!(
-        worst < 0.005 * peak,
+        worst < 0.01 * peak,
         "max error {worst} bar of peak {peak} bar"
     );
     let (settled, settled_fine) = (coarse.last().unwrap(), fine.last().unwrap());
-    eprintln!("luff step: settled {settled} vs {settled_fine} bar");
-    assert!(
-        (settled - settled_fine).abs() < 0.002 * settled_fine,
-        "{settled} vs {settled_fine}"
-    );
+    assert_rel("settled p_A", *settled, *settled_fine, 3e-7);
     assert!(peak > 100.0, "the step excites the load: peak {peak} bar");
 }
 
@@ -206,14 +208,17 @@ fn luffing_natural_frequency_matches_eq_2_76() {
         last = v;
     }
     let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
-    // Eq. 2.76-2.77 with the chamber volumes plus dead volume at the parked stroke.
+    // Eq. 2.76-2.77 with the chamber volumes plus dead volume at the parked stroke; line B
+    // has no counterbalance valve, so its node also holds the valve block's volume.
     let x = rig.mass.position;
     let v_a = a_a * x + cyl.dead_volume_m3();
-    let v_b = a_b * (cyl.stroke_m - x) + cyl.dead_volume_m3();
+    let v_b = a_b * (cyl.stroke_m - x) + cyl.dead_volume_m3() + params.luffing.node_volume_l * 1e-3;
     let beta = params.fluid.bulk_modulus_pa;
     let k_x = beta * a_a * a_a / v_a + beta * a_b * a_b / v_b;
     let f_hand = (k_x / rig.mass.mass).sqrt() / (2.0 * std::f64::consts::PI);
-    assert_rel("f_mh", 1.0 / period, f_hand, 0.05);
+    // The capacitances are exactly those volumes over β: measured 0.18 % high at this step
+    // (0.12 % at a quarter of it; the mass's explicit update lags the implicit pressures).
+    assert_rel("f_mh", 1.0 / period, f_hand, 0.005);
     assert!(
         (2.5..3.5).contains(&f_hand),
         "about 3 Hz, as section 4.3 says: {f_hand}"
@@ -276,33 +281,182 @@ fn motor_steady_speed_is_flow_times_volumetric_efficiency_over_displacement() {
     let m = &params.slew.motor;
     let shaft = w * params.slew.gear_ratio;
     let q = c.flows().actuator_a;
+    // Q η_v / D exactly, less the smoothing that joins motoring and pumping (motor.rs):
+    // 4e-4 at this speed; allowed 2e-3.
     assert_rel(
         "motor speed",
         shaft,
         q * m.volumetric_efficiency / m.displacement_m3_per_rad(),
         0.002,
     );
-    // Table 3.4 sizing speed, scaled by the compensator's Δp over the nominal 5 bar.
+    // Table 3.4 sizing speed, scaled by the compensator's Δp over the nominal 5 bar and by
+    // the valve's opening at full command, 1 − λ (eq. 2.53). Measured 0.04 %: the motor's
+    // turnaround smoothing (as above); allowed 0.2 %.
     let p = c.pressures();
-    let scale = ((p[0] - p[1]) / (5.0 * BAR)).sqrt();
-    assert_rel("slew speed", w, 0.113_278 * scale, 0.01);
+    let scale = ((p[0] - p[1]) / (5.0 * BAR)).sqrt() * (1.0 - params.directional_valve.lap);
+    assert_rel("slew speed", w, 0.113_278 * scale, 2e-3);
 }
 
 #[test]
-fn cross_port_relief_holds_its_setting_within_its_band_on_a_stalled_motor() {
+fn relief_caps_the_pressure_in_every_circuit() {
+    // Slew and telescope: the cross-port relief (eq. 2.61, 250 bar, 5 bar band) on a stalled
+    // motor at full command with the supply raised to 320 bar.
     let mut params = common::model().params;
     params.fluid.supply_pressure_bar = 320.0;
-    let mut c = circuits(&params).slew;
-    for _ in 0..5000 {
-        c.step(1.0, ActuatorMotion::default(), 1e-3).unwrap();
+    let cs = circuits(&params);
+    for mut c in [cs.slew, cs.telescope] {
+        for _ in 0..5000 {
+            c.step(1.0, ActuatorMotion::default(), 1e-3).unwrap();
+        }
+        let dp = (c.actuator_a_pressure_pa() - c.actuator_b_pressure_pa()) / BAR;
+        assert!((250.0..=255.0).contains(&dp), "{}: motor dp {dp} bar", c.name());
+        assert!(c.flows().relief_a_to_b > 0.0, "{}", c.name());
     }
-    let dp = c.actuator_a_pressure_pa() - c.actuator_b_pressure_pa();
-    assert!(
-        (250.0 * BAR..=255.0 * BAR).contains(&dp),
-        "motor dp {} bar",
-        dp / BAR
-    );
-    assert!(c.flows().relief_a_to_b > 0.0);
+    // Luffing: no relief in the spec (appendix C.5); its counterbalance valve is the load
+    // side's, opening on p_A + ψ p_pilot > 200 bar. The piston pushed in at 1 cm/s with the
+    // valve centred: Q = A_A v leaves through the counterbalance, whose opening for it
+    // (α = Q / (650 l/min · √((p_A − p_valve)/16 bar))) needs p_A + ψ p_B = 200 + 295 α bar.
+    let params = common::model().params;
+    let mut c = circuits(&params).luffing;
+    c.preload(0.0);
+    let cyl = &params.luffing.cylinder;
+    let (v, dt) = (-0.01, 1e-3);
+    let mut x = 1.0;
+    for _ in 0..3000 {
+        x += v * dt;
+        c.step(0.0, ActuatorMotion { position: x, velocity: v }, dt).unwrap();
+    }
+    let p = c.node_pressures();
+    let (p_a, p_valve_a, p_b) = (c.actuator_a_pressure_pa(), p[1], c.actuator_b_pressure_pa());
+    let q = cyl.piston_area_m2() * -v;
+    let k = 650.0 / 60_000.0 / (16.0 * BAR).sqrt();
+    let alpha = q / (k * (p_a - p_valve_a).sqrt());
+    let opening = (p_a + 4.0 * p_b.min(50.0 * BAR) - 200.0 * BAR) / (295.0 * BAR);
+    assert_abs("counterbalance opening", opening, alpha, 1e-3, "of its stroke");
+    assert!((200.0..215.0).contains(&(p_a / BAR)), "p_A {} bar", p_a / BAR);
+}
+
+#[test]
+fn motor_friction_reaches_the_output_through_the_gear_and_drum() {
+    // What the mechanics get (production path: Circuit::actuator_load): the motor's
+    // Coulomb torque (1 − η_mh)|Δp| D + Δp_creep D and viscous (Δp_max − Δp_creep) D / ω_max
+    // (eq. 2.63-2.66), times the gear over the drum radius, the viscous term squared.
+    let params = common::model().params;
+    let cs = circuits(&params);
+    for (mut c, m, gear, drum) in [
+        (cs.slew, &params.slew.motor, params.slew.gear_ratio, 1.0),
+        (
+            cs.telescope,
+            &params.telescope.motor,
+            params.telescope.gear_ratio,
+            params.telescope.drum_radius(),
+        ),
+    ] {
+        let dp = 100.0 * BAR;
+        let d = m.displacement_cm3_per_rev * 1e-6 / (2.0 * std::f64::consts::PI);
+        c.preload(dp * d * gear / drum);
+        let load = c.actuator_load(&ActuatorMotion::default());
+        let ratio = gear / drum;
+        let coulomb = ((1.0 - m.mechanical_efficiency) * dp + m.creep_pressure_drop_bar * BAR) * d;
+        let viscous =
+            (m.max_speed_pressure_drop_bar - m.creep_pressure_drop_bar) * BAR * d / m.max_speed_rad_s;
+        assert_rel("pressure effort", load.pressure_effort, dp * d * ratio, 1e-9);
+        assert_rel("coulomb", load.coulomb_friction, coulomb * ratio, 1e-9);
+        assert_rel("viscous", load.viscous_friction, viscous * ratio * ratio, 1e-9);
+        // The tanh's speed scale (eq. 2.66: 0.001 rad/s at the shaft) at the output.
+        assert_rel("friction speed", load.friction_velocity, 0.001 / ratio, 1e-12);
+    }
+}
+
+#[test]
+fn counterbalance_meters_a_lowering_load_and_holds_it_after_the_stop() {
+    // Lowering the parked boom at half command: the pump feeds the annulus (B), whose
+    // pressure pilots the counterbalance on A open just enough to let A_A v out.
+    let params = common::model().params;
+    let mut rig = LuffRig::new(&params);
+    let cyl = &params.luffing.cylinder;
+    let (a_a, a_b) = (cyl.piston_area_m2(), cyl.annulus_area_m2());
+    let dt = 1e-3;
+    for _ in 0..3000 {
+        rig.step(-0.5, dt);
+    }
+    let p = rig.circuit.node_pressures();
+    let (p_out, p_va, p_b) = (p[0], p[1], rig.circuit.actuator_b_pressure_pa());
+    let p_a = rig.circuit.actuator_a_pressure_pa();
+    let v = rig.mass.velocity;
+    assert!(v < -0.01, "lowering: {v} m/s");
+    // Metered speed: the compensator holds the valve's drop; P→B opens |s| − λ = 0.49 of
+    // 650 l/min at 5 bar, into the annulus: v = −Q/A_B.
+    let q = 650.0 / 60_000.0 * 0.49 * ((p_out - p_b) / (5.0 * BAR)).sqrt();
+    // The orifice's laminar transition costs p_cr²/(4 Δp²) ≈ 2.5e-5 here (measured 1.9e-5).
+    assert_rel("metered speed", -v, q / a_b, 1e-4);
+    // The opening that passes A_A|v| (eq. 2.50): α = A_A|v| / (K √(p_A − p_valve)); eq. 2.59
+    // as we read it opens the valve by (p_A + ψ min(p_B, 50 bar) − 200 bar)/295 bar. At this
+    // speed the pilot is past its 50 bar limit, so the load pressure opens the rest: the
+    // holdback that keeps an overrunning load from running away.
+    let k = 650.0 / 60_000.0 / (16.0 * BAR).sqrt();
+    let alpha = a_a * -v / (k * (p_a - p_va).sqrt());
+    let opening = (p_a + 4.0 * p_b.min(50.0 * BAR) - 200.0 * BAR) / (295.0 * BAR);
+    assert_abs("counterbalance opening", opening, alpha, 1e-3, "of its stroke");
+    assert!(p_b > 50.0 * BAR, "the pilot limit is reached: {} bar", p_b / BAR);
+    // Without the limit the same pilot would open it by (p_A + ψ p_B − p_cr)/k_s instead.
+    let unlimited = (p_a + 4.0 * p_b - 200.0 * BAR) / (295.0 * BAR);
+    assert!(unlimited > 1.5 * alpha, "{unlimited} vs {alpha}");
+    // Stopped: the counterbalance closes and holds the load where it stopped.
+    for _ in 0..2000 {
+        rig.step(0.0, dt);
+    }
+    let x_stop = rig.mass.position;
+    for _ in 0..5000 {
+        rig.step(0.0, dt);
+    }
+    assert_abs("drift after the stop", rig.mass.position, x_stop, 1e-6, "m");
+    assert_abs("speed after the stop", rig.mass.velocity, 0.0, 1e-6, "m/s");
+}
+
+#[test]
+fn assembled_circuit_jacobian_equals_the_finite_difference_of_its_balance() {
+    let params = common::model().params;
+    let cs = circuits(&params);
+    let mut moving = Vec::new();
+    // Each circuit mid-move, with valves, compensator, counterbalances and reliefs open.
+    for (mut c, command, motion) in [
+        (cs.slew, 0.6, ActuatorMotion { position: 0.0, velocity: 0.05 }),
+        (cs.luffing, -0.4, ActuatorMotion { position: 0.8, velocity: -0.03 }),
+        (cs.telescope, 0.8, ActuatorMotion { position: 3.0, velocity: 0.5 }),
+    ] {
+        c.preload(0.0);
+        for _ in 0..400 {
+            c.step(command, motion, 1e-3).unwrap();
+        }
+        moving.push(c);
+    }
+    for c in &moving {
+        let p = c.node_pressures();
+        let bal = c.balance_at(&p);
+        for j in 0..c.node_count() {
+            // Small against the compensator's 1 bar spring band and its rounded corners.
+            let h = 1e-6 * p[j].abs().max(1e5);
+            let (mut up, mut down) = (p, p);
+            up[j] += h;
+            down[j] -= h;
+            let (bu, bd) = (c.balance_at(&up), c.balance_at(&down));
+            for i in 0..c.node_count() {
+                let fd = (bu.net[i] - bd.net[i]) / (2.0 * h);
+                // Central differences: truncation O(h²) and round-off ε·|net|/h, both far
+                // below 1e-4 of the row's largest slope (which scales terms that vanish).
+                let scale = (0..c.node_count())
+                    .map(|k| bal.jacobian[i][k].abs())
+                    .fold(0.0, f64::max);
+                assert!(
+                    (bal.jacobian[i][j] - fd).abs() <= 1e-4 * scale,
+                    "{} ∂net[{i}]/∂p[{j}]: {} vs {fd}",
+                    c.name(),
+                    bal.jacobian[i][j]
+                );
+            }
+        }
+    }
 }
 
 #[test]
@@ -453,11 +607,13 @@ fn oil_is_conserved_across_cavitation_in_a_closed_chamber() {
     let a_a = cyl.piston_area_m2();
     let v_a = a_a * (x0 + 0.5 * stroke) + cyl.dead_volume_m3();
     let expected_void = a_a * stroke - v_a / params.fluid.bulk_modulus_pa * (start[0] - 0.05 * BAR);
+    // C_A taken at the mean volume: A_A Δx/2 of V_A, 0.5 %.
     assert!(
         (deepest_void - expected_void).abs() < 0.02 * expected_void,
         "void {deepest_void} m³, expected {expected_void} m³"
     );
-    // Back where it started: within the Newton tolerance (100 Pa) times the steps' drift.
+    // Back where it started, to 0.01 bar: the step that closes the void ends it within one
+    // Newton tolerance (100 Pa); a floor that made oil would be tens of bar off.
     let end = [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()];
     for (k, name) in ["A", "B"].iter().enumerate() {
         assert!(

@@ -40,6 +40,7 @@ fn mass_matrix_equals_kinetic_energy_of_finite_differenced_motion() {
         let e = |i: usize| Vector3::ith(i, 1.0);
         for i in 0..3 {
             let ti = kinetic_energy(&model, &q, &e(i));
+            // Central differences at h = 1e-6: O(h²) and ε/h round-off, 4e-9 measured.
             assert_rel("M_ii", mm[(i, i)], 2.0 * ti, 1e-6);
             for j in (i + 1)..3 {
                 let tij = kinetic_energy(&model, &q, &(e(i) + e(j)));
@@ -69,7 +70,7 @@ fn mass_matrix_is_symmetric_positive_definite() {
 fn telescope_mass_matrix_term_equals_its_mass() {
     let model = common::model();
     for q in joint_grid(&model, 4) {
-        // Table 3.1: m_telescope = 2911 kg.
+        // Table 3.1: m_telescope = 2911 kg, whatever the pose: round-off.
         assert_rel(
             "M_tt",
             mass_matrix(&model.mechanism, &q)[(2, 2)],
@@ -111,9 +112,14 @@ fn gravity_load_equals_the_derivative_of_potential_energy() {
                     &JointPositions::from_vector(&(q.as_vector() - dq)),
                     &g,
                 );
+                // Per component: the central difference's truncation is O(h²) (1e-12
+                // relative) and its round-off ε V/h ≈ 2e-16 · 2e6 J / 1e-6 = 4e-4 N or N·m,
+                // so 1e-6 of the component plus 0.01 N(·m).
+                let fd = (vp - vm) / (2.0 * h);
                 assert!(
-                    (tau[i] - (vp - vm) / (2.0 * h)).abs() < 1e-3 * tau.norm().max(1.0),
-                    "tau[{i}] at {q:?}"
+                    (tau[i] - fd).abs() <= 1e-6 * tau[i].abs() + 0.01,
+                    "tau[{i}] at {q:?}: {} vs {fd}",
+                    tau[i]
                 );
             }
         }
@@ -131,8 +137,8 @@ fn parked_luff_gravity_torque_matches_hand_calculation() {
     // g · Σ m x over boom and telescope, levers from the luff pivot (Tables 3.1, 3.2):
     // 9.81 · (4114 · 9.953 + 2911 · (0.2 + 10.852)) = 717 297.5 N·m
     let hand = G * (4114.0 * 9.953 + 2911.0 * (0.2 + 10.852));
-    assert_rel("luff torque", tau[1], hand, 1e-12);
-    assert_rel("luff torque", tau[1], 717_297.5, 1e-6);
+    assert_rel("luff torque", tau[1], hand, 1e-12); // the same sum: round-off
+    assert_rel("luff torque", tau[1], 717_297.5, 1e-6); // printed to 0.05 N·m: 7e-8
     assert!(tau[0].abs() < 1e-9 && tau[2].abs() < 1e-9);
 }
 
@@ -150,7 +156,7 @@ fn heel_loads_the_slew_with_weight_times_lever() {
     let hand = G
         * heel.sin()
         * (11999.0 * 0.16 + 4114.0 * (0.04 + 9.953) + 2911.0 * (0.04 + 0.2 + 10.852));
-    assert_rel("slew torque", tau[0], hand, 1e-12);
+    assert_rel("slew torque", tau[0], hand, 1e-12); // the same sum: round-off
 }
 
 #[test]
@@ -164,7 +170,7 @@ fn trim_tilts_the_luff_load_by_the_cosine() {
     let trimmed = gravity_load(&model.mechanism, &q, &vessel_gravity(0.0, trim, G));
     let moment = |x: f64, z: f64, m: f64| m * (x * trim.cos() + z * trim.sin());
     let hand = G * (moment(9.953, 0.089, 4114.0) + moment(0.2 + 10.852, 0.29 + 0.12, 2911.0));
-    assert_rel("trimmed luff", trimmed[1], hand, 1e-12);
+    assert_rel("trimmed luff", trimmed[1], hand, 1e-12); // round-off
     // The level load is the same sum at θ = 0.
     assert_rel(
         "level luff",
@@ -183,11 +189,41 @@ fn hand_model_agrees_with_the_mass_matrix_where_its_assumptions_hold() {
     // The hand model drops the centres' normal offsets (boom 0.089 m, telescope 0.41 m):
     // Σ m z² = 4114·0.089² + 2911·0.41² = 521.9 kg·m² of 1.026e6.
     let dropped = 4114.0 * 0.089f64.powi(2) + 2911.0 * 0.41f64.powi(2);
-    assert_rel("luff", -d.luff_inertia * r.mass_matrix[1][1], dropped, 1e-6);
-    assert_rel("cylinder", d.luff_cylinder_mass, d.luff_inertia, 1e-9);
-    assert!(
-        d.slew_inertia < 0.0 && d.slew_inertia > -0.01,
-        "{}",
-        d.slew_inertia
+    // A relative difference times the diagonal: round-off of 1e6 on 522, 1e-12.
+    assert_rel("luff", -d.luff_inertia * r.mass_matrix[1][1], dropped, 1e-9);
+    // Slew, parked: the hand model keeps each body's own Izz and m x² along the boom, and
+    // drops the king's centre offset, the pivot's L2 and the centres' y offsets.
+    let (slew_dropped, _) = common::hand_model_dropped_inertias_kgm2(&JointPositions::default());
+    assert_rel(
+        "slew",
+        -d.slew_inertia * r.mass_matrix[0][0],
+        slew_dropped,
+        1e-9,
     );
+}
+
+#[test]
+fn hand_model_differs_from_the_mass_matrix_away_from_parked_by_exactly_what_it_drops() {
+    // At luff ±15° with the telescope out, where appendix C.4's cos θ against our cos² θ
+    // shows: as printed, the principal inertias would add (Izz + Ixx terms)·(c − c²) ≈
+    // 9 000 kg·m² at 15°, ten million times this test's tolerance.
+    let model = common::model();
+    for (theta_deg, d) in [(15.0f64, 10.0), (-15.0, 10.0), (7.0, 4.0)] {
+        let q = JointPositions::new(0.3, theta_deg.to_radians(), d);
+        let r = inertia_report(&model, &q, 0.0, 0.0).unwrap();
+        let (slew, luff) = common::hand_model_dropped_inertias_kgm2(&q);
+        let m = r.mass_matrix;
+        assert_rel(
+            &format!("slew at {theta_deg} deg"),
+            m[0][0] - r.equivalent.slew_inertia_kgm2,
+            slew,
+            1e-9,
+        );
+        assert_rel(
+            &format!("luff at {theta_deg} deg"),
+            m[1][1] - r.equivalent.luff_inertia_kgm2,
+            luff,
+            1e-9,
+        );
+    }
 }

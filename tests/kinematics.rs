@@ -58,6 +58,7 @@ fn ik_inverts_fk_over_the_whole_joint_range() {
         let back = dh.inverse(&dh.tip_position(&q)).unwrap();
         worst = worst.max((back.as_vector() - q.as_vector()).amax());
     }
+    // IK by closed forms: round-off near the workspace's edge, 1e-10.
     assert!(worst < 1e-10, "worst joint error {worst:e}");
 }
 
@@ -73,6 +74,7 @@ fn jacobian_equals_finite_differences_of_fk() {
             dq[k] = h;
             let plus = dh.tip_position(&JointPositions::from_vector(&(q.as_vector() + dq)));
             let minus = dh.tip_position(&JointPositions::from_vector(&(q.as_vector() - dq)));
+            // Central difference: truncation O(h²) and round-off ε·20 m/h, both < 1e-7.
             let fd = (plus - minus) / (2.0 * h);
             assert!(
                 (fd - j.column(k)).norm() < 1e-7,
@@ -91,7 +93,7 @@ fn inverse_jacobian_maps_tip_velocity_back_and_its_determinant_is_analytic() {
     for q in joint_grid(&model, 5) {
         let qdot = dh.joint_velocity(&q, &xdot).unwrap();
         assert!((dh.jacobian(&q) * qdot - xdot).norm() < 1e-12);
-        // det J = r (L3 + d), r the tip's radius from the slew axis.
+        // det J = r (L3 + d), r the tip's radius from the slew axis: round-off.
         let r = dh.tip_position(&q).xy().norm();
         assert_rel(
             "det J",
@@ -129,7 +131,7 @@ fn unreachable_points_are_refused_by_ik() {
 fn cylindrical_coordinates_round_trip_and_match_hand_values() {
     let c = cartesian_to_cylindrical(&Vector3::new(3.0, 4.0, -2.0));
     assert_eq!(c.x, 5.0);
-    assert_rel("phi", c.y, (4.0f64).atan2(3.0), 1e-15);
+    assert_rel("phi", c.y, (4.0f64).atan2(3.0), 1e-15); // one atan2 either way
     assert_eq!(c.z, -2.0);
     for p in [
         Vector3::new(20.0, -3.0, 2.4),

@@ -21,13 +21,14 @@ fn urdf_cylinder_length(model: &gangway::Model, luff_rad: f64) -> f64 {
 #[test]
 fn arms_and_parked_length_match_the_cosine_rule_hand_value() {
     let luff = common::model().luff_geometry();
-    // Section 2.1.1: a = 2126.95 mm, b = 3651.34 mm.
+    // Section 2.1.1: a = 2126.95 mm, b = 3651.34 mm, to 0.005 mm: 5e-6 relative at most.
     assert_rel("a", luff.a_m, 2.12695, 5e-6);
     assert_rel("b", luff.b_m, 3.65134, 5e-6);
     let (a, b) = (2.12695, 3.65134);
     let alpha =
         std::f64::consts::FRAC_PI_2 - (1060.0f64 / 1844.0).atan() - (215.0f64 / 3645.0).atan();
     let hand = (a * a + b * b - 2.0 * a * b * alpha.cos()).sqrt();
+    // From a and b to six figures: 1e-5.
     assert_rel("l_cyl(0)", luff.length(0.0), hand, 1e-5);
 }
 
@@ -35,6 +36,7 @@ fn arms_and_parked_length_match_the_cosine_rule_hand_value() {
 fn cylinder_length_equals_the_urdf_anchor_distance_over_the_luff_range() {
     let model = common::model();
     let luff = model.luff_geometry();
+    // Two exact constructions of one length: round-off.
     for k in -15..=15 {
         let theta = (k as f64).to_radians();
         assert_rel(
@@ -56,7 +58,8 @@ fn cylinder_speed_equals_the_derivative_of_its_length() {
         let fd = (urdf_cylinder_length(&model, theta + h)
             - urdf_cylinder_length(&model, theta - h))
             / (2.0 * h);
-        // eq. 2.30 at θ̇ = 0.1 rad/s
+        // eq. 2.30 at θ̇ = 0.1 rad/s; central difference at h = 1e-6 rad: round-off
+        // ε l / h ≈ 1e-9 relative, truncation h² ≈ 1e-12; 1e-7 leaves room for both.
         assert_rel("v_cyl", luff.speed(theta, 0.1), 0.1 * fd, 1e-7);
     }
 }
@@ -72,7 +75,7 @@ fn force_torque_relation_equals_virtual_work() {
             - urdf_cylinder_length(&model, theta - h))
             / (2.0 * h);
         let force = 337_000.0;
-        // Virtual work: T δθ = F δl.
+        // Virtual work: T δθ = F δl, δl by the central difference above (1e-7).
         assert_rel(
             "torque",
             luff.torque_from_force(force, theta),
@@ -93,6 +96,7 @@ fn angle_from_length_inverts_eq_2_29() {
     let luff = common::model().luff_geometry();
     for k in -15..=15 {
         let theta = (k as f64).to_radians();
+        // Inverse of the cosine rule: round-off (exact at θ = 0).
         assert_rel(
             "theta",
             luff.angle_from_length(luff.length(theta)).unwrap(),
@@ -113,6 +117,7 @@ fn equivalent_mass_conserves_kinetic_energy() {
         let v = omega
             * (urdf_cylinder_length(&model, theta + h) - urdf_cylinder_length(&model, theta - h))
             / (2.0 * h);
+        // v by the central difference (1e-7, as above).
         // eq. 2.42: ½ M v² = ½ J ω²
         assert_rel(
             "M_eq",

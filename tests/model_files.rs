@@ -277,10 +277,11 @@ fn malformed_urdf_and_missing_joints_are_one_line_errors() {
 }
 
 /// A second URDF reader: yourdfpy (PyPI) must load the file unchanged and agree on the
-/// parked tip position and the masses. `.ci/run` installs yourdfpy; elsewhere the test
-/// says it is skipped unless CI is set.
+/// parked tip position and the masses. `.ci/run` installs yourdfpy and sets CI, where it is
+/// required; elsewhere, without it, the test is skipped and says so on the terminal (past
+/// the test harness's capture), and its name says it can be.
 #[test]
-fn urdf_loads_unchanged_in_yourdfpy() {
+fn urdf_loads_unchanged_in_yourdfpy_or_is_skipped_without_it() {
     let script = r#"
 import sys, yourdfpy
 r = yourdfpy.URDF.load(sys.argv[1], load_meshes=True, build_scene_graph=True)
@@ -297,12 +298,13 @@ print(T[0, 3], T[1, 3], T[2, 3], sum(l.inertial.mass for l in r.robot.links if l
     let out = match out {
         Ok(o) if o.status.success() => o,
         Ok(o) if !required => {
-            eprintln!(
-                "skipped: yourdfpy unavailable ({})",
-                String::from_utf8_lossy(&o.stderr)
-                    .lines()
-                    .last()
-                    .unwrap_or("")
+            use std::io::Write;
+            let why = String::from_utf8_lossy(&o.stderr);
+            let _ = writeln!(
+                std::io::stderr(),
+                "SKIPPED urdf_loads_unchanged_in_yourdfpy: yourdfpy unavailable ({}); \
+                 pip install yourdfpy to run it",
+                why.lines().last().unwrap_or("")
             );
             return;
         }

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::assert_rel;
+use common::{assert_abs, assert_rel};
 use gangway::contact::TurbineContact;
 use gangway::joint_space_dynamics::mass_matrix;
 use gangway::params::Params;
@@ -53,7 +53,7 @@ fn parked_luff_pressure_matches_hand_calculation_on_both_backends() {
     let mut model = common::model();
     no_friction(&mut model);
     let hand = parked_hand_value_bar();
-    assert!((hand - 68.76).abs() < 0.01, "{hand}");
+    assert!((hand - 68.76).abs() < 0.005, "{hand}"); // the README's figure, to its rounding
     for backend in [Backend::Multibody, Backend::Equivalent] {
         let mut s = sim(
             &model,
@@ -67,8 +67,10 @@ fn parked_luff_pressure_matches_hand_calculation_on_both_backends() {
             worst = worst.max(s.plant.joints().positions.luff_angle_rad.abs());
         }
         let p = load_pressure_bar(&model.params, &s);
-        assert_rel(&format!("{backend:?} load pressure"), p, hand, 0.01);
-        // The fig. 4.5 start is about 70 bar.
+        // The hand value's arms a and b are given to six figures (2.12695, 3.65134 m): a
+        // relative error of 2e-6 in the lever; 1e-5 is what the README claims.
+        assert_rel(&format!("{backend:?} load pressure"), p, hand, 1e-5);
+        // The fig. 4.5 start is about 70 bar, as far as a plot can be read (±2 bar).
         assert!((p - 70.0).abs() < 2.0);
         // No friction holds it: the plant's gravity torque is the URDF's to well under 0.1 %.
         assert!(worst < 2e-6, "{backend:?} moved {worst} rad");
@@ -104,7 +106,8 @@ fn heel_loads_the_slew_with_weight_times_lever() {
     let hand = torque / 624.0 / d / BAR;
     let dp =
         (s.circuits.slew.actuator_a_pressure_pa() - s.circuits.slew.actuator_b_pressure_pa()) / BAR;
-    assert_rel("slew dp", dp, hand, 0.01);
+    // Measured 0.07 % (the motor's smoothing at its creeping standstill); allowed 0.3 %.
+    assert_rel("slew dp", dp, hand, 3e-3);
 }
 
 #[test]
@@ -130,10 +133,12 @@ fn heave_acceleration_changes_the_luff_force_on_the_multibody_only() {
         }
         let p = load_pressure_bar(&model.params, &s);
         match backend {
-            // Quasi-static (0.05 Hz against the 3 Hz luff mode): weight scales by (g + a)/g.
-            Backend::Multibody => assert_rel("heaving", p, hand * (9.81 - a * w * w) / 9.81, 0.003),
-            // The spec's model feels gravity's direction only: the heave does not reach it.
-            Backend::Equivalent => assert_rel("heaving, equivalent", p, hand, 0.001),
+            // Quasi-static (0.05 Hz against the 3 Hz luff mode): weight scales by (g + a)/g,
+            // up to the dynamic amplification (ω/ω_n)² ≈ 3e-4 (measured 5e-5).
+            Backend::Multibody => assert_rel("heaving", p, hand * (9.81 - a * w * w) / 9.81, 1e-3),
+            // The spec's model feels gravity's direction only: the heave does not reach it
+            // (the hand value's six-figure arms: 1e-5, as parked).
+            Backend::Equivalent => assert_rel("heaving, equivalent", p, hand, 1e-5),
         }
     }
 }
@@ -163,12 +168,13 @@ fn rapier_mass_matrix_equals_the_composite_rigid_body_matrix() {
         p.step(&efforts, &Vector3::zeros(), &vessel, 1e-9);
         let rapier = p.mass_matrix();
         let crba = mass_matrix(&model.mechanism, &q);
+        // Two exact computations of one rigid-body model: they agree to round-off (1e-15
+        // measured), each term scaled by its diagonal.
         for i in 0..3 {
-            let scale = (crba[(i, i)] * crba[(i, i)]).sqrt();
             for j in 0..3 {
-                let s = (crba[(i, i)] * crba[(j, j)]).sqrt();
+                let scale = (crba[(i, i)] * crba[(j, j)]).sqrt();
                 assert!(
-                    (rapier[(i, j)] - crba[(i, j)]).abs() < 0.005 * s.max(scale * 1e-6),
+                    (rapier[(i, j)] - crba[(i, j)]).abs() <= 1e-12 * scale,
                     "M[{i}][{j}] at {q:?}: {} vs {}",
                     rapier[(i, j)],
                     crba[(i, j)]
@@ -197,13 +203,14 @@ fn cylinder_length_and_rate_from_link_poses_agree_with_the_cosine_rule() {
         let m = s.plant.actuator_motions();
         let theta = j.positions.luff_angle_rad;
         let length = luff.length(theta);
+        // Two exact constructions of the same length and rate: round-off, 1e-9.
         assert!(
-            (m.luff.position + retracted - length).abs() < 1e-6 * length,
+            (m.luff.position + retracted - length).abs() < 1e-9 * length,
             "length at {theta}"
         );
         let rate = luff.speed(theta, j.velocities[1]);
         assert!(
-            (m.luff.velocity - rate).abs() < 1e-6 * rate.abs().max(1e-3),
+            (m.luff.velocity - rate).abs() < 1e-9 * rate.abs().max(1e-3),
             "rate {} vs {rate}",
             m.luff.velocity
         );
@@ -283,8 +290,9 @@ fn a_static_push_against_the_turbine_settles_at_winch_force_over_stiffness() {
             .column(2)
             .into_owned();
         let along = c.force_n.dot(&(s.vessel.attitude * boom)).abs();
+        // Level boom: nothing else acts along the telescope (1 N of round-off and creep).
         assert!(
-            (along - winch).abs() <= friction + 0.01 * winch,
+            (along - winch).abs() <= friction + 1.0,
             "{backend:?}: contact along the boom {along} N, winch {winch} N, friction {friction} N"
         );
         assert!(along > 0.5 * winch, "the winch pushes");
@@ -309,6 +317,8 @@ fn vessel_rates_are_the_derivatives_of_its_attitude() {
             (s.angular_acceleration_rad_s2 - a_fd).norm() < 1e-7,
             "α at {t}"
         );
+        // Central differences at 1e-4 s of motions at 0.2-0.3 rad/s: truncation (ωh)²/6
+        // relative, 1e-10; round-off ε/h, 1e-12.
         let v_fd = (motion.state(t + h).position_m - motion.state(t - h).position_m) / (2.0 * h);
         assert!((s.velocity_m_s - v_fd).norm() < 1e-7);
     }
@@ -342,15 +352,19 @@ fn multi_rate_coupling_has_converged() {
     let stepping = Stepping::from_model(&model);
     let (p1, q1) = run(stepping.mechanics_step_s, stepping.hydraulic_substeps);
     let (p2, q2) = run(stepping.mechanics_step_s / 2.0, stepping.hydraulic_substeps);
-    assert!(
-        (p1 - p2).abs() < 0.005 * p2,
-        "peak {} vs {} bar",
-        p1 / BAR,
-        p2 / BAR
+    // Measured: peak 0.023 %, slew 0.0014 deg, luff 0.0017 deg, telescope 1e-7 m (the
+    // README's figures); each allowed three times that.
+    assert_rel("peak luff A pressure", p1, p2, 7e-4);
+    let deg = |a: f64, b: f64| (a - b).to_degrees();
+    assert_abs("slew", deg(q1.slew_angle_rad, q2.slew_angle_rad), 0.0, 0.005, "deg");
+    assert_abs("luff", deg(q1.luff_angle_rad, q2.luff_angle_rad), 0.0, 0.005, "deg");
+    assert_abs(
+        "telescope",
+        q1.telescope_extension_m - q2.telescope_extension_m,
+        0.0,
+        3e-7,
+        "m",
     );
-    assert!((q1.slew_angle_rad - q2.slew_angle_rad).abs().to_degrees() < 0.01);
-    assert!((q1.luff_angle_rad - q2.luff_angle_rad).abs().to_degrees() < 0.01);
-    assert!((q1.telescope_extension_m - q2.telescope_extension_m).abs() < 1e-3);
 }
 
 #[test]
@@ -418,7 +432,10 @@ fn the_telescope_stops_at_its_end_stop_spring() {
         // stop spring (the simulation adds the stop to it), balances within the winch's
         // friction, and the spring is compressed by the winch's force over its stiffness.
         let net = s.efforts.telescope.pressure_effort;
+        // The winch's ~2e4 N on the 1e6 N/m spring: about 2 cm in.
         assert!(d > 10.0 && d < 10.1, "{backend:?}: {d}");
+        // Within the Coulomb band, to the 1 % that rapier's one-iteration implicit friction
+        // leaves at its limit (measured: 4181 N against a 4140 N band).
         assert!(
             net.abs() <= 1.01 * s.efforts.telescope.coulomb_friction,
             "{backend:?}: net {net} N"
@@ -427,4 +444,227 @@ fn the_telescope_stops_at_its_end_stop_spring() {
         assert!(winch > 10_000.0, "the winch pushes: {winch} N");
         assert!(furthest < 10.2);
     }
+}
+
+/// Kinetic energy ½ q̇ᵀ M q̇ (CRBA) and potential energy −Σ m g·r (link poses), in J.
+fn mechanical_energy_j(model: &Model, s: &Simulation) -> f64 {
+    let j = s.plant.joints();
+    let qd = Vector3::from(j.velocities);
+    let kinetic = 0.5 * qd.dot(&(mass_matrix(&model.mechanism, &j.positions) * qd));
+    let poses = model.mechanism.link_poses(&j.positions);
+    let potential: f64 = model
+        .mechanism
+        .links
+        .iter()
+        .enumerate()
+        .map(|(l, link)| link.mass_kg * 9.81 * (poses[l] * nalgebra::Point3::from(link.com_m)).z)
+        .sum();
+    kinetic + potential
+}
+
+#[test]
+fn pump_work_is_dissipation_plus_the_change_of_stored_kinetic_and_potential_energy() {
+    // Frictionless actuators, so that the mechanics' only losses are the hydraulics' paths.
+    let mut model = common::model();
+    no_friction(&mut model);
+    for m in [&mut model.params.slew.motor, &mut model.params.telescope.motor] {
+        m.mechanical_efficiency = 1.0;
+        m.creep_pressure_drop_bar = 0.0;
+        m.max_speed_pressure_drop_bar = 0.0;
+    }
+    let mut s = sim(
+        &model,
+        Backend::Multibody,
+        JointPositions::new(0.2, 0.0, 3.0),
+        MotionSource::fixed(0.0, 0.0),
+    )
+    .without_turbine();
+    let dt = s.stepping.mechanics_step_s;
+    let circuits = |s: &Simulation| [&s.circuits.slew, &s.circuits.luffing, &s.circuits.telescope].map(|c| c.clone());
+    let stored = |s: &Simulation| circuits(s).iter().map(|c| c.stored_energy_j()).sum::<f64>();
+    let (e0, h0) = (mechanical_energy_j(&model, &s), stored(&s));
+    let (mut pump, mut lost, mut delivered, mut work_on_mechanics) = (0.0, 0.0, 0.0, 0.0);
+    while s.time_s < 8.0 - 1e-9 {
+        let t = s.time_s;
+        let on = |a: f64, b: f64, u: f64| if (a..b).contains(&t) { u } else { 0.0 };
+        let before = s.plant.actuator_motions();
+        s.step([on(1.0, 2.5, 0.3), on(1.0, 3.0, 0.4), on(1.5, 3.0, 0.3)]).unwrap();
+        let after = s.plant.actuator_motions();
+        // Work on the mechanics: each actuator's effort, held over the step, times its travel.
+        let e = &s.efforts;
+        work_on_mechanics += e.slew.pressure_effort * (after.slew.position - before.slew.position)
+            + e.luff.pressure_effort * (after.luff.position - before.luff.position)
+            + e.telescope.pressure_effort * (after.telescope.position - before.telescope.position);
+        for c in circuits(&s) {
+            let p = c.power();
+            pump += (p.supply_w - p.tank_w) * dt;
+            lost += p.dissipation_w * dt;
+            delivered += p.actuator_w * dt;
+        }
+    }
+    let mechanical = mechanical_energy_j(&model, &s) - e0;
+    let compressed = stored(&s) - h0;
+    assert!(s.stop_loads.iter().all(|f| *f == 0.0), "no end stop touched");
+    // Measured: pump 298 kJ = 225 kJ lost + 72 kJ delivered + 2.4 kJ compressed, to 0.27 %
+    // (power sampled once a plant step, implicit Euler's own damping); delivered and the
+    // mechanics' work agree with ΔKE + ΔPE to 1.2 % (efforts held over a 2 ms step against
+    // the 3 Hz luff mode: ωΔt = 0.04). Allowed: 1 %, 3 % and, end to end, 1.5 %.
+    assert!(pump > 1e5, "the moves took work: {pump} J");
+    assert!(
+        (pump - (lost + delivered + compressed)).abs() <= 0.01 * pump,
+        "hydraulics: pump {pump} J, lost {lost} J, delivered {delivered} J, stored {compressed} J"
+    );
+    for (what, w) in [("delivered", delivered), ("work on the mechanics", work_on_mechanics)] {
+        assert!(
+            (w - mechanical).abs() <= 0.03 * mechanical,
+            "{what} {w} J vs ΔKE + ΔPE {mechanical} J"
+        );
+    }
+    assert!(
+        (pump - (lost + mechanical + compressed)).abs() <= 0.015 * pump,
+        "pump {pump} J vs lost {lost} + mechanical {mechanical} + stored {compressed} J"
+    );
+}
+
+#[test]
+fn the_telescope_holds_against_gravity_from_tank_pressure() {
+    // Luffed up 15° with the telescope out, its circuit at tank pressure: gravity along the
+    // boom, m g sin 15° = 2911 · 9.81 · 0.2588 = 7391 N, pulls it in until the port behind
+    // the counterbalance has built the pressure to hold it: Δp D · gear/drum = F, give or
+    // take the motor's Coulomb band (1 − η_mh)|Δp| D + Δp_creep D at rest.
+    let model = common::model();
+    let q = JointPositions::new(0.0, 15f64.to_radians(), 10.0);
+    let mut s = sim(&model, Backend::Multibody, q, MotionSource::fixed(0.0, 0.0)).without_turbine();
+    let tank = model.params.fluid.tank_pressure_pa();
+    s.circuits.telescope.set_all_pressures(tank);
+    while s.time_s < 10.0 {
+        s.step([0.0; 3]).unwrap();
+    }
+    let j = s.plant.joints();
+    let slid = 10.0 - j.positions.telescope_extension_m;
+    // The oil it took to build ~53 bar in the port node (1 l + the motor's side: 2 l/β·Δp
+    // ≈ 1.2e-5 m³), through 100 cm³/rev, 13.6:1 and a 0.155 m drum: about 9 mm, plus what the
+    // motor's volumetric loss let by meanwhile.
+    assert!(slid > 1e-3 && slid < 0.03, "slid {slid} m");
+    assert_abs("telescope speed", j.velocities[2], 0.0, 1e-5, "m/s");
+    let m = &model.params.telescope.motor;
+    let d = m.displacement_cm3_per_rev * 1e-6 / (2.0 * std::f64::consts::PI);
+    let ratio = model.params.telescope.gear_ratio / model.params.telescope.drum_radius();
+    let force = 2911.0 * 9.81 * 15f64.to_radians().sin();
+    let dp = s.circuits.telescope.actuator_a_pressure_pa() - s.circuits.telescope.actuator_b_pressure_pa();
+    let band = (1.0 - m.mechanical_efficiency) * dp.abs() * d + m.creep_pressure_drop_bar * BAR * d;
+    assert!(
+        (dp * d * ratio - force).abs() <= band * ratio + 1.0,
+        "Δp {} bar holds {} N of {force} N (band {} N)",
+        dp / BAR,
+        dp * d * ratio,
+        band * ratio
+    );
+    assert!(dp > 30.0 * BAR, "the port built up its holding pressure: {} bar", dp / BAR);
+}
+
+/// One step of the equivalent backend from rest with only `efforts` (no friction) and the
+/// level, still vessel: the change of the actuator velocities, per second.
+fn equivalent_response(model: &Model, q: &JointPositions, efforts: &ActuatorEfforts) -> Vector3<f64> {
+    let vessel = MotionSource::fixed(0.0, 0.0).state(0.0);
+    let mut p = gangway::plant::equivalent::EquivalentPlant::new(model, q).unwrap();
+    let zero = ActuatorEfforts { slew: free(0.0), luff: free(0.0), telescope: free(0.0) };
+    p.step(&zero, &Vector3::zeros(), &vessel, 1e-9);
+    let v0 = p.actuator_motions();
+    let dt = 1e-4;
+    p.step(efforts, &Vector3::zeros(), &vessel, dt);
+    let v1 = p.actuator_motions();
+    Vector3::new(
+        v1.slew.velocity - v0.slew.velocity,
+        v1.luff.velocity - v0.luff.velocity,
+        v1.telescope.velocity - v0.telescope.velocity,
+    ) / dt
+}
+
+fn free(effort: f64) -> ActuatorLoad {
+    ActuatorLoad {
+        pressure_effort: effort,
+        coulomb_friction: 0.0,
+        friction_velocity: 1e-3,
+        viscous_friction: 0.0,
+    }
+}
+
+#[test]
+fn the_equivalent_backend_moves_with_the_hand_inertias_away_from_parked() {
+    // Its slew and luff inertias are the mass matrix's less exactly what appendix C.4 drops
+    // (tests/common.rs), at luff ±15° with the telescope out; its telescope mass is 2911 kg.
+    // The response to an effort is the difference of two steps, with and without it, so
+    // that gravity's share cancels.
+    let model = common::model();
+    let luff = model.luff_geometry();
+    for theta in [15f64, -15.0, 6.0] {
+        let q = JointPositions::new(0.4, theta.to_radians(), 10.0);
+        let m = mass_matrix(&model.mechanism, &q);
+        let (slew_dropped, luff_dropped) = common::hand_model_dropped_inertias_kgm2(&q);
+        let lever = luff.length_rate_per_angle(q.luff_angle_rad);
+        let none = ActuatorEfforts { slew: free(0.0), luff: free(0.0), telescope: free(0.0) };
+        let pushed = ActuatorEfforts { slew: free(1e5), luff: free(2e5), telescope: free(5e3) };
+        let a = equivalent_response(&model, &q, &pushed) - equivalent_response(&model, &q, &none);
+        assert_rel("slew", a[0], 1e5 / (m[(0, 0)] - slew_dropped), 1e-9);
+        // The cylinder's equivalent mass of eq. 2.44: J / (dl/dθ)².
+        assert_rel("luff", a[1], 2e5 * lever * lever / (m[(1, 1)] - luff_dropped), 1e-6);
+        assert_rel("telescope", a[2], 5e3 / 2911.0, 1e-9);
+    }
+}
+
+#[test]
+fn the_equivalent_backend_feels_heel_and_the_telescope_weight_as_its_hand_model_says() {
+    // Gravity's direction only (appendix C.4): heeled 5° parked, the slew carries
+    // g sin 5° (m_b x_b + m_t x_t) with levers along the boom from the luff pivot (no king,
+    // no L2); luffed up 10° with the telescope at 4 m, the telescope carries m_t g sin 10°.
+    // Both from one step's acceleration with no actuator at all.
+    let model = common::model();
+    let none = ActuatorEfforts { slew: free(0.0), luff: free(0.0), telescope: free(0.0) };
+    let step = |q: &JointPositions, heel: f64| {
+        let vessel = MotionSource::fixed(heel, 0.0).state(0.0);
+        let mut p = gangway::plant::equivalent::EquivalentPlant::new(&model, q).unwrap();
+        let dt = 1e-4;
+        p.step(&none, &Vector3::zeros(), &vessel, dt);
+        Vector3::from(p.joints().velocities) / dt
+    };
+    let q = JointPositions::default();
+    let heel = 5f64.to_radians();
+    let a = step(&q, heel);
+    let torque = 9.81 * heel.sin() * (4114.0 * 9.953 + 2911.0 * (0.2 + 10.852));
+    let inertia = mass_matrix(&model.mechanism, &q)[(0, 0)]
+        - common::hand_model_dropped_inertias_kgm2(&q).0;
+    // The sign: heel to starboard swings the boom toward starboard, a negative slew.
+    assert_rel("slew from heel", -a[0], torque / inertia, 1e-9);
+    let q = JointPositions::new(0.0, 10f64.to_radians(), 4.0);
+    let a = step(&q, 0.0);
+    assert_rel("telescope from gravity", -a[2], 9.81 * 10f64.to_radians().sin(), 1e-9);
+}
+
+#[test]
+fn contact_damping_and_friction_have_their_magnitudes() {
+    let p = common::model().params;
+    let c = &p.contact;
+    let contact = TurbineContact::new(&p.turbine, c);
+    let surface_x = p.turbine.axis_position_m[0] - p.turbine.radius_m;
+    let depth = 0.02;
+    let tip = Vector3::new(surface_x - c.tip_radius_m + depth, 0.0, 5.0);
+    // Pressing in at 0.1 m/s: F_n = k δ + c v = 1e5 · 0.02 + 1e4 · 0.1 = 3000 N.
+    let f = contact.evaluate(&tip, &Vector3::new(0.1, 0.0, 0.0), None).force_n;
+    assert_rel("pressing", -f.x, c.stiffness_n_per_m * depth + c.damping_n_s_per_m * 0.1, 1e-12);
+    // Backing out faster than the spring: never pulls.
+    let f = contact.evaluate(&tip, &Vector3::new(-0.5, 0.0, 0.0), None).force_n;
+    assert_eq!(f, Vector3::zeros());
+    // Sliding down at 5 mm/s (half of v₀): eq. 2.40's μ F_n tanh(v/v₀), here 0.6 · 2000 N
+    // · tanh(0.5) = 554.7 N upward.
+    let f = contact.evaluate(&tip, &Vector3::new(0.0, 0.0, -0.005), None).force_n;
+    let fn_ = c.stiffness_n_per_m * depth;
+    assert_rel("friction", f.z, c.friction_coefficient * fn_ * 0.5f64.tanh(), 1e-12);
+    // Capped at what stops the sliding in one step: 0.2 m/s on 2 kg in 1 ms is 400 N,
+    // below μ F_n = 1200 N.
+    let mass = |_: &Vector3<f64>| 2.0;
+    let f = contact
+        .evaluate(&tip, &Vector3::new(0.0, 0.0, -0.2), Some((&mass, 1e-3)))
+        .force_n;
+    assert_rel("capped friction", f.z, 400.0, 1e-12);
 }

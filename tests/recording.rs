@@ -214,6 +214,7 @@ fn the_drawn_luff_cylinder_is_as_long_as_the_geometry_says() {
             .sqrt();
         let luff_rad = at(&angles, *t).1.to_radians();
         let expected = LuffGeometry::from(model.params.luff_cylinder_geometry).length(luff_rad);
+        // The drawn anchors are f32 (rerun's positions): 1e-7 of their ~30 m, 3e-6 m.
         assert!(
             (d - expected).abs() < 1e-5,
             "t = {t}: drawn {d} m, eq. 2.29 gives {expected} m"

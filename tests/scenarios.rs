@@ -148,6 +148,8 @@ fn the_landing_touches_the_turbine_where_the_geometry_says() {
         sim.step(s.commands_at(sim.time_s)).unwrap();
     }
     let at = sim.plant.joints().positions.telescope_extension_m;
+    // Seen at the end of the step that crosses it, after the sea has moved the tip by up to
+    // its heave and sway within a wave: 2 cm.
     assert!(
         (at - expected).abs() < 0.02,
         "contact at {at} m, expected {expected} m"

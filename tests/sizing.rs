@@ -8,7 +8,8 @@ use gangway::sizing::size;
 #[test]
 fn sizing_reproduces_table_3_4_within_one_percent() {
     let s = size(&common::model()).unwrap();
-    // Table 3.4 of the spec.
+    // Table 3.4 of the spec, given to three figures; 1 % is the README's claim for a
+    // reconstruction of appendix D's partial script (measured: 0.46 % at most, slew dp).
     assert_rel("slew dp", s.slew.delta_p_bar, 244.0, 0.01);
     assert_rel("slew speed", s.slew.angular_speed_rad_s, 0.113, 0.01);
     assert_rel("slew tip speed", s.slew.linear_speed_m_s, 2.27, 0.01);
@@ -23,6 +24,7 @@ fn sizing_reproduces_table_3_4_within_one_percent() {
 fn sizing_speeds_match_hand_calculations_from_table_3_3() {
     let s = size(&common::model()).unwrap();
     use std::f64::consts::PI;
+    // Closed forms of the same arithmetic in another order: round-off, 1e-12.
     // Slew: 150 l/min · 0.9 / (200 cm³ / 2π) / 624.
     assert_rel(
         "slew",

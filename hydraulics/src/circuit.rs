@@ -170,11 +170,31 @@ pub struct ActuatorMotion {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Flows {
     pub supply: f64,
+    /// Into the tank, through the valve's A-T and B-T paths.
+    pub tank: f64,
+    /// Power lost in every path (orifices, valves, the motor's leakage): Σ Q Δp, in W.
+    pub dissipation_w: f64,
     pub valve_a: f64,
     pub valve_b: f64,
     pub actuator_a: f64,
     pub actuator_b: f64,
     pub relief_a_to_b: f64,
+}
+
+/// Where the circuit's power goes, at one instant, in W: what the pump delivers less what
+/// returns to tank is what the actuator takes, what the paths dissipate, and the rate of
+/// change of the energy stored in the compressed oil.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Power {
+    /// p_supply · Q_supply.
+    pub supply_w: f64,
+    /// p_tank · Q_tank.
+    pub tank_w: f64,
+    /// Delivered to the mechanics: (p_A A_A − p_B A_B) ẋ, or Δp D ω at the motor shaft.
+    pub actuator_w: f64,
+    /// Lost in the paths: Σ Q Δp over compensator, valve, counterbalances, checks, reliefs
+    /// and the motor's volumetric loss.
+    pub dissipation_w: f64,
 }
 
 /// The actuator's load on the mechanics, split so that a caller may treat friction
@@ -612,6 +632,7 @@ impl Circuit {
         };
         let supply = self.compensator.flow(self.supply_pa, pp, p_ls);
         bal.add(FIXED, nd.compensator_outlet, ls_node, &supply);
+        let mut loss = supply.flow_m3_s * (self.supply_pa - pp);
 
         let v = self.valve.flows(pp, self.tank_pa, pva, pvb);
         let path = |o: &crate::orifice::OrificeFlow| PortFlow {
@@ -625,6 +646,10 @@ impl Circuit {
         bal.add(nd.compensator_outlet, nd.valve_b, FIXED, &path(&v.pb));
         bal.add(nd.valve_a, FIXED, FIXED, &path(&v.at));
         bal.add(nd.valve_b, FIXED, FIXED, &path(&v.bt));
+        loss += v.pa.flow_m3_s * (pp - pva)
+            + v.pb.flow_m3_s * (pp - pvb)
+            + v.at.flow_m3_s * (pva - self.tank_pa)
+            + v.bt.flow_m3_s * (pvb - self.tank_pa);
 
         let mut into_actuator = [
             v.pa.flow_m3_s - v.at.flow_m3_s,
@@ -640,6 +665,7 @@ impl Circuit {
                 let f = cbv.flow(p[load], p[valve], p[pilot]);
                 bal.add(load, valve, pilot, &f.main);
                 bal.add(valve, load, FIXED, &f.check);
+                loss += (f.main.flow_m3_s - f.check.flow_m3_s) * (p[load] - p[valve]);
                 into_actuator[k] = f.check.flow_m3_s - f.main.flow_m3_s;
             }
         }
@@ -650,6 +676,7 @@ impl Circuit {
             bal.add(nd.actuator_a, nd.actuator_b, FIXED, &ab);
             bal.add(nd.actuator_b, nd.actuator_a, FIXED, &ba);
             relief_ab = ab.flow_m3_s - ba.flow_m3_s;
+            loss += relief_ab * (paa - pab);
         }
         match &self.actuator {
             Actuator::Motor {
@@ -659,6 +686,8 @@ impl Circuit {
                 let w = transmission.shaft_speed(self.motion.velocity);
                 let f = motor.flow(w, paa - pab);
                 bal.add(nd.actuator_a, nd.actuator_b, FIXED, &f);
+                // What passes the motor beyond its displacement is its volumetric loss.
+                loss += (f.flow_m3_s - w * motor.displacement_m3_rad) * (paa - pab);
             }
             Actuator::Cylinder(c) => {
                 // eq. 2.68-2.69: the piston displaces A_A ẋ out of A and into B.
@@ -668,6 +697,8 @@ impl Circuit {
         }
         *flows = Flows {
             supply: supply.flow_m3_s,
+            tank: v.at.flow_m3_s + v.bt.flow_m3_s,
+            dissipation_w: loss,
             valve_a: v.pa.flow_m3_s - v.at.flow_m3_s,
             valve_b: v.pb.flow_m3_s - v.bt.flow_m3_s,
             actuator_a: into_actuator[0],
@@ -675,6 +706,38 @@ impl Circuit {
             relief_a_to_b: relief_ab,
         };
         bal
+    }
+
+    /// Where the power goes at the current pressures and motion (one more evaluation of
+    /// every component: for energy accounts in tests and studies, not the step).
+    pub fn power(&self) -> Power {
+        let mut flows = Flows::default();
+        self.balance(&self.pressure, &mut flows);
+        let (pa, pb) = (self.actuator_a_pressure_pa(), self.actuator_b_pressure_pa());
+        let actuator_w = match &self.actuator {
+            Actuator::Cylinder(c) => c.pressure_force(pa, pb) * self.motion.velocity,
+            Actuator::Motor {
+                motor,
+                transmission,
+            } => {
+                (pa - pb) * motor.displacement_m3_rad * transmission.shaft_speed(self.motion.velocity)
+            }
+        };
+        Power {
+            supply_w: self.supply_pa * flows.supply,
+            tank_w: self.tank_pa * flows.tank,
+            actuator_w,
+            dissipation_w: flows.dissipation_w,
+        }
+    }
+
+    /// The energy stored in the compressed oil at the current pressures, Σ C p²/2 over the
+    /// nodes (C = V/β, each cylinder chamber at its volume), in J.
+    pub fn stored_energy_j(&self) -> f64 {
+        let c = self.capacitances(&self.pressure);
+        (0..self.nodes.n)
+            .map(|i| 0.5 * c[i] * self.pressure[i] * self.pressure[i])
+            .sum()
     }
 
     /// Work done so far.

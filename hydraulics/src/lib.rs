@@ -41,7 +41,7 @@ pub mod spool;
 pub mod volume;
 
 pub use circuit::{
-    ActuatorLoad, ActuatorMotion, ActuatorParams, Circuit, CircuitParams, Integrator, Work,
+    ActuatorLoad, ActuatorMotion, ActuatorParams, Circuit, CircuitParams, Integrator, Power, Work,
 };
 pub use error::{ParamError, StateError};
 pub use fluid::Fluid;

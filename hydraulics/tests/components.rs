@@ -218,9 +218,57 @@ fn counterbalance_valve_opens_on_load_plus_area_ratio_times_limited_pilot() {
     let b = cbv.flow(70.0 * BAR, 1.0 * BAR, 200.0 * BAR).main.opening;
     assert_eq!(a, b);
     assert!((a - 70.0 / 295.0).abs() < 1e-12);
-    // Flow into the actuator passes the check.
+    // Flow into the actuator passes the check, fully open at 20 bar (1 bar cracking, 1 bar
+    // band): the orifice's 650 l/min at 16 bar scaled by √(20/16); the main stage stays shut.
     let fill = cbv.flow(70.0 * BAR, 90.0 * BAR, 1.0 * BAR);
-    assert!(fill.check.flow_m3_s > 0.0 && fill.main.flow_m3_s < 0.0 || fill.main.flow_m3_s == 0.0);
+    let q = fill.check.flow_m3_s;
+    assert!(
+        (q / (650.0 * L_MIN * (20.0f64 / 16.0).sqrt()) - 1.0).abs() < 1e-3,
+        "{q}"
+    );
+    assert_eq!(fill.main.opening, 0.0);
+    // Below its cracking pressure the check is shut too: nothing flows either way.
+    let held = cbv.flow(70.0 * BAR, 70.5 * BAR, 1.0 * BAR);
+    assert_eq!((held.check.flow_m3_s, held.main.flow_m3_s), (0.0, 0.0));
+    // With a seat leakage, the held load leaks back at that conductance times the drop.
+    let leaky = CounterbalanceValve {
+        leakage_m3_s_pa: 1e-12,
+        ..cbv
+    };
+    let leak = leaky.flow(70.0 * BAR, 1.0 * BAR, 1.0 * BAR).main.flow_m3_s;
+    assert!((leak / (1e-12 * 69.0 * BAR) - 1.0).abs() < 1e-12, "{leak}");
+}
+
+#[test]
+fn directional_valve_meters_flow_by_opening_beyond_its_lap_and_senses_the_open_port() {
+    use hydraulics::directional_valve::{DirectionalValve, LoadSense};
+    // 650 l/min at 5 bar per path, lap 1 % (eq. 2.53-2.57).
+    let spool = Spool::new(5.0, 0.8).unwrap();
+    let mut v = DirectionalValve::new(orifice(650.0, 5.0), 0.01, spool).unwrap();
+    let turbulent = |opening: f64, dp_bar: f64| 650.0 * L_MIN * opening * (dp_bar / 5.0).sqrt();
+    for s in [1.0, 0.5, 0.2] {
+        v.spool.position = s;
+        let f = v.flows(250.0 * BAR, 1.0 * BAR, 100.0 * BAR, 20.0 * BAR);
+        // P→A opens s − λ, B→T s + λ; P→B and A→T stay shut.
+        assert!((f.pa.flow_m3_s / turbulent(s - 0.01, 150.0) - 1.0).abs() < 1e-4);
+        assert!((f.bt.flow_m3_s / turbulent((s + 0.01).min(1.0), 19.0) - 1.0).abs() < 1e-4);
+        assert_eq!((f.pb.flow_m3_s, f.at.flow_m3_s), (0.0, 0.0));
+        assert_eq!(v.load_sense(), LoadSense::A);
+        // Mirrored.
+        v.spool.position = -s;
+        let f = v.flows(250.0 * BAR, 1.0 * BAR, 20.0 * BAR, 100.0 * BAR);
+        assert!((f.pb.flow_m3_s / turbulent(s - 0.01, 150.0) - 1.0).abs() < 1e-4);
+        assert!((f.at.flow_m3_s / turbulent((s + 0.01).min(1.0), 19.0) - 1.0).abs() < 1e-4);
+        assert_eq!(v.load_sense(), LoadSense::B);
+    }
+    // Inside the overlap: P is shut, both lines vent to tank through the underlap
+    // (λ − |s|), and the load sense reads tank.
+    v.spool.position = 0.004;
+    let f = v.flows(250.0 * BAR, 1.0 * BAR, 21.0 * BAR, 21.0 * BAR);
+    assert_eq!((f.pa.flow_m3_s, f.pb.flow_m3_s), (0.0, 0.0));
+    assert!((f.at.flow_m3_s / turbulent(0.006, 20.0) - 1.0).abs() < 1e-4);
+    assert!((f.bt.flow_m3_s / turbulent(0.014, 20.0) - 1.0).abs() < 1e-4);
+    assert_eq!(v.load_sense(), LoadSense::Tank);
 }
 
 #[test]

@@ -364,13 +364,23 @@ impl Plant for MultibodyPlant {
         let tele_com = poses[2] * Point3::from(self.bodies[2].com_m);
         let tip = poses[2] * Point3::from(self.tip_m);
 
+        // Each centre's velocity and each body's rate relative to the vessel, from the
+        // current joint velocities (rapier's rigid-body velocities lag them by a step).
+        let rates = self.joints().velocities;
+        let relative: [(Vector3<f64>, Vector3<f64>); 3] = std::array::from_fn(|i| {
+            let v = self.point(i, &self.bodies[i].com_m).1;
+            let wr = (0..=i)
+                .filter(|&j| self.revolute[j])
+                .map(|j| rates[j] * self.joint_axis(j).1)
+                .sum();
+            (v, wr)
+        });
         for (i, b) in self.bodies.iter().enumerate() {
             let rb = &mut self.world.bodies[b.handle];
             rb.reset_forces(false);
             rb.reset_torques(false);
             let r = (poses[i] * Point3::from(b.com_m)).coords;
-            let v = to_na(rb.linvel());
-            let wr = to_na(rb.angvel());
+            let (v, wr) = relative[i];
             let rot = poses[i].rotation.to_rotation_matrix();
             let inertia = rot.matrix() * b.inertia_kgm2 * rot.matrix().transpose();
             let force =
