@@ -37,9 +37,9 @@ fn rigs(model: &Model) -> [Rig; 3] {
     let mm = mass_matrix(&model.mechanism, &q);
     let tau = gravity_load(&model.mechanism, &q, &vessel_gravity(0.0, 0.0, 9.81));
     let luff = model.luff_geometry();
-    let cs = Circuits::new(&model.params, "gangway.toml").unwrap();
+    let cs = Circuits::from_params(&model.params, "gangway.toml").unwrap();
     let f_g = luff.force_from_torque(tau[1], 0.0);
-    let mut luffing = cs.luffing;
+    let mut luffing = cs.luff;
     luffing.preload(f_g);
     let stroke = luff.length(0.0) - model.params.luffing.cylinder.retracted_length_m;
     [

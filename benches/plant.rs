@@ -2,28 +2,28 @@
 //! pose with all hydraulics on, at the default steps, on one core. Prints simulated seconds
 //! per wall second.
 
+use std::sync::atomic::AtomicBool;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use gangway::plant::Backend;
-use gangway::simulation::{Simulation, Stepping};
-use gangway::vessel_motion::MotionSource;
-use gangway::{JointPositions, Model};
+use gangway::run::{run as run_scenario, RunOptions};
+use gangway::scenario::Scenario;
+use gangway::Model;
 
 const DURATION_S: f64 = 60.0;
 
-fn run(model: &Model, backend: Backend) -> Simulation {
-    let motion = MotionSource::sea_state(&model.params.sea_states["severe"], 0.0, 0.0);
-    let mut s = Simulation::new(
-        model,
-        backend,
-        &JointPositions::default(),
-        motion,
-        Stepping::from_model(model),
-    )
-    .unwrap();
-    while s.time_s < DURATION_S - 1e-9 {
-        s.step([0.0; 3]).unwrap();
-    }
-    s
+/// The shipped severe-waves scenario for 60 s on `backend`, through the one runner.
+fn run(model: &Model, backend: Backend) -> f64 {
+    let mut scenario = Scenario::load(model, "severe-waves").unwrap();
+    scenario.duration_s = DURATION_S;
+    scenario.backend = backend;
+    let stop = AtomicBool::new(false);
+    let opts = RunOptions {
+        realtime: false,
+        sinks: Vec::new(),
+        stop: &stop,
+    };
+    run_scenario(model, &scenario, opts).unwrap().sim_time_s
 }
 
 fn bench(c: &mut Criterion) {

@@ -49,9 +49,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &model,
         &scenario,
         RunOptions {
-            recorder: Some(&mut recorder),
             realtime: false,
-            progress: true,
+            sinks: vec![&mut recorder],
             stop: &stop,
         },
     )?;

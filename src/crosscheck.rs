@@ -3,12 +3,14 @@
 
 use serde::Serialize;
 
+use std::sync::atomic::AtomicBool;
+
 use crate::error::Result;
 use crate::model::Model;
 use crate::plant::Backend;
-use crate::recording::Recorder;
+use crate::runner::{Flow, Runner, Sink};
 use crate::scenario::Scenario;
-use crate::simulation::Simulation;
+use crate::simulation::{Outputs, Simulation};
 
 /// The difference of one signal between the backends (equivalent − multibody).
 #[derive(Debug, Clone, Serialize)]
@@ -41,18 +43,18 @@ const SIGNALS: [(&str, &str); 9] = [
     ("telescope_port_b_pressure", "bar"),
 ];
 
-fn sample(s: &Simulation) -> [f64; 9] {
-    let q = s.plant.joints().positions;
+fn sample(s: &Outputs) -> [f64; 9] {
+    let q = s.joints.positions;
     let bar = |p: f64| p / 1e5;
-    let c = &s.circuits;
+    let c = s.circuits;
     [
         q.slew_angle_rad.to_degrees(),
         q.luff_angle_rad.to_degrees(),
         q.telescope_extension_m,
         bar(c.slew.actuator_a_pressure_pa()),
         bar(c.slew.actuator_b_pressure_pa()),
-        bar(c.luffing.actuator_a_pressure_pa()),
-        bar(c.luffing.actuator_b_pressure_pa()),
+        bar(c.luff.actuator_a_pressure_pa()),
+        bar(c.luff.actuator_b_pressure_pa()),
         bar(c.telescope.actuator_a_pressure_pa()),
         bar(c.telescope.actuator_b_pressure_pa()),
     ]
@@ -61,61 +63,89 @@ fn sample(s: &Simulation) -> [f64; 9] {
 /// Entity roots of the two backends in a cross-check recording.
 pub const ROOTS: [&str; 2] = ["multibody/", "equivalent/"];
 
-/// Runs `scenario` on both backends (whatever backend it names) with identical inputs;
-/// with `recorders` (multibody, equivalent), records both into one recording.
+/// The multibody run's signals at every plant step, for the equivalent run to compare with.
+struct Reference {
+    samples: Vec<(f64, [f64; 9])>,
+}
+
+impl Sink for Reference {
+    fn observe(&mut self, out: &Outputs) -> Result<Flow> {
+        self.samples.push((out.time_s, sample(out)));
+        Ok(Flow::Continue)
+    }
+}
+
+/// The equivalent run against the reference: per signal, max |difference|, its time and
+/// the sum of squares.
+struct Comparison<'a> {
+    reference: &'a [(f64, [f64; 9])],
+    step: usize,
+    stats: [(f64, f64, f64); 9],
+}
+
+impl Sink for Comparison<'_> {
+    fn observe(&mut self, out: &Outputs) -> Result<Flow> {
+        let (t, a) = self.reference[self.step];
+        let b = sample(out);
+        for k in 0..9 {
+            let d = b[k] - a[k];
+            if d.abs() > self.stats[k].0 {
+                self.stats[k].0 = d.abs();
+                self.stats[k].2 = t;
+            }
+            self.stats[k].1 += d * d;
+        }
+        self.step += 1;
+        Ok(Flow::Continue)
+    }
+}
+
+/// Runs `scenario` on both backends (whatever backend it names) with identical inputs, the
+/// multibody first; `recorders` (multibody, equivalent) watch each run, e.g. recording both
+/// into one recording under [`ROOTS`].
 pub fn cross_check(
     model: &Model,
     scenario: &Scenario,
-    mut recorders: Option<[&mut Recorder; 2]>,
+    recorders: Option<[&mut dyn Sink; 2]>,
 ) -> Result<CrossCheck> {
     let stepping = scenario.stepping;
-    let q = scenario.initial;
-    let mut mb = Simulation::new(
-        model,
-        Backend::Multibody,
-        &q,
-        scenario.motion.clone(),
-        stepping,
-    )?;
-    let mut eq = Simulation::new(
-        model,
-        Backend::Equivalent,
-        &q,
-        scenario.motion.clone(),
-        stepping,
-    )?;
-    if let Some(rs) = recorders.as_mut() {
-        for (r, s) in rs.iter_mut().zip([&mb, &eq]) {
-            r.record(s)?;
-        }
+    let runner = |backend| -> Result<Runner> {
+        let sim = Simulation::new(
+            model,
+            backend,
+            &scenario.initial,
+            scenario.motion.clone(),
+            stepping,
+        )?;
+        Runner::per_plant_step(sim, scenario.controller())
+    };
+    let never = AtomicBool::new(false);
+    let end = scenario.end_tick();
+    let [mut rec_mb, mut rec_eq] = match recorders {
+        Some([a, b]) => [Some(a), Some(b)],
+        None => [None, None],
+    };
+    let mut reference = Reference {
+        samples: Vec::with_capacity(end as usize),
+    };
+    let mut sinks: Vec<&mut dyn Sink> = vec![&mut reference];
+    if let Some(r) = rec_mb.as_mut() {
+        sinks.push(&mut **r);
     }
-    let mut stats = [(0.0f64, 0.0f64, 0.0f64); 9]; // max, sum of squares, time of max
-    let mut n = 0usize;
-    while mb.time_s < scenario.duration_s - 1e-9 {
-        let u = scenario.commands_at(mb.time_s);
-        mb.step(u)?;
-        eq.step(u)?;
-        if let Some(rs) = recorders.as_mut() {
-            for (r, s) in rs.iter_mut().zip([&mb, &eq]) {
-                r.record(s)?;
-            }
-        }
-        let (a, b) = (sample(&mb), sample(&eq));
-        for k in 0..9 {
-            let d = b[k] - a[k];
-            if d.abs() > stats[k].0 {
-                stats[k].0 = d.abs();
-                stats[k].2 = mb.time_s;
-            }
-            stats[k].1 += d * d;
-        }
-        n += 1;
+    runner(Backend::Multibody)?.run(end, &mut sinks, &never)?;
+    drop(sinks);
+    let mut comparison = Comparison {
+        reference: &reference.samples,
+        step: 0,
+        stats: [(0.0, 0.0, 0.0); 9],
+    };
+    let mut sinks: Vec<&mut dyn Sink> = vec![&mut comparison];
+    if let Some(r) = rec_eq.as_mut() {
+        sinks.push(&mut **r);
     }
-    if let Some(rs) = recorders.as_mut() {
-        for r in rs.iter_mut() {
-            r.finish()?;
-        }
-    }
+    runner(Backend::Equivalent)?.run(end, &mut sinks, &never)?;
+    drop(sinks);
+    let n = comparison.step;
     Ok(CrossCheck {
         scenario: scenario.name.clone(),
         duration_s: scenario.duration_s,
@@ -123,7 +153,7 @@ pub fn cross_check(
         hydraulic_substeps: stepping.hydraulic_substeps,
         differences: SIGNALS
             .iter()
-            .zip(stats)
+            .zip(comparison.stats)
             .map(|((signal, unit), (max, ss, t))| Difference {
                 signal,
                 unit,

@@ -15,17 +15,13 @@ use hydraulics::cylinder::CylinderParams;
 use hydraulics::motor::{MotorParams, Transmission};
 use hydraulics::{ActuatorParams, Circuit, CircuitParams, Fluid, ParamError};
 
+use crate::axis::PerAxis;
 use crate::error::{Error, Result};
 use crate::params::{self, Params};
 use crate::units::{bar_to_pa, l_min_to_m3_s};
 
-/// The three circuits.
-#[derive(Debug, Clone)]
-pub struct Circuits {
-    pub slew: Circuit,
-    pub luffing: Circuit,
-    pub telescope: Circuit,
-}
+/// The three circuits, one per axis (the luff's is the luffing circuit).
+pub type Circuits = PerAxis<Circuit>;
 
 fn nominal(flow_l_min: f64, drop_bar: f64) -> NominalFlow {
     NominalFlow {
@@ -150,7 +146,7 @@ pub fn circuit_params(p: &Params) -> std::result::Result<[CircuitParams; 3], Par
 
 impl Circuits {
     /// Builds the three circuits; `file` names the parameter file in errors.
-    pub fn new(p: &Params, file: &str) -> Result<Circuits> {
+    pub fn from_params(p: &Params, file: &str) -> Result<Circuits> {
         let wrap = |e: ParamError| {
             Error::invalid(
                 file,
@@ -160,10 +156,10 @@ impl Circuits {
             )
         };
         let [slew, luffing, telescope] = circuit_params(p).map_err(wrap)?;
-        Ok(Circuits {
-            slew: Circuit::new(&slew).map_err(wrap)?,
-            luffing: Circuit::new(&luffing).map_err(wrap)?,
-            telescope: Circuit::new(&telescope).map_err(wrap)?,
-        })
+        Ok(PerAxis::new(
+            Circuit::new(&slew).map_err(wrap)?,
+            Circuit::new(&luffing).map_err(wrap)?,
+            Circuit::new(&telescope).map_err(wrap)?,
+        ))
     }
 }

@@ -10,7 +10,9 @@
 //! - [`equivalent_inertia`]: the spec's hand model (appendix C.4).
 //! - [`sizing`]: Table 3.4 (appendix D).
 
+pub mod axis;
 pub mod contact;
+pub mod control;
 pub mod crosscheck;
 pub mod equivalent_inertia;
 pub mod error;
@@ -24,9 +26,12 @@ pub mod mechanism;
 pub mod model;
 pub mod params;
 pub mod plant;
+#[cfg(feature = "recording")]
 pub mod recording;
 pub mod run;
+pub mod runner;
 pub mod scenario;
+pub mod sensors;
 pub mod simulation;
 pub mod sizing;
 pub mod static_report;
@@ -34,6 +39,7 @@ pub mod units;
 pub mod validate;
 pub mod vessel_motion;
 
+pub use axis::{Axis, PerAxis};
 pub use error::{Error, Result};
 pub use joints::JointPositions;
 pub use model::Model;

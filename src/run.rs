@@ -1,15 +1,16 @@
 //! `gangway run`: one scenario, recorded; its summary.
 
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use serde::Serialize;
 
+use crate::axis::{Axis, PerAxis};
 use crate::error::Result;
 use crate::model::Model;
-use crate::recording::Recorder;
+use crate::runner::{Flow, Runner, Sink};
 use crate::scenario::Scenario;
-use crate::simulation::Simulation;
+use crate::simulation::{Outputs, Simulation};
 
 /// Peak and mean of one pressure over the run, in bar.
 #[derive(Debug, Clone, Serialize, Default)]
@@ -44,6 +45,8 @@ pub struct JointRanges {
 pub struct Summary {
     pub scenario: String,
     pub backend: &'static str,
+    /// Who set the valves (the scenario's `control`).
+    pub controller: String,
     pub vessel: String,
     pub sim_time_s: f64,
     pub wall_time_s: f64,
@@ -64,11 +67,10 @@ pub struct Summary {
 
 /// How to run.
 pub struct RunOptions<'a> {
-    pub recorder: Option<&'a mut Recorder>,
     /// Pace simulated time to wall time.
     pub realtime: bool,
-    /// Show a progress bar on stderr (hidden when it is not a terminal).
-    pub progress: bool,
+    /// More sinks: a recorder, a progress bar.
+    pub sinks: Vec<&'a mut dyn Sink>,
     /// Set to stop early (Ctrl-C).
     pub stop: &'a AtomicBool,
 }
@@ -85,140 +87,137 @@ fn widen(r: &mut Range, v: f64) {
     r.max = r.max.max(v);
 }
 
+/// The summary's statistics, gathered at every plant step.
+struct Statistics {
+    sums: PerAxis<[f64; 2]>,
+    peaks: PerAxis<[f64; 2]>,
+    ranges: PerAxis<Range>,
+    peak_contact_n: f64,
+    steps: u64,
+    time_s: f64,
+}
+
+impl Sink for Statistics {
+    fn observe(&mut self, out: &Outputs) -> Result<Flow> {
+        self.steps += 1;
+        self.time_s = out.time_s;
+        for (axis, c) in out.circuits.iter() {
+            for (side, p) in [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]
+                .iter()
+                .enumerate()
+            {
+                self.sums[axis][side] += p;
+                self.peaks[axis][side] = self.peaks[axis][side].max(*p);
+            }
+        }
+        let q = out.joints.positions;
+        widen(&mut self.ranges.slew, q.slew_angle_rad.to_degrees());
+        widen(&mut self.ranges.luff, q.luff_angle_rad.to_degrees());
+        widen(&mut self.ranges.telescope, q.telescope_extension_m);
+        self.peak_contact_n = self.peak_contact_n.max(out.contact.force_n.norm());
+        Ok(Flow::Continue)
+    }
+}
+
+/// Paces simulated time to wall time, and counts the plant steps that finished after their
+/// deadline.
+pub struct Pacer {
+    start: Instant,
+    step: Duration,
+    missed: u64,
+}
+
+impl Pacer {
+    pub fn new(plant_step_s: f64) -> Pacer {
+        Pacer {
+            start: Instant::now(),
+            step: Duration::from_secs_f64(plant_step_s),
+            missed: 0,
+        }
+    }
+}
+
+impl Sink for Pacer {
+    fn start(&mut self, _out: &Outputs) -> Result<()> {
+        self.start = Instant::now();
+        Ok(())
+    }
+
+    fn observe(&mut self, out: &Outputs) -> Result<Flow> {
+        let due = self.start + Duration::from_secs_f64(out.time_s);
+        let now = Instant::now();
+        if now > due + self.step {
+            self.missed += 1;
+        } else if due > now {
+            std::thread::sleep(due - now);
+        }
+        Ok(Flow::Continue)
+    }
+}
+
 /// Runs `scenario` to its end (or until `stop`), recording if asked.
 pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<Summary> {
-    let mut sim = Simulation::new(
+    let sim = Simulation::new(
         model,
         scenario.backend,
         &scenario.initial,
         scenario.motion.clone(),
         scenario.stepping,
     )?;
-    if let Some(r) = opts.recorder.as_deref_mut() {
-        r.record(&sim)?;
-    }
-    let bar = if opts.progress && scenario.duration_s > 1.0 {
-        let b = indicatif::ProgressBar::new((scenario.duration_s * 10.0).round() as u64);
-        // Positions count tenths of a simulated second.
-        let sim = |st: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
-            let _ = write!(w, "{:.1}", st.pos() as f64 / 10.0);
-        };
-        let total = |st: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
-            let _ = write!(w, "{:.1}", st.len().unwrap_or(0) as f64 / 10.0);
-        };
-        let rtf = |st: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
-            let _ = write!(w, "{:.0}", st.per_sec() / 10.0);
-        };
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{spinner} {msg} [{bar:40}] {sim}/{total} s simulated, {rtf}x real time, eta {eta}",
-            )
-            .expect("a valid template")
-            .with_key("sim", sim)
-            .with_key("total", total)
-            .with_key("rtf", rtf)
-            .progress_chars("=> "),
-        );
-        b.set_message(scenario.name.clone());
-        Some(b)
-    } else {
-        None
+    let mut runner = Runner::per_plant_step(sim, scenario.controller())?;
+    let mut stats = Statistics {
+        sums: PerAxis::default(),
+        peaks: PerAxis::from_fn(|_| [f64::NEG_INFINITY; 2]),
+        ranges: PerAxis::from_fn(|_| range()),
+        peak_contact_n: 0.0,
+        steps: 0,
+        time_s: 0.0,
     };
-    let start = Instant::now();
     let dt = scenario.stepping.mechanics_step_s;
-    let mut sums = [[0.0f64; 2]; 3];
-    let mut peaks = [[f64::NEG_INFINITY; 2]; 3];
-    let mut ranges = [range(), range(), range()];
-    let mut peak_contact: f64 = 0.0;
-    let (mut n, mut missed) = (0u64, 0u64);
-    let mut interrupted = false;
-    while sim.time_s < scenario.duration_s - 1e-9 {
-        if opts.stop.load(Ordering::Relaxed) {
-            interrupted = true;
-            break;
-        }
-        if let Err(e) = sim.step(scenario.commands_at(sim.time_s)) {
-            // Keep what was simulated: the recording is complete up to the failed step.
-            if let Some(r) = opts.recorder.as_deref_mut() {
-                let _ = r.finish();
-            }
-            return Err(e);
-        }
-        n += 1;
-        for (k, c) in [
-            &sim.circuits.slew,
-            &sim.circuits.luffing,
-            &sim.circuits.telescope,
-        ]
-        .iter()
-        .enumerate()
-        {
-            for (side, p) in [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]
-                .iter()
-                .enumerate()
-            {
-                sums[k][side] += p;
-                peaks[k][side] = peaks[k][side].max(*p);
-            }
-        }
-        let q = sim.plant.joints().positions;
-        widen(&mut ranges[0], q.slew_angle_rad.to_degrees());
-        widen(&mut ranges[1], q.luff_angle_rad.to_degrees());
-        widen(&mut ranges[2], q.telescope_extension_m);
-        peak_contact = peak_contact.max(sim.contact_state.force_n.norm());
-        if let Some(r) = opts.recorder.as_deref_mut() {
-            r.record(&sim)?;
-        }
-        if opts.realtime {
-            let due = start + Duration::from_secs_f64(sim.time_s);
-            let now = Instant::now();
-            if now > due + Duration::from_secs_f64(dt) {
-                missed += 1;
-            } else if due > now {
-                std::thread::sleep(due - now);
-            }
-        }
-        if let Some(b) = &bar {
-            b.set_position((sim.time_s * 10.0) as u64);
-        }
+    let mut pacer = opts.realtime.then(|| Pacer::new(dt));
+    let mut sinks: Vec<&mut dyn Sink> = vec![&mut stats];
+    if let Some(p) = pacer.as_mut() {
+        sinks.push(p);
     }
-    if let Some(r) = opts.recorder.as_deref_mut() {
-        r.finish()?;
+    for s in opts.sinks.iter_mut() {
+        sinks.push(&mut **s);
     }
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+    let start = Instant::now();
+    let end = runner.run(scenario.end_tick(), &mut sinks, opts.stop)?;
+    drop(sinks);
     let wall = start.elapsed().as_secs_f64();
-    let stats = |k: usize| CircuitStats {
+    let n = stats.steps.max(1) as f64;
+    let circuit = |axis: Axis| CircuitStats {
         port_a: PressureStats {
-            peak_bar: peaks[k][0] / 1e5,
-            mean_bar: sums[k][0] / n.max(1) as f64 / 1e5,
+            peak_bar: stats.peaks[axis][0] / 1e5,
+            mean_bar: stats.sums[axis][0] / n / 1e5,
         },
         port_b: PressureStats {
-            peak_bar: peaks[k][1] / 1e5,
-            mean_bar: sums[k][1] / n.max(1) as f64 / 1e5,
+            peak_bar: stats.peaks[axis][1] / 1e5,
+            mean_bar: stats.sums[axis][1] / n / 1e5,
         },
     };
-    let [slew_deg, luff_deg, telescope_m] = ranges;
+    let sim_time = runner.simulation().time_s();
     Ok(Summary {
         scenario: scenario.name.clone(),
         backend: scenario.backend.name(),
+        controller: runner.controller_name().to_string(),
         vessel: scenario.vessel_label.clone(),
-        sim_time_s: sim.time_s,
+        sim_time_s: sim_time,
         wall_time_s: wall,
-        real_time_factor: sim.time_s / wall.max(1e-9),
+        real_time_factor: sim_time / wall.max(1e-9),
         mechanics_step_s: dt,
         hydraulic_substeps: scenario.stepping.hydraulic_substeps,
-        slew: stats(0),
-        luffing: stats(1),
-        telescope: stats(2),
+        slew: circuit(Axis::Slew),
+        luffing: circuit(Axis::Luff),
+        telescope: circuit(Axis::Telescope),
         joint_ranges: JointRanges {
-            slew_deg,
-            luff_deg,
-            telescope_m,
+            slew_deg: stats.ranges.slew.clone(),
+            luff_deg: stats.ranges.luff.clone(),
+            telescope_m: stats.ranges.telescope.clone(),
         },
-        peak_contact_force_n: peak_contact,
-        interrupted,
-        missed_deadlines: missed,
+        peak_contact_force_n: stats.peak_contact_n,
+        interrupted: end.interrupted,
+        missed_deadlines: pacer.map_or(0, |p| p.missed),
     })
 }

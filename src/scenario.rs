@@ -34,7 +34,9 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::axis::PerAxis;
 use crate::contact::TurbineContact;
+use crate::control::{Controller, ValveTimeline};
 use crate::error::{Error, Result};
 use crate::joints::JointPositions;
 use crate::model::Model;
@@ -83,11 +85,11 @@ pub fn embedded_names() -> Vec<&'static str> {
     EMBEDDED.iter().map(|(n, _)| *n).collect()
 }
 
-/// How the valves are driven.
+/// Which controller drives the valves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Control {
-    /// Valve efforts straight from `[commands]`.
+    /// The valve timeline of `[commands]` ([`ValveTimeline`]).
     Valves,
 }
 
@@ -185,8 +187,10 @@ pub struct Scenario {
     pub backend: Backend,
     pub motion: MotionSource,
     pub initial: JointPositions,
-    /// Per axis: (time s, effort) points, piecewise linear, held at the ends.
-    pub commands: [Vec<[f64; 2]>; 3],
+    /// How the valves are driven.
+    pub control: Control,
+    /// `[commands]`: per axis, (time s, effort) points for the valve timeline.
+    pub timeline: ValveTimeline,
     pub stepping: Stepping,
     pub transforms_hz: f64,
     /// Sea state name (or "calm", or the CSV path) for summaries.
@@ -213,30 +217,6 @@ fn line_of(text: &str, table: &str, key: &str) -> usize {
     text.lines()
         .position(|l| l.trim() == format!("[{table}]"))
         .map_or(1, |i| i + 1)
-}
-
-/// Piecewise-linear value of `points` at `t`, held at the ends; 0 with no points.
-pub fn interpolate(points: &[[f64; 2]], t: f64) -> f64 {
-    match points {
-        [] => 0.0,
-        [p] => p[1],
-        _ => {
-            if t <= points[0][0] {
-                return points[0][1];
-            }
-            for w in points.windows(2) {
-                let ([t0, u0], [t1, u1]) = (w[0], w[1]);
-                if t <= t1 {
-                    return if t1 > t0 {
-                        u0 + (u1 - u0) * (t - t0) / (t1 - t0)
-                    } else {
-                        u1
-                    };
-                }
-            }
-            points[points.len() - 1][1]
-        }
-    }
 }
 
 /// How deep the tip's bumper starts inside the turbine at pose `q` and the vessel's pose at
@@ -515,7 +495,6 @@ impl Scenario {
                 "must be within [1, 1000] Hz",
             ));
         }
-        let Control::Valves = f.control;
         Ok(Scenario {
             name: name.to_string(),
             description: f.description,
@@ -523,7 +502,10 @@ impl Scenario {
             backend: f.dynamics,
             motion,
             initial,
-            commands: [c.slew.clone(), c.luff.clone(), c.telescope.clone()],
+            control: f.control,
+            timeline: ValveTimeline {
+                points: PerAxis::new(c.slew.clone(), c.luff.clone(), c.telescope.clone()),
+            },
             stepping,
             transforms_hz: hz,
             vessel_label: label,
@@ -606,8 +588,15 @@ impl Scenario {
         Ok(())
     }
 
-    /// Valve efforts (slew, luff, telescope) at time `t`.
-    pub fn commands_at(&self, t: f64) -> [f64; 3] {
-        std::array::from_fn(|k| interpolate(&self.commands[k], t))
+    /// The controller the scenario names (`control`).
+    pub fn controller(&self) -> Box<dyn Controller> {
+        match self.control {
+            Control::Valves => Box::new(self.timeline.clone()),
+        }
+    }
+
+    /// The tick at which the scenario ends.
+    pub fn end_tick(&self) -> u64 {
+        self.stepping.ticks(self.duration_s)
     }
 }

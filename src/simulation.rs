@@ -1,15 +1,19 @@
 //! One simulation: vessel motion, the three hydraulic circuits, the plant (multibody or
-//! equivalent) and the turbine contact, stepped together. One step reads top to bottom:
-//! vessel pose → valve commands → hydraulics' loads → contact → plant → actuator motions →
-//! hydraulics.
+//! equivalent), the joints' end stops and the turbine contact, advanced one tick at a time.
 //!
-//! Multi-rate: the plant steps at `mechanics_step_s`, the hydraulics `hydraulic_substeps`
-//! times within it, seeing the actuator positions interpolated across the step and the
-//! new velocities.
+//! Time counts in ticks of the hydraulic step; the plant steps every `hydraulic_substeps`
+//! ticks. A plant step reads top to bottom: vessel pose → the hydraulics' and stops' loads →
+//! contact → plant; each tick then steps the hydraulics under the valve efforts it is given,
+//! seeing the actuator positions interpolated across the plant step and its new velocities.
+//!
+//! What happened leaves through [`Outputs`]; nothing here knows who sets the valves (the
+//! runner ties a controller to it) or who watches (the sinks).
 
-use hydraulics::ActuatorMotion;
+use hydraulics::end_stop::EndStops;
+use hydraulics::{ActuatorMotion, Circuit};
 use nalgebra::{Point3, Vector3};
 
+use crate::axis::{Axis, PerAxis};
 use crate::contact::{ContactState, TurbineContact};
 use crate::error::{Error, Result};
 use crate::hydraulic_circuits::Circuits;
@@ -25,14 +29,13 @@ use crate::plant::equivalent::EquivalentPlant;
 use crate::plant::multibody::MultibodyPlant;
 use crate::plant::{ActuatorEfforts, ActuatorMotions, Backend, JointState, Plant};
 use crate::vessel_motion::{MotionSource, VesselState};
-use hydraulics::end_stop::EndStops;
 
 /// How to step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stepping {
     /// Plant step, in s.
     pub mechanics_step_s: f64,
-    /// Hydraulic steps per plant step.
+    /// Hydraulic steps (ticks) per plant step.
     pub hydraulic_substeps: usize,
     /// rapier solver iterations per plant step.
     pub solver_iterations: usize,
@@ -48,38 +51,97 @@ impl Stepping {
         }
     }
 
+    /// The tick: one hydraulic step, in s.
     pub fn hydraulic_step_s(&self) -> f64 {
         self.mechanics_step_s / self.hydraulic_substeps as f64
+    }
+
+    /// Ticks per plant step.
+    pub fn ticks_per_plant_step(&self) -> u64 {
+        self.hydraulic_substeps as u64
+    }
+
+    /// The whole number of ticks nearest to `time_s`.
+    pub fn ticks(&self, time_s: f64) -> u64 {
+        (time_s / self.hydraulic_step_s()).round().max(0.0) as u64
+    }
+
+    /// The time of tick `tick`, in s.
+    pub fn time_s(&self, tick: u64) -> f64 {
+        tick as f64 * self.hydraulic_step_s()
     }
 }
 
 /// A running simulation.
 pub struct Simulation {
-    pub time_s: f64,
-    pub circuits: Circuits,
-    pub plant: Box<dyn Plant>,
-    pub motion: MotionSource,
+    /// Ticks done.
+    tick: u64,
+    stepping: Stepping,
+    circuits: Circuits,
+    plant: Box<dyn Plant>,
+    motion: MotionSource,
     /// The turbine and the contact law; `None` for the gangway alone.
-    pub contact: Option<TurbineContact>,
-    pub stepping: Stepping,
+    contact: Option<TurbineContact>,
     /// The joints' end stops (slew and luff in rad, telescope in m): the URDF limits.
-    joint_stops: [EndStops; 3],
+    joint_stops: PerAxis<EndStops>,
     luff: LuffGeometry,
-    /// The vessel frame in the world at the last step.
-    pub vessel: VesselState,
-    /// The contact at the last step.
-    pub contact_state: ContactState,
-    /// The actuator loads applied at the last step, the end stops' included (a luff stop's
-    /// torque as the cylinder force that gives it).
-    pub efforts: ActuatorEfforts,
-    /// The end stops' loads at the last step, in joint space: slew and luff torques (N·m),
-    /// telescope force (N); positive pushes toward the upper limit, zero off the stops.
-    pub stop_loads: [f64; 3],
+    /// The vessel frame in the world at the start of the last plant step.
+    vessel: VesselState,
+    /// The contact at the last plant step.
+    contact_state: ContactState,
+    /// The actuator loads applied at the last plant step, the end stops' included (a luff
+    /// stop's torque as the cylinder force that gives it).
+    efforts: ActuatorEfforts,
+    /// The end stops' loads at the last plant step, in joint space: slew and luff torques
+    /// (N·m), telescope force (N); positive pushes toward the upper limit.
+    stop_loads: PerAxis<f64>,
+    /// Actuator motions at the start and the end of the current plant step.
     motions: ActuatorMotions,
+    motions_after: ActuatorMotions,
     mechanism: Mechanism,
     dh: DhChain,
     /// Rotation of the gangway frame in the vessel frame.
     gangway_in_vessel: nalgebra::UnitQuaternion<f64>,
+}
+
+/// The simulation's state after a tick, for sinks and sensors: plain values and read-only
+/// views.
+#[derive(Clone, Copy)]
+pub struct Outputs<'a> {
+    /// Ticks done.
+    pub tick: u64,
+    /// Simulated time, in s.
+    pub time_s: f64,
+    pub backend: Backend,
+    /// Joint positions and velocities now.
+    pub joints: JointState,
+    /// Actuator positions and velocities now, as the hydraulics see them.
+    pub motions: ActuatorMotions,
+    /// The loads applied in the last plant step (end stops included).
+    pub efforts: ActuatorEfforts,
+    /// The end stops' share of them, in joint space (N·m, N·m, N).
+    pub stop_loads: PerAxis<f64>,
+    /// The contact in the last plant step, in the world frame.
+    pub contact: ContactState,
+    /// The vessel at the start of the last plant step.
+    pub vessel: VesselState,
+    /// The three circuits, read-only.
+    pub circuits: &'a Circuits,
+    /// The mechanism the plant was built from.
+    pub mechanism: &'a Mechanism,
+    sim: &'a Simulation,
+}
+
+impl Outputs<'_> {
+    /// The tip in the world frame, position and velocity, with the vessel of `vessel`.
+    pub fn tip_in_world(&self) -> (Vector3<f64>, Vector3<f64>) {
+        self.sim.tip_in_world(&self.vessel)
+    }
+
+    /// The world position of a point given in the vessel frame.
+    pub fn vessel_to_world(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        (self.vessel.attitude * Point3::from(*p)).coords + self.vessel.position_m
+    }
 }
 
 impl Simulation {
@@ -93,12 +155,8 @@ impl Simulation {
         stepping: Stepping,
     ) -> Result<Simulation> {
         let p = &model.params;
-        let mut circuits = Circuits::new(p, &model.params_file)?;
-        for c in [
-            &mut circuits.slew,
-            &mut circuits.luffing,
-            &mut circuits.telescope,
-        ] {
+        let mut circuits = Circuits::from_params(p, &model.params_file)?;
+        for (_, c) in circuits.iter_mut() {
             c.set_integrator(hydraulics::Integrator::default());
         }
         let vessel = motion.state(0.0);
@@ -108,11 +166,11 @@ impl Simulation {
             q,
             &vessel_gravity(phi, theta, STANDARD_GRAVITY_M_S2),
         );
-        let luff_geometry = model.luff_geometry();
+        let luff = model.luff_geometry();
         circuits.slew.preload(hold[0]);
         circuits
-            .luffing
-            .preload(luff_geometry.force_from_torque(hold[1], q.luff_angle_rad));
+            .luff
+            .preload(luff.force_from_torque(hold[1], q.luff_angle_rad));
         circuits.telescope.preload(hold[2]);
         let plant: Box<dyn Plant> = match backend {
             Backend::Multibody => {
@@ -122,16 +180,15 @@ impl Simulation {
         };
         let joint_stops = Self::joint_stops(model)?;
         let motions = plant.actuator_motions();
-        let luff = model.luff_geometry();
         let (efforts, stop_loads) =
             Self::loads(&circuits, &joint_stops, &luff, &plant.joints(), &motions);
         Ok(Simulation {
-            time_s: 0.0,
+            tick: 0,
+            stepping,
             circuits,
             plant,
             motion,
             contact: Some(TurbineContact::new(&p.turbine, &p.contact)),
-            stepping,
             joint_stops,
             luff,
             vessel,
@@ -139,6 +196,7 @@ impl Simulation {
             efforts,
             stop_loads,
             motions,
+            motions_after: motions,
             mechanism: model.mechanism.clone(),
             dh: model.dh(),
             gangway_in_vessel: {
@@ -159,12 +217,11 @@ impl Simulation {
 
     /// The end stops at the URDF's joint limits: the slew's and luff's of `[joint_stops]`,
     /// the telescope's of `[telescope.end_stop]` (appendix C.7).
-    fn joint_stops(model: &Model) -> Result<[EndStops; 3]> {
+    fn joint_stops(model: &Model) -> Result<PerAxis<EndStops>> {
         let p = &model.params;
-        let file = &model.params_file;
         let tel = p.telescope.end_stop.expect("checked at load");
         let js = &p.joint_stops;
-        let spec = [
+        let spec = PerAxis::new(
             (
                 "joint_stops.slew",
                 js.slew_stiffness_n_m_per_rad,
@@ -180,45 +237,39 @@ impl Simulation {
                 tel.stiffness_n_per_m,
                 tel.damping_n_s_per_m,
             ),
-        ];
-        let mut stops = Vec::with_capacity(3);
-        for (i, (field, stiffness, damping)) in spec.into_iter().enumerate() {
-            let j = model.mechanism.actuated_joint(i);
-            let stop = EndStops::new(field, j.lower, j.upper, stiffness, damping)
-                .map_err(|e| Error::invalid(file, field, e.value, e.reason))?;
-            stops.push(stop);
-        }
-        Ok([stops[0], stops[1], stops[2]])
+        );
+        let stops = spec.map(|axis, (field, stiffness, damping)| {
+            let j = model.mechanism.actuated_joint(axis.index());
+            EndStops::new(field, j.lower, j.upper, stiffness, damping)
+                .map_err(|e| Error::invalid(&model.params_file, field, e.value, e.reason))
+        });
+        Ok(PerAxis::new(stops.slew?, stops.luff?, stops.telescope?))
     }
 
     /// The actuators' loads with the end stops added, and the stops' loads alone.
     fn loads(
         c: &Circuits,
-        stops: &[EndStops; 3],
+        stops: &PerAxis<EndStops>,
         luff: &LuffGeometry,
         joints: &JointState,
         m: &ActuatorMotions,
-    ) -> (ActuatorEfforts, [f64; 3]) {
+    ) -> (ActuatorEfforts, PerAxis<f64>) {
         let q = joints.positions.as_vector();
-        let stop_loads: [f64; 3] =
-            std::array::from_fn(|i| stops[i].force(q[i], joints.velocities[i]));
-        let mut efforts = ActuatorEfforts {
-            slew: c.slew.actuator_load(&m.slew),
-            luff: c.luffing.actuator_load(&m.luff),
-            telescope: c.telescope.actuator_load(&m.telescope),
-        };
-        efforts.slew.pressure_effort += stop_loads[0];
+        let stop_loads =
+            PerAxis::from_fn(|a| stops[a].force(q[a.index()], joints.velocities[a.index()]));
+        let mut efforts = PerAxis::from_fn(|a| c[a].actuator_load(&m[a]));
+        efforts.slew.pressure_effort += stop_loads.slew;
         // A torque about the luff pivot is, for the one luff coordinate, the cylinder force
         // T / (dl/dθ) (eq. 2.32); the stops are rarely touched, so this costs nothing off them.
-        if stop_loads[1] != 0.0 {
+        if stop_loads.luff != 0.0 {
             efforts.luff.pressure_effort +=
-                stop_loads[1] / luff.length_rate_per_angle(joints.positions.luff_angle_rad);
+                stop_loads.luff / luff.length_rate_per_angle(joints.positions.luff_angle_rad);
         }
-        efforts.telescope.pressure_effort += stop_loads[2];
+        efforts.telescope.pressure_effort += stop_loads.telescope;
         (efforts, stop_loads)
     }
 
-    /// The tip in the world frame: position and velocity.
+    /// The tip in the world frame: position and velocity, with the vessel at `vessel`.
     pub fn tip_in_world(&self, vessel: &VesselState) -> (Vector3<f64>, Vector3<f64>) {
         let tip = self.plant.tip();
         let r = vessel.attitude * tip.position_m;
@@ -229,10 +280,44 @@ impl Simulation {
         )
     }
 
-    /// Advances one plant step with valve commands (slew, luff, telescope) in [−1, 1].
-    pub fn step(&mut self, commands: [f64; 3]) -> Result<()> {
+    /// Advances one tick under the valve efforts (each in [−1, 1]); at the first tick of a
+    /// plant step, steps the plant.
+    pub fn tick(&mut self, valves: &PerAxis<f64>) -> Result<()> {
+        let n = self.stepping.ticks_per_plant_step();
+        let k = self.tick % n;
+        if k == 0 {
+            self.step_plant();
+        }
+        let s = (k + 1) as f64 / n as f64;
+        let h = self.stepping.hydraulic_step_s();
+        for (axis, c) in self.circuits.iter_mut() {
+            let (a, b) = (self.motions[axis], self.motions_after[axis]);
+            let motion = ActuatorMotion {
+                position: a.position + s * (b.position - a.position),
+                velocity: b.velocity,
+            };
+            c.step(valves[axis], motion, h)?;
+        }
+        self.tick += 1;
+        if self.tick.is_multiple_of(n) {
+            self.motions = self.motions_after;
+            self.check_finite()?;
+        }
+        Ok(())
+    }
+
+    /// Advances one plant step (its ticks) under the valve efforts.
+    pub fn step(&mut self, valves: &PerAxis<f64>) -> Result<()> {
+        for _ in 0..self.stepping.ticks_per_plant_step() {
+            self.tick(valves)?;
+        }
+        Ok(())
+    }
+
+    /// The plant's part of a plant step: the loads at its start, the contact, the mechanics.
+    fn step_plant(&mut self) {
         let dt = self.stepping.mechanics_step_s;
-        let vessel = self.motion.state(self.time_s);
+        let vessel = self.motion.state(self.time_s());
         let (efforts, stop_loads) = Self::loads(
             &self.circuits,
             &self.joint_stops,
@@ -259,58 +344,80 @@ impl Simulation {
             });
         let tip_force_vessel = vessel.attitude.inverse() * contact.force_n;
         self.plant.step(&efforts, &tip_force_vessel, &vessel, dt);
-        let before = self.motions;
-        let after = self.plant.actuator_motions();
-        let n = self.stepping.hydraulic_substeps;
-        let h = dt / n as f64;
-        for k in 1..=n {
-            let s = k as f64 / n as f64;
-            let at = |a: &ActuatorMotion, b: &ActuatorMotion| ActuatorMotion {
-                position: a.position + s * (b.position - a.position),
-                velocity: b.velocity,
-            };
-            self.circuits
-                .slew
-                .step(commands[0], at(&before.slew, &after.slew), h)?;
-            self.circuits
-                .luffing
-                .step(commands[1], at(&before.luff, &after.luff), h)?;
-            self.circuits.telescope.step(
-                commands[2],
-                at(&before.telescope, &after.telescope),
-                h,
-            )?;
-        }
-        self.motions = after;
+        self.motions_after = self.plant.actuator_motions();
         self.vessel = vessel;
         self.contact_state = contact;
         self.efforts = efforts;
         self.stop_loads = stop_loads;
-        self.time_s += dt;
+    }
+
+    fn check_finite(&self) -> Result<()> {
         let j = self.plant.joints();
         let values = j.positions.as_vector();
-        if !(values
+        if values
             .iter()
             .chain(j.velocities.iter())
-            .all(|v| v.is_finite()))
+            .all(|v| v.is_finite())
         {
-            return Err(Error::Domain(format!(
-                "{} plant state is not finite at t = {:.6} s: q = {values:?}",
-                self.plant.backend().name(),
-                self.time_s
-            )));
+            return Ok(());
         }
-        Ok(())
+        Err(Error::Domain(format!(
+            "{} plant state is not finite at t = {:.6} s: q = {values:?}",
+            self.plant.backend().name(),
+            self.time_s()
+        )))
+    }
+
+    /// The state now, for sinks and sensors.
+    pub fn outputs(&self) -> Outputs<'_> {
+        Outputs {
+            tick: self.tick,
+            time_s: self.time_s(),
+            backend: self.plant.backend(),
+            joints: self.plant.joints(),
+            motions: self.plant.actuator_motions(),
+            efforts: self.efforts,
+            stop_loads: self.stop_loads,
+            contact: self.contact_state,
+            vessel: self.vessel,
+            circuits: &self.circuits,
+            mechanism: &self.mechanism,
+            sim: self,
+        }
+    }
+
+    /// Ticks done.
+    pub fn tick_count(&self) -> u64 {
+        self.tick
+    }
+
+    /// Simulated time, in s (ticks × the hydraulic step).
+    pub fn time_s(&self) -> f64 {
+        self.stepping.time_s(self.tick)
+    }
+
+    pub fn stepping(&self) -> &Stepping {
+        &self.stepping
+    }
+
+    /// Joint positions and velocities now.
+    pub fn joints(&self) -> JointState {
+        self.plant.joints()
+    }
+
+    /// One axis's circuit, read-only.
+    pub fn circuit(&self, axis: Axis) -> &Circuit {
+        &self.circuits[axis]
+    }
+
+    /// One axis's circuit, to set its state (a test's starting pressures, a fault).
+    pub fn circuit_mut(&mut self, axis: Axis) -> &mut Circuit {
+        &mut self.circuits[axis]
     }
 
     /// The mechanism (our reading of the URDF) the simulation was built from.
     pub fn mechanism(&self) -> &Mechanism {
         &self.mechanism
-    }
-
-    /// The world position of a point given in the vessel frame.
-    pub fn vessel_to_world(&self, p: &Vector3<f64>) -> Vector3<f64> {
-        (self.vessel.attitude * Point3::from(*p)).coords + self.vessel.position_m
     }
 }
 

@@ -12,7 +12,12 @@ use crate::error::Result;
 use crate::joints::JointPositions;
 use crate::model::Model;
 use crate::plant::Backend;
-use crate::simulation::{Simulation, Stepping};
+use std::sync::atomic::AtomicBool;
+
+use crate::axis::{Axis, PerAxis};
+use crate::control::ValveTimeline;
+use crate::runner::{Flow, Runner, Sink};
+use crate::simulation::{Outputs, Simulation, Stepping};
 use crate::units::pa_to_bar;
 use crate::vessel_motion::MotionSource;
 
@@ -126,60 +131,31 @@ pub fn settle(
     if !turbine {
         sim = sim.without_turbine();
     }
-    let dt = sim.stepping.mechanics_step_s;
-    let per_second = (1.0 / dt).round() as usize;
-    let pressures = |s: &Simulation| {
-        [&s.circuits.slew, &s.circuits.luffing, &s.circuits.telescope]
-            .map(|c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()])
+    let dt = sim.stepping().mechanics_step_s;
+    let end = sim.stepping().ticks(MAX_SETTLE_S);
+    // The valves centred: a timeline with no points.
+    let mut runner = Runner::per_plant_step(sim, Box::new(ValveTimeline::default()))?;
+    let mut settler = Settler {
+        steps_per_second: (1.0 / dt).round() as u64,
+        steps: 0,
+        window: None,
+        fastest: 0.0,
+        settled: false,
     };
-    // Over each second: the range of every actuator pressure and the fastest joint. A
-    // sample once a second could land on the same phase of a whole-hertz oscillation.
-    let start = pressures(&sim);
-    let (mut low, mut high) = (start, start);
-    let mut fastest: f64 = 0.0;
-    let mut settled = false;
-    let mut steps = 0;
-    while sim.time_s < MAX_SETTLE_S {
-        sim.step([0.0; 3])?;
-        steps += 1;
-        let now = pressures(&sim);
-        for (c, circuit) in now.iter().enumerate() {
-            for (k, p) in circuit.iter().enumerate() {
-                low[c][k] = low[c][k].min(*p);
-                high[c][k] = high[c][k].max(*p);
-            }
-        }
-        let rates = sim.plant.joints().velocities;
-        fastest = rates.iter().fold(fastest, |m, v| m.max(v.abs()));
-        if steps % per_second == 0 {
-            let range = high
-                .iter()
-                .flatten()
-                .zip(low.iter().flatten())
-                .map(|(h, l)| h - l)
-                .fold(0.0, f64::max);
-            if range < SETTLED_PRESSURE_CHANGE_PA && fastest < SETTLED_JOINT_RATE {
-                settled = true;
-                break;
-            }
-            (low, high, fastest) = (now, now, 0.0);
-        }
-    }
-    let joints = sim.plant.joints().positions;
+    runner.run(end, &mut [&mut settler], &AtomicBool::new(false))?;
+    let out = runner.simulation().outputs();
+    let joints = out.joints.positions;
     let lever = model
         .luff_geometry()
         .length_rate_per_angle(joints.luff_angle_rad);
     let stops = StopLoads {
-        slew_torque_nm: sim.stop_loads[0],
-        luff_torque_nm: sim.stop_loads[1],
-        luff_cylinder_force_n: sim
-            .circuits
-            .luffing
-            .end_stop_force(&sim.plant.actuator_motions().luff),
-        telescope_force_n: sim.stop_loads[2],
+        slew_torque_nm: out.stop_loads.slew,
+        luff_torque_nm: out.stop_loads.luff,
+        luff_cylinder_force_n: out.circuits.luff.end_stop_force(&out.motions.luff),
+        telescope_force_n: out.stop_loads.telescope,
     };
     let mut reasons = Vec::new();
-    if !settled {
+    if !settler.settled {
         reasons.push(format!("still moving after {MAX_SETTLE_S} s"));
     }
     reasons.extend(drift(q, &joints));
@@ -189,8 +165,8 @@ pub fn settle(
     let cyl = &model.params.luffing.cylinder;
     let mu = cyl.piston_area_m2() / cyl.annulus_area_m2();
     let (pa, pb) = (
-        sim.circuits.luffing.actuator_a_pressure_pa(),
-        sim.circuits.luffing.actuator_b_pressure_pa(),
+        out.circuits.luff.actuator_a_pressure_pa(),
+        out.circuits.luff.actuator_b_pressure_pa(),
     );
     let pose = |q: &JointPositions| StaticPose {
         slew_deg: q.slew_angle_rad.to_degrees(),
@@ -199,6 +175,7 @@ pub fn settle(
         heel_deg: heel_rad.to_degrees(),
         trim_deg: trim_rad.to_degrees(),
     };
+    let e = &out.efforts;
     Ok(StaticReport {
         backend: backend.name(),
         pose: pose(q),
@@ -208,22 +185,80 @@ pub fn settle(
             chamber_b_bar: pa_to_bar(pb),
             load_pressure_bar: pa_to_bar(pa - pb / mu),
         },
-        slew: motor(&sim.circuits.slew),
-        telescope: motor(&sim.circuits.telescope),
+        slew: motor(&out.circuits.slew),
+        telescope: motor(&out.circuits.telescope),
         joint_loads: JointLoads {
-            slew_torque_nm: sim.efforts.slew.pressure_effort - stops.slew_torque_nm,
-            luff_torque_nm: (sim.efforts.luff.pressure_effort - stops.luff_cylinder_force_n)
-                * lever
+            slew_torque_nm: e.slew.pressure_effort - stops.slew_torque_nm,
+            luff_torque_nm: (e.luff.pressure_effort - stops.luff_cylinder_force_n) * lever
                 - stops.luff_torque_nm,
-            telescope_force_n: sim.efforts.telescope.pressure_effort - stops.telescope_force_n,
+            telescope_force_n: e.telescope.pressure_effort - stops.telescope_force_n,
         },
         stop_loads: stops,
         turbine,
-        contact_force_n: turbine.then(|| sim.contact_state.force_n.norm()),
+        contact_force_n: turbine.then(|| out.contact.force_n.norm()),
         settled,
         reason,
-        settle_time_s: sim.time_s,
+        settle_time_s: out.time_s,
     })
+}
+
+/// Ends the run once a whole second has passed in which no actuator pressure varied by
+/// more than [`SETTLED_PRESSURE_CHANGE_PA`] and no joint moved faster than
+/// [`SETTLED_JOINT_RATE`]: over the window, not at one sample a second, which could land
+/// on the same phase of a whole-hertz oscillation.
+struct Settler {
+    steps_per_second: u64,
+    steps: u64,
+    /// The window's lowest and highest pressure per actuator port.
+    window: Option<Window>,
+    fastest: f64,
+    settled: bool,
+}
+
+/// (lowest, highest) pressure per actuator port over a window.
+type Window = (PerAxis<[f64; 2]>, PerAxis<[f64; 2]>);
+
+fn port_pressures(out: &Outputs) -> PerAxis<[f64; 2]> {
+    out.circuits
+        .as_ref()
+        .map(|_, c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()])
+}
+
+impl Sink for Settler {
+    fn start(&mut self, out: &Outputs) -> Result<()> {
+        let p = port_pressures(out);
+        self.window = Some((p, p));
+        Ok(())
+    }
+
+    fn observe(&mut self, out: &Outputs) -> Result<Flow> {
+        self.steps += 1;
+        let now = port_pressures(out);
+        let (low, high) = self.window.get_or_insert((now, now));
+        for (axis, p) in now.iter() {
+            for k in 0..2 {
+                low[axis][k] = low[axis][k].min(p[k]);
+                high[axis][k] = high[axis][k].max(p[k]);
+            }
+        }
+        let rates = out.joints.velocities;
+        self.fastest = rates.iter().fold(self.fastest, |m, v| m.max(v.abs()));
+        if !self.steps.is_multiple_of(self.steps_per_second) {
+            return Ok(Flow::Continue);
+        }
+        let range = Axis::ALL
+            .iter()
+            .flat_map(|&a| (0..2).map(move |k| (a, k)))
+            .map(|(a, k)| high[a][k] - low[a][k])
+            .fold(0.0, f64::max);
+        if range < SETTLED_PRESSURE_CHANGE_PA && self.fastest < SETTLED_JOINT_RATE {
+            self.settled = true;
+            return Ok(Flow::Stop);
+        }
+        self.window = Some((now, now));
+        self.fastest = 0.0;
+        Ok(Flow::Continue)
+    }
 }
 
 /// Each joint that settled away from the pose asked, as "telescope drifted 5.000 → 2.535 m".

@@ -3,6 +3,7 @@
 mod common;
 
 use common::{assert_abs, assert_rel};
+use gangway::axis::Axis;
 use gangway::plant::Backend;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -273,9 +274,9 @@ fn crosscheck_reports_every_signal_on_both_backends() {
         )
         .unwrap();
         let mut luff = vec![];
-        while s.time_s < scenario.duration_s - 1e-9 {
-            s.step(scenario.commands_at(s.time_s)).unwrap();
-            luff.push((s.time_s, s.plant.joints().positions.luff_angle_rad.to_degrees()));
+        while s.time_s() < scenario.duration_s - 1e-9 {
+            s.step(&scenario.timeline.at(s.time_s())).unwrap();
+            luff.push((s.time_s(), s.joints().positions.luff_angle_rad.to_degrees()));
         }
         luff
     };
@@ -285,7 +286,12 @@ fn crosscheck_reports_every_signal_on_both_backends() {
         .zip(&eq)
         .map(|(m, e)| ((e.1 - m.1).abs(), m.0))
         .fold((0.0, 0.0), |best, x| if x.0 > best.0 { x } else { best });
-    let rms = (mb.iter().zip(&eq).map(|(m, e)| (e.1 - m.1).powi(2)).sum::<f64>() / mb.len() as f64)
+    let rms = (mb
+        .iter()
+        .zip(&eq)
+        .map(|(m, e)| (e.1 - m.1).powi(2))
+        .sum::<f64>()
+        / mb.len() as f64)
         .sqrt();
     let row = d
         .iter()
@@ -348,16 +354,21 @@ fn run_writes_scenario_rrd_here_and_a_summary_with_the_documented_keys() {
     .unwrap();
     let (mut peak, mut sum, mut n) = (0.0f64, 0.0, 0);
     let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
-    while s.time_s < 2.0 - 1e-9 {
-        s.step(scenario.commands_at(s.time_s)).unwrap();
-        let p = s.circuits.luffing.actuator_a_pressure_pa() / 1e5;
+    while s.time_s() < 2.0 - 1e-9 {
+        s.step(&scenario.timeline.at(s.time_s())).unwrap();
+        let p = s.circuit(Axis::Luff).actuator_a_pressure_pa() / 1e5;
         (peak, sum, n) = (peak.max(p), sum + p, n + 1);
-        let luff = s.plant.joints().positions.luff_angle_rad.to_degrees();
+        let luff = s.joints().positions.luff_angle_rad.to_degrees();
         (low, high) = (low.min(luff), high.max(luff));
     }
     let a = &v["luffing"]["port_a"];
     assert_rel("luff A peak", a["peak_bar"].as_f64().unwrap(), peak, 1e-12);
-    assert_rel("luff A mean", a["mean_bar"].as_f64().unwrap(), sum / n as f64, 1e-9);
+    assert_rel(
+        "luff A mean",
+        a["mean_bar"].as_f64().unwrap(),
+        sum / n as f64,
+        1e-9,
+    );
     let luff = &v["joint_ranges"]["luff_deg"];
     assert_abs("luff min", luff["min"].as_f64().unwrap(), low, 1e-12, "deg");
     assert_rel("luff max", luff["max"].as_f64().unwrap(), high, 1e-12);

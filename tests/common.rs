@@ -48,10 +48,10 @@ pub fn assert_abs(what: &str, got: f64, expected: f64, tolerance: f64, unit: &st
 
 /// What the spec's hand model (appendix C.4) leaves out of the slew and luff inertias at
 /// pose `q`, in kg·m², written out from Tables 3.1 and 3.2. For boom and telescope, centres
-/// (x, y, z) in the boom frame, the exact slew inertia about its axis is Σ [Izz c² + Ixx s²
-/// + m ((L2 + x c − z s)² + y²)] (the boom tilted by θ, principal axes along the links), the
-/// hand model's Σ [Izz c² + Ixx s² + m x² c²]; it also drops the king's centre offset. The
-/// luff inertias differ by Σ m z².
+/// (x, y, z) in the boom frame, the exact slew inertia about its axis is
+/// Σ [Izz c² + Ixx s² + m ((L2 + x c − z s)² + y²)] (the boom tilted by θ, principal axes
+/// along the links), the hand model's Σ [Izz c² + Ixx s² + m x² c²]; it also drops the
+/// king's centre offset. The luff inertias differ by Σ m z².
 pub fn hand_model_dropped_inertias_kgm2(q: &JointPositions) -> (f64, f64) {
     let l2 = 0.04;
     let king = 11999.0 * (0.16f64.powi(2) + 0.319f64.powi(2));

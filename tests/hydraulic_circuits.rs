@@ -12,7 +12,7 @@ use hydraulics::{ActuatorMotion, Circuit, Integrator};
 const BAR: f64 = 1e5;
 
 fn circuits(params: &Params) -> Circuits {
-    Circuits::new(params, "gangway.toml").unwrap()
+    Circuits::from_params(params, "gangway.toml").unwrap()
 }
 
 /// Luffing on the parked equivalent mass: gravity on the cylinder through eq. 2.32,
@@ -33,7 +33,7 @@ impl LuffRig {
         let torque = gangway::joint_space_dynamics::gravity_load(&model.mechanism, &q, &g)[1];
         let gravity_force_n = luff.force_from_torque(torque, 0.0);
         let stroke = luff.length(0.0) - params.luffing.cylinder.retracted_length_m;
-        let mut circuit = circuits(params).luffing;
+        let mut circuit = circuits(params).luff;
         circuit.preload(gravity_force_n);
         LuffRig {
             circuit,
@@ -309,7 +309,11 @@ fn relief_caps_the_pressure_in_every_circuit() {
             c.step(1.0, ActuatorMotion::default(), 1e-3).unwrap();
         }
         let dp = (c.actuator_a_pressure_pa() - c.actuator_b_pressure_pa()) / BAR;
-        assert!((250.0..=255.0).contains(&dp), "{}: motor dp {dp} bar", c.name());
+        assert!(
+            (250.0..=255.0).contains(&dp),
+            "{}: motor dp {dp} bar",
+            c.name()
+        );
         assert!(c.flows().relief_a_to_b > 0.0, "{}", c.name());
     }
     // Luffing: no relief in the spec (appendix C.5); its counterbalance valve is the load
@@ -317,14 +321,22 @@ fn relief_caps_the_pressure_in_every_circuit() {
     // valve centred: Q = A_A v leaves through the counterbalance, whose opening for it
     // (α = Q / (650 l/min · √((p_A − p_valve)/16 bar))) needs p_A + ψ p_B = 200 + 295 α bar.
     let params = common::model().params;
-    let mut c = circuits(&params).luffing;
+    let mut c = circuits(&params).luff;
     c.preload(0.0);
     let cyl = &params.luffing.cylinder;
     let (v, dt) = (-0.01, 1e-3);
     let mut x = 1.0;
     for _ in 0..3000 {
         x += v * dt;
-        c.step(0.0, ActuatorMotion { position: x, velocity: v }, dt).unwrap();
+        c.step(
+            0.0,
+            ActuatorMotion {
+                position: x,
+                velocity: v,
+            },
+            dt,
+        )
+        .unwrap();
     }
     let p = c.node_pressures();
     let (p_a, p_valve_a, p_b) = (c.actuator_a_pressure_pa(), p[1], c.actuator_b_pressure_pa());
@@ -332,8 +344,18 @@ fn relief_caps_the_pressure_in_every_circuit() {
     let k = 650.0 / 60_000.0 / (16.0 * BAR).sqrt();
     let alpha = q / (k * (p_a - p_valve_a).sqrt());
     let opening = (p_a + 4.0 * p_b.min(50.0 * BAR) - 200.0 * BAR) / (295.0 * BAR);
-    assert_abs("counterbalance opening", opening, alpha, 1e-3, "of its stroke");
-    assert!((200.0..215.0).contains(&(p_a / BAR)), "p_A {} bar", p_a / BAR);
+    assert_abs(
+        "counterbalance opening",
+        opening,
+        alpha,
+        1e-3,
+        "of its stroke",
+    );
+    assert!(
+        (200.0..215.0).contains(&(p_a / BAR)),
+        "p_A {} bar",
+        p_a / BAR
+    );
 }
 
 #[test]
@@ -358,13 +380,28 @@ fn motor_friction_reaches_the_output_through_the_gear_and_drum() {
         let load = c.actuator_load(&ActuatorMotion::default());
         let ratio = gear / drum;
         let coulomb = ((1.0 - m.mechanical_efficiency) * dp + m.creep_pressure_drop_bar * BAR) * d;
-        let viscous =
-            (m.max_speed_pressure_drop_bar - m.creep_pressure_drop_bar) * BAR * d / m.max_speed_rad_s;
-        assert_rel("pressure effort", load.pressure_effort, dp * d * ratio, 1e-9);
+        let viscous = (m.max_speed_pressure_drop_bar - m.creep_pressure_drop_bar) * BAR * d
+            / m.max_speed_rad_s;
+        assert_rel(
+            "pressure effort",
+            load.pressure_effort,
+            dp * d * ratio,
+            1e-9,
+        );
         assert_rel("coulomb", load.coulomb_friction, coulomb * ratio, 1e-9);
-        assert_rel("viscous", load.viscous_friction, viscous * ratio * ratio, 1e-9);
+        assert_rel(
+            "viscous",
+            load.viscous_friction,
+            viscous * ratio * ratio,
+            1e-9,
+        );
         // The tanh's speed scale (eq. 2.66: 0.001 rad/s at the shaft) at the output.
-        assert_rel("friction speed", load.friction_velocity, 0.001 / ratio, 1e-12);
+        assert_rel(
+            "friction speed",
+            load.friction_velocity,
+            0.001 / ratio,
+            1e-12,
+        );
     }
 }
 
@@ -397,8 +434,18 @@ fn counterbalance_meters_a_lowering_load_and_holds_it_after_the_stop() {
     let k = 650.0 / 60_000.0 / (16.0 * BAR).sqrt();
     let alpha = a_a * -v / (k * (p_a - p_va).sqrt());
     let opening = (p_a + 4.0 * p_b.min(50.0 * BAR) - 200.0 * BAR) / (295.0 * BAR);
-    assert_abs("counterbalance opening", opening, alpha, 1e-3, "of its stroke");
-    assert!(p_b > 50.0 * BAR, "the pilot limit is reached: {} bar", p_b / BAR);
+    assert_abs(
+        "counterbalance opening",
+        opening,
+        alpha,
+        1e-3,
+        "of its stroke",
+    );
+    assert!(
+        p_b > 50.0 * BAR,
+        "the pilot limit is reached: {} bar",
+        p_b / BAR
+    );
     // Without the limit the same pilot would open it by (p_A + ψ p_B − p_cr)/k_s instead.
     let unlimited = (p_a + 4.0 * p_b - 200.0 * BAR) / (295.0 * BAR);
     assert!(unlimited > 1.5 * alpha, "{unlimited} vs {alpha}");
@@ -421,9 +468,30 @@ fn assembled_circuit_jacobian_equals_the_finite_difference_of_its_balance() {
     let mut moving = Vec::new();
     // Each circuit mid-move, with valves, compensator, counterbalances and reliefs open.
     for (mut c, command, motion) in [
-        (cs.slew, 0.6, ActuatorMotion { position: 0.0, velocity: 0.05 }),
-        (cs.luffing, -0.4, ActuatorMotion { position: 0.8, velocity: -0.03 }),
-        (cs.telescope, 0.8, ActuatorMotion { position: 3.0, velocity: 0.5 }),
+        (
+            cs.slew,
+            0.6,
+            ActuatorMotion {
+                position: 0.0,
+                velocity: 0.05,
+            },
+        ),
+        (
+            cs.luff,
+            -0.4,
+            ActuatorMotion {
+                position: 0.8,
+                velocity: -0.03,
+            },
+        ),
+        (
+            cs.telescope,
+            0.8,
+            ActuatorMotion {
+                position: 3.0,
+                velocity: 0.5,
+            },
+        ),
     ] {
         c.preload(0.0);
         for _ in 0..400 {
@@ -513,7 +581,7 @@ fn no_circuit_goes_unstable_anywhere_in_the_operating_range() {
 #[test]
 fn a_non_finite_state_is_an_error_naming_node_and_time() {
     let params = common::model().params;
-    let mut c = circuits(&params).luffing;
+    let mut c = circuits(&params).luff;
     for _ in 0..10 {
         c.step(0.0, ActuatorMotion::default(), 1e-3).unwrap();
     }
@@ -539,7 +607,7 @@ fn a_non_finite_state_is_an_error_naming_node_and_time() {
 fn a_bad_circuit_parameter_names_its_component() {
     let mut params = common::model().params;
     params.slew.node_volume_l = 0.0;
-    let e = Circuits::new(&params, "gangway.toml")
+    let e = Circuits::from_params(&params, "gangway.toml")
         .unwrap_err()
         .to_string();
     assert_eq!(
@@ -552,7 +620,7 @@ fn a_bad_circuit_parameter_names_its_component() {
 fn every_circuit_names_each_output_once_with_its_unit() {
     let params = common::model().params;
     let cs = circuits(&params);
-    for (c, nodes) in [(&cs.slew, 5), (&cs.luffing, 4), (&cs.telescope, 5)] {
+    for (c, nodes) in [(&cs.slew, 5), (&cs.luff, 4), (&cs.telescope, 5)] {
         let mut names = vec![];
         c.for_each_signal(|name, value| {
             assert!(value.is_finite());

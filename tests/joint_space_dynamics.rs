@@ -171,7 +171,7 @@ fn trim_tilts_the_luff_load_by_the_cosine() {
     let moment = |x: f64, z: f64, m: f64| m * (x * trim.cos() + z * trim.sin());
     let hand = G * (moment(9.953, 0.089, 4114.0) + moment(0.2 + 10.852, 0.29 + 0.12, 2911.0));
     assert_rel("trimmed luff", trimmed[1], hand, 1e-12); // round-off
-    // The level load is the same sum at θ = 0.
+                                                         // The level load is the same sum at θ = 0.
     assert_rel(
         "level luff",
         level[1],

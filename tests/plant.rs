@@ -5,6 +5,7 @@
 mod common;
 
 use common::{assert_abs, assert_rel};
+use gangway::axis::{Axis, PerAxis};
 use gangway::contact::TurbineContact;
 use gangway::joint_space_dynamics::mass_matrix;
 use gangway::params::Params;
@@ -32,7 +33,8 @@ fn sim(model: &Model, backend: Backend, q: JointPositions, motion: MotionSource)
 fn load_pressure_bar(params: &Params, s: &Simulation) -> f64 {
     let c = &params.luffing.cylinder;
     let mu = c.piston_area_m2() / c.annulus_area_m2();
-    (s.circuits.luffing.actuator_a_pressure_pa() - s.circuits.luffing.actuator_b_pressure_pa() / mu)
+    (s.circuit(Axis::Luff).actuator_a_pressure_pa()
+        - s.circuit(Axis::Luff).actuator_b_pressure_pa() / mu)
         / BAR
 }
 
@@ -63,8 +65,8 @@ fn parked_luff_pressure_matches_hand_calculation_on_both_backends() {
         );
         let mut worst: f64 = 0.0;
         for _ in 0..3000 {
-            s.step([0.0; 3]).unwrap();
-            worst = worst.max(s.plant.joints().positions.luff_angle_rad.abs());
+            s.step(&PerAxis::from_array([0.0; 3])).unwrap();
+            worst = worst.max(s.joints().positions.luff_angle_rad.abs());
         }
         let p = load_pressure_bar(&model.params, &s);
         // The hand value's arms a and b are given to six figures (2.12695, 3.65134 m): a
@@ -92,11 +94,10 @@ fn heel_loads_the_slew_with_weight_times_lever() {
         JointPositions::default(),
         MotionSource::fixed(heel, 0.0),
     );
-    s.circuits
-        .slew
+    s.circuit_mut(Axis::Slew)
         .set_all_pressures(model.params.fluid.tank_pressure_pa());
     for _ in 0..90_000 {
-        s.step([0.0; 3]).unwrap();
+        s.step(&PerAxis::from_array([0.0; 3])).unwrap();
     }
     // Σ m g sin(heel) x, x from the slew axis (Tables 3.1, 3.2), through gear and motor.
     let torque = 9.81
@@ -104,8 +105,9 @@ fn heel_loads_the_slew_with_weight_times_lever() {
         * (11999.0 * 0.16 + 4114.0 * (0.04 + 9.953) + 2911.0 * (0.04 + 0.2 + 10.852));
     let d = 200e-6 / (2.0 * std::f64::consts::PI);
     let hand = torque / 624.0 / d / BAR;
-    let dp =
-        (s.circuits.slew.actuator_a_pressure_pa() - s.circuits.slew.actuator_b_pressure_pa()) / BAR;
+    let dp = (s.circuit(Axis::Slew).actuator_a_pressure_pa()
+        - s.circuit(Axis::Slew).actuator_b_pressure_pa())
+        / BAR;
     // Measured 0.07 % (the motor's smoothing at its creeping standstill); allowed 0.3 %.
     assert_rel("slew dp", dp, hand, 3e-3);
 }
@@ -128,8 +130,8 @@ fn heave_acceleration_changes_the_luff_force_on_the_multibody_only() {
     let hand = parked_hand_value_bar();
     for backend in [Backend::Multibody, Backend::Equivalent] {
         let mut s = sim(&model, backend, JointPositions::default(), motion.clone());
-        while s.time_s < 5.0 - 1e-9 {
-            s.step([0.0; 3]).unwrap();
+        while s.time_s() < 5.0 - 1e-9 {
+            s.step(&PerAxis::from_array([0.0; 3])).unwrap();
         }
         let p = load_pressure_bar(&model.params, &s);
         match backend {
@@ -197,10 +199,14 @@ fn cylinder_length_and_rate_from_link_poses_agree_with_the_cosine_rule() {
     );
     let mut checked = 0;
     for k in 0..3000 {
-        s.step([0.3, if k < 1500 { 0.6 } else { -0.6 }, 0.2])
-            .unwrap();
-        let j = s.plant.joints();
-        let m = s.plant.actuator_motions();
+        s.step(&PerAxis::from_array([
+            0.3,
+            if k < 1500 { 0.6 } else { -0.6 },
+            0.2,
+        ]))
+        .unwrap();
+        let j = s.joints();
+        let m = s.outputs().motions;
         let theta = j.positions.luff_angle_rad;
         let length = luff.length(theta);
         // Two exact constructions of the same length and rate: round-off, 1e-9.
@@ -263,12 +269,12 @@ fn a_static_push_against_the_turbine_settles_at_winch_force_over_stiffness() {
             JointPositions::new(0.0, 0.0, 2.5),
             MotionSource::fixed(0.0, 0.0),
         );
-        while s.time_s < 20.0 {
+        while s.time_s() < 20.0 {
             // Extend gently into the turbine, then hold the valve slightly open.
-            let u = if s.time_s < 8.0 { 0.1 } else { 0.02 };
-            s.step([0.0, 0.0, u]).unwrap();
+            let u = if s.time_s() < 8.0 { 0.1 } else { 0.02 };
+            s.step(&PerAxis::from_array([0.0, 0.0, u])).unwrap();
         }
-        let c = s.contact_state;
+        let c = s.outputs().contact;
         assert!(c.penetration_m > 0.0, "{backend:?} reached the turbine");
         // At rest the spring alone carries the push: penetration = F/k (the equivalent
         // model creeps, its tanh friction having no true stiction: 1e-4).
@@ -282,14 +288,14 @@ fn a_static_push_against_the_turbine_settles_at_winch_force_over_stiffness() {
         // Statics along the boom: the contact force equals the winch's pressure force,
         // give or take the winch's Coulomb friction, which can hold any load up to its
         // limit at rest.
-        let winch = s.efforts.telescope.pressure_effort;
-        let friction = s.efforts.telescope.coulomb_friction;
-        let q = s.plant.joints().positions;
+        let winch = s.outputs().efforts.telescope.pressure_effort;
+        let friction = s.outputs().efforts.telescope.coulomb_friction;
+        let q = s.joints().positions;
         let boom = gangway::kinematics::DhChain::from(model.params.kinematics)
             .jacobian(&q)
             .column(2)
             .into_owned();
-        let along = c.force_n.dot(&(s.vessel.attitude * boom)).abs();
+        let along = c.force_n.dot(&(s.outputs().vessel.attitude * boom)).abs();
         // Level boom: nothing else acts along the telescope (1 N of round-off and creep).
         assert!(
             (along - winch).abs() <= friction + 1.0,
@@ -342,27 +348,39 @@ fn multi_rate_coupling_has_converged() {
         )
         .unwrap();
         let mut peak: f64 = 0.0;
-        while s.time_s < 6.0 - 1e-9 {
-            let u = if s.time_s < 3.0 { 0.5 } else { 0.0 };
-            s.step([0.3 * u, u, 0.0]).unwrap();
-            peak = peak.max(s.circuits.luffing.actuator_a_pressure_pa());
+        while s.time_s() < 6.0 - 1e-9 {
+            let u = if s.time_s() < 3.0 { 0.5 } else { 0.0 };
+            s.step(&PerAxis::from_array([0.3 * u, u, 0.0])).unwrap();
+            peak = peak.max(s.circuit(Axis::Luff).actuator_a_pressure_pa());
         }
-        (peak, s.plant.joints().positions)
+        (peak, s.joints().positions)
     };
     let stepping = Stepping::from_model(&model);
     let (p1, q1) = run(stepping.mechanics_step_s, stepping.hydraulic_substeps);
     let (p2, q2) = run(stepping.mechanics_step_s / 2.0, stepping.hydraulic_substeps);
-    // Measured: peak 0.023 %, slew 0.0014 deg, luff 0.0017 deg, telescope 1e-7 m (the
+    // Measured: peak 0.026 %, slew 0.0004 deg, luff 0.00003 deg, telescope 5e-7 m (the
     // README's figures); each allowed three times that.
-    assert_rel("peak luff A pressure", p1, p2, 7e-4);
+    assert_rel("peak luff A pressure", p1, p2, 8e-4);
     let deg = |a: f64, b: f64| (a - b).to_degrees();
-    assert_abs("slew", deg(q1.slew_angle_rad, q2.slew_angle_rad), 0.0, 0.005, "deg");
-    assert_abs("luff", deg(q1.luff_angle_rad, q2.luff_angle_rad), 0.0, 0.005, "deg");
+    assert_abs(
+        "slew",
+        deg(q1.slew_angle_rad, q2.slew_angle_rad),
+        0.0,
+        0.0012,
+        "deg",
+    );
+    assert_abs(
+        "luff",
+        deg(q1.luff_angle_rad, q2.luff_angle_rad),
+        0.0,
+        1e-4,
+        "deg",
+    );
     assert_abs(
         "telescope",
         q1.telescope_extension_m - q2.telescope_extension_m,
         0.0,
-        3e-7,
+        1.5e-6,
         "m",
     );
 }
@@ -380,8 +398,8 @@ fn a_moving_vessel_gives_no_start_up_impulse() {
         JointPositions::default(),
         motion,
     );
-    s.step([0.0; 3]).unwrap();
-    let v = s.plant.joints().velocities;
+    s.step(&PerAxis::from_array([0.0; 3])).unwrap();
+    let v = s.joints().velocities;
     // One step of the angular acceleration the waves have after dt is all it may gain.
     assert!(v.iter().all(|x| x.abs() < 1e-5), "{v:?}");
 }
@@ -423,21 +441,21 @@ fn the_telescope_stops_at_its_end_stop_spring() {
             MotionSource::fixed(0.0, 0.0),
         );
         let mut furthest: f64 = 0.0;
-        while s.time_s < 8.0 {
-            s.step([0.0, 0.0, 1.0]).unwrap();
-            furthest = furthest.max(s.plant.joints().positions.telescope_extension_m);
+        while s.time_s() < 8.0 {
+            s.step(&PerAxis::from_array([0.0, 0.0, 1.0])).unwrap();
+            furthest = furthest.max(s.joints().positions.telescope_extension_m);
         }
-        let d = s.plant.joints().positions.telescope_extension_m;
+        let d = s.joints().positions.telescope_extension_m;
         // Held against the spring by the winch: the effort on the telescope, winch plus
         // stop spring (the simulation adds the stop to it), balances within the winch's
         // friction, and the spring is compressed by the winch's force over its stiffness.
-        let net = s.efforts.telescope.pressure_effort;
+        let net = s.outputs().efforts.telescope.pressure_effort;
         // The winch's ~2e4 N on the 1e6 N/m spring: about 2 cm in.
         assert!(d > 10.0 && d < 10.1, "{backend:?}: {d}");
         // Within the Coulomb band, to the 1 % that rapier's one-iteration implicit friction
         // leaves at its limit (measured: 4181 N against a 4140 N band).
         assert!(
-            net.abs() <= 1.01 * s.efforts.telescope.coulomb_friction,
+            net.abs() <= 1.01 * s.outputs().efforts.telescope.coulomb_friction,
             "{backend:?}: net {net} N"
         );
         let winch = net + stop.stiffness_n_per_m * (d - 10.0);
@@ -448,7 +466,7 @@ fn the_telescope_stops_at_its_end_stop_spring() {
 
 /// Kinetic energy ½ q̇ᵀ M q̇ (CRBA) and potential energy −Σ m g·r (link poses), in J.
 fn mechanical_energy_j(model: &Model, s: &Simulation) -> f64 {
-    let j = s.plant.joints();
+    let j = s.joints();
     let qd = Vector3::from(j.velocities);
     let kinetic = 0.5 * qd.dot(&(mass_matrix(&model.mechanism, &j.positions) * qd));
     let poses = model.mechanism.link_poses(&j.positions);
@@ -467,7 +485,10 @@ fn pump_work_is_dissipation_plus_the_change_of_stored_kinetic_and_potential_ener
     // Frictionless actuators, so that the mechanics' only losses are the hydraulics' paths.
     let mut model = common::model();
     no_friction(&mut model);
-    for m in [&mut model.params.slew.motor, &mut model.params.telescope.motor] {
+    for m in [
+        &mut model.params.slew.motor,
+        &mut model.params.telescope.motor,
+    ] {
         m.mechanical_efficiency = 1.0;
         m.creep_pressure_drop_bar = 0.0;
         m.max_speed_pressure_drop_bar = 0.0;
@@ -479,24 +500,33 @@ fn pump_work_is_dissipation_plus_the_change_of_stored_kinetic_and_potential_ener
         MotionSource::fixed(0.0, 0.0),
     )
     .without_turbine();
-    let dt = s.stepping.mechanics_step_s;
-    let circuits = |s: &Simulation| [&s.circuits.slew, &s.circuits.luffing, &s.circuits.telescope].map(|c| c.clone());
-    let stored = |s: &Simulation| circuits(s).iter().map(|c| c.stored_energy_j()).sum::<f64>();
+    let dt = s.stepping().mechanics_step_s;
+    let stored = |s: &Simulation| {
+        Axis::ALL
+            .iter()
+            .map(|&a| s.circuit(a).stored_energy_j())
+            .sum::<f64>()
+    };
     let (e0, h0) = (mechanical_energy_j(&model, &s), stored(&s));
     let (mut pump, mut lost, mut delivered, mut work_on_mechanics) = (0.0, 0.0, 0.0, 0.0);
-    while s.time_s < 8.0 - 1e-9 {
-        let t = s.time_s;
+    while s.time_s() < 8.0 - 1e-9 {
+        let t = s.time_s();
         let on = |a: f64, b: f64, u: f64| if (a..b).contains(&t) { u } else { 0.0 };
-        let before = s.plant.actuator_motions();
-        s.step([on(1.0, 2.5, 0.3), on(1.0, 3.0, 0.4), on(1.5, 3.0, 0.3)]).unwrap();
-        let after = s.plant.actuator_motions();
+        let before = s.outputs().motions;
+        s.step(&PerAxis::from_array([
+            on(1.0, 2.5, 0.3),
+            on(1.0, 3.0, 0.4),
+            on(1.5, 3.0, 0.3),
+        ]))
+        .unwrap();
+        let after = s.outputs().motions;
         // Work on the mechanics: each actuator's effort, held over the step, times its travel.
-        let e = &s.efforts;
+        let e = &s.outputs().efforts;
         work_on_mechanics += e.slew.pressure_effort * (after.slew.position - before.slew.position)
             + e.luff.pressure_effort * (after.luff.position - before.luff.position)
             + e.telescope.pressure_effort * (after.telescope.position - before.telescope.position);
-        for c in circuits(&s) {
-            let p = c.power();
+        for a in Axis::ALL {
+            let p = s.circuit(a).power();
             pump += (p.supply_w - p.tank_w) * dt;
             lost += p.dissipation_w * dt;
             delivered += p.actuator_w * dt;
@@ -504,7 +534,10 @@ fn pump_work_is_dissipation_plus_the_change_of_stored_kinetic_and_potential_ener
     }
     let mechanical = mechanical_energy_j(&model, &s) - e0;
     let compressed = stored(&s) - h0;
-    assert!(s.stop_loads.iter().all(|f| *f == 0.0), "no end stop touched");
+    assert!(
+        s.outputs().stop_loads.iter().all(|(_, f)| *f == 0.0),
+        "no end stop touched"
+    );
     // Measured: pump 298 kJ = 225 kJ lost + 72 kJ delivered + 2.4 kJ compressed, to 0.27 %
     // (power sampled once a plant step, implicit Euler's own damping); delivered and the
     // mechanics' work agree with ΔKE + ΔPE to 1.2 % (efforts held over a 2 ms step against
@@ -514,7 +547,10 @@ fn pump_work_is_dissipation_plus_the_change_of_stored_kinetic_and_potential_ener
         (pump - (lost + delivered + compressed)).abs() <= 0.01 * pump,
         "hydraulics: pump {pump} J, lost {lost} J, delivered {delivered} J, stored {compressed} J"
     );
-    for (what, w) in [("delivered", delivered), ("work on the mechanics", work_on_mechanics)] {
+    for (what, w) in [
+        ("delivered", delivered),
+        ("work on the mechanics", work_on_mechanics),
+    ] {
         assert!(
             (w - mechanical).abs() <= 0.03 * mechanical,
             "{what} {w} J vs ΔKE + ΔPE {mechanical} J"
@@ -536,11 +572,11 @@ fn the_telescope_holds_against_gravity_from_tank_pressure() {
     let q = JointPositions::new(0.0, 15f64.to_radians(), 10.0);
     let mut s = sim(&model, Backend::Multibody, q, MotionSource::fixed(0.0, 0.0)).without_turbine();
     let tank = model.params.fluid.tank_pressure_pa();
-    s.circuits.telescope.set_all_pressures(tank);
-    while s.time_s < 10.0 {
-        s.step([0.0; 3]).unwrap();
+    s.circuit_mut(Axis::Telescope).set_all_pressures(tank);
+    while s.time_s() < 10.0 {
+        s.step(&PerAxis::from_array([0.0; 3])).unwrap();
     }
-    let j = s.plant.joints();
+    let j = s.joints();
     let slid = 10.0 - j.positions.telescope_extension_m;
     // The oil it took to build ~53 bar in the port node (1 l + the motor's side: 2 l/β·Δp
     // ≈ 1.2e-5 m³), through 100 cm³/rev, 13.6:1 and a 0.155 m drum: about 9 mm, plus what the
@@ -551,7 +587,8 @@ fn the_telescope_holds_against_gravity_from_tank_pressure() {
     let d = m.displacement_cm3_per_rev * 1e-6 / (2.0 * std::f64::consts::PI);
     let ratio = model.params.telescope.gear_ratio / model.params.telescope.drum_radius();
     let force = 2911.0 * 9.81 * 15f64.to_radians().sin();
-    let dp = s.circuits.telescope.actuator_a_pressure_pa() - s.circuits.telescope.actuator_b_pressure_pa();
+    let dp = s.circuit(Axis::Telescope).actuator_a_pressure_pa()
+        - s.circuit(Axis::Telescope).actuator_b_pressure_pa();
     let band = (1.0 - m.mechanical_efficiency) * dp.abs() * d + m.creep_pressure_drop_bar * BAR * d;
     assert!(
         (dp * d * ratio - force).abs() <= band * ratio + 1.0,
@@ -560,15 +597,27 @@ fn the_telescope_holds_against_gravity_from_tank_pressure() {
         dp * d * ratio,
         band * ratio
     );
-    assert!(dp > 30.0 * BAR, "the port built up its holding pressure: {} bar", dp / BAR);
+    assert!(
+        dp > 30.0 * BAR,
+        "the port built up its holding pressure: {} bar",
+        dp / BAR
+    );
 }
 
 /// One step of the equivalent backend from rest with only `efforts` (no friction) and the
 /// level, still vessel: the change of the actuator velocities, per second.
-fn equivalent_response(model: &Model, q: &JointPositions, efforts: &ActuatorEfforts) -> Vector3<f64> {
+fn equivalent_response(
+    model: &Model,
+    q: &JointPositions,
+    efforts: &ActuatorEfforts,
+) -> Vector3<f64> {
     let vessel = MotionSource::fixed(0.0, 0.0).state(0.0);
     let mut p = gangway::plant::equivalent::EquivalentPlant::new(model, q).unwrap();
-    let zero = ActuatorEfforts { slew: free(0.0), luff: free(0.0), telescope: free(0.0) };
+    let zero = ActuatorEfforts {
+        slew: free(0.0),
+        luff: free(0.0),
+        telescope: free(0.0),
+    };
     p.step(&zero, &Vector3::zeros(), &vessel, 1e-9);
     let v0 = p.actuator_motions();
     let dt = 1e-4;
@@ -603,12 +652,25 @@ fn the_equivalent_backend_moves_with_the_hand_inertias_away_from_parked() {
         let m = mass_matrix(&model.mechanism, &q);
         let (slew_dropped, luff_dropped) = common::hand_model_dropped_inertias_kgm2(&q);
         let lever = luff.length_rate_per_angle(q.luff_angle_rad);
-        let none = ActuatorEfforts { slew: free(0.0), luff: free(0.0), telescope: free(0.0) };
-        let pushed = ActuatorEfforts { slew: free(1e5), luff: free(2e5), telescope: free(5e3) };
+        let none = ActuatorEfforts {
+            slew: free(0.0),
+            luff: free(0.0),
+            telescope: free(0.0),
+        };
+        let pushed = ActuatorEfforts {
+            slew: free(1e5),
+            luff: free(2e5),
+            telescope: free(5e3),
+        };
         let a = equivalent_response(&model, &q, &pushed) - equivalent_response(&model, &q, &none);
         assert_rel("slew", a[0], 1e5 / (m[(0, 0)] - slew_dropped), 1e-9);
         // The cylinder's equivalent mass of eq. 2.44: J / (dl/dθ)².
-        assert_rel("luff", a[1], 2e5 * lever * lever / (m[(1, 1)] - luff_dropped), 1e-6);
+        assert_rel(
+            "luff",
+            a[1],
+            2e5 * lever * lever / (m[(1, 1)] - luff_dropped),
+            1e-6,
+        );
         assert_rel("telescope", a[2], 5e3 / 2911.0, 1e-9);
     }
 }
@@ -620,7 +682,11 @@ fn the_equivalent_backend_feels_heel_and_the_telescope_weight_as_its_hand_model_
     // no L2); luffed up 10° with the telescope at 4 m, the telescope carries m_t g sin 10°.
     // Both from one step's acceleration with no actuator at all.
     let model = common::model();
-    let none = ActuatorEfforts { slew: free(0.0), luff: free(0.0), telescope: free(0.0) };
+    let none = ActuatorEfforts {
+        slew: free(0.0),
+        luff: free(0.0),
+        telescope: free(0.0),
+    };
     let step = |q: &JointPositions, heel: f64| {
         let vessel = MotionSource::fixed(heel, 0.0).state(0.0);
         let mut p = gangway::plant::equivalent::EquivalentPlant::new(&model, q).unwrap();
@@ -632,13 +698,18 @@ fn the_equivalent_backend_feels_heel_and_the_telescope_weight_as_its_hand_model_
     let heel = 5f64.to_radians();
     let a = step(&q, heel);
     let torque = 9.81 * heel.sin() * (4114.0 * 9.953 + 2911.0 * (0.2 + 10.852));
-    let inertia = mass_matrix(&model.mechanism, &q)[(0, 0)]
-        - common::hand_model_dropped_inertias_kgm2(&q).0;
+    let inertia =
+        mass_matrix(&model.mechanism, &q)[(0, 0)] - common::hand_model_dropped_inertias_kgm2(&q).0;
     // The sign: heel to starboard swings the boom toward starboard, a negative slew.
     assert_rel("slew from heel", -a[0], torque / inertia, 1e-9);
     let q = JointPositions::new(0.0, 10f64.to_radians(), 4.0);
     let a = step(&q, 0.0);
-    assert_rel("telescope from gravity", -a[2], 9.81 * 10f64.to_radians().sin(), 1e-9);
+    assert_rel(
+        "telescope from gravity",
+        -a[2],
+        9.81 * 10f64.to_radians().sin(),
+        1e-9,
+    );
 }
 
 #[test]
@@ -650,16 +721,32 @@ fn contact_damping_and_friction_have_their_magnitudes() {
     let depth = 0.02;
     let tip = Vector3::new(surface_x - c.tip_radius_m + depth, 0.0, 5.0);
     // Pressing in at 0.1 m/s: F_n = k δ + c v = 1e5 · 0.02 + 1e4 · 0.1 = 3000 N.
-    let f = contact.evaluate(&tip, &Vector3::new(0.1, 0.0, 0.0), None).force_n;
-    assert_rel("pressing", -f.x, c.stiffness_n_per_m * depth + c.damping_n_s_per_m * 0.1, 1e-12);
+    let f = contact
+        .evaluate(&tip, &Vector3::new(0.1, 0.0, 0.0), None)
+        .force_n;
+    assert_rel(
+        "pressing",
+        -f.x,
+        c.stiffness_n_per_m * depth + c.damping_n_s_per_m * 0.1,
+        1e-12,
+    );
     // Backing out faster than the spring: never pulls.
-    let f = contact.evaluate(&tip, &Vector3::new(-0.5, 0.0, 0.0), None).force_n;
+    let f = contact
+        .evaluate(&tip, &Vector3::new(-0.5, 0.0, 0.0), None)
+        .force_n;
     assert_eq!(f, Vector3::zeros());
     // Sliding down at 5 mm/s (half of v₀): eq. 2.40's μ F_n tanh(v/v₀), here 0.6 · 2000 N
     // · tanh(0.5) = 554.7 N upward.
-    let f = contact.evaluate(&tip, &Vector3::new(0.0, 0.0, -0.005), None).force_n;
+    let f = contact
+        .evaluate(&tip, &Vector3::new(0.0, 0.0, -0.005), None)
+        .force_n;
     let fn_ = c.stiffness_n_per_m * depth;
-    assert_rel("friction", f.z, c.friction_coefficient * fn_ * 0.5f64.tanh(), 1e-12);
+    assert_rel(
+        "friction",
+        f.z,
+        c.friction_coefficient * fn_ * 0.5f64.tanh(),
+        1e-12,
+    );
     // Capped at what stops the sliding in one step: 0.2 m/s on 2 kg in 1 ms is 400 N,
     // below μ F_n = 1200 N.
     let mass = |_: &Vector3<f64>| 2.0;

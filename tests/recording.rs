@@ -10,6 +10,7 @@ use std::process::{Command, Stdio};
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
+use gangway::axis::Axis;
 use gangway::luff_geometry::LuffGeometry;
 use gangway::recording::{self, Recorder};
 use gangway::run::{run, RunOptions};
@@ -105,9 +106,8 @@ fn record(scenario: &Scenario, out: &Path) -> Recorder {
     .unwrap();
     let stop = AtomicBool::new(false);
     let options = RunOptions {
-        recorder: Some(&mut r),
         realtime: false,
-        progress: false,
+        sinks: vec![&mut r],
         stop: &stop,
     };
     run(&model, scenario, options).unwrap();
@@ -139,11 +139,11 @@ fn a_recording_has_the_entities_the_timeline_and_the_simulated_values() {
         scenario.stepping,
     )
     .unwrap();
-    while sim.time_s < 2.0 - 1e-9 {
-        sim.step(scenario.commands_at(sim.time_s)).unwrap();
+    while sim.time_s() < 2.0 - 1e-9 {
+        sim.step(&scenario.timeline.at(sim.time_s())).unwrap();
     }
-    let own_bar = sim.circuits.luffing.actuator_a_pressure_pa() / 1e5;
-    let own_luff_deg = sim.plant.joints().positions.luff_angle_rad.to_degrees();
+    let own_bar = sim.circuit(Axis::Luff).actuator_a_pressure_pa() / 1e5;
+    let own_luff_deg = sim.joints().positions.luff_angle_rad.to_degrees();
 
     let r = Readback::open(&out);
     let entities = r.entities();
@@ -230,7 +230,7 @@ fn instance_in(path: &str, series: &str) -> usize {
     let model = common::model();
     let s = Scenario::load(&model, "luff-step").unwrap();
     let sim = Simulation::new(&model, s.backend, &s.initial, s.motion, s.stepping).unwrap();
-    let groups = recording::signals::groups(&sim);
+    let groups = recording::signals::groups(&sim.outputs());
     let g = groups.iter().find(|g| g.path == path).unwrap();
     g.series.iter().position(|s| s == series).unwrap()
 }
@@ -332,10 +332,10 @@ fn a_crosscheck_recording_overlays_both_backends() {
         scenario.stepping,
     )
     .unwrap();
-    while eq.time_s < 3.0 - 1e-9 {
-        eq.step(scenario.commands_at(eq.time_s)).unwrap();
+    while eq.time_s() < 3.0 - 1e-9 {
+        eq.step(&scenario.timeline.at(eq.time_s())).unwrap();
     }
-    let own = eq.circuits.luffing.actuator_a_pressure_pa() / 1e5;
+    let own = eq.circuit(Axis::Luff).actuator_a_pressure_pa() / 1e5;
     let a = instance_in("pressures/luffing", "actuator_a_bar");
     let logged = at(&r.series("/equivalent/pressures/luffing", a), 3.0).1;
     assert_eq!(logged, own);

@@ -3,7 +3,8 @@
 
 mod common;
 
-use gangway::scenario::{interpolate, Scenario, EMBEDDED};
+use gangway::control::valve_timeline::interpolate;
+use gangway::scenario::{Scenario, EMBEDDED};
 
 const LUFF: &str = include_str!("../model/scenarios/luff-step.toml");
 
@@ -32,8 +33,8 @@ fn every_shipped_scenario_loads() {
         "/model/scenarios/luff-step.toml"
     );
     assert_eq!(
-        Scenario::load(&model, path).unwrap().commands_at(2.0),
-        [0.0, 0.5, 0.0]
+        Scenario::load(&model, path).unwrap().timeline.at(2.0),
+        gangway::PerAxis::new(0.0, 0.5, 0.0)
     );
 }
 
@@ -143,11 +144,11 @@ fn the_landing_touches_the_turbine_where_the_geometry_says() {
     .unwrap();
     let expected =
         p.turbine.axis_position_m[0] - p.turbine.radius_m - p.contact.tip_radius_m - 30.0;
-    while sim.contact_state.force_n.norm() == 0.0 {
-        assert!(sim.time_s < 15.0, "no contact by 15 s");
-        sim.step(s.commands_at(sim.time_s)).unwrap();
+    while sim.outputs().contact.force_n.norm() == 0.0 {
+        assert!(sim.time_s() < 15.0, "no contact by 15 s");
+        sim.step(&s.timeline.at(sim.time_s())).unwrap();
     }
-    let at = sim.plant.joints().positions.telescope_extension_m;
+    let at = sim.joints().positions.telescope_extension_m;
     // Seen at the end of the step that crosses it, after the sea has moved the tip by up to
     // its heave and sway within a wave: 2 cm.
     assert!(
@@ -155,10 +156,10 @@ fn the_landing_touches_the_turbine_where_the_geometry_says() {
         "contact at {at} m, expected {expected} m"
     );
     // Held against the tower, it pushes: the force grows well beyond the first touch.
-    while sim.time_s < 20.0 {
-        sim.step(s.commands_at(sim.time_s)).unwrap();
+    while sim.time_s() < 20.0 {
+        sim.step(&s.timeline.at(sim.time_s())).unwrap();
     }
-    assert!(sim.contact_state.force_n.norm() > 10_000.0);
+    assert!(sim.outputs().contact.force_n.norm() > 10_000.0);
 }
 
 #[test]

@@ -78,8 +78,7 @@ fn fictitious_load(
         let wr: Vector3<f64> = (0..3).map(|j| jw[j] * qd[j]).sum();
         let rot = here[l].rotation.to_rotation_matrix();
         let inertia: Matrix3<f64> = rot.matrix() * link.inertia_kgm2 * rot.matrix().transpose();
-        let force =
-            link.mass_kg * (-alpha.cross(&r) - w.cross(&w.cross(&r)) - 2.0 * w.cross(&v));
+        let force = link.mass_kg * (-alpha.cross(&r) - w.cross(&w.cross(&r)) - 2.0 * w.cross(&v));
         // The body turns at ω + ω_r: Euler's equations for it, less the relative part
         // −ω_r × I ω_r that the multibody itself carries.
         let torque = -inertia * alpha
@@ -104,7 +103,7 @@ fn rapier_acceleration(
     alpha: Vector3<f64>,
 ) -> (Vector3<f64>, gangway::plant::JointState) {
     let still = vessel(Vector3::zeros(), Vector3::zeros());
-    let mut run = |turning: &VesselState| {
+    let run = |turning: &VesselState| {
         let mut p = MultibodyPlant::new(model, q, 1).unwrap();
         // Mass properties settle in rapier's first step.
         p.step(&efforts(0.0), &Vector3::zeros(), &still, 1e-9);
@@ -178,8 +177,18 @@ fn yaw_acceleration_loads_the_slew_with_the_hand_euler_torque() {
         &Vector3::zeros(),
         &Vector3::new(0.0, 0.0, alpha),
     );
-    assert!((load[0] - hand).abs() <= 1e-6 * hand.abs(), "{} vs {hand}", load[0]);
-    check(&model, q, 0.0, Vector3::zeros(), Vector3::new(0.0, 0.0, alpha));
+    assert!(
+        (load[0] - hand).abs() <= 1e-6 * hand.abs(),
+        "{} vs {hand}",
+        load[0]
+    );
+    check(
+        &model,
+        q,
+        0.0,
+        Vector3::zeros(),
+        Vector3::new(0.0, 0.0, alpha),
+    );
 }
 
 #[test]
@@ -237,7 +246,10 @@ fn a_telescope_running_out_on_a_yawing_vessel_feels_the_coriolis_force() {
             + 4114.0 * out(9.953, 0.089) * arm(9.953, 0.089));
     // The hand value is the centres' translation only: the bodies' rotational cross terms
     // (θ̇ Ω (I_zz − I_xx) sin θ, the boom tilted by its fall) are a few N·m of it.
-    assert!((coriolis - hand).abs() <= 5e-3 * hand.abs(), "{coriolis} vs {hand}");
+    assert!(
+        (coriolis - hand).abs() <= 5e-3 * hand.abs(),
+        "{coriolis} vs {hand}"
+    );
     let expected = mass_matrix(&model.mechanism, &q).try_inverse().unwrap() * load;
     for j in 0..3 {
         assert!(

@@ -720,7 +720,9 @@ impl Circuit {
                 motor,
                 transmission,
             } => {
-                (pa - pb) * motor.displacement_m3_rad * transmission.shaft_speed(self.motion.velocity)
+                (pa - pb)
+                    * motor.displacement_m3_rad
+                    * transmission.shaft_speed(self.motion.velocity)
             }
         };
         Power {

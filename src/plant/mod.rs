@@ -9,13 +9,12 @@ pub mod multibody;
 use hydraulics::{ActuatorLoad, ActuatorMotion};
 use nalgebra::Vector3;
 
+use crate::axis::PerAxis;
 use crate::joints::JointPositions;
 use crate::vessel_motion::VesselState;
 
 /// Which backend.
-#[derive(
-    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Backend {
     /// King, boom and telescope as a rapier multibody; feels the vessel's accelerations.
@@ -37,21 +36,11 @@ impl Backend {
 /// The three actuators' loads on the mechanics: slew torque (N·m, at the slew joint),
 /// luff cylinder force (N, along the anchors, positive extends), telescope force (N,
 /// along the boom, positive extends).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ActuatorEfforts {
-    pub slew: ActuatorLoad,
-    pub luff: ActuatorLoad,
-    pub telescope: ActuatorLoad,
-}
+pub type ActuatorEfforts = PerAxis<ActuatorLoad>;
 
 /// The three actuators' positions and velocities as the hydraulics see them: slew angle
 /// (rad), luff cylinder stroke (m), telescope extension (m).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ActuatorMotions {
-    pub slew: ActuatorMotion,
-    pub luff: ActuatorMotion,
-    pub telescope: ActuatorMotion,
-}
+pub type ActuatorMotions = PerAxis<ActuatorMotion>;
 
 /// Joint positions and velocities (order slew, luff, telescope).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -70,8 +59,8 @@ pub struct TipState {
     pub velocity_m_s: Vector3<f64>,
 }
 
-/// One mechanics backend.
-pub trait Plant {
+/// One mechanics backend. `Send`, so that studies can run cases on threads.
+pub trait Plant: Send {
     fn backend(&self) -> Backend;
     fn joints(&self) -> JointState;
     fn actuator_motions(&self) -> ActuatorMotions;

@@ -26,7 +26,7 @@
 use nalgebra::{Isometry3, Matrix3, Point3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude::*;
 
-use super::convert::{pose_to_glam, pose_to_na, to_glam, to_na};
+use super::convert::{pose_to_glam, pose_to_na, to_glam};
 use super::{ActuatorEfforts, ActuatorMotions, Backend, JointState, Plant, TipState};
 use crate::error::Result;
 use crate::joint_space_dynamics::STANDARD_GRAVITY_M_S2;

@@ -29,7 +29,8 @@ use rerun::RecordingStream;
 
 use crate::error::{Error, Result};
 use crate::model::Model;
-use crate::simulation::Simulation;
+use crate::runner::{Flow, Sink};
+use crate::simulation::Outputs;
 
 /// Name of the simulation-time timeline.
 pub const TIMELINE: &str = "sim_time";
@@ -86,8 +87,8 @@ impl Recorder {
         self
     }
 
-    /// Records the state after a step: plots every step, the 3D scene at its rate.
-    pub fn record(&mut self, s: &Simulation) -> Result<()> {
+    /// Records the state after a plant step: plots every step, the 3D scene at its rate.
+    fn record(&mut self, s: &Outputs) -> Result<()> {
         if self.plots.is_none() {
             self.plots = Some(signals::PlotColumns::new(&self.rec, &self.root, s)?);
             self.worker = Some(worker::Worker::start(&self.rec, self.live)?);
@@ -115,7 +116,7 @@ impl Recorder {
     }
 
     /// Sends what is buffered and waits until everything is written.
-    pub fn finish(&mut self) -> Result<()> {
+    fn flush_all(&mut self) -> Result<()> {
         self.submit()?;
         match &mut self.worker {
             Some(w) => w.finish(),
@@ -123,8 +124,24 @@ impl Recorder {
         }
     }
 
-    /// The plot groups, in order (empty before the first `record`).
+    /// The plot groups, in order (empty before the first record).
     pub fn groups(&self) -> &[signals::Group] {
         self.plots.as_ref().map_or(&[], |p| p.groups())
+    }
+}
+
+/// A sink: the initial state, every plant step, and everything written at the end.
+impl Sink for Recorder {
+    fn start(&mut self, out: &Outputs) -> Result<()> {
+        self.record(out)
+    }
+
+    fn observe(&mut self, out: &Outputs) -> Result<Flow> {
+        self.record(out)?;
+        Ok(Flow::Continue)
+    }
+
+    fn finish(&mut self) -> Result<()> {
+        self.flush_all()
     }
 }

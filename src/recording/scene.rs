@@ -9,7 +9,7 @@ use rerun::{RecordingStream, TimeColumn};
 
 use crate::error::Result;
 use crate::model::{Model, BOOM_ANCHOR_LINK, KING_ANCHOR_LINK};
-use crate::simulation::Simulation;
+use crate::simulation::Outputs;
 
 use super::{rerun_error, TIMELINE};
 
@@ -178,13 +178,13 @@ impl SceneColumns {
     }
 
     /// Buffers a frame if one is due at the state's time.
-    pub fn push(&mut self, s: &Simulation) {
+    pub fn push(&mut self, s: &Outputs) {
         if s.time_s + 1e-12 < self.next_s {
             return;
         }
         self.next_s += self.period_s;
         let v = &s.vessel;
-        let poses = s.mechanism().link_poses(&s.plant.joints().positions);
+        let poses = s.mechanism.link_poses(&s.joints.positions);
         let mut frame = [parts(&Isometry3::from_parts(v.position_m.into(), v.attitude)); 5];
         for i in 1..CHAIN.len() {
             frame[i] = parts(&(poses[self.links[i - 1]].inverse() * poses[self.links[i]]));
@@ -194,14 +194,14 @@ impl SceneColumns {
             self.anchors
                 .map(|l| v32(&(poses[l] * Point3::origin()).coords)),
         );
-        let c = &s.contact_state;
+        let c = &s.contact;
         self.pending
             .contact
             .push((v32(&c.point_m), v32(&(c.force_n * ARROW_M_PER_N))));
         self.pending.times_s.push(s.time_s);
         if s.time_s + 1e-12 >= self.next_trail_s {
             self.next_trail_s += TRAIL_PERIOD_S;
-            self.trail.push_back(v32(&s.tip_in_world(v).0));
+            self.trail.push_back(v32(&s.tip_in_world().0));
             while self.trail.len() as f64 > TRAIL_S / TRAIL_PERIOD_S {
                 self.trail.pop_front();
             }

@@ -9,7 +9,7 @@ use rerun::external::arrow::array::{ArrayRef, Float64Array};
 use rerun::{RecordingStream, TimeColumn};
 
 use crate::error::Result;
-use crate::simulation::Simulation;
+use crate::simulation::Outputs;
 
 use super::{rerun_error, TIMELINE};
 
@@ -24,12 +24,9 @@ pub struct Group {
 
 /// Calls `f(group, series, value)` for every plotted signal of the step, in a fixed order and
 /// in plot units. `group` and `series` are formatted only if `f` calls them.
-pub fn for_each(s: &Simulation, mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn() -> String, f64)) {
-    for (circuit, c) in [
-        ("slew", &s.circuits.slew),
-        ("luffing", &s.circuits.luffing),
-        ("telescope", &s.circuits.telescope),
-    ] {
+pub fn for_each(s: &Outputs, mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn() -> String, f64)) {
+    for (axis, c) in s.circuits.iter() {
+        let circuit = axis.circuit();
         // The circuit reports pressures, then the valve, then flows: three groups.
         c.for_each_signal(|name, v| {
             if let Some(base) = name.strip_suffix("_pressure_pa") {
@@ -49,7 +46,7 @@ pub fn for_each(s: &Simulation, mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn()
             }
         });
     }
-    let j = s.plant.joints();
+    let j = s.joints;
     let q = &j.positions;
     let e = &s.efforts;
     let d = &s.vessel.dofs;
@@ -94,7 +91,7 @@ pub fn for_each(s: &Simulation, mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn()
         (
             "forces/contact",
             "contact_force_kn",
-            s.contact_state.force_n.norm() / 1e3,
+            s.contact.force_n.norm() / 1e3,
         ),
         ("vessel/translation", "surge_m", d[0]),
         ("vessel/translation", "sway_m", d[1]),
@@ -109,7 +106,7 @@ pub fn for_each(s: &Simulation, mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn()
 }
 
 /// The groups of `s`, in order: consecutive signals with the same group path form one.
-pub fn groups(s: &Simulation) -> Vec<Group> {
+pub fn groups(s: &Outputs) -> Vec<Group> {
     let mut groups: Vec<Group> = Vec::new();
     for_each(s, |group, series, _| {
         let path = group();
@@ -144,7 +141,7 @@ pub struct PlotBatch {
 impl PlotColumns {
     /// Columns for the signals of `s`, under `root`; names each series in the legend
     /// (`<root> <series>` under a root, so overlaid runs are told apart).
-    pub fn new(rec: &RecordingStream, root: &str, s: &Simulation) -> Result<PlotColumns> {
+    pub fn new(rec: &RecordingStream, root: &str, s: &Outputs) -> Result<PlotColumns> {
         let groups = groups(s);
         let label = root.trim_end_matches('/');
         for g in &groups {
@@ -178,7 +175,7 @@ impl PlotColumns {
     }
 
     /// Appends the step's row.
-    pub fn push(&mut self, s: &Simulation) {
+    pub fn push(&mut self, s: &Outputs) {
         let p = &mut self.pending;
         let before = p.values.len();
         for_each(s, |_, _, v| p.values.push(v));

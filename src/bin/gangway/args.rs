@@ -1,0 +1,130 @@
+//! Argument groups shared by subcommands: a pose, scenario overrides, recording.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+
+use gangway::plant::Backend;
+use gangway::scenario::Scenario;
+use gangway::{Error, JointPositions, Model, Result};
+
+/// Which mechanics, on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Dynamics {
+    /// King, boom and telescope as a rapier multibody; feels the vessel's accelerations.
+    Multibody,
+    /// The spec's three 1-DOF models with hand-written inertias (appendix C.4).
+    Equivalent,
+}
+
+impl From<Dynamics> for Backend {
+    fn from(d: Dynamics) -> Backend {
+        match d {
+            Dynamics::Multibody => Backend::Multibody,
+            Dynamics::Equivalent => Backend::Equivalent,
+        }
+    }
+}
+
+/// A pose and the vessel's static attitude.
+#[derive(Args)]
+pub struct PoseArgs {
+    /// Slew angle, in degrees.
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
+    pub slew_deg: f64,
+    /// Luff (boom) angle, positive = tip up, in degrees.
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
+    pub luff_deg: f64,
+    /// Telescope extension, in m.
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
+    pub tele_m: f64,
+    /// Vessel heel (roll, positive = starboard down), in degrees.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub heel_deg: f64,
+    /// Vessel trim (pitch, positive = bow down), in degrees.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub trim_deg: f64,
+}
+
+impl PoseArgs {
+    /// The pose and heel/trim in SI, checked against the URDF limits.
+    pub fn checked(&self, model: &Model) -> Result<(JointPositions, f64, f64)> {
+        let q = JointPositions::new(
+            self.slew_deg.to_radians(),
+            self.luff_deg.to_radians(),
+            self.tele_m,
+        );
+        let deg = 180.0 / std::f64::consts::PI;
+        model.mechanism.check_limits(
+            &q,
+            [("--slew-deg", deg), ("--luff-deg", deg), ("--tele-m", 1.0)],
+        )?;
+        for (name, v) in [("--heel-deg", self.heel_deg), ("--trim-deg", self.trim_deg)] {
+            if !v.is_finite() || v.abs() > 45.0 {
+                return Err(Error::argument(
+                    name,
+                    v,
+                    "must be a finite angle within [-45, 45]",
+                ));
+            }
+        }
+        Ok((q, self.heel_deg.to_radians(), self.trim_deg.to_radians()))
+    }
+}
+
+/// What may override a scenario's own settings.
+#[derive(Args)]
+pub struct ScenarioOverrides {
+    /// Override the scenario's backend.
+    #[arg(long, value_enum)]
+    pub dynamics: Option<Dynamics>,
+    /// Override the static heel, in degrees.
+    #[arg(long, allow_hyphen_values = true)]
+    pub heel_deg: Option<f64>,
+    /// Override the vessel motion: calm, normal, severe or local.
+    #[arg(long)]
+    pub sea: Option<String>,
+    /// Override the duration, in s.
+    #[arg(long, allow_hyphen_values = true)]
+    pub duration: Option<f64>,
+}
+
+impl ScenarioOverrides {
+    /// Applies the overrides to `scenario`.
+    pub fn apply(&self, model: &Model, scenario: &mut Scenario) -> Result<()> {
+        if let Some(b) = self.dynamics {
+            scenario.backend = b.into();
+        }
+        if self.sea.is_some() || self.heel_deg.is_some() {
+            scenario.override_vessel(model, self.sea.as_deref(), self.heel_deg)?;
+        }
+        if let Some(d) = self.duration {
+            if !(d.is_finite() && d > 0.0 && d <= 86_400.0) {
+                return Err(Error::argument(
+                    "--duration",
+                    d,
+                    "must be within (0, 86400] s",
+                ));
+            }
+            scenario.duration_s = d;
+        }
+        Ok(())
+    }
+}
+
+/// Where a run's recording goes.
+#[derive(Args)]
+pub struct RecordArgs {
+    /// Recording to write (default: <scenario>.rrd in the current folder).
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Do not record.
+    #[arg(long, conflicts_with = "out")]
+    pub no_record: bool,
+    /// Also stream to a rerun viewer started for this run.
+    #[arg(long)]
+    pub spawn: bool,
+    /// Also stream to a running rerun viewer at this URL (rerun+http://127.0.0.1:9876/proxy).
+    #[arg(long, value_name = "URL", conflicts_with = "spawn")]
+    pub connect: Option<String>,
+}

@@ -1,0 +1,132 @@
+//! `gangway bench`: real-time factors of each backend, with and without recording.
+
+use std::sync::atomic::AtomicBool;
+
+use clap::Args;
+
+use gangway::plant::Backend;
+use gangway::run::{run, RunOptions, Summary};
+use gangway::runner::Sink;
+use gangway::scenario::Scenario;
+use gangway::{Model, Result};
+
+#[derive(Args)]
+pub struct BenchArgs {
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+/// A recorder writing to `out`, as `gangway run` would.
+#[cfg(feature = "recording")]
+fn file_recorder(
+    model: &Model,
+    scenario: &Scenario,
+    out: &std::path::Path,
+) -> Result<Box<dyn Sink>> {
+    use gangway::recording::{self, Recorder};
+    let rec = recording::to_file("gangway-bench", out, &[""])?;
+    Ok(Box::new(Recorder::new(
+        rec,
+        model,
+        "",
+        scenario.transforms_hz,
+        recording::FILE_SEND_PERIOD_S,
+    )?))
+}
+
+#[cfg(not(feature = "recording"))]
+fn file_recorder(_: &Model, _: &Scenario, _: &std::path::Path) -> Result<Box<dyn Sink>> {
+    Err(crate::run::no_recording("bench"))
+}
+
+/// `gangway bench`: the severe-waves scenario (60 s, parked, all hydraulics on) per backend,
+/// unrecorded and recorded to a temporary file.
+pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
+    let json = a.json;
+    let stop = AtomicBool::new(false);
+    let mut results = serde_json::Map::new();
+    let mut scenario = Scenario::load(model, "severe-waves")?;
+    scenario.duration_s = 60.0;
+    for backend in [Backend::Multibody, Backend::Equivalent] {
+        scenario.backend = backend;
+        let mut walls = [0.0; 2];
+        for recording in [false, cfg!(feature = "recording")] {
+            // Best of three: the least disturbed run.
+            let mut best: Option<Summary> = None;
+            for _ in 0..3 {
+                let out = std::env::temp_dir().join(format!(
+                    "gangway-bench-{}-{}.rrd",
+                    backend.name(),
+                    std::process::id()
+                ));
+                let mut recorder = if recording {
+                    Some(file_recorder(model, &scenario, &out)?)
+                } else {
+                    None
+                };
+                let mut sinks: Vec<&mut dyn Sink> = Vec::new();
+                if let Some(r) = recorder.as_deref_mut() {
+                    sinks.push(r);
+                }
+                let opts = RunOptions {
+                    realtime: false,
+                    sinks,
+                    stop: &stop,
+                };
+                let summary = run(model, &scenario, opts)?;
+                drop(recorder);
+                let _ = std::fs::remove_file(&out);
+                if best
+                    .as_ref()
+                    .is_none_or(|b| summary.wall_time_s < b.wall_time_s)
+                {
+                    best = Some(summary);
+                }
+            }
+            let summary = best.expect("three runs");
+            let key = format!(
+                "{}_rtf{}",
+                backend.name(),
+                if recording { "_recording" } else { "" }
+            );
+            if !json {
+                println!(
+                    "{key:28} {:8.0}x real time ({:.3} s for 60 s)",
+                    summary.real_time_factor, summary.wall_time_s
+                );
+            }
+            results.insert(key, summary.real_time_factor.into());
+            walls[usize::from(recording)] = summary.wall_time_s;
+        }
+        // Recording's share of the recorded run's wall time.
+        let overhead = 100.0 * (1.0 - walls[0] / walls[1]);
+        if !json {
+            println!(
+                "{:28} {overhead:8.1} % of the recorded run",
+                format!("{}_recording_overhead", backend.name())
+            );
+        }
+        results.insert(
+            format!("{}_recording_overhead_percent", backend.name()),
+            overhead.into(),
+        );
+    }
+    results.insert("duration_s".into(), 60.0.into());
+    results.insert(
+        "mechanics_step_s".into(),
+        scenario.stepping.mechanics_step_s.into(),
+    );
+    results.insert(
+        "hydraulic_substeps".into(),
+        scenario.stepping.hydraulic_substeps.into(),
+    );
+    results.insert(
+        "hydraulic_step_s".into(),
+        scenario.stepping.hydraulic_step_s().into(),
+    );
+    if json {
+        println!("{}", crate::to_json(&results));
+    }
+    Ok(())
+}

@@ -1,0 +1,103 @@
+//! The `gangway` command line: parse, load the model, dispatch to one file per subcommand.
+//! Bad input gets one line on stderr and exit code 2.
+
+mod args;
+mod bench;
+mod crosscheck;
+mod inertia;
+mod progress;
+mod run;
+mod sizing;
+mod static_pose;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
+
+use gangway::{Model, Result};
+
+#[derive(Parser)]
+#[command(
+    name = "gangway",
+    version,
+    about = "Digital twin of a 3D motion-compensated offshore gangway"
+)]
+struct Cli {
+    /// Folder holding gangway.urdf and gangway.toml (default: the model compiled in).
+    #[arg(long, global = true, value_name = "DIR")]
+    model: Option<PathBuf>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Table 3.4: pressure and speed of each axis from the sizing method of appendix D.
+    Sizing(sizing::SizingArgs),
+    /// Joint-space mass matrix and gravity load at a pose, beside the spec's hand model.
+    Inertia(inertia::InertiaArgs),
+    /// Run a scenario and record it to a rerun .rrd file (the main job).
+    Run(run::RunArgs),
+    /// Real-time factor of each backend on 60 s of severe waves, with and without recording.
+    Bench(bench::BenchArgs),
+    /// Settle at a pose with the valves centred; print the steady pressures and joint loads.
+    Static(static_pose::StaticArgs),
+    /// Run a scenario on both backends with identical inputs; report where they differ.
+    Crosscheck(crosscheck::CrosscheckArgs),
+}
+
+/// The command line, with the shipped scenarios listed from the embedded table, so that
+/// the help cannot go stale.
+fn command() -> clap::Command {
+    let names = gangway::scenario::embedded_names().join(", ");
+    let help = format!("A shipped scenario ({names}) or a scenario file");
+    Cli::command()
+        .mut_subcommand("run", |c| c.mut_arg("scenario", |a| a.help(help.clone())))
+        .mut_subcommand("crosscheck", |c| {
+            c.mut_arg("scenario", |a| a.help(help.clone()))
+        })
+}
+
+fn main() -> ExitCode {
+    let parsed = command()
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(), // --help, --version
+        Err(e) => {
+            // Clap's message, folded to its first line: "error: invalid value 'x' for '--y'…"
+            let text = e.to_string();
+            eprintln!("{}", text.lines().next().unwrap_or("error: bad arguments"));
+            return ExitCode::from(2);
+        }
+    };
+    match dispatch(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn dispatch(cli: Cli) -> Result<()> {
+    let model = match &cli.model {
+        Some(dir) => Model::load_dir(dir)?,
+        None => Model::embedded()?,
+    };
+    match cli.command {
+        Command::Sizing(a) => sizing::main(&model, a),
+        Command::Inertia(a) => inertia::main(&model, a),
+        Command::Run(a) => run::main(&model, a),
+        Command::Bench(a) => bench::main(&model, a),
+        Command::Static(a) => static_pose::main(&model, a),
+        Command::Crosscheck(a) => crosscheck::main(&model, a),
+    }
+}
+
+/// Pretty JSON of a report.
+pub fn to_json<T: serde::Serialize>(value: &T) -> String {
+    serde_json::to_string_pretty(value).expect("reports serialize")
+}

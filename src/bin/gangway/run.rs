@@ -1,0 +1,165 @@
+//! `gangway run`: a scenario to a recording and a summary.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+use clap::Args;
+
+use gangway::run::{run, RunOptions};
+use gangway::runner::Sink;
+use gangway::scenario::Scenario;
+use gangway::{Error, Model, Result};
+
+use crate::args::{RecordArgs, ScenarioOverrides};
+use crate::progress::Progress;
+
+#[derive(Args)]
+pub struct RunArgs {
+    /// A shipped scenario or a scenario file (the help lists them).
+    #[arg(long)]
+    scenario: String,
+    #[command(flatten)]
+    overrides: ScenarioOverrides,
+    #[command(flatten)]
+    record: RecordArgs,
+    /// Write the summary as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    summary: Option<PathBuf>,
+    /// Pace simulated time to wall time and count missed deadlines.
+    #[arg(long)]
+    realtime: bool,
+}
+
+/// The error for asking a build without the `recording` feature to record.
+#[allow(dead_code)]
+pub fn no_recording(flag: &str) -> Error {
+    Error::argument(
+        flag,
+        "(given)",
+        "this gangway was built without recording (cargo feature `recording`); use --no-record",
+    )
+}
+
+pub fn main(model: &Model, a: RunArgs) -> Result<()> {
+    let mut scenario = Scenario::load(model, &a.scenario)?;
+    a.overrides.apply(model, &mut scenario)?;
+    // Created before the run, so a bad path fails before any work is done.
+    let summary_file = a
+        .summary
+        .as_ref()
+        .map(|path| {
+            std::fs::File::create(path).map_err(|source| Error::Write {
+                file: path.display().to_string(),
+                source,
+            })
+        })
+        .transpose()?;
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = stop.clone();
+        // The first Ctrl-C ends the run cleanly (recording finished, summary written); a
+        // second one, for a run that does not stop, exits at once (the file stays readable
+        // up to its last send).
+        let _ = ctrlc::set_handler(move || {
+            if stop.swap(true, Ordering::Relaxed) {
+                std::process::exit(130);
+            }
+        });
+    }
+    let (mut recorder, out) = recorder(model, &scenario, &a.record)?;
+    let mut progress =
+        (scenario.duration_s > 1.0).then(|| Progress::new(&scenario.name, scenario.duration_s));
+    let mut sinks: Vec<&mut dyn Sink> = Vec::new();
+    if let Some(r) = recorder.as_deref_mut() {
+        sinks.push(r);
+    }
+    if let Some(p) = progress.as_mut() {
+        sinks.push(p);
+    }
+    let opts = RunOptions {
+        realtime: a.realtime,
+        sinks,
+        stop: &stop,
+    };
+    let summary = run(model, &scenario, opts)?;
+    if let (Some(mut file), Some(path)) = (summary_file, &a.summary) {
+        use std::io::Write;
+        file.write_all(crate::to_json(&summary).as_bytes())
+            .map_err(|source| Error::Write {
+                file: path.display().to_string(),
+                source,
+            })?;
+    }
+    let l = &summary.luffing;
+    eprintln!(
+        "{}: {:.1} s simulated in {:.2} s ({:.0}x real time, {}), luff A peak {:.1} bar mean {:.1} bar, peak contact {:.0} N{}{}",
+        summary.scenario,
+        summary.sim_time_s,
+        summary.wall_time_s,
+        summary.real_time_factor,
+        summary.backend,
+        l.port_a.peak_bar,
+        l.port_a.mean_bar,
+        summary.peak_contact_force_n,
+        if summary.interrupted { ", interrupted" } else { "" },
+        out.map(|out| format!(", recorded to {}", out.display())).unwrap_or_default(),
+    );
+    Ok(())
+}
+
+/// A recorder, if any, and the file it writes.
+type Recording = (Option<Box<dyn Sink>>, Option<PathBuf>);
+
+/// The recorder the arguments ask for, and the file it writes: a file by default; with a
+/// live viewer, a file only when --out names one.
+#[cfg(feature = "recording")]
+fn recorder(
+    model: &Model,
+    scenario: &Scenario,
+    a: &RecordArgs,
+) -> Result<Recording> {
+    use gangway::recording::{self, Live, Recorder};
+    let live = if a.spawn {
+        Some(Live::Spawn)
+    } else {
+        a.connect.clone().map(Live::Connect)
+    };
+    let out = match (&a.out, &live) {
+        _ if a.no_record => None,
+        (Some(out), _) => Some(out.clone()),
+        (None, None) => Some(PathBuf::from(format!("{}.rrd", scenario.name))),
+        (None, Some(_)) => None,
+    };
+    if out.is_none() && live.is_none() {
+        return Ok((None, None));
+    }
+    let rec = recording::open("gangway", out.as_deref(), live.as_ref(), &[""])?;
+    let period = if live.is_some() {
+        recording::LIVE_SEND_PERIOD_S
+    } else {
+        recording::FILE_SEND_PERIOD_S
+    };
+    let recorder = Recorder::new(rec, model, "", scenario.transforms_hz, period)?;
+    let recorder = if live.is_some() {
+        recorder.with_live_viewer()
+    } else {
+        recorder
+    };
+    Ok((Some(Box::new(recorder)), out))
+}
+
+#[cfg(not(feature = "recording"))]
+fn recorder(
+    _: &Model,
+    _: &Scenario,
+    a: &RecordArgs,
+) -> Result<Recording> {
+    match (a.no_record, &a.out, a.spawn, &a.connect) {
+        (true, ..) => Ok((None, None)),
+        (false, Some(_), ..) => Err(no_recording("--out")),
+        (false, None, true, _) => Err(no_recording("--spawn")),
+        (false, None, false, Some(_)) => Err(no_recording("--connect")),
+        (false, None, false, None) => Err(no_recording("run")),
+    }
+}

@@ -1,0 +1,20 @@
+//! The controller boundary: a controller reads a [`SensorFrame`] and writes a
+//! [`CommandFrame`], once per cycle, and sees nothing else of the gangway. The scripted
+//! valve timeline ([`ValveTimeline`]) is one; the PLC control system and a remote PLC over
+//! ADS are others. Nothing here knows the simulation: the runner ties the two together.
+
+pub mod frames;
+pub mod valve_timeline;
+
+pub use frames::{CommandFrame, MotionReference, Operator, SensorFrame};
+pub use valve_timeline::ValveTimeline;
+
+use crate::error::Result;
+
+/// Whoever sets the valves.
+pub trait Controller: Send {
+    /// A name for summaries ("valves", "plc", …).
+    fn name(&self) -> &str;
+    /// One cycle: the frame sampled at its start in, the commands for the cycle out.
+    fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame>;
+}

@@ -1,0 +1,32 @@
+//! What the gangway's sensors report: the simulation's state as a [`SensorFrame`] —
+//! the joint encoders, the six actuator pressures, the bumper's force and the vessel's
+//! motion reference unit — with the operator's panel as it stands.
+
+use crate::axis::PerAxis;
+use crate::control::{MotionReference, Operator, SensorFrame};
+use crate::simulation::Outputs;
+
+/// Samples the sensors.
+pub fn sample(out: &Outputs, operator: Operator) -> SensorFrame {
+    let q = out.joints.positions.as_vector();
+    let v = &out.vessel;
+    let d = v.dofs;
+    // Euler rates are not what a motion reference unit integrates; it reports the body
+    // rates and the velocity of its origin, which is what the vessel state carries.
+    let w = v.angular_velocity_rad_s;
+    let u = v.velocity_m_s;
+    SensorFrame {
+        time_s: out.time_s,
+        encoders: PerAxis::from_fn(|a| q[a.index()]),
+        pressures_pa: out
+            .circuits
+            .as_ref()
+            .map(|_, c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]),
+        bumper_force_n: out.contact.force_n.norm(),
+        motion_reference: MotionReference {
+            pose: d,
+            rates: [u.x, u.y, u.z, w.x, w.y, w.z],
+        },
+        operator,
+    }
+}
