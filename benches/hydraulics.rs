@@ -63,7 +63,7 @@ fn rigs(model: &Model) -> [Rig; 3] {
 
 fn bench(c: &mut Criterion) {
     let model = Model::embedded().unwrap();
-    let dt = model.params.simulation.hydraulic_step_s;
+    let dt = gangway::simulation::Stepping::from_model(&model).hydraulic_step_s();
     let names = ["slew", "luffing", "telescope"];
     for (state, command) in [("hold", 0.0), ("moving", 0.5)] {
         let mut all = rigs(&model);

@@ -10,7 +10,7 @@ use crate::model::Model;
 use crate::plant::Backend;
 use crate::runner::{Flow, Runner, Sink};
 use crate::scenario::Scenario;
-use crate::simulation::{Outputs, Simulation};
+use crate::simulation::Outputs;
 
 /// The difference of one signal between the backends (equivalent − multibody).
 #[derive(Debug, Clone, Serialize)]
@@ -110,14 +110,7 @@ pub fn cross_check(
 ) -> Result<CrossCheck> {
     let stepping = scenario.stepping;
     let runner = |backend| -> Result<Runner> {
-        let sim = Simulation::new(
-            model,
-            backend,
-            &scenario.initial,
-            scenario.motion.clone(),
-            stepping,
-        )?;
-        Runner::per_plant_step(sim, scenario.controller())
+        Runner::per_plant_step(scenario.simulation(model, backend)?, scenario.controller())
     };
     let never = AtomicBool::new(false);
     let end = scenario.end_tick();

@@ -10,7 +10,7 @@ use crate::error::Result;
 use crate::model::Model;
 use crate::runner::{Flow, Runner, Sink};
 use crate::scenario::Scenario;
-use crate::simulation::{Outputs, Simulation};
+use crate::simulation::Outputs;
 
 /// Peak and mean of one pressure over the run, in bar.
 #[derive(Debug, Clone, Serialize, Default)]
@@ -157,13 +157,7 @@ impl Sink for Pacer {
 
 /// Runs `scenario` to its end (or until `stop`), recording if asked.
 pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<Summary> {
-    let sim = Simulation::new(
-        model,
-        scenario.backend,
-        &scenario.initial,
-        scenario.motion.clone(),
-        scenario.stepping,
-    )?;
+    let sim = scenario.simulation(model, scenario.backend)?;
     let mut runner = Runner::per_plant_step(sim, scenario.controller())?;
     let mut stats = Statistics {
         sums: PerAxis::default(),

@@ -41,7 +41,7 @@ use crate::error::{Error, Result};
 use crate::joints::JointPositions;
 use crate::model::Model;
 use crate::plant::Backend;
-use crate::simulation::Stepping;
+use crate::simulation::{Simulation, Stepping};
 use crate::vessel_motion::MotionSource;
 
 /// Where the scenarios that ship with the model live.
@@ -454,37 +454,16 @@ impl Scenario {
         let mut stepping = Stepping::from_model(model);
         let s = f.steps;
         if let Some(dt) = s.mechanics_step_s {
-            if !(dt.is_finite() && (1e-5..=0.02).contains(&dt)) {
-                return Err(bad(
-                    "steps",
-                    "mechanics_step_s",
-                    &dt,
-                    "must be within [1e-5, 0.02] s",
-                ));
-            }
             stepping.mechanics_step_s = dt;
         }
         if let Some(n) = s.hydraulic_substeps {
-            if !(1..=1000).contains(&n) {
-                return Err(bad(
-                    "steps",
-                    "hydraulic_substeps",
-                    &n,
-                    "must be within [1, 1000]",
-                ));
-            }
             stepping.hydraulic_substeps = n;
         }
         if let Some(n) = s.solver_iterations {
-            if !(1..=50).contains(&n) {
-                return Err(bad(
-                    "steps",
-                    "solver_iterations",
-                    &n,
-                    "must be within [1, 50]",
-                ));
-            }
             stepping.solver_iterations = n;
+        }
+        if let Err((field, value, reason)) = stepping.check() {
+            return Err(bad("steps", field, &value, &reason));
         }
         let hz = f.record.transforms_hz;
         if !(hz.is_finite() && (1.0..=1000.0).contains(&hz)) {
@@ -586,6 +565,18 @@ impl Scenario {
             _ => MotionSource::Sinusoids { offset, waves },
         };
         Ok(())
+    }
+
+    /// A simulation of the scenario's start on `backend` (the scenario's own, or the other
+    /// for a cross-check).
+    pub fn simulation(&self, model: &Model, backend: Backend) -> Result<Simulation> {
+        Simulation::new(
+            model,
+            backend,
+            &self.initial,
+            self.motion.clone(),
+            self.stepping,
+        )
     }
 
     /// The controller the scenario names (`control`).

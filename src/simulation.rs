@@ -41,7 +41,46 @@ pub struct Stepping {
     pub solver_iterations: usize,
 }
 
+/// A field of [`Stepping`] out of its range: field name, value, reason.
+pub type SteppingError = (&'static str, f64, String);
+
 impl Stepping {
+    /// The plant step's range, in s.
+    pub const MECHANICS_STEP_RANGE_S: (f64, f64) = (1e-5, 0.02);
+    /// Hydraulic steps per plant step: at least one (none would freeze the hydraulics).
+    pub const SUBSTEPS_RANGE: (usize, usize) = (1, 1000);
+    pub const SOLVER_ITERATIONS_RANGE: (usize, usize) = (1, 50);
+
+    /// The one range check of the stepping, wherever it was read from.
+    pub fn check(&self) -> std::result::Result<(), SteppingError> {
+        let (lo, hi) = Self::MECHANICS_STEP_RANGE_S;
+        let dt = self.mechanics_step_s;
+        if !(dt.is_finite() && (lo..=hi).contains(&dt)) {
+            return Err((
+                "mechanics_step_s",
+                dt,
+                format!("must be within [{lo}, {hi}] s"),
+            ));
+        }
+        for (field, n, (lo, hi)) in [
+            (
+                "hydraulic_substeps",
+                self.hydraulic_substeps,
+                Self::SUBSTEPS_RANGE,
+            ),
+            (
+                "solver_iterations",
+                self.solver_iterations,
+                Self::SOLVER_ITERATIONS_RANGE,
+            ),
+        ] {
+            if !(lo..=hi).contains(&n) {
+                return Err((field, n as f64, format!("must be within [{lo}, {hi}]")));
+            }
+        }
+        Ok(())
+    }
+
     pub fn from_model(model: &Model) -> Stepping {
         let s = &model.params.simulation;
         Stepping {

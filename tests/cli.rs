@@ -265,14 +265,7 @@ fn crosscheck_reports_every_signal_on_both_backends() {
     let model = gangway::Model::embedded().unwrap();
     let scenario = gangway::scenario::Scenario::load(&model, "luff-step").unwrap();
     let run = |backend| {
-        let mut s = gangway::simulation::Simulation::new(
-            &model,
-            backend,
-            &scenario.initial,
-            scenario.motion.clone(),
-            scenario.stepping,
-        )
-        .unwrap();
+        let mut s = scenario.simulation(&model, backend).unwrap();
         let mut luff = vec![];
         while s.time_s() < scenario.duration_s - 1e-9 {
             s.step(&scenario.timeline.at(s.time_s())).unwrap();
@@ -344,14 +337,7 @@ fn run_writes_scenario_rrd_here_and_a_summary_with_the_documented_keys() {
     // the luff range are those of its own steps (the mean over the steps' ends).
     let model = gangway::Model::embedded().unwrap();
     let scenario = gangway::scenario::Scenario::load(&model, "luff-step").unwrap();
-    let mut s = gangway::simulation::Simulation::new(
-        &model,
-        scenario.backend,
-        &scenario.initial,
-        scenario.motion.clone(),
-        scenario.stepping,
-    )
-    .unwrap();
+    let mut s = scenario.simulation(&model, scenario.backend).unwrap();
     let (mut peak, mut sum, mut n) = (0.0f64, 0.0, 0);
     let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
     while s.time_s() < 2.0 - 1e-9 {
@@ -498,4 +484,27 @@ fn run_help_lists_every_shipped_scenario() {
             );
         }
     }
+}
+
+#[test]
+fn stepping_out_of_range_names_the_file_actually_read() {
+    // Zero substeps would freeze the hydraulics; the error names the file under --model,
+    // not the embedded one.
+    let dir = edited_model("substeps", "gangway.toml", |t| {
+        t.replace("hydraulic_substeps = 2", "hydraulic_substeps = 0")
+    });
+    let e = refused(&["--model", dir.to_str().unwrap(), "sizing"]);
+    let file = dir.join("gangway.toml");
+    assert!(
+        e.contains(&format!(
+            "{}: simulation.hydraulic_substeps = 0: must be within [1, 1000]",
+            file.display()
+        )),
+        "{e}"
+    );
+    let dir = edited_model("step", "gangway.toml", |t| {
+        t.replace("mechanics_step_s = 0.002", "mechanics_step_s = 0.5")
+    });
+    let e = refused(&["--model", dir.to_str().unwrap(), "sizing"]);
+    assert!(e.contains("simulation.mechanics_step_s = 0.5"), "{e}");
 }

@@ -140,7 +140,8 @@ fn counterbalance_drift_is_bounded_by_its_leakage() {
 #[test]
 fn luffing_step_has_converged_at_the_default_step() {
     let params = common::model().params;
-    let dt = params.simulation.hydraulic_step_s;
+    let sim = params.simulation;
+    let dt = sim.mechanics_step_s / sim.hydraulic_substeps as f64;
     // 12 s: after the stop at 4 s the boom bounces on chamber A until the void that formed
     // in B has filled from tank through the valve's underlap (by about 9.5 s).
     let fine = luff_step_response(&params, dt / 16.0, Integrator::default(), 12.0);
@@ -297,6 +298,24 @@ fn motor_steady_speed_is_flow_times_volumetric_efficiency_over_displacement() {
     assert_rel("slew speed", w, 0.113_278 * scale, 2e-3);
 }
 
+/// The luffing counterbalance (appendix C.5: 650 l/min at 16 bar, 200 bar cracking, ψ = 4,
+/// pilot limited to 50 bar, 295 bar band) passes flow `q` out of chamber A: the opening
+/// that takes (eq. 2.50), α = q / (K √(p_A − p_valve)), is the one eq. 2.59 as we read it
+/// gives, (p_A + ψ min(p_B, 50 bar) − 200 bar)/295 bar, to 0.1 % of the stroke. Returns α.
+fn assert_counterbalance_passes(q: f64, p_a: f64, p_valve: f64, p_b: f64) -> f64 {
+    let k = 650.0 / 60_000.0 / (16.0 * BAR).sqrt();
+    let alpha = q / (k * (p_a - p_valve).sqrt());
+    let opening = (p_a + 4.0 * p_b.min(50.0 * BAR) - 200.0 * BAR) / (295.0 * BAR);
+    assert_abs(
+        "counterbalance opening",
+        opening,
+        alpha,
+        1e-3,
+        "of its stroke",
+    );
+    alpha
+}
+
 #[test]
 fn relief_caps_the_pressure_in_every_circuit() {
     // Slew and telescope: the cross-port relief (eq. 2.61, 250 bar, 5 bar band) on a stalled
@@ -341,16 +360,7 @@ fn relief_caps_the_pressure_in_every_circuit() {
     let p = c.node_pressures();
     let (p_a, p_valve_a, p_b) = (c.actuator_a_pressure_pa(), p[1], c.actuator_b_pressure_pa());
     let q = cyl.piston_area_m2() * -v;
-    let k = 650.0 / 60_000.0 / (16.0 * BAR).sqrt();
-    let alpha = q / (k * (p_a - p_valve_a).sqrt());
-    let opening = (p_a + 4.0 * p_b.min(50.0 * BAR) - 200.0 * BAR) / (295.0 * BAR);
-    assert_abs(
-        "counterbalance opening",
-        opening,
-        alpha,
-        1e-3,
-        "of its stroke",
-    );
+    assert_counterbalance_passes(q, p_a, p_valve_a, p_b);
     assert!(
         (200.0..215.0).contains(&(p_a / BAR)),
         "p_A {} bar",
@@ -431,16 +441,7 @@ fn counterbalance_meters_a_lowering_load_and_holds_it_after_the_stop() {
     // as we read it opens the valve by (p_A + ψ min(p_B, 50 bar) − 200 bar)/295 bar. At this
     // speed the pilot is past its 50 bar limit, so the load pressure opens the rest: the
     // holdback that keeps an overrunning load from running away.
-    let k = 650.0 / 60_000.0 / (16.0 * BAR).sqrt();
-    let alpha = a_a * -v / (k * (p_a - p_va).sqrt());
-    let opening = (p_a + 4.0 * p_b.min(50.0 * BAR) - 200.0 * BAR) / (295.0 * BAR);
-    assert_abs(
-        "counterbalance opening",
-        opening,
-        alpha,
-        1e-3,
-        "of its stroke",
-    );
+    let alpha = assert_counterbalance_passes(a_a * -v, p_a, p_va, p_b);
     assert!(
         p_b > 50.0 * BAR,
         "the pilot limit is reached: {} bar",

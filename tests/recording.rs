@@ -131,14 +131,7 @@ fn a_recording_has_the_entities_the_timeline_and_the_simulated_values() {
     let recorder = record(&scenario, &out);
 
     // The same simulation, unrecorded: its own piston-side pressure and luff angle at 2 s.
-    let mut sim = Simulation::new(
-        &model,
-        scenario.backend,
-        &scenario.initial,
-        scenario.motion.clone(),
-        scenario.stepping,
-    )
-    .unwrap();
+    let mut sim = scenario.simulation(&model, scenario.backend).unwrap();
     while sim.time_s() < 2.0 - 1e-9 {
         sim.step(&scenario.timeline.at(sim.time_s())).unwrap();
     }

@@ -134,14 +134,7 @@ fn the_landing_touches_the_turbine_where_the_geometry_says() {
     let p = &model.params;
     let mut s = Scenario::load(&model, "landing").unwrap();
     s.override_vessel(&model, Some("calm"), None).unwrap();
-    let mut sim = gangway::simulation::Simulation::new(
-        &model,
-        s.backend,
-        &s.initial,
-        s.motion.clone(),
-        s.stepping,
-    )
-    .unwrap();
+    let mut sim = s.simulation(&model, s.backend).unwrap();
     let expected =
         p.turbine.axis_position_m[0] - p.turbine.radius_m - p.contact.tip_radius_m - 30.0;
     while sim.outputs().contact.force_n.norm() == 0.0 {

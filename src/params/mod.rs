@@ -93,12 +93,11 @@ impl SeaState {
     }
 }
 
-/// Time stepping.
+/// Time stepping. The hydraulic step (the tick) is derived: the plant step over the
+/// substeps.
 #[derive(Debug, Clone, Copy, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Simulation {
-    /// Step of the hydraulic circuits on their own (tests, examples), in s.
-    pub hydraulic_step_s: f64,
     /// Step of the plant (multibody or equivalent), in s.
     pub mechanics_step_s: f64,
     /// Hydraulic steps per plant step.
@@ -294,13 +293,15 @@ impl Params {
         for (name, sea) in &self.sea_states {
             sea.validate(&c.table(&format!("sea_states.{name}")))?;
         }
-        let sim = c.table("simulation");
-        sim.within(
-            "hydraulic_step_s",
-            self.simulation.hydraulic_step_s,
-            1e-7,
-            0.01,
-        )?;
+        let sim = &self.simulation;
+        let stepping = crate::simulation::Stepping {
+            mechanics_step_s: sim.mechanics_step_s,
+            hydraulic_substeps: sim.hydraulic_substeps,
+            solver_iterations: sim.solver_iterations,
+        };
+        if let Err((field, value, reason)) = stepping.check() {
+            return Err(c.table("simulation").fail(field, value, reason));
+        }
 
         let s = c.table("sizing");
         let z = &self.sizing;

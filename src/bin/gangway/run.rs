@@ -114,11 +114,7 @@ type Recording = (Option<Box<dyn Sink>>, Option<PathBuf>);
 /// The recorder the arguments ask for, and the file it writes: a file by default; with a
 /// live viewer, a file only when --out names one.
 #[cfg(feature = "recording")]
-fn recorder(
-    model: &Model,
-    scenario: &Scenario,
-    a: &RecordArgs,
-) -> Result<Recording> {
+fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Recording> {
     use gangway::recording::{self, Live, Recorder};
     let live = if a.spawn {
         Some(Live::Spawn)
@@ -150,11 +146,7 @@ fn recorder(
 }
 
 #[cfg(not(feature = "recording"))]
-fn recorder(
-    _: &Model,
-    _: &Scenario,
-    a: &RecordArgs,
-) -> Result<Recording> {
+fn recorder(_: &Model, _: &Scenario, a: &RecordArgs) -> Result<Recording> {
     match (a.no_record, &a.out, a.spawn, &a.connect) {
         (true, ..) => Ok((None, None)),
         (false, Some(_), ..) => Err(no_recording("--out")),
