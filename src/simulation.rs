@@ -137,6 +137,8 @@ pub struct Simulation {
     /// Actuator motions at the start and the end of the current plant step.
     motions: ActuatorMotions,
     motions_after: ActuatorMotions,
+    /// The joints after the last plant step (the plant's state until the next).
+    joints: JointState,
     mechanism: Mechanism,
     dh: DhChain,
     /// Rotation of the gangway frame in the vessel frame.
@@ -151,6 +153,8 @@ pub struct Outputs<'a> {
     pub tick: u64,
     /// Simulated time, in s.
     pub time_s: f64,
+    /// The tick's length (the hydraulic step), in s: to turn rates into whole ticks.
+    pub tick_s: f64,
     pub backend: Backend,
     /// Joint positions and velocities now.
     pub joints: JointState,
@@ -172,6 +176,12 @@ pub struct Outputs<'a> {
 }
 
 impl Outputs<'_> {
+    /// A period as a whole number of ticks (at least one): "is it time" is then an integer
+    /// comparison.
+    pub fn ticks(&self, period_s: f64) -> u64 {
+        ((period_s / self.tick_s).round() as u64).max(1)
+    }
+
     /// The tip in the world frame, position and velocity, with the vessel of `vessel`.
     pub fn tip_in_world(&self) -> (Vector3<f64>, Vector3<f64>) {
         self.sim.tip_in_world(&self.vessel)
@@ -219,8 +229,8 @@ impl Simulation {
         };
         let joint_stops = Self::joint_stops(model)?;
         let motions = plant.actuator_motions();
-        let (efforts, stop_loads) =
-            Self::loads(&circuits, &joint_stops, &luff, &plant.joints(), &motions);
+        let joints = plant.joints();
+        let (efforts, stop_loads) = Self::loads(&circuits, &joint_stops, &luff, &joints, &motions);
         Ok(Simulation {
             tick: 0,
             stepping,
@@ -236,6 +246,7 @@ impl Simulation {
             stop_loads,
             motions,
             motions_after: motions,
+            joints,
             mechanism: model.mechanism.clone(),
             dh: model.dh(),
             gangway_in_vessel: {
@@ -361,11 +372,11 @@ impl Simulation {
             &self.circuits,
             &self.joint_stops,
             &self.luff,
-            &self.plant.joints(),
+            &self.joints,
             &self.motions,
         );
         let (tip, tip_velocity) = self.tip_in_world(&vessel);
-        let q = self.plant.joints().positions;
+        let q = self.joints.positions;
         let (mech, dh, gangway) = (&self.mechanism, &self.dh, self.gangway_in_vessel);
         // The tip's effective mass along a world direction: 1/(tᵀ J M⁻¹ Jᵀ t).
         let mass_along = |t: &Vector3<f64>| {
@@ -384,6 +395,7 @@ impl Simulation {
         let tip_force_vessel = vessel.attitude.inverse() * contact.force_n;
         self.plant.step(&efforts, &tip_force_vessel, &vessel, dt);
         self.motions_after = self.plant.actuator_motions();
+        self.joints = self.plant.joints();
         self.vessel = vessel;
         self.contact_state = contact;
         self.efforts = efforts;
@@ -391,7 +403,7 @@ impl Simulation {
     }
 
     fn check_finite(&self) -> Result<()> {
-        let j = self.plant.joints();
+        let j = self.joints;
         let values = j.positions.as_vector();
         if values
             .iter()
@@ -412,9 +424,10 @@ impl Simulation {
         Outputs {
             tick: self.tick,
             time_s: self.time_s(),
+            tick_s: self.stepping.hydraulic_step_s(),
             backend: self.plant.backend(),
-            joints: self.plant.joints(),
-            motions: self.plant.actuator_motions(),
+            joints: self.joints,
+            motions: self.motions_after,
             efforts: self.efforts,
             stop_loads: self.stop_loads,
             contact: self.contact_state,
@@ -441,7 +454,7 @@ impl Simulation {
 
     /// Joint positions and velocities now.
     pub fn joints(&self) -> JointState {
-        self.plant.joints()
+        self.joints
     }
 
     /// One axis's circuit, read-only.

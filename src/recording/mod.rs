@@ -50,7 +50,8 @@ pub struct Recorder {
     scene: scene::SceneColumns,
     plots: Option<signals::PlotColumns>,
     send_period_s: f64,
-    next_send_s: f64,
+    /// The tick at which the next batch is due (0: not yet known).
+    next_send_tick: u64,
     /// The stream also goes to a live viewer: losing it is reported, not fatal.
     live: bool,
     /// Started at the first `record`, after the static data is logged.
@@ -73,7 +74,7 @@ impl Recorder {
             root: root.to_string(),
             plots: None,
             send_period_s,
-            next_send_s: send_period_s,
+            next_send_tick: 0,
             live: false,
             worker: None,
         })
@@ -97,8 +98,12 @@ impl Recorder {
             p.push(s);
         }
         self.scene.push(s);
-        if s.time_s + 1e-12 >= self.next_send_s {
-            self.next_send_s += self.send_period_s;
+        let period = s.ticks(self.send_period_s);
+        if self.next_send_tick == 0 {
+            self.next_send_tick = period;
+        }
+        if s.tick >= self.next_send_tick {
+            self.next_send_tick += period;
             self.submit()?;
         }
         Ok(())

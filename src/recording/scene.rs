@@ -63,8 +63,9 @@ pub struct SceneColumns {
     links: [usize; 5],
     anchors: [usize; 2],
     period_s: f64,
-    next_s: f64,
-    next_trail_s: f64,
+    /// The ticks at which the next frame and the next trail point are due.
+    next_tick: u64,
+    next_trail_tick: u64,
     trail: VecDeque<[f32; 3]>,
     /// The frames since the last send.
     pending: SceneBatch,
@@ -90,8 +91,8 @@ impl SceneColumns {
                 m.link_index(BOOM_ANCHOR_LINK)?,
             ],
             period_s: 1.0 / rate_hz,
-            next_s: 0.0,
-            next_trail_s: 0.0,
+            next_tick: 0,
+            next_trail_tick: 0,
             trail: VecDeque::new(),
             pending: SceneBatch::empty(root.to_string()),
         };
@@ -179,10 +180,10 @@ impl SceneColumns {
 
     /// Buffers a frame if one is due at the state's time.
     pub fn push(&mut self, s: &Outputs) {
-        if s.time_s + 1e-12 < self.next_s {
+        if s.tick < self.next_tick {
             return;
         }
-        self.next_s += self.period_s;
+        self.next_tick += s.ticks(self.period_s);
         let v = &s.vessel;
         let poses = s.mechanism.link_poses(&s.joints.positions);
         let mut frame = [parts(&Isometry3::from_parts(v.position_m.into(), v.attitude)); 5];
@@ -199,8 +200,8 @@ impl SceneColumns {
             .contact
             .push((v32(&c.point_m), v32(&(c.force_n * ARROW_M_PER_N))));
         self.pending.times_s.push(s.time_s);
-        if s.time_s + 1e-12 >= self.next_trail_s {
-            self.next_trail_s += TRAIL_PERIOD_S;
+        if s.tick >= self.next_trail_tick {
+            self.next_trail_tick += s.ticks(TRAIL_PERIOD_S);
             self.trail.push_back(v32(&s.tip_in_world().0));
             while self.trail.len() as f64 > TRAIL_S / TRAIL_PERIOD_S {
                 self.trail.pop_front();
