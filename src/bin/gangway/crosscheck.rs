@@ -28,11 +28,7 @@ pub fn main(model: &Model, a: CrosscheckArgs) -> Result<()> {
         None => cross_check(model, &scenario, None)?,
         Some(path) => recorded(model, &scenario, path)?,
     };
-    if a.json {
-        println!("{}", crate::to_json(&r));
-    } else {
-        print_crosscheck(&r);
-    }
+    crate::print_report(&r, a.json, print_crosscheck);
     Ok(())
 }
 

@@ -19,11 +19,7 @@ pub struct InertiaArgs {
 pub fn main(model: &Model, a: InertiaArgs) -> Result<()> {
     let (q, heel, trim) = a.pose.checked(model)?;
     let r = inertia_report(model, &q, heel, trim)?;
-    if a.json {
-        println!("{}", crate::to_json(&r));
-    } else {
-        print_inertia(&r);
-    }
+    crate::print_report(&r, a.json, print_inertia);
     Ok(())
 }
 

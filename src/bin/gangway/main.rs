@@ -97,6 +97,15 @@ fn dispatch(cli: Cli) -> Result<()> {
     }
 }
 
+/// A report as pretty JSON or, without `--json`, as the command's table.
+pub fn print_report<T: serde::Serialize>(report: &T, json: bool, table: impl Fn(&T)) {
+    if json {
+        println!("{}", to_json(report));
+    } else {
+        table(report);
+    }
+}
+
 /// Pretty JSON of a report.
 pub fn to_json<T: serde::Serialize>(value: &T) -> String {
     serde_json::to_string_pretty(value).expect("reports serialize")

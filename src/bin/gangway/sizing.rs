@@ -14,11 +14,7 @@ pub struct SizingArgs {
 
 pub fn main(model: &Model, a: SizingArgs) -> Result<()> {
     let s = size(model)?;
-    if a.json {
-        println!("{}", crate::to_json(&s));
-    } else {
-        print_sizing(&s);
-    }
+    crate::print_report(&s, a.json, print_sizing);
     Ok(())
 }
 

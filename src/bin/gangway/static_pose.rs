@@ -26,11 +26,7 @@ pub struct StaticArgs {
 pub fn main(model: &Model, a: StaticArgs) -> Result<()> {
     let (q, heel, trim) = a.pose.checked(model)?;
     let r = settle(model, a.dynamics.into(), &q, heel, trim, a.turbine)?;
-    if a.json {
-        println!("{}", crate::to_json(&r));
-    } else {
-        print_static(&r);
-    }
+    crate::print_report(&r, a.json, print_static);
     Ok(())
 }
 

@@ -1,0 +1,177 @@
+//! The runner and the controller boundary: the controller runs on its own whole number of
+//! ticks and sees only the sensor frame; sinks see every plant step and can end the run;
+//! the frames map onto the spec's 16-REAL arrays as documented.
+
+mod common;
+
+use std::sync::atomic::AtomicBool;
+use std::sync::{Arc, Mutex};
+
+use gangway::control::{CommandFrame, Controller, SensorFrame};
+use gangway::runner::{Flow, Runner, Sink};
+use gangway::simulation::{Outputs, Simulation, Stepping};
+use gangway::vessel_motion::MotionSource;
+use gangway::{Axis, JointPositions, PerAxis, Result};
+
+/// Remembers every frame it was given; commands a constant slew effort.
+struct Recording {
+    frames: Arc<Mutex<Vec<SensorFrame>>>,
+}
+
+impl Controller for Recording {
+    fn name(&self) -> &str {
+        "recording"
+    }
+    fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame> {
+        self.frames.lock().unwrap().push(*frame);
+        Ok(CommandFrame::valves(PerAxis::new(0.3, 0.0, 0.0)))
+    }
+}
+
+/// Counts plant steps; stops after `stop_after` of them if set.
+struct Counter {
+    starts: u32,
+    steps: u64,
+    last_tick: u64,
+    stop_after: Option<u64>,
+    finished: bool,
+}
+
+impl Sink for Counter {
+    fn start(&mut self, _: &Outputs) -> Result<()> {
+        self.starts += 1;
+        Ok(())
+    }
+    fn observe(&mut self, out: &Outputs) -> Result<Flow> {
+        self.steps += 1;
+        self.last_tick = out.tick;
+        Ok(match self.stop_after {
+            Some(n) if self.steps >= n => Flow::Stop,
+            _ => Flow::Continue,
+        })
+    }
+    fn finish(&mut self) -> Result<()> {
+        self.finished = true;
+        Ok(())
+    }
+}
+
+fn counter(stop_after: Option<u64>) -> Counter {
+    Counter {
+        starts: 0,
+        steps: 0,
+        last_tick: 0,
+        stop_after,
+        finished: false,
+    }
+}
+
+fn simulation() -> Simulation {
+    let model = common::model();
+    let q = JointPositions::new(0.2, 0.05, 3.0);
+    let motion = MotionSource::sea_state(&model.params.sea_states["local"], 0.0, 0.0);
+    Simulation::new(
+        &model,
+        gangway::plant::Backend::Multibody,
+        &q,
+        motion,
+        Stepping::from_model(&model),
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_controller_cycles_on_whole_ticks_and_sinks_see_every_plant_step() {
+    let frames = Arc::new(Mutex::new(Vec::new()));
+    let controller = Recording {
+        frames: frames.clone(),
+    };
+    let sim = simulation();
+    let h = sim.stepping().hydraulic_step_s();
+    let per_plant = sim.stepping().ticks_per_plant_step();
+    // A 3-tick cycle against the 2-tick plant step: the two do not line up.
+    let mut runner = Runner::new(sim, Box::new(controller), 3).unwrap();
+    let mut c = counter(None);
+    let end = runner
+        .run(60, &mut [&mut c], &AtomicBool::new(false))
+        .unwrap();
+    assert_eq!(
+        (end.ticks, end.interrupted, end.stopped),
+        (60, false, false)
+    );
+    let frames = frames.lock().unwrap();
+    // Cycles at ticks 0, 3, …, 57, each frame stamped with its tick's time.
+    assert_eq!(frames.len(), 20);
+    for (k, f) in frames.iter().enumerate() {
+        assert_eq!(f.time_s, (3 * k) as f64 * h);
+    }
+    assert_eq!((c.starts, c.steps, c.last_tick), (1, 60 / per_plant, 60));
+    assert!(c.finished);
+    // The slew effort reached the valve.
+    let spool = runner.simulation().circuit(Axis::Slew).spool_position();
+    assert!(spool > 0.0, "{spool}");
+}
+
+#[test]
+fn a_sink_or_the_stop_flag_ends_the_run_at_a_plant_step() {
+    let timeline = || Box::new(gangway::control::ValveTimeline::default());
+    let mut runner = Runner::per_plant_step(simulation(), timeline()).unwrap();
+    let mut c = counter(Some(7));
+    let end = runner
+        .run(1000, &mut [&mut c], &AtomicBool::new(false))
+        .unwrap();
+    assert!(end.stopped && !end.interrupted);
+    assert_eq!((c.steps, end.ticks), (7, 14));
+    let mut runner = Runner::per_plant_step(simulation(), timeline()).unwrap();
+    let mut c = counter(None);
+    let end = runner
+        .run(1000, &mut [&mut c], &AtomicBool::new(true))
+        .unwrap();
+    assert!(end.interrupted && end.ticks == 0 && c.finished);
+    assert!(Runner::new(simulation(), timeline(), 0).is_err());
+}
+
+#[test]
+fn the_sensor_frame_reports_the_joints_pressures_and_vessel_and_maps_onto_the_ads_slots() {
+    let frames = Arc::new(Mutex::new(Vec::new()));
+    let controller = Recording {
+        frames: frames.clone(),
+    };
+    let mut runner = Runner::per_plant_step(simulation(), Box::new(controller)).unwrap();
+    runner.run(400, &mut [], &AtomicBool::new(false)).unwrap();
+    // The last cycle, at tick 398, against the state it was sampled from: the same
+    // simulation under the same constant efforts, stepped to tick 398 by hand.
+    let last = *frames.lock().unwrap().last().unwrap();
+    let mut sim = simulation();
+    let valves = PerAxis::new(0.3, 0.0, 0.0);
+    while sim.tick_count() < 398 {
+        sim.tick(&valves).unwrap();
+    }
+    let out = sim.outputs();
+    let q = out.joints.positions;
+    assert_eq!(
+        last.encoders,
+        PerAxis::new(q.slew_angle_rad, q.luff_angle_rad, q.telescope_extension_m)
+    );
+    let luff = sim.circuit(Axis::Luff);
+    assert_eq!(
+        last.pressures_pa.luff,
+        [luff.actuator_a_pressure_pa(), luff.actuator_b_pressure_pa()]
+    );
+    assert_eq!(last.motion_reference.pose, out.vessel.dofs);
+    assert_eq!(last.bumper_force_n, out.contact.force_n.norm());
+    // The twin → PLC array: encoders at 4–6, pressures in bar at 7–12, force at 13.
+    let s = last.to_slots();
+    assert_eq!(s[4], q.slew_angle_rad as f32);
+    assert_eq!(s[9], (luff.actuator_a_pressure_pa() / 1e5) as f32);
+    assert_eq!(s[10], (luff.actuator_b_pressure_pa() / 1e5) as f32);
+    // The PLC → twin array: valve efforts at 6–8, brakes at 9–11, alarms at 13.
+    let mut slots = [0.0f32; 16];
+    slots[6..9].copy_from_slice(&[0.25, -0.5, 1.0]);
+    slots[10] = 1.0;
+    slots[13] = 5.0;
+    let c = CommandFrame::from_slots(&slots);
+    assert_eq!(c.valves, PerAxis::new(0.25, -0.5, 1.0));
+    assert_eq!(c.brakes, PerAxis::new(false, true, false));
+    assert_eq!(c.alarms, 5);
+}
