@@ -333,6 +333,7 @@ fn run_writes_scenario_rrd_here_and_a_summary_with_the_documented_keys() {
     assert_eq!(v["backend"], "multibody");
     assert_eq!(v["mechanics_step_s"], 0.002);
     assert_eq!(v["interrupted"], false);
+    assert_eq!(v["controller"], "valves");
     // The same 2 s stepped here, outside the runner: the summary's luff A peak and mean and
     // the luff range are those of its own steps (the mean over the steps' ends).
     let model = gangway::Model::embedded().unwrap();
