@@ -11,7 +11,7 @@
 
 use hydraulics::end_stop::EndStops;
 use hydraulics::{ActuatorMotion, Circuit};
-use nalgebra::{Point3, Vector3};
+use nalgebra::Vector3;
 
 use crate::axis::{Axis, PerAxis};
 use crate::contact::{ContactState, TurbineContact};
@@ -185,11 +185,6 @@ impl Outputs<'_> {
     /// The tip in the world frame, position and velocity, with the vessel of `vessel`.
     pub fn tip_in_world(&self) -> (Vector3<f64>, Vector3<f64>) {
         self.sim.tip_in_world(&self.vessel)
-    }
-
-    /// The world position of a point given in the vessel frame.
-    pub fn vessel_to_world(&self, p: &Vector3<f64>) -> Vector3<f64> {
-        (self.vessel.attitude * Point3::from(*p)).coords + self.vessel.position_m
     }
 }
 

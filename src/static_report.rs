@@ -6,16 +6,16 @@
 //! settled only if it is at the pose asked (within [`POSE_TOLERANCE_M`] and
 //! [`POSE_TOLERANCE_DEG`]) and no end stop carries load.
 
+use std::sync::atomic::AtomicBool;
+
 use serde::Serialize;
 
+use crate::axis::{Axis, PerAxis};
+use crate::control::ValveTimeline;
 use crate::error::Result;
 use crate::joints::JointPositions;
 use crate::model::Model;
 use crate::plant::Backend;
-use std::sync::atomic::AtomicBool;
-
-use crate::axis::{Axis, PerAxis};
-use crate::control::ValveTimeline;
 use crate::runner::{Flow, Runner, Sink};
 use crate::simulation::{Outputs, Simulation, Stepping};
 use crate::units::pa_to_bar;
@@ -27,8 +27,8 @@ pub const MAX_SETTLE_S: f64 = 60.0;
 const SETTLED_JOINT_RATE: f64 = 1e-5;
 /// … and no actuator pressure varied by more than this over the last second, in Pa.
 const SETTLED_PRESSURE_CHANGE_PA: f64 = 0.01e5;
-/// A stop carries load above this (N or N·m): a millionth of a newton-metre on a 1e10 N·m/rad
-/// stop is touching, not resting.
+/// A stop carries load above this (N or N·m): 1 N·m on the 1e10 N·m/rad slew and luff stops
+/// is 1e-10 rad in, touching rather than resting.
 pub const STOP_LOAD_FLOOR: f64 = 1.0;
 /// How far the telescope may settle from the pose asked, in m.
 pub const POSE_TOLERANCE_M: f64 = 1e-3;
