@@ -46,6 +46,38 @@ struct Body {
     inertia_kgm2: Matrix3<f64>,
 }
 
+/// The chain's joints at one instant: axes (origin, unit axis, vessel frame) and rates.
+struct JointMotion {
+    axes: [(Point3<f64>, Vector3<f64>); 3],
+    rates: [f64; 3],
+    revolute: [bool; 3],
+}
+
+impl JointMotion {
+    /// Velocity relative to the vessel of a point at `p` on body `i`: Σ Sⱼ q̇ⱼ over the
+    /// joints that carry it.
+    fn point_velocity(&self, i: usize, p: &Point3<f64>) -> Vector3<f64> {
+        let mut v = Vector3::zeros();
+        for (j, rate) in self.rates.iter().enumerate().take(i + 1) {
+            let (origin, axis) = self.axes[j];
+            v += if self.revolute[j] {
+                *rate * axis.cross(&(p - origin))
+            } else {
+                *rate * axis
+            };
+        }
+        v
+    }
+
+    /// Angular velocity of body `i` relative to the vessel.
+    fn angular_velocity(&self, i: usize) -> Vector3<f64> {
+        (0..=i)
+            .filter(|&j| self.revolute[j])
+            .map(|j| self.rates[j] * self.axes[j].1)
+            .sum()
+    }
+}
+
 /// The rapier multibody of king, boom and telescope on the vessel.
 pub struct MultibodyPlant {
     world: PhysicsWorld,
@@ -226,29 +258,36 @@ impl MultibodyPlant {
             .expect("exists")
     }
 
-    /// A point fixed in body `i` (given in its frame): position and velocity in the vessel
-    /// frame. The velocity is Σ Sⱼ q̇ⱼ over the joints that carry the body, from the current
-    /// joint velocities and link poses: rapier's rigid-body velocities lag its multibody's
-    /// generalized velocities by one step, which would feed the hydraulics a late rate.
-    fn point(&self, i: usize, local: &Vector3<f64>) -> (Point3<f64>, Vector3<f64>) {
-        let p = self.pose(i) * Point3::from(*local);
-        let rates = self.joints().velocities;
-        let mut v = Vector3::zeros();
-        for (j, rate) in rates.iter().enumerate().take(i + 1) {
-            let (origin, axis) = self.joint_axis(j);
-            v += if self.revolute[j] {
-                *rate * axis.cross(&(p - origin))
-            } else {
-                *rate * axis
-            };
+    /// The joints' axes and rates now, read once: every velocity in the chain is built from
+    /// them, not from rapier's rigid-body velocities, which lag its multibody's generalized
+    /// velocities by one step (they would feed the hydraulics and the Coriolis loads a late
+    /// rate).
+    fn joint_motion(&self) -> JointMotion {
+        let j = self.joints();
+        let d = j.positions.as_vector();
+        JointMotion {
+            axes: std::array::from_fn(|k| self.joint_axis(k, d[k])),
+            rates: j.velocities,
+            revolute: self.revolute,
         }
-        (p, v)
     }
 
-    /// Origin and unit axis of joint `j` in the vessel frame, from its child's pose.
-    fn joint_axis(&self, j: usize) -> (Point3<f64>, Vector3<f64>) {
+    /// A point fixed in body `i` (given in its frame): position and velocity in the vessel
+    /// frame.
+    fn point(
+        &self,
+        m: &JointMotion,
+        i: usize,
+        local: &Vector3<f64>,
+    ) -> (Point3<f64>, Vector3<f64>) {
+        let p = self.pose(i) * Point3::from(*local);
+        (p, m.point_velocity(i, &p))
+    }
+
+    /// Origin and unit axis of joint `j`, at displacement `d`, in the vessel frame, from its
+    /// child's pose.
+    fn joint_axis(&self, j: usize, d: f64) -> (Point3<f64>, Vector3<f64>) {
         let pose = self.pose(j);
-        let d = self.joints().positions.as_vector()[j];
         // The child frame moved along/about the axis by d from the joint frame.
         let axis = pose.rotation * self.axes[j];
         let origin = if self.revolute[j] {
@@ -260,10 +299,10 @@ impl MultibodyPlant {
     }
 
     /// The luff cylinder's anchors in the vessel frame, and their velocities.
-    fn anchors(&self) -> [(Point3<f64>, Vector3<f64>); 2] {
+    fn anchors(&self, m: &JointMotion) -> [(Point3<f64>, Vector3<f64>); 2] {
         [
-            self.point(0, &self.king_anchor_m),
-            self.point(1, &self.boom_anchor_m),
+            self.point(m, 0, &self.king_anchor_m),
+            self.point(m, 1, &self.boom_anchor_m),
         ]
     }
 
@@ -314,7 +353,7 @@ impl Plant for MultibodyPlant {
 
     fn actuator_motions(&self) -> ActuatorMotions {
         let j = self.joints();
-        let [(pk, vk), (pb, vb)] = self.anchors();
+        let [(pk, vk), (pb, vb)] = self.anchors(&self.joint_motion());
         let d = pb - pk;
         let length = d.norm();
         ActuatorMotions {
@@ -334,7 +373,7 @@ impl Plant for MultibodyPlant {
     }
 
     fn tip(&self) -> TipState {
-        let (p, v) = self.point(2, &self.tip_m);
+        let (p, v) = self.point(&self.joint_motion(), 2, &self.tip_m);
         TipState {
             position_m: p.coords,
             velocity_m_s: v,
@@ -355,7 +394,8 @@ impl Plant for MultibodyPlant {
             vessel.angular_acceleration_rad_s2,
         );
         let poses = [self.pose(0), self.pose(1), self.pose(2)];
-        let [(pk, _), (pb, _)] = self.anchors();
+        let motion = self.joint_motion();
+        let [(pk, _), (pb, _)] = self.anchors(&motion);
         let u = (pb - pk).normalize();
         let theta = self.joints().positions.luff_angle_rad;
         let lever = self.luff.length_rate_per_angle(theta);
@@ -364,16 +404,10 @@ impl Plant for MultibodyPlant {
         let tele_com = poses[2] * Point3::from(self.bodies[2].com_m);
         let tip = poses[2] * Point3::from(self.tip_m);
 
-        // Each centre's velocity and each body's rate relative to the vessel, from the
-        // current joint velocities (rapier's rigid-body velocities lag them by a step).
-        let rates = self.joints().velocities;
+        // Each centre's velocity and each body's rate relative to the vessel.
         let relative: [(Vector3<f64>, Vector3<f64>); 3] = std::array::from_fn(|i| {
-            let v = self.point(i, &self.bodies[i].com_m).1;
-            let wr = (0..=i)
-                .filter(|&j| self.revolute[j])
-                .map(|j| rates[j] * self.joint_axis(j).1)
-                .sum();
-            (v, wr)
+            let v = self.point(&motion, i, &self.bodies[i].com_m).1;
+            (v, motion.angular_velocity(i))
         });
         for (i, b) in self.bodies.iter().enumerate() {
             let rb = &mut self.world.bodies[b.handle];
