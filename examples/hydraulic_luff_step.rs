@@ -3,66 +3,63 @@
 //!
 //! `cargo run --release --example hydraulic_luff_step [-- --quick]`
 
-use hydraulics::circuit::{
-    CompensatorParams, CounterbalanceParams, DirectionalValveParams, NominalFlow,
-};
-use hydraulics::cylinder::CylinderParams;
-use hydraulics::mass_load::MassLoad;
-use hydraulics::{ActuatorMotion, ActuatorParams, Circuit, CircuitParams, Fluid};
-
 const BAR: f64 = 1e5;
 
-fn flow(l_min: f64, bar: f64) -> NominalFlow {
-    NominalFlow {
-        nominal_flow_m3_s: l_min / 60_000.0,
-        nominal_pressure_drop_pa: bar * BAR,
-    }
-}
+use hydraulics::mass_load::MassLoad;
+use hydraulics::{
+    ActuatorMotion, Circuit, CircuitLayout, CircuitParams, CylinderCircuitParams, FluidParams,
+    ValveDynamics,
+};
+
+/// Appendix C.5, in the parameter file's units: 650 l/min valve and compensator, a
+/// counterbalance valve on the piston side, the 250/175 mm equivalent cylinder with a
+/// 1.7 m stroke.
+const LUFFING: &str = r#"
+node_volume_l = 1.0
+[directional_valve]
+nominal_flow_l_min = 650.0
+nominal_pressure_drop_bar = 5.0
+[pressure_compensator]
+nominal_flow_l_min = 650.0
+nominal_pressure_drop_bar = 5.0
+setting_bar = 5.0
+spring_band_bar = 1.0
+[counterbalance]
+nominal_flow_l_min = 650.0
+nominal_pressure_drop_bar = 16.0
+cracking_pressure_bar = 200.0
+pilot_area_ratio = 4.0
+pilot_pressure_limit_bar = 50.0
+spring_band_bar = 295.0
+check_cracking_pressure_bar = 1.0
+check_spring_band_bar = 1.0
+leakage_l_min_per_bar = 0.0
+[cylinder]
+bore_diameter_m = 0.250
+rod_diameter_m = 0.175
+stroke_m = 1.700
+retracted_length_m = 2.285
+dead_volume_l = 1.0
+pressure_friction_fraction = 0.02
+static_friction_pressure_bar = 2.0
+friction_velocity_m_s = 0.001
+end_stop_stiffness_n_per_m = 1.0e8
+end_stop_damping_n_s_per_m = 1.0e6
+"#;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let quick = std::env::args().any(|a| a == "--quick");
-    // Appendix C.5: 650 l/min valve and compensator, counterbalance valve on the piston side,
-    // the 250/175 mm equivalent cylinder with a 1.7 m stroke.
+    let fluid: FluidParams = toml::from_str(
+        "bulk_modulus_pa = 875.0e6\nsupply_pressure_bar = 250.0\ntank_pressure_bar = 1.0\nentrained_air_fraction = 0.0",
+    )?;
+    let valve_dynamics: ValveDynamics =
+        toml::from_str("bandwidth_hz = 5.0\ndamping_ratio = 0.8\nlap = 0.01")?;
+    let luffing: CylinderCircuitParams = toml::from_str(LUFFING)?;
     let params = CircuitParams {
         name: "luffing".into(),
-        fluid: Fluid::new(875e6)?,
-        supply_pressure_pa: 250.0 * BAR,
-        tank_pressure_pa: 1.0 * BAR,
-        node_volume_m3: 1e-3,
-        directional_valve: DirectionalValveParams {
-            nominal: flow(650.0, 5.0),
-            bandwidth_hz: 5.0,
-            damping_ratio: 0.8,
-            lap: 0.01,
-        },
-        compensator: CompensatorParams {
-            nominal: flow(650.0, 5.0),
-            setting_pa: 5.0 * BAR,
-            spring_band_pa: 1.0 * BAR,
-        },
-        counterbalance_a: Some(CounterbalanceParams {
-            nominal: flow(650.0, 16.0),
-            cracking_pressure_pa: 200.0 * BAR,
-            pilot_area_ratio: 4.0,
-            pilot_limit_pa: 50.0 * BAR,
-            spring_band_pa: 295.0 * BAR,
-            check_cracking_pressure_pa: 1.0 * BAR,
-            check_spring_band_pa: 1.0 * BAR,
-            leakage_m3_s_pa: 0.0,
-        }),
-        counterbalance_b: None,
-        cross_relief: None,
-        actuator: ActuatorParams::Cylinder(CylinderParams {
-            bore_diameter_m: 0.25,
-            rod_diameter_m: 0.175,
-            stroke_m: 1.7,
-            dead_volume_m3: 1e-3,
-            pressure_friction_fraction: 0.02,
-            static_friction_pressure_pa: 2.0 * BAR,
-            friction_velocity_m_s: 1e-3,
-            end_stop_stiffness_n_m: 1e8,
-            end_stop_damping_n_s_m: 1e6,
-        }),
+        fluid,
+        valve_dynamics,
+        layout: CircuitLayout::Cylinder(luffing),
     };
     let mut circuit = Circuit::new(&params)?;
     // The parked boom on the cylinder: 717 kN·m through a 2.125 m lever, 227 t equivalent mass

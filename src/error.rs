@@ -50,6 +50,16 @@ pub enum Error {
 pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
+    /// A hydraulic parameter out of range, found in `file`.
+    pub fn parameter(file: &str, e: hydraulics::ParamError) -> Self {
+        Self::invalid(
+            file,
+            format!("{}.{}", e.component, e.parameter),
+            e.value,
+            e.reason,
+        )
+    }
+
     pub fn invalid(
         file: &str,
         field: impl Into<String>,

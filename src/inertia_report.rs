@@ -59,7 +59,8 @@ pub fn inertia_report(
     let g = vessel_gravity(heel_rad, trim_rad, STANDARD_GRAVITY_M_S2);
     let tau = gravity_load(mech, q, &g);
     let luff = model.luff_geometry();
-    let hand = HandModel::from_mechanism(mech)?.at(q, &luff, model.params.telescope.drum_radius());
+    let hand =
+        HandModel::from_mechanism(mech)?.at(q, &luff, model.params.telescope_drum_radius_m());
     let rel = |hand: f64, multibody: f64| (hand - multibody) / multibody;
     let cylinder_mass = luff.equivalent_mass(m[(1, 1)], q.luff_angle_rad);
     Ok(InertiaReport {

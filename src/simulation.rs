@@ -283,12 +283,11 @@ impl Simulation {
                 tel.damping_n_s_per_m,
             ),
         );
-        let stops = spec.map(|axis, (field, stiffness, damping)| {
+        // The URDF's limits are finite and ordered (checked when the mechanism loads).
+        Ok(spec.map(|axis, (_, stiffness, damping)| {
             let j = model.mechanism.actuated_joint(axis.index());
-            EndStops::new(field, j.lower, j.upper, stiffness, damping)
-                .map_err(|e| Error::invalid(&model.params_file, field, e.value, e.reason))
-        });
-        Ok(PerAxis::new(stops.slew?, stops.luff?, stops.telescope?))
+            EndStops::new(j.lower, j.upper, stiffness, damping)
+        }))
     }
 
     /// The actuators' loads with the end stops added, and the stops' loads alone.

@@ -124,9 +124,9 @@ pub fn size(model: &Model) -> Result<Sizing> {
     let t_slew =
         (qdd[0] * j_slew + (m_boom * r_boom + m_tele * r_tele) * g * heel.sin() + r_max * fy) * daf
             / slew.motor.mechanical_efficiency;
-    let d_slew = slew.motor.displacement_m3_per_rad();
+    let d_slew = slew.motor.displacement_m3_rad;
     let dp_slew = t_slew / slew.gear_ratio / d_slew;
-    let w_slew = slew.directional_valve.nominal_flow_m3_s() * slew.motor.volumetric_efficiency
+    let w_slew = slew.directional_valve.nominal_flow_m3_s * slew.motor.volumetric_efficiency
         / d_slew
         / slew.gear_ratio;
     let jac = dh.jacobian(&home);
@@ -141,17 +141,17 @@ pub fn size(model: &Model) -> Result<Sizing> {
     let area = req.luffing_cylinders.piston_area_m2();
     let dp_luff = f_luff / area;
     let w_luff =
-        p.luffing.directional_valve.nominal_flow_m3_s() / area / luff.length_rate_per_angle(0.0);
+        p.luffing.directional_valve.nominal_flow_m3_s / area / luff.length_rate_per_angle(0.0);
 
     // Telescope, through the winch drum.
     let tel = &p.telescope;
     let inclination = mech.actuated_joint(1).upper + heel;
     let f_tele = qdd[2] * m_tele + m_tele * g * inclination.sin() + fx;
-    let drum = tel.drum_radius();
+    let drum = p.telescope_drum_radius_m();
     let t_tele = f_tele * drum * daf / tel.motor.mechanical_efficiency;
-    let d_tele = tel.motor.displacement_m3_per_rad();
+    let d_tele = tel.motor.displacement_m3_rad;
     let dp_tele = t_tele / tel.gear_ratio / d_tele;
-    let v_tele = tel.directional_valve.nominal_flow_m3_s() * tel.motor.volumetric_efficiency
+    let v_tele = tel.directional_valve.nominal_flow_m3_s * tel.motor.volumetric_efficiency
         / d_tele
         / tel.gear_ratio
         * drum;

@@ -7,7 +7,7 @@ use common::{assert_abs, assert_rel};
 use gangway::hydraulic_circuits::Circuits;
 use gangway::params::Params;
 use hydraulics::mass_load::MassLoad;
-use hydraulics::{ActuatorMotion, Circuit, Integrator};
+use hydraulics::{ActuatorMotion, Circuit, CircuitLayout, Integrator};
 
 const BAR: f64 = 1e5;
 
@@ -115,7 +115,7 @@ fn parked_luff_chamber_pressure_is_the_hand_value_and_the_load_is_held() {
 #[test]
 fn counterbalance_drift_is_bounded_by_its_leakage() {
     let mut params = common::model().params;
-    params.luffing.counterbalance.leakage_l_min_per_bar = 0.01;
+    params.luffing.counterbalance.leakage_m3_s_pa = 0.01 / 60_000.0 / BAR;
     let mut rig = LuffRig::new(&params);
     for _ in 0..2000 {
         rig.step(0.0, 1e-3);
@@ -186,7 +186,7 @@ fn luffing_natural_frequency_matches_eq_2_76() {
     let mut params = common::model().params;
     params.directional_valve.lap = 0.0;
     params.luffing.cylinder.pressure_friction_fraction = 0.0;
-    params.luffing.cylinder.static_friction_pressure_bar = 0.0;
+    params.luffing.cylinder.static_friction_pressure_pa = 0.0;
     let mut rig = LuffRig::new(&params);
     let cyl = &params.luffing.cylinder;
     let (a_a, a_b) = (cyl.piston_area_m2(), cyl.annulus_area_m2());
@@ -212,8 +212,8 @@ fn luffing_natural_frequency_matches_eq_2_76() {
     // Eq. 2.76-2.77 with the chamber volumes plus dead volume at the parked stroke; line B
     // has no counterbalance valve, so its node also holds the valve block's volume.
     let x = rig.mass.position;
-    let v_a = a_a * x + cyl.dead_volume_m3();
-    let v_b = a_b * (cyl.stroke_m - x) + cyl.dead_volume_m3() + params.luffing.node_volume_l * 1e-3;
+    let v_a = a_a * x + cyl.dead_volume_m3;
+    let v_b = a_b * (cyl.stroke_m - x) + cyl.dead_volume_m3 + params.luffing.node_volume_m3;
     let beta = params.fluid.bulk_modulus_pa;
     let k_x = beta * a_a * a_a / v_a + beta * a_b * a_b / v_b;
     let f_hand = (k_x / rig.mass.mass).sqrt() / (2.0 * std::f64::consts::PI);
@@ -258,7 +258,7 @@ fn compensator_keeps_the_slew_speed_across_supply_pressures() {
     let mut speeds = vec![];
     for supply in [150.0, 200.0, 250.0, 300.0] {
         let mut params = common::model().params;
-        params.fluid.supply_pressure_bar = supply;
+        params.fluid.supply_pressure_pa = supply * BAR;
         let (c, w) = steady_slew(&params);
         let p = c.pressures();
         let valve_dp = p[0] - p[1];
@@ -287,7 +287,7 @@ fn motor_steady_speed_is_flow_times_volumetric_efficiency_over_displacement() {
     assert_rel(
         "motor speed",
         shaft,
-        q * m.volumetric_efficiency / m.displacement_m3_per_rad(),
+        q * m.volumetric_efficiency / m.displacement_m3_rad,
         0.002,
     );
     // Table 3.4 sizing speed, scaled by the compensator's Δp over the nominal 5 bar and by
@@ -321,7 +321,7 @@ fn relief_caps_the_pressure_in_every_circuit() {
     // Slew and telescope: the cross-port relief (eq. 2.61, 250 bar, 5 bar band) on a stalled
     // motor at full command with the supply raised to 320 bar.
     let mut params = common::model().params;
-    params.fluid.supply_pressure_bar = 320.0;
+    params.fluid.supply_pressure_pa = 320.0 * BAR;
     let cs = circuits(&params);
     for mut c in [cs.slew, cs.telescope] {
         for _ in 0..5000 {
@@ -381,17 +381,17 @@ fn motor_friction_reaches_the_output_through_the_gear_and_drum() {
             cs.telescope,
             &params.telescope.motor,
             params.telescope.gear_ratio,
-            params.telescope.drum_radius(),
+            params.telescope_drum_radius_m(),
         ),
     ] {
         let dp = 100.0 * BAR;
-        let d = m.displacement_cm3_per_rev * 1e-6 / (2.0 * std::f64::consts::PI);
+        let d = m.displacement_m3_rad;
         c.preload(dp * d * gear / drum);
         let load = c.actuator_load(&ActuatorMotion::default());
         let ratio = gear / drum;
-        let coulomb = ((1.0 - m.mechanical_efficiency) * dp + m.creep_pressure_drop_bar * BAR) * d;
-        let viscous = (m.max_speed_pressure_drop_bar - m.creep_pressure_drop_bar) * BAR * d
-            / m.max_speed_rad_s;
+        let coulomb = ((1.0 - m.mechanical_efficiency) * dp + m.creep_pressure_drop_pa) * d;
+        let viscous =
+            (m.max_speed_pressure_drop_pa - m.creep_pressure_drop_pa) * d / m.max_speed_rad_s;
         assert_rel(
             "pressure effort",
             load.pressure_effort,
@@ -533,7 +533,7 @@ fn no_circuit_goes_unstable_anywhere_in_the_operating_range() {
     let params = common::model().params;
     let model = common::model();
     let mm = gangway::joint_space_dynamics::mass_matrix(&model.mechanism, &Default::default());
-    let supply = params.fluid.supply_pressure_pa();
+    let supply = params.fluid.supply_pressure_pa;
     for dt in [2.5e-4, 1e-3, 2e-3] {
         for u in [-1.0, -0.5, -0.05, 0.0, 0.02, 0.5, 1.0] {
             let cs = circuits(&params);
@@ -607,13 +607,13 @@ fn a_non_finite_state_is_an_error_naming_node_and_time() {
 #[test]
 fn a_bad_circuit_parameter_names_its_component() {
     let mut params = common::model().params;
-    params.slew.node_volume_l = 0.0;
+    params.slew.node_volume_m3 = 0.0;
     let e = Circuits::from_params(&params, "gangway.toml")
         .unwrap_err()
         .to_string();
     assert_eq!(
         e,
-        "gangway.toml: slew.volume_m3 = 0: must be a positive, finite number"
+        "gangway.toml: slew.node_volume_l = 0: must be a positive, finite number"
     );
 }
 
@@ -644,8 +644,11 @@ fn oil_is_conserved_across_cavitation_in_a_closed_chamber() {
     // pushing it back must give the pressure it started with. A floor that made oil would
     // leave A higher by β·(what it made)/V_A, tens of bar here.
     let params = common::model().params;
-    let [_, mut luff, _] = gangway::hydraulic_circuits::circuit_params(&params).unwrap();
-    luff.counterbalance_b = luff.counterbalance_a;
+    let mut luff = gangway::hydraulic_circuits::circuit_params(&params).luff;
+    match &mut luff.layout {
+        CircuitLayout::Cylinder(c) => c.counterbalance_b = Some(c.counterbalance),
+        CircuitLayout::Motor(_) => unreachable!("the luffing circuit drives a cylinder"),
+    }
     let mut c = Circuit::new(&luff).unwrap();
     c.set_all_pressures(20.0 * BAR);
     let (x0, stroke, dt) = (0.5, 0.005, 1e-3);
@@ -674,7 +677,7 @@ fn oil_is_conserved_across_cavitation_in_a_closed_chamber() {
     // down to the floor, C_A (p₀ − p_floor), C_A = V_A/β at the mean volume.
     let cyl = &params.luffing.cylinder;
     let a_a = cyl.piston_area_m2();
-    let v_a = a_a * (x0 + 0.5 * stroke) + cyl.dead_volume_m3();
+    let v_a = a_a * (x0 + 0.5 * stroke) + cyl.dead_volume_m3;
     let expected_void = a_a * stroke - v_a / params.fluid.bulk_modulus_pa * (start[0] - 0.05 * BAR);
     // C_A taken at the mean volume: A_A Δx/2 of V_A, 0.5 %.
     assert!(

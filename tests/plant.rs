@@ -22,7 +22,7 @@ const BAR: f64 = 1e5;
 fn no_friction(model: &mut Model) {
     let c = &mut model.params.luffing.cylinder;
     c.pressure_friction_fraction = 0.0;
-    c.static_friction_pressure_bar = 0.0;
+    c.static_friction_pressure_pa = 0.0;
 }
 
 fn sim(model: &Model, backend: Backend, q: JointPositions, motion: MotionSource) -> Simulation {
@@ -85,7 +85,7 @@ fn heel_loads_the_slew_with_weight_times_lever() {
     // No Coulomb friction (static or hydraulic-mechanical), only viscous: the slew finds
     // its own equilibrium.
     let m = &mut model.params.slew.motor;
-    m.creep_pressure_drop_bar = 0.0;
+    m.creep_pressure_drop_pa = 0.0;
     m.mechanical_efficiency = 1.0;
     let heel = 5.0f64.to_radians();
     let mut s = sim(
@@ -95,7 +95,7 @@ fn heel_loads_the_slew_with_weight_times_lever() {
         MotionSource::fixed(heel, 0.0),
     );
     s.circuit_mut(Axis::Slew)
-        .set_all_pressures(model.params.fluid.tank_pressure_pa());
+        .set_all_pressures(model.params.fluid.tank_pressure_pa);
     for _ in 0..90_000 {
         s.step(&PerAxis::from_array([0.0; 3])).unwrap();
     }
@@ -490,8 +490,8 @@ fn pump_work_is_dissipation_plus_the_change_of_stored_kinetic_and_potential_ener
         &mut model.params.telescope.motor,
     ] {
         m.mechanical_efficiency = 1.0;
-        m.creep_pressure_drop_bar = 0.0;
-        m.max_speed_pressure_drop_bar = 0.0;
+        m.creep_pressure_drop_pa = 0.0;
+        m.max_speed_pressure_drop_pa = 0.0;
     }
     let mut s = sim(
         &model,
@@ -571,7 +571,7 @@ fn the_telescope_holds_against_gravity_from_tank_pressure() {
     let model = common::model();
     let q = JointPositions::new(0.0, 15f64.to_radians(), 10.0);
     let mut s = sim(&model, Backend::Multibody, q, MotionSource::fixed(0.0, 0.0)).without_turbine();
-    let tank = model.params.fluid.tank_pressure_pa();
+    let tank = model.params.fluid.tank_pressure_pa;
     s.circuit_mut(Axis::Telescope).set_all_pressures(tank);
     while s.time_s() < 10.0 {
         s.step(&PerAxis::from_array([0.0; 3])).unwrap();
@@ -584,12 +584,12 @@ fn the_telescope_holds_against_gravity_from_tank_pressure() {
     assert!(slid > 1e-3 && slid < 0.03, "slid {slid} m");
     assert_abs("telescope speed", j.velocities[2], 0.0, 1e-5, "m/s");
     let m = &model.params.telescope.motor;
-    let d = m.displacement_cm3_per_rev * 1e-6 / (2.0 * std::f64::consts::PI);
-    let ratio = model.params.telescope.gear_ratio / model.params.telescope.drum_radius();
+    let d = m.displacement_m3_rad;
+    let ratio = model.params.telescope.gear_ratio / model.params.telescope_drum_radius_m();
     let force = 2911.0 * 9.81 * 15f64.to_radians().sin();
     let dp = s.circuit(Axis::Telescope).actuator_a_pressure_pa()
         - s.circuit(Axis::Telescope).actuator_b_pressure_pa();
-    let band = (1.0 - m.mechanical_efficiency) * dp.abs() * d + m.creep_pressure_drop_bar * BAR * d;
+    let band = (1.0 - m.mechanical_efficiency) * dp.abs() * d + m.creep_pressure_drop_pa * d;
     assert!(
         (dp * d * ratio - force).abs() <= band * ratio + 1.0,
         "Δp {} bar holds {} N of {force} N (band {} N)",

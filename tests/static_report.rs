@@ -34,7 +34,7 @@ fn frictionless() -> Model {
     let mut model = common::model();
     let c = &mut model.params.luffing.cylinder;
     c.pressure_friction_fraction = 0.0;
-    c.static_friction_pressure_bar = 0.0;
+    c.static_friction_pressure_pa = 0.0;
     model
 }
 

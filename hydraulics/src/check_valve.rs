@@ -1,6 +1,5 @@
 //! Check valve (eq. 2.58): a variable orifice opening as α = (Δp − p*)/k_s.
 
-use crate::error::{Check, ParamError};
 use crate::flow::{pressure_opened_flow, PortFlow};
 use crate::orifice::Orifice;
 
@@ -14,20 +13,15 @@ pub struct CheckValve {
 }
 
 impl CheckValve {
-    pub fn new(
-        component: &str,
-        orifice: Orifice,
-        cracking_pressure_pa: f64,
-        spring_band_pa: f64,
-    ) -> Result<CheckValve, ParamError> {
-        let c = Check { component };
-        c.non_negative("check_cracking_pressure_pa", cracking_pressure_pa)?;
-        c.positive("check_spring_band_pa", spring_band_pa)?;
-        Ok(CheckValve {
+    /// A check valve (p* ≥ 0, k_s > 0: checked by its owner's parameters, as the
+    /// counterbalance's).
+    pub fn new(orifice: Orifice, cracking_pressure_pa: f64, spring_band_pa: f64) -> CheckValve {
+        debug_assert!(cracking_pressure_pa >= 0.0 && spring_band_pa > 0.0);
+        CheckValve {
             orifice,
             cracking_pressure_pa,
             spring_band_pa,
-        })
+        }
     }
 
     /// Flow from inlet (`p_in`) to outlet; none backwards.

@@ -12,92 +12,86 @@
 //! the nodes, the spool, the component flows, the flow balance, the pressure update (see
 //! [`crate::network`] for the update).
 
-use crate::check_valve::CheckValve;
-use crate::counterbalance_valve::CounterbalanceValve;
+use crate::counterbalance_valve::{CounterbalanceParams, CounterbalanceValve};
 use crate::cylinder::{Cylinder, CylinderParams};
 use crate::directional_valve::{DirectionalValve, LoadSense};
-use crate::error::{Check, ParamError, StateError};
+use crate::end_stop::EndStopParams;
+use crate::error::{ParamError, StateError};
 use crate::flow::PortFlow;
-use crate::fluid::{Fluid, CAVITATION_FLOOR_PA};
+use crate::fluid::{Fluid, FluidParams, CAVITATION_FLOOR_PA};
 use crate::motor::{Motor, MotorParams, Transmission};
 use crate::network::{solve_shifted, Balance, FIXED, MAX_NODES};
-use crate::orifice::Orifice;
-use crate::pressure_compensator::PressureCompensator;
-use crate::relief_valve::ReliefValve;
-use crate::spool::Spool;
+use crate::orifice::NominalFlow;
+use crate::parameters::sub_table;
+use crate::pressure_compensator::{CompensatorParams, PressureCompensator};
+use crate::relief_valve::{ReliefParams, ReliefValve};
+use crate::spool::ValveDynamics;
 use crate::volume::Volume;
 
-/// A flow path sized by its nominal point (eq. 2.50), in SI.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NominalFlow {
-    pub nominal_flow_m3_s: f64,
-    pub nominal_pressure_drop_pa: f64,
+crate::parameters! {
+    /// A motor circuit, slew or telescope (appendix C.6-C.7): counterbalance valves on
+    /// both lines, cross-port reliefs. `[slew]`, `[telescope]`.
+    pub struct MotorCircuitParams {
+        /// Motor speed over output speed.
+        gear_ratio = "gear_ratio" in Si, Positive;
+        /// Winch drum radius for a linear output (the telescope), in m.
+        drum_radius_m ?= "drum_radius_m" in Si, Positive;
+        /// Volume of every small node (section 3.2.2), in m³.
+        node_volume_m3 = "node_volume_l" in Litre, Positive;
+        directional_valve: NominalFlow = "directional_valve";
+        pressure_compensator: CompensatorParams = "pressure_compensator";
+        /// The same valve on both lines.
+        counterbalance: CounterbalanceParams = "counterbalance";
+        /// Cross-port, both directions.
+        relief: ReliefParams = "relief";
+        motor: MotorParams = "motor";
+        /// The output's end stops (the telescope's, appendix C.7), applied by the mechanics.
+        end_stop ?: EndStopParams = "end_stop";
+    }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DirectionalValveParams {
-    pub nominal: NominalFlow,
-    pub bandwidth_hz: f64,
-    pub damping_ratio: f64,
-    pub lap: f64,
+impl MotorCircuitParams {
+    /// The gear and, for a linear output, the drum.
+    pub fn transmission(&self) -> Transmission {
+        Transmission {
+            gear_ratio: self.gear_ratio,
+            drum_radius_m: self.drum_radius_m,
+        }
+    }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CompensatorParams {
-    pub nominal: NominalFlow,
-    pub setting_pa: f64,
-    pub spring_band_pa: f64,
+crate::parameters! {
+    /// A cylinder circuit, the luffing (appendix C.5): a counterbalance valve on the
+    /// piston (A) side, optionally one on the rod side. `[luffing]`.
+    pub struct CylinderCircuitParams {
+        /// Volume of every small node (section 3.2.2), in m³.
+        node_volume_m3 = "node_volume_l" in Litre, Positive;
+        directional_valve: NominalFlow = "directional_valve";
+        pressure_compensator: CompensatorParams = "pressure_compensator";
+        /// On the piston (A) side.
+        counterbalance: CounterbalanceParams = "counterbalance";
+        /// On the rod (B) side too, if given (the spec has none).
+        counterbalance_b ?: CounterbalanceParams = "counterbalance_b";
+        cylinder: CylinderParams = "cylinder";
+    }
 }
 
+/// Which circuit, with its parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CounterbalanceParams {
-    pub nominal: NominalFlow,
-    pub cracking_pressure_pa: f64,
-    pub pilot_area_ratio: f64,
-    pub pilot_limit_pa: f64,
-    pub spring_band_pa: f64,
-    pub check_cracking_pressure_pa: f64,
-    pub check_spring_band_pa: f64,
-    /// Seat leakage, in m³/s/Pa (0: none).
-    pub leakage_m3_s_pa: f64,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ReliefParams {
-    pub nominal: NominalFlow,
-    pub cracking_pressure_pa: f64,
-    pub spring_band_pa: f64,
-}
-
-/// What the circuit drives.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ActuatorParams {
-    /// A motor through a gear (and a winch drum for a linear output).
-    Motor {
-        motor: MotorParams,
-        transmission: Transmission,
-    },
-    /// A double-acting cylinder; its position is the stroke.
-    Cylinder(CylinderParams),
+pub enum CircuitLayout {
+    Motor(MotorCircuitParams),
+    Cylinder(CylinderCircuitParams),
 }
 
 /// Everything a circuit is built from, in SI.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CircuitParams {
-    /// Name used in errors and signal paths ("slew", "luffing", "telescope").
+    /// The circuit's table, used in errors and signal paths ("slew", "luffing", …).
     pub name: String,
-    pub fluid: Fluid,
-    pub supply_pressure_pa: f64,
-    pub tank_pressure_pa: f64,
-    /// Volume of every fixed node (valve block, lines), in m³.
-    pub node_volume_m3: f64,
-    pub directional_valve: DirectionalValveParams,
-    pub compensator: CompensatorParams,
-    pub counterbalance_a: Option<CounterbalanceParams>,
-    pub counterbalance_b: Option<CounterbalanceParams>,
-    /// Cross-port reliefs between the actuator ports, both directions.
-    pub cross_relief: Option<ReliefParams>,
-    pub actuator: ActuatorParams,
+    pub fluid: FluidParams,
+    /// Every directional valve's spool and lap (`[directional_valve]`).
+    pub valve_dynamics: ValveDynamics,
+    pub layout: CircuitLayout,
 }
 
 /// How the node pressures are advanced.
@@ -304,33 +298,6 @@ pub struct Circuit {
     last_failure: Option<StateError>,
 }
 
-fn orifice(component: &str, n: &NominalFlow) -> Result<Orifice, ParamError> {
-    Orifice::from_nominal(component, n.nominal_flow_m3_s, n.nominal_pressure_drop_pa)
-}
-
-fn counterbalance(
-    component: &str,
-    p: &CounterbalanceParams,
-) -> Result<CounterbalanceValve, ParamError> {
-    let o = orifice(component, &p.nominal)?;
-    let check = CheckValve::new(
-        component,
-        o,
-        p.check_cracking_pressure_pa,
-        p.check_spring_band_pa,
-    )?;
-    CounterbalanceValve::new(
-        component,
-        o,
-        p.cracking_pressure_pa,
-        p.pilot_area_ratio,
-        p.pilot_limit_pa,
-        p.spring_band_pa,
-        check,
-        p.leakage_m3_s_pa,
-    )
-}
-
 /// How much more compliant than its oil a node with a void is: it takes the step's flow at
 /// the floor pressure (the void's volume balance is settled after the step).
 const CAVITY_COMPLIANCE: f64 = 1e9;
@@ -345,75 +312,54 @@ const NODE_NAMES: [&str; 5] = [
 ];
 
 impl Circuit {
+    /// Builds the circuit; a parameter out of range is reported with its table
+    /// (`fluid`, `directional_valve` or the circuit's) and its name in the file.
     pub fn new(p: &CircuitParams) -> Result<Circuit, ParamError> {
         let name = p.name.as_str();
-        let c = Check { component: name };
-        c.positive("supply_pressure_pa", p.supply_pressure_pa)?;
-        c.non_negative("tank_pressure_pa", p.tank_pressure_pa)?;
-        c.less(
-            "tank_pressure_pa",
-            p.tank_pressure_pa,
-            p.supply_pressure_pa,
-            "must be below the supply pressure",
-        )?;
-        let node_volume = Volume::new(name, p.node_volume_m3)?;
-        let dv = &p.directional_valve;
-        let valve = DirectionalValve::new(
-            orifice(&format!("{name}.directional_valve"), &dv.nominal)?,
-            dv.lap,
-            Spool::new(dv.bandwidth_hz, dv.damping_ratio)?,
-        )?;
-        let pc = &p.compensator;
-        let comp_name = format!("{name}.pressure_compensator");
-        let compensator = PressureCompensator::new(
-            &comp_name,
-            orifice(&comp_name, &pc.nominal)?,
-            pc.setting_pa,
-            pc.spring_band_pa,
-        )?;
-        let cbv_a = p
-            .counterbalance_a
-            .as_ref()
-            .map(|q| counterbalance(&format!("{name}.counterbalance_a"), q))
-            .transpose()?;
-        let cbv_b = p
-            .counterbalance_b
-            .as_ref()
-            .map(|q| counterbalance(&format!("{name}.counterbalance_b"), q))
-            .transpose()?;
-        let relief = match &p.cross_relief {
-            Some(r) => {
-                let rn = format!("{name}.relief");
-                Some(ReliefValve::new(
-                    &rn,
-                    orifice(&rn, &r.nominal)?,
-                    r.cracking_pressure_pa,
-                    r.spring_band_pa,
-                )?)
+        let table = |t: &str| sub_table(name, t);
+        p.fluid.check("fluid")?;
+        let (node_volume_m3, nominal, compensator, counterbalance) = match &p.layout {
+            CircuitLayout::Motor(m) => {
+                m.check(name)?;
+                (
+                    m.node_volume_m3,
+                    &m.directional_valve,
+                    &m.pressure_compensator,
+                    &m.counterbalance,
+                )
             }
-            None => None,
+            CircuitLayout::Cylinder(c) => {
+                c.check(name)?;
+                (
+                    c.node_volume_m3,
+                    &c.directional_valve,
+                    &c.pressure_compensator,
+                    &c.counterbalance,
+                )
+            }
         };
-        let actuator = match &p.actuator {
-            ActuatorParams::Motor {
-                motor,
-                transmission,
-            } => {
-                Check {
-                    component: &format!("{name}.transmission"),
-                }
-                .positive("gear_ratio", transmission.gear_ratio)?;
-                if let Some(r) = transmission.drum_radius_m {
-                    Check {
-                        component: &format!("{name}.transmission"),
-                    }
-                    .positive("drum_radius_m", r)?;
-                }
+        let valve = DirectionalValve::new(&table("directional_valve"), nominal, &p.valve_dynamics)?;
+        let compensator = PressureCompensator::new(&table("pressure_compensator"), compensator)?;
+        let cbv = CounterbalanceValve::new(&table("counterbalance"), counterbalance)?;
+        let (cbv_a, cbv_b, relief, actuator) = match &p.layout {
+            CircuitLayout::Motor(m) => (
+                Some(cbv),
+                Some(cbv),
+                Some(ReliefValve::new(&table("relief"), &m.relief)?),
                 Actuator::Motor {
-                    motor: Motor::new(motor)?,
-                    transmission: *transmission,
-                }
-            }
-            ActuatorParams::Cylinder(cp) => Actuator::Cylinder(Cylinder::new(cp)?),
+                    motor: Motor::new(&table("motor"), &m.motor)?,
+                    transmission: m.transmission(),
+                },
+            ),
+            CircuitLayout::Cylinder(c) => (
+                Some(cbv),
+                c.counterbalance_b
+                    .as_ref()
+                    .map(|b| CounterbalanceValve::new(&table("counterbalance_b"), b))
+                    .transpose()?,
+                None,
+                Actuator::Cylinder(Cylinder::new(&table("cylinder"), &c.cylinder)?),
+            ),
         };
         // Nodes: P, valve A, [actuator A], valve B, [actuator B].
         let mut n = 0;
@@ -436,17 +382,17 @@ impl Circuit {
         };
         Ok(Circuit {
             name: p.name.clone(),
-            fluid: p.fluid,
-            supply_pa: p.supply_pressure_pa,
-            tank_pa: p.tank_pressure_pa,
-            node_volume,
+            fluid: p.fluid.fluid(),
+            supply_pa: p.fluid.supply_pressure_pa,
+            tank_pa: p.fluid.tank_pressure_pa,
+            node_volume: Volume::new(node_volume_m3),
             compensator,
             valve,
             counterbalance: [cbv_a, cbv_b],
             relief,
             actuator,
             nodes,
-            pressure: [p.tank_pressure_pa; MAX_NODES],
+            pressure: [p.fluid.tank_pressure_pa; MAX_NODES],
             cavity_m3: [0.0; MAX_NODES],
             integrator: Integrator::default(),
             time_s: 0.0,

@@ -15,9 +15,31 @@
 //! conductance across the seat (default none) bounds how fast a held load drifts.
 
 use crate::check_valve::CheckValve;
-use crate::error::{Check, ParamError};
+use crate::error::ParamError;
 use crate::flow::{spring_opening, PortFlow};
 use crate::orifice::Orifice;
+
+crate::parameters! {
+    /// `[<circuit>.counterbalance]`: the valve and its free-flow check.
+    pub struct CounterbalanceParams {
+        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Positive;
+        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Positive;
+        /// Opening pressure p_cr, in Pa.
+        cracking_pressure_pa = "cracking_pressure_bar" in Bar, Positive;
+        /// Pilot area ratio ψ.
+        pilot_area_ratio = "pilot_area_ratio" in Si, Positive;
+        /// Limit on the pilot pressure, p_LS,max, in Pa.
+        pilot_limit_pa = "pilot_pressure_limit_bar" in Bar, NonNegative;
+        /// Spring band k_s, in Pa.
+        spring_band_pa = "spring_band_bar" in Bar, Positive;
+        /// Opening pressure of the free-flow check, p* (eq. 2.58), in Pa.
+        check_cracking_pressure_pa = "check_cracking_pressure_bar" in Bar, NonNegative;
+        /// Spring band of the check, in Pa.
+        check_spring_band_pa = "check_spring_band_bar" in Bar, Positive;
+        /// Laminar seat leakage, in m³/s per Pa (0: none, as the spec).
+        leakage_m3_s_pa = "leakage_l_min_per_bar" in LitrePerMinutePerBar, NonNegative;
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CounterbalanceValve {
@@ -46,31 +68,22 @@ pub struct CounterbalanceFlow {
 }
 
 impl CounterbalanceValve {
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        component: &str,
-        orifice: Orifice,
-        cracking_pressure_pa: f64,
-        pilot_area_ratio: f64,
-        pilot_limit_pa: f64,
-        spring_band_pa: f64,
-        check: CheckValve,
-        leakage_m3_s_pa: f64,
-    ) -> Result<CounterbalanceValve, ParamError> {
-        let c = Check { component };
-        c.positive("cracking_pressure_pa", cracking_pressure_pa)?;
-        c.positive("pilot_area_ratio", pilot_area_ratio)?;
-        c.non_negative("pilot_limit_pa", pilot_limit_pa)?;
-        c.positive("spring_band_pa", spring_band_pa)?;
-        c.non_negative("leakage_m3_s_pa", leakage_m3_s_pa)?;
+    /// The valve and its check, both sized by the nominal point.
+    pub fn new(table: &str, p: &CounterbalanceParams) -> Result<CounterbalanceValve, ParamError> {
+        p.check(table)?;
+        let orifice = Orifice::sized(p.nominal_flow_m3_s, p.nominal_pressure_drop_pa);
         Ok(CounterbalanceValve {
             orifice,
-            cracking_pressure_pa,
-            pilot_area_ratio,
-            pilot_limit_pa,
-            spring_band_pa,
-            check,
-            leakage_m3_s_pa,
+            cracking_pressure_pa: p.cracking_pressure_pa,
+            pilot_area_ratio: p.pilot_area_ratio,
+            pilot_limit_pa: p.pilot_limit_pa,
+            spring_band_pa: p.spring_band_pa,
+            check: CheckValve::new(
+                orifice,
+                p.check_cracking_pressure_pa,
+                p.check_spring_band_pa,
+            ),
+            leakage_m3_s_pa: p.leakage_m3_s_pa,
         })
     }
 

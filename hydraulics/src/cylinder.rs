@@ -8,7 +8,7 @@
 //! - Friction: (k_pf |F| + k_sf A_A) tanh(ẋ/v₀) (eq. 2.73-2.75).
 
 use crate::end_stop::EndStops;
-use crate::error::{Check, ParamError};
+use crate::error::ParamError;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cylinder {
@@ -30,52 +30,76 @@ pub struct Cylinder {
     pub end_stops: EndStops,
 }
 
-/// Cylinder parameters in SI.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CylinderParams {
-    pub bore_diameter_m: f64,
-    pub rod_diameter_m: f64,
-    pub stroke_m: f64,
-    pub dead_volume_m3: f64,
-    pub pressure_friction_fraction: f64,
-    pub static_friction_pressure_pa: f64,
-    pub friction_velocity_m_s: f64,
-    pub end_stop_stiffness_n_m: f64,
-    pub end_stop_damping_n_s_m: f64,
+crate::parameters! {
+    /// `[<circuit>.cylinder]`, eq. 2.67-2.75.
+    pub struct CylinderParams where rod_thinner_than_bore {
+        bore_diameter_m = "bore_diameter_m" in Si, Positive;
+        /// Smaller than the bore.
+        rod_diameter_m = "rod_diameter_m" in Si, Positive;
+        stroke_m = "stroke_m" in Si, Positive;
+        /// Anchor-to-anchor length at zero stroke (for the mechanism), in m.
+        retracted_length_m = "retracted_length_m" in Si, Positive;
+        /// Dead (line and end) volume of each chamber, in m³.
+        dead_volume_m3 = "dead_volume_l" in Litre, Positive;
+        /// k_pf of eq. 2.73: friction as a fraction of the pressure force.
+        pressure_friction_fraction = "pressure_friction_fraction" in Si, Below(0.5);
+        /// k_sf of eq. 2.74, in Pa.
+        static_friction_pressure_pa = "static_friction_pressure_bar" in Bar, NonNegative;
+        /// Velocity scale of the tanh in eq. 2.75, in m/s.
+        friction_velocity_m_s = "friction_velocity_m_s" in Si, Positive;
+        /// End-of-stroke stiffness, in N/m.
+        end_stop_stiffness_n_per_m = "end_stop_stiffness_n_per_m" in Si, Positive;
+        /// End-of-stroke damping, in N·s/m.
+        end_stop_damping_n_s_per_m = "end_stop_damping_n_s_per_m" in Si, NonNegative;
+    }
+}
+
+impl CylinderParams {
+    fn rod_thinner_than_bore(&self, table: &str) -> Result<(), ParamError> {
+        if self.rod_diameter_m >= self.bore_diameter_m {
+            return Err(ParamError::new(
+                table,
+                "rod_diameter_m",
+                self.rod_diameter_m,
+                format!(
+                    "must be smaller than bore_diameter_m = {}",
+                    self.bore_diameter_m
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Piston-side area A_A, in m².
+    pub fn piston_area_m2(&self) -> f64 {
+        std::f64::consts::FRAC_PI_4 * self.bore_diameter_m * self.bore_diameter_m
+    }
+
+    /// Rod-side (annulus) area A_B, in m².
+    pub fn annulus_area_m2(&self) -> f64 {
+        self.piston_area_m2()
+            - std::f64::consts::FRAC_PI_4 * self.rod_diameter_m * self.rod_diameter_m
+    }
 }
 
 impl Cylinder {
-    pub fn new(p: &CylinderParams) -> Result<Cylinder, ParamError> {
-        let c = Check {
-            component: "cylinder",
-        };
-        let bore = c.positive("bore_diameter_m", p.bore_diameter_m)?;
-        let rod = c.positive("rod_diameter_m", p.rod_diameter_m)?;
-        c.less(
-            "rod_diameter_m",
-            rod,
-            bore,
-            "must be smaller than bore_diameter_m",
-        )?;
-        let stroke = c.positive("stroke_m", p.stroke_m)?;
-        let area = |d: f64| std::f64::consts::FRAC_PI_4 * d * d;
+    /// A cylinder; errors name `table`.
+    pub fn new(table: &str, p: &CylinderParams) -> Result<Cylinder, ParamError> {
+        p.check(table)?;
         Ok(Cylinder {
-            piston_area_m2: area(bore),
-            annulus_area_m2: area(bore) - area(rod),
-            stroke_m: stroke,
-            dead_volume_m3: c.positive("dead_volume_m3", p.dead_volume_m3)?,
-            pressure_friction_fraction: c
-                .non_negative("pressure_friction_fraction", p.pressure_friction_fraction)?,
-            static_friction_pressure_pa: c
-                .non_negative("static_friction_pressure_pa", p.static_friction_pressure_pa)?,
-            friction_velocity_m_s: c.positive("friction_velocity_m_s", p.friction_velocity_m_s)?,
+            piston_area_m2: p.piston_area_m2(),
+            annulus_area_m2: p.annulus_area_m2(),
+            stroke_m: p.stroke_m,
+            dead_volume_m3: p.dead_volume_m3,
+            pressure_friction_fraction: p.pressure_friction_fraction,
+            static_friction_pressure_pa: p.static_friction_pressure_pa,
+            friction_velocity_m_s: p.friction_velocity_m_s,
             end_stops: EndStops::new(
-                "cylinder",
                 0.0,
-                stroke,
-                p.end_stop_stiffness_n_m,
-                p.end_stop_damping_n_s_m,
-            )?,
+                p.stroke_m,
+                p.end_stop_stiffness_n_per_m,
+                p.end_stop_damping_n_s_per_m,
+            ),
         })
     }
 

@@ -12,9 +12,9 @@
 //! to tank when the spool is centred, so we follow the text. Load sense (eq. 2.57): p_A
 //! while P-A is open, p_B while P-B is open, else tank.
 
-use crate::error::{Check, ParamError};
-use crate::orifice::{Orifice, OrificeFlow};
-use crate::spool::Spool;
+use crate::error::ParamError;
+use crate::orifice::{NominalFlow, Orifice, OrificeFlow};
+use crate::spool::{Spool, ValveDynamics};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DirectionalValve {
@@ -43,16 +43,18 @@ pub enum LoadSense {
 }
 
 impl DirectionalValve {
-    pub fn new(orifice: Orifice, lap: f64, spool: Spool) -> Result<DirectionalValve, ParamError> {
-        let c = Check {
-            component: "directional_valve",
-        };
-        c.non_negative("lap", lap)?;
-        c.less("lap", lap, 0.5, "must be below 0.5")?;
+    /// A valve of nominal point `nominal` (errors name `table`) and `dynamics` (errors name
+    /// `[directional_valve]`, where every valve's dynamics live).
+    pub fn new(
+        table: &str,
+        nominal: &NominalFlow,
+        dynamics: &ValveDynamics,
+    ) -> Result<DirectionalValve, ParamError> {
+        dynamics.check("directional_valve")?;
         Ok(DirectionalValve {
-            orifice,
-            lap,
-            spool,
+            orifice: Orifice::from_nominal(table, nominal)?,
+            lap: dynamics.lap,
+            spool: Spool::new(dynamics.bandwidth_hz, dynamics.damping_ratio),
         })
     }
 

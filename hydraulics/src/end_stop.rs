@@ -1,7 +1,15 @@
 //! End stops: a spring and damper that act only beyond a lower or upper limit
 //! (appendix C.7: the telescope's; a cylinder's at the ends of its stroke).
 
-use crate::error::{Check, ParamError};
+crate::parameters! {
+    /// End stops of an actuator's output (the telescope's, appendix C.7): `[<circuit>.end_stop]`.
+    pub struct EndStopParams {
+        /// Stiffness beyond a limit, in N/m.
+        stiffness_n_per_m = "stiffness_n_per_m" in Si, Positive;
+        /// Damping beyond a limit, in N·s/m.
+        damping_n_s_per_m = "damping_n_s_per_m" in Si, NonNegative;
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EndStops {
@@ -16,28 +24,15 @@ pub struct EndStops {
 }
 
 impl EndStops {
-    pub fn new(
-        component: &str,
-        lower: f64,
-        upper: f64,
-        stiffness: f64,
-        damping: f64,
-    ) -> Result<EndStops, ParamError> {
-        let c = Check { component };
-        c.less(
-            "end_stop_lower",
-            lower,
-            upper,
-            "must be below the upper limit",
-        )?;
-        c.positive("end_stop_stiffness", stiffness)?;
-        c.non_negative("end_stop_damping", damping)?;
-        Ok(EndStops {
+    /// Stops at `lower` < `upper` (its owner's parameters check the values).
+    pub fn new(lower: f64, upper: f64, stiffness: f64, damping: f64) -> EndStops {
+        debug_assert!(lower < upper && stiffness > 0.0 && damping >= 0.0);
+        EndStops {
             lower,
             upper,
             stiffness,
             damping,
-        })
+        }
     }
 
     /// The stops' force on the moving part at `position` and `velocity` (positive pushes

@@ -7,7 +7,23 @@ pub struct ParamError {
     pub component: String,
     pub parameter: &'static str,
     pub value: f64,
-    pub reason: &'static str,
+    pub reason: String,
+}
+
+impl ParamError {
+    pub fn new(
+        component: &str,
+        parameter: &'static str,
+        value: f64,
+        reason: impl Into<String>,
+    ) -> ParamError {
+        ParamError {
+            component: component.to_string(),
+            parameter,
+            value,
+            reason: reason.into(),
+        }
+    }
 }
 
 /// The simulation left the physical range: a pressure became NaN, infinite or runaway.
@@ -19,58 +35,4 @@ pub struct StateError {
     pub value: f64,
     pub time_s: f64,
     pub reason: &'static str,
-}
-
-/// Checks for component constructors.
-pub(crate) struct Check<'a> {
-    pub component: &'a str,
-}
-
-impl Check<'_> {
-    fn fail(&self, parameter: &'static str, value: f64, reason: &'static str) -> ParamError {
-        ParamError {
-            component: self.component.to_string(),
-            parameter,
-            value,
-            reason,
-        }
-    }
-
-    pub fn positive(&self, parameter: &'static str, value: f64) -> Result<f64, ParamError> {
-        if value.is_finite() && value > 0.0 {
-            Ok(value)
-        } else {
-            Err(self.fail(parameter, value, "must be a positive, finite number"))
-        }
-    }
-
-    pub fn non_negative(&self, parameter: &'static str, value: f64) -> Result<f64, ParamError> {
-        if value.is_finite() && value >= 0.0 {
-            Ok(value)
-        } else {
-            Err(self.fail(parameter, value, "must be a non-negative, finite number"))
-        }
-    }
-
-    pub fn fraction(&self, parameter: &'static str, value: f64) -> Result<f64, ParamError> {
-        if value.is_finite() && value > 0.0 && value <= 1.0 {
-            Ok(value)
-        } else {
-            Err(self.fail(parameter, value, "must be within (0, 1]"))
-        }
-    }
-
-    pub fn less(
-        &self,
-        parameter: &'static str,
-        value: f64,
-        bound: f64,
-        reason: &'static str,
-    ) -> Result<f64, ParamError> {
-        if value < bound {
-            Ok(value)
-        } else {
-            Err(self.fail(parameter, value, reason))
-        }
-    }
 }

@@ -1,7 +1,8 @@
 //! The oil: bulk modulus, optionally softened by entrained air (the main gap the spec
 //! names against its Modelica reference, section 4.2), and the cavitation floor.
 
-use crate::error::{Check, ParamError};
+use crate::error::ParamError;
+use crate::parameters::Unit;
 
 /// Absolute pressure below which a node is held (vapour/air release), in Pa.
 pub const CAVITATION_FLOOR_PA: f64 = 0.05e5;
@@ -18,26 +19,56 @@ pub struct Fluid {
     pub air_fraction_at_atmospheric: f64,
 }
 
+crate::parameters! {
+    /// `[fluid]`: the oil and the power unit (section 2.2.1, appendix C.4).
+    pub struct FluidParams where tank_below_supply {
+        /// Bulk modulus of the pure oil β (eq. 2.51), in Pa.
+        bulk_modulus_pa = "bulk_modulus_pa" in Si, Positive;
+        /// Supply (HPU) pressure, absolute, in Pa.
+        supply_pressure_pa = "supply_pressure_bar" in Bar, Positive;
+        /// Tank pressure, absolute, in Pa.
+        tank_pressure_pa = "tank_pressure_bar" in Bar, NonNegative;
+        /// Volume fraction of free air at atmospheric pressure; 0 is the spec's constant β.
+        entrained_air_fraction = "entrained_air_fraction" in Si, Below(0.5);
+    }
+}
+
+impl FluidParams {
+    fn tank_below_supply(&self, table: &str) -> Result<(), ParamError> {
+        if self.tank_pressure_pa < self.supply_pressure_pa {
+            Ok(())
+        } else {
+            Err(ParamError::new(
+                table,
+                "tank_pressure_bar",
+                Unit::Bar.from_si(self.tank_pressure_pa),
+                format!(
+                    "must be below supply_pressure_bar = {}",
+                    Unit::Bar.from_si(self.supply_pressure_pa)
+                ),
+            ))
+        }
+    }
+
+    /// The oil.
+    pub fn fluid(&self) -> Fluid {
+        Fluid::with_air(self.bulk_modulus_pa, self.entrained_air_fraction)
+    }
+}
+
 impl Fluid {
     /// Oil with a constant bulk modulus (the spec's model).
-    pub fn new(bulk_modulus_pa: f64) -> Result<Fluid, ParamError> {
+    pub fn new(bulk_modulus_pa: f64) -> Fluid {
         Self::with_air(bulk_modulus_pa, 0.0)
     }
 
-    pub fn with_air(bulk_modulus_pa: f64, air_fraction: f64) -> Result<Fluid, ParamError> {
-        let c = Check { component: "fluid" };
-        c.positive("bulk_modulus_pa", bulk_modulus_pa)?;
-        c.non_negative("air_fraction_at_atmospheric", air_fraction)?;
-        c.less(
-            "air_fraction_at_atmospheric",
-            air_fraction,
-            0.5,
-            "must be below 0.5",
-        )?;
-        Ok(Fluid {
+    /// Oil with entrained air (β > 0, 0 ≤ air < 0.5: see [`FluidParams`]).
+    pub fn with_air(bulk_modulus_pa: f64, air_fraction: f64) -> Fluid {
+        debug_assert!(bulk_modulus_pa > 0.0 && (0.0..0.5).contains(&air_fraction));
+        Fluid {
             bulk_modulus_pa,
             air_fraction_at_atmospheric: air_fraction,
-        })
+        }
     }
 
     /// Effective bulk modulus at absolute pressure `p_pa`, in Pa. With isothermal air of

@@ -3,7 +3,8 @@
 //!
 //! Sources: section 2.2, section 3.2.2, Table 3.3 and appendix C.5-C.9 of the spec
 //! (`../shared/seeds/000_fc3de8abb60f742c.txt`). Every component has the same shape, as in
-//! Hopsan: parameters checked at construction (SI units, in the names), state, and one
+//! Hopsan: parameters declared once ([`parameters!`]: SI inside, the file's name and unit,
+//! one range) and checked at construction, state, and one
 //! flow function that also gives its slopes, so that the circuit can take a
 //! linearised-implicit step ([`network`]). Pressures are absolute, in Pa.
 //!
@@ -35,13 +36,23 @@ pub mod mass_load;
 pub mod motor;
 pub mod network;
 pub mod orifice;
+pub mod parameters;
 pub mod pressure_compensator;
 pub mod relief_valve;
 pub mod spool;
 pub mod volume;
 
 pub use circuit::{
-    ActuatorLoad, ActuatorMotion, ActuatorParams, Circuit, CircuitParams, Integrator, Power, Work,
+    ActuatorLoad, ActuatorMotion, Circuit, CircuitLayout, CircuitParams, CylinderCircuitParams,
+    Integrator, MotorCircuitParams, Power, Work,
 };
+pub use counterbalance_valve::CounterbalanceParams;
+pub use cylinder::CylinderParams;
+pub use end_stop::EndStopParams;
 pub use error::{ParamError, StateError};
-pub use fluid::Fluid;
+pub use fluid::{Fluid, FluidParams};
+pub use motor::MotorParams;
+pub use orifice::NominalFlow;
+pub use pressure_compensator::CompensatorParams;
+pub use relief_valve::ReliefParams;
+pub use spool::ValveDynamics;

@@ -17,8 +17,9 @@
 //!
 //! D is the displacement per radian (the spec's V_g), so that T = Δp·D.
 
-use crate::error::{Check, ParamError};
+use crate::error::ParamError;
 use crate::flow::PortFlow;
+use crate::parameters::Unit;
 
 /// Speed scale of the tanh that joins motoring and pumping, in rad/s.
 const TURNAROUND_SPEED_RAD_S: f64 = 0.01;
@@ -62,37 +63,47 @@ impl Transmission {
     }
 }
 
-/// Motor parameters in SI.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MotorParams {
-    pub displacement_m3_rad: f64,
-    pub volumetric_efficiency: f64,
-    pub mechanical_efficiency: f64,
-    /// Δp at creep speed (eq. 2.64), in Pa.
-    pub creep_pressure_drop_pa: f64,
-    /// Δp at maximum speed (eq. 2.65), in Pa.
-    pub max_speed_pressure_drop_pa: f64,
-    /// Maximum speed (eq. 2.65), in rad/s.
-    pub max_speed_rad_s: f64,
+crate::parameters! {
+    /// `[<circuit>.motor]`, eq. 2.62-2.66.
+    pub struct MotorParams where drops_ordered {
+        /// Displacement per radian D (so that T = Δp·D), in m³/rad.
+        displacement_m3_rad = "displacement_cm3_per_rev" in Cm3PerRev, Positive;
+        /// Volumetric efficiency η_v.
+        volumetric_efficiency = "volumetric_efficiency" in Si, Fraction;
+        /// Hydraulic-mechanical efficiency η_mh.
+        mechanical_efficiency = "mechanical_efficiency" in Si, Fraction;
+        /// Δp at creep speed (eq. 2.64), in Pa.
+        creep_pressure_drop_pa = "creep_pressure_drop_bar" in Bar, NonNegative;
+        /// Δp at maximum speed (eq. 2.65), in Pa; not below the creep Δp.
+        max_speed_pressure_drop_pa = "max_speed_pressure_drop_bar" in Bar, NonNegative;
+        /// Maximum motor speed (eq. 2.65), in rad/s.
+        max_speed_rad_s = "max_speed_rad_s" in Si, Positive;
+    }
+}
+
+impl MotorParams {
+    /// Δp_max ≥ Δp_creep (eq. 2.65 would give negative viscous friction).
+    fn drops_ordered(&self, table: &str) -> Result<(), ParamError> {
+        if self.max_speed_pressure_drop_pa < self.creep_pressure_drop_pa {
+            return Err(ParamError::new(
+                table,
+                "max_speed_pressure_drop_bar",
+                Unit::Bar.from_si(self.max_speed_pressure_drop_pa),
+                format!(
+                    "must not be below creep_pressure_drop_bar = {} (eq. 2.65 would give negative viscous friction)",
+                    Unit::Bar.from_si(self.creep_pressure_drop_pa)
+                ),
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl Motor {
-    pub fn new(p: &MotorParams) -> Result<Motor, ParamError> {
-        let c = Check { component: "motor" };
-        let d = c.positive("displacement_m3_rad", p.displacement_m3_rad)?;
-        c.fraction("volumetric_efficiency", p.volumetric_efficiency)?;
-        c.fraction("mechanical_efficiency", p.mechanical_efficiency)?;
-        c.non_negative("creep_pressure_drop_pa", p.creep_pressure_drop_pa)?;
-        c.non_negative("max_speed_pressure_drop_pa", p.max_speed_pressure_drop_pa)?;
-        c.positive("max_speed_rad_s", p.max_speed_rad_s)?;
-        if p.max_speed_pressure_drop_pa < p.creep_pressure_drop_pa {
-            return Err(ParamError {
-                component: "motor".into(),
-                parameter: "max_speed_pressure_drop_pa",
-                value: p.max_speed_pressure_drop_pa,
-                reason: "must not be below creep_pressure_drop_pa (eq. 2.65)",
-            });
-        }
+    /// A motor; errors name `table`.
+    pub fn new(table: &str, p: &MotorParams) -> Result<Motor, ParamError> {
+        p.check(table)?;
+        let d = p.displacement_m3_rad;
         Ok(Motor {
             displacement_m3_rad: d,
             volumetric_efficiency: p.volumetric_efficiency,

@@ -11,10 +11,20 @@
 //! (`α K_v Δp / √p_cr`) for |Δp| ≪ p_cr, and has the finite slope α K_v/√p_cr at zero.
 //! At the nominal point its error is (1 + p_cr²/Δp²)^(−¼) − 1 ≈ −p_cr²/(4 Δp²).
 
-use crate::error::{Check, ParamError};
+use crate::error::ParamError;
 
 /// Fraction of the nominal pressure drop below which the orifice turns laminar.
 pub const DEFAULT_LAMINAR_FRACTION: f64 = 0.01;
+
+crate::parameters! {
+    /// A flow path's nominal point (eq. 2.50): `[<circuit>.directional_valve]`.
+    pub struct NominalFlow {
+        /// Flow at the nominal pressure drop, fully open, in m³/s.
+        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Positive;
+        /// Pressure drop at the nominal flow, in Pa.
+        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Positive;
+    }
+}
 
 /// A flow path sized by its nominal flow at its nominal pressure drop.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,19 +47,22 @@ pub struct OrificeFlow {
 }
 
 impl Orifice {
-    /// K_v = Q_nom / √Δp_nom (eq. 2.50), laminar below 1 % of Δp_nom.
-    pub fn from_nominal(
-        component: &str,
-        nominal_flow_m3_s: f64,
-        nominal_pressure_drop_pa: f64,
-    ) -> Result<Orifice, ParamError> {
-        let c = Check { component };
-        let q = c.positive("nominal_flow_m3_s", nominal_flow_m3_s)?;
-        let dp = c.positive("nominal_pressure_drop_pa", nominal_pressure_drop_pa)?;
-        Ok(Orifice {
-            flow_constant: q / dp.sqrt(),
-            laminar_pressure_pa: DEFAULT_LAMINAR_FRACTION * dp,
-        })
+    /// K_v = Q_nom / √Δp_nom (eq. 2.50), laminar below 1 % of Δp_nom; `table` names the
+    /// parameters in errors.
+    pub fn from_nominal(table: &str, nominal: &NominalFlow) -> Result<Orifice, ParamError> {
+        nominal.check(table)?;
+        Ok(Self::sized(
+            nominal.nominal_flow_m3_s,
+            nominal.nominal_pressure_drop_pa,
+        ))
+    }
+
+    /// The same from a nominal point its owner has checked.
+    pub(crate) fn sized(nominal_flow_m3_s: f64, nominal_pressure_drop_pa: f64) -> Orifice {
+        Orifice {
+            flow_constant: nominal_flow_m3_s / nominal_pressure_drop_pa.sqrt(),
+            laminar_pressure_pa: DEFAULT_LAMINAR_FRACTION * nominal_pressure_drop_pa,
+        }
     }
 
     /// Flow at opening `opening` (clamped to [0, 1]) and pressure drop `dp_pa`.

@@ -4,9 +4,21 @@
 //! α = (p_LS − p₂ + p* + k_s)/k_s: fully open while p₂ ≤ p_LS + p*, closed at
 //! p₂ ≥ p_LS + p* + k_s.
 
-use crate::error::{Check, ParamError};
+use crate::error::ParamError;
 use crate::flow::{spring_opening, PortFlow};
 use crate::orifice::Orifice;
+
+crate::parameters! {
+    /// `[<circuit>.pressure_compensator]`.
+    pub struct CompensatorParams {
+        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Positive;
+        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Positive;
+        /// The directional valve Δp it holds, p*, in Pa.
+        setting_pa = "setting_bar" in Bar, NonNegative;
+        /// Spring band k_s: from open to closed, in Pa.
+        spring_band_pa = "spring_band_bar" in Bar, Positive;
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PressureCompensator {
@@ -18,19 +30,12 @@ pub struct PressureCompensator {
 }
 
 impl PressureCompensator {
-    pub fn new(
-        component: &str,
-        orifice: Orifice,
-        setting_pa: f64,
-        spring_band_pa: f64,
-    ) -> Result<PressureCompensator, ParamError> {
-        let c = Check { component };
-        c.non_negative("setting_pa", setting_pa)?;
-        c.positive("spring_band_pa", spring_band_pa)?;
+    pub fn new(table: &str, p: &CompensatorParams) -> Result<PressureCompensator, ParamError> {
+        p.check(table)?;
         Ok(PressureCompensator {
-            orifice,
-            setting_pa,
-            spring_band_pa,
+            orifice: Orifice::sized(p.nominal_flow_m3_s, p.nominal_pressure_drop_pa),
+            setting_pa: p.setting_pa,
+            spring_band_pa: p.spring_band_pa,
         })
     }
 

@@ -1,8 +1,20 @@
 //! Pressure relief valve (eq. 2.61): opens as α = (p₁ − p*)/k_s.
 
-use crate::error::{Check, ParamError};
+use crate::error::ParamError;
 use crate::flow::{pressure_opened_flow, PortFlow};
 use crate::orifice::Orifice;
+
+crate::parameters! {
+    /// `[<circuit>.relief]`.
+    pub struct ReliefParams {
+        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Positive;
+        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Positive;
+        /// Opening pressure p*, in Pa.
+        cracking_pressure_pa = "cracking_pressure_bar" in Bar, Positive;
+        /// Spring band k_s, in Pa.
+        spring_band_pa = "spring_band_bar" in Bar, Positive;
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ReliefValve {
@@ -14,19 +26,12 @@ pub struct ReliefValve {
 }
 
 impl ReliefValve {
-    pub fn new(
-        component: &str,
-        orifice: Orifice,
-        cracking_pressure_pa: f64,
-        spring_band_pa: f64,
-    ) -> Result<ReliefValve, ParamError> {
-        let c = Check { component };
-        c.positive("cracking_pressure_pa", cracking_pressure_pa)?;
-        c.positive("spring_band_pa", spring_band_pa)?;
+    pub fn new(table: &str, p: &ReliefParams) -> Result<ReliefValve, ParamError> {
+        p.check(table)?;
         Ok(ReliefValve {
-            orifice,
-            cracking_pressure_pa,
-            spring_band_pa,
+            orifice: Orifice::sized(p.nominal_flow_m3_s, p.nominal_pressure_drop_pa),
+            cracking_pressure_pa: p.cracking_pressure_pa,
+            spring_band_pa: p.spring_band_pa,
         })
     }
 

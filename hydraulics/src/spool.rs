@@ -4,7 +4,19 @@
 //! Integrated exactly for a command held over the step: x_{n+1} = x* + Φ(x_n − x*) with
 //! Φ = e^{A·dt}, so the spool is right at any step size. The spool stops at ±1.
 
-use crate::error::{Check, ParamError};
+crate::parameters! {
+    /// Spool dynamics and lap of every 4/3 directional valve (eq. 2.52-2.56):
+    /// `[directional_valve]`.
+    pub struct ValveDynamics {
+        /// Bandwidth ω_bw / 2π, in Hz.
+        bandwidth_hz = "bandwidth_hz" in Si, Positive;
+        /// Damping ratio ξ.
+        damping_ratio = "damping_ratio" in Si, Positive;
+        /// Overlap of P-A, P-B and underlap of A-T, B-T, as a fraction of the stroke;
+        /// at 0.5 a centred spool would open nothing and a full stroke half.
+        lap = "lap" in Si, Below(0.5);
+    }
+}
 
 /// Spool position and velocity, normalised to the stroke.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,20 +34,17 @@ pub struct Spool {
 }
 
 impl Spool {
-    pub fn new(bandwidth_hz: f64, damping_ratio: f64) -> Result<Spool, ParamError> {
-        let c = Check {
-            component: "directional_valve",
-        };
-        c.positive("bandwidth_hz", bandwidth_hz)?;
-        c.positive("damping_ratio", damping_ratio)?;
-        Ok(Spool {
+    /// A centred spool (the bandwidth and damping checked by [`ValveDynamics`]).
+    pub fn new(bandwidth_hz: f64, damping_ratio: f64) -> Spool {
+        debug_assert!(bandwidth_hz > 0.0 && damping_ratio > 0.0);
+        Spool {
             omega_rad_s: 2.0 * std::f64::consts::PI * bandwidth_hz,
             damping_ratio,
             position: 0.0,
             velocity: 0.0,
             phi: [[1.0, 0.0], [0.0, 1.0]],
             phi_dt: 0.0,
-        })
+        }
     }
 
     /// e^{A·dt} for A = [[0, 1], [−ω², −2ξω]], in closed form for any ξ.

@@ -1,7 +1,6 @@
 //! Hydraulic capacitance: the pressure of a node from its flow balance (eq. 2.51),
 //! `ṗ = β/V (Q_in − Q_out − V̇)`.
 
-use crate::error::{Check, ParamError};
 use crate::fluid::Fluid;
 
 /// A fixed volume (a line or a valve block).
@@ -12,9 +11,10 @@ pub struct Volume {
 }
 
 impl Volume {
-    pub fn new(component: &str, volume_m3: f64) -> Result<Volume, ParamError> {
-        Check { component }.positive("volume_m3", volume_m3)?;
-        Ok(Volume { volume_m3 })
+    /// A volume of `volume_m3` (> 0: its owner's parameters check it).
+    pub fn new(volume_m3: f64) -> Volume {
+        debug_assert!(volume_m3 > 0.0);
+        Volume { volume_m3 }
     }
 
     /// Capacitance V/β at pressure `p_pa`, in m³/Pa.

@@ -2,21 +2,29 @@
 //! analytic response or a finite difference. Generic parameters, not the gangway's.
 
 use hydraulics::check_valve::CheckValve;
-use hydraulics::counterbalance_valve::CounterbalanceValve;
+use hydraulics::counterbalance_valve::{CounterbalanceParams, CounterbalanceValve};
 use hydraulics::cylinder::{Cylinder, CylinderParams};
+use hydraulics::directional_valve::{DirectionalValve, LoadSense};
 use hydraulics::end_stop::EndStops;
 use hydraulics::fluid::{Fluid, ATMOSPHERIC_PA};
 use hydraulics::motor::{Motor, MotorParams};
-use hydraulics::orifice::Orifice;
-use hydraulics::pressure_compensator::PressureCompensator;
-use hydraulics::relief_valve::ReliefValve;
-use hydraulics::spool::Spool;
+use hydraulics::orifice::{NominalFlow, Orifice};
+use hydraulics::pressure_compensator::{CompensatorParams, PressureCompensator};
+use hydraulics::relief_valve::{ReliefParams, ReliefValve};
+use hydraulics::spool::{Spool, ValveDynamics};
 
 const BAR: f64 = 1e5;
 const L_MIN: f64 = 1.0 / 60_000.0;
 
+fn nominal(q_l_min: f64, dp_bar: f64) -> NominalFlow {
+    NominalFlow {
+        nominal_flow_m3_s: q_l_min * L_MIN,
+        nominal_pressure_drop_pa: dp_bar * BAR,
+    }
+}
+
 fn orifice(q_l_min: f64, dp_bar: f64) -> Orifice {
-    Orifice::from_nominal("test", q_l_min * L_MIN, dp_bar * BAR).unwrap()
+    Orifice::from_nominal("test", &nominal(q_l_min, dp_bar)).unwrap()
 }
 
 #[test]
@@ -55,7 +63,7 @@ fn orifice_is_laminar_near_zero_with_a_finite_slope_equal_to_its_derivative() {
 fn entrained_air_bulk_modulus_equals_minus_v_dp_dv_of_oil_and_isothermal_air() {
     let beta = 1.5e9;
     let eps0 = 0.01;
-    let fluid = Fluid::with_air(beta, eps0).unwrap();
+    let fluid = Fluid::with_air(beta, eps0);
     // 1 m³ at 1 bar: oil compresses at β (ln V = −Δp/β), air isothermally (pV constant).
     let volume =
         |p: f64| (1.0 - eps0) * (-(p - ATMOSPHERIC_PA) / beta).exp() + eps0 * ATMOSPHERIC_PA / p;
@@ -70,10 +78,7 @@ fn entrained_air_bulk_modulus_equals_minus_v_dp_dv_of_oil_and_isothermal_air() {
         );
     }
     assert!(fluid.effective_bulk_modulus(300.0 * BAR) > fluid.effective_bulk_modulus(10.0 * BAR));
-    assert_eq!(
-        Fluid::new(beta).unwrap().effective_bulk_modulus(5.0 * BAR),
-        beta
-    );
+    assert_eq!(Fluid::new(beta).effective_bulk_modulus(5.0 * BAR), beta);
 }
 
 /// Analytic unit-step response of a second-order system.
@@ -87,7 +92,7 @@ fn spool_step_has_the_overshoot_and_rise_time_of_a_second_order_system() {
     let (f, z) = (5.0, 0.8);
     let w = 2.0 * std::f64::consts::PI * f;
     for dt in [1e-4, 1e-3, 2e-3] {
-        let mut s = Spool::new(f, z).unwrap();
+        let mut s = Spool::new(f, z);
         let mut peak: f64 = 0.0;
         let (mut t10, mut t90) = (None, None);
         let n = (1.0 / dt) as usize;
@@ -138,7 +143,7 @@ fn spool_step_has_the_overshoot_and_rise_time_of_a_second_order_system() {
 
 #[test]
 fn spool_stops_at_its_ends() {
-    let mut s = Spool::new(15.0, 0.3).unwrap();
+    let mut s = Spool::new(15.0, 0.3);
     for _ in 0..2000 {
         s.advance(1.0, 1e-4);
         assert!(s.position <= 1.0);
@@ -162,7 +167,16 @@ fn pressure_for_flow(flow: impl Fn(f64) -> f64, q: f64, hi: f64) -> f64 {
 
 #[test]
 fn relief_valve_holds_its_setting_within_its_spring_band() {
-    let r = ReliefValve::new("relief", orifice(150.0, 5.0), 250.0 * BAR, 5.0 * BAR).unwrap();
+    let r = ReliefValve::new(
+        "relief",
+        &ReliefParams {
+            nominal_flow_m3_s: 150.0 * L_MIN,
+            nominal_pressure_drop_pa: 5.0 * BAR,
+            cracking_pressure_pa: 250.0 * BAR,
+            spring_band_pa: 5.0 * BAR,
+        },
+    )
+    .unwrap();
     assert_eq!(
         r.flow(249.0 * BAR, 0.0).flow_m3_s,
         0.0,
@@ -182,7 +196,7 @@ fn relief_valve_holds_its_setting_within_its_spring_band() {
 
 #[test]
 fn check_valve_passes_only_forward_above_its_cracking_pressure() {
-    let c = CheckValve::new("check", orifice(100.0, 5.0), 1.0 * BAR, 1.0 * BAR).unwrap();
+    let c = CheckValve::new(orifice(100.0, 5.0), 1.0 * BAR, 1.0 * BAR);
     assert_eq!(c.flow(0.0, 50.0 * BAR).flow_m3_s, 0.0);
     assert_eq!(c.flow(10.8 * BAR, 10.0 * BAR).flow_m3_s, 0.0);
     // Fully open beyond cracking + band: the plain orifice.
@@ -193,16 +207,19 @@ fn check_valve_passes_only_forward_above_its_cracking_pressure() {
 
 #[test]
 fn counterbalance_valve_opens_on_load_plus_area_ratio_times_limited_pilot() {
-    let check = CheckValve::new("cbv", orifice(650.0, 16.0), 1.0 * BAR, 1.0 * BAR).unwrap();
     let cbv = CounterbalanceValve::new(
         "cbv",
-        orifice(650.0, 16.0),
-        200.0 * BAR,
-        4.0,
-        50.0 * BAR,
-        295.0 * BAR,
-        check,
-        0.0,
+        &CounterbalanceParams {
+            nominal_flow_m3_s: 650.0 * L_MIN,
+            nominal_pressure_drop_pa: 16.0 * BAR,
+            cracking_pressure_pa: 200.0 * BAR,
+            pilot_area_ratio: 4.0,
+            pilot_limit_pa: 50.0 * BAR,
+            spring_band_pa: 295.0 * BAR,
+            check_cracking_pressure_pa: 1.0 * BAR,
+            check_spring_band_pa: 1.0 * BAR,
+            leakage_m3_s_pa: 0.0,
+        },
     )
     .unwrap();
     // Load 70 bar, no pilot: 70 < 200, closed: an overrunning load is held.
@@ -241,10 +258,13 @@ fn counterbalance_valve_opens_on_load_plus_area_ratio_times_limited_pilot() {
 
 #[test]
 fn directional_valve_meters_flow_by_opening_beyond_its_lap_and_senses_the_open_port() {
-    use hydraulics::directional_valve::{DirectionalValve, LoadSense};
     // 650 l/min at 5 bar per path, lap 1 % (eq. 2.53-2.57).
-    let spool = Spool::new(5.0, 0.8).unwrap();
-    let mut v = DirectionalValve::new(orifice(650.0, 5.0), 0.01, spool).unwrap();
+    let dynamics = ValveDynamics {
+        bandwidth_hz: 5.0,
+        damping_ratio: 0.8,
+        lap: 0.01,
+    };
+    let mut v = DirectionalValve::new("dv", &nominal(650.0, 5.0), &dynamics).unwrap();
     let turbulent = |opening: f64, dp_bar: f64| 650.0 * L_MIN * opening * (dp_bar / 5.0).sqrt();
     for s in [1.0, 0.5, 0.2] {
         v.spool.position = s;
@@ -273,7 +293,16 @@ fn directional_valve_meters_flow_by_opening_beyond_its_lap_and_senses_the_open_p
 
 #[test]
 fn compensator_holds_the_valve_pressure_drop_between_its_setting_and_band() {
-    let pc = PressureCompensator::new("pc", orifice(650.0, 5.0), 5.0 * BAR, 1.0 * BAR).unwrap();
+    let pc = PressureCompensator::new(
+        "pc",
+        &CompensatorParams {
+            nominal_flow_m3_s: 650.0 * L_MIN,
+            nominal_pressure_drop_pa: 5.0 * BAR,
+            setting_pa: 5.0 * BAR,
+            spring_band_pa: 1.0 * BAR,
+        },
+    )
+    .unwrap();
     let valve = orifice(650.0, 5.0);
     // Outlet node between the compensator and a half-open valve to a 70 bar load: the
     // equilibrium outlet pressure, for several supplies.
@@ -309,14 +338,17 @@ fn compensator_holds_the_valve_pressure_drop_between_its_setting_and_band() {
 }
 
 fn motor() -> Motor {
-    Motor::new(&MotorParams {
-        displacement_m3_rad: 100e-6 / (2.0 * std::f64::consts::PI),
-        volumetric_efficiency: 0.9,
-        mechanical_efficiency: 0.95,
-        creep_pressure_drop_pa: 5.0 * BAR,
-        max_speed_pressure_drop_pa: 10.0 * BAR,
-        max_speed_rad_s: 200.0,
-    })
+    Motor::new(
+        "motor",
+        &MotorParams {
+            displacement_m3_rad: 100e-6 / (2.0 * std::f64::consts::PI),
+            volumetric_efficiency: 0.9,
+            mechanical_efficiency: 0.95,
+            creep_pressure_drop_pa: 5.0 * BAR,
+            max_speed_pressure_drop_pa: 10.0 * BAR,
+            max_speed_rad_s: 200.0,
+        },
+    )
     .unwrap()
 }
 
@@ -348,17 +380,21 @@ fn motor_flow_speed_torque_and_friction_follow_eq_2_62_to_2_66() {
 
 #[test]
 fn cylinder_static_force_and_chamber_volumes() {
-    let c = Cylinder::new(&CylinderParams {
-        bore_diameter_m: 0.2,
-        rod_diameter_m: 0.1,
-        stroke_m: 1.5,
-        dead_volume_m3: 1e-3,
-        pressure_friction_fraction: 0.02,
-        static_friction_pressure_pa: 2.0 * BAR,
-        friction_velocity_m_s: 1e-3,
-        end_stop_stiffness_n_m: 1e8,
-        end_stop_damping_n_s_m: 1e6,
-    })
+    let c = Cylinder::new(
+        "cylinder",
+        &CylinderParams {
+            bore_diameter_m: 0.2,
+            rod_diameter_m: 0.1,
+            stroke_m: 1.5,
+            retracted_length_m: 2.0,
+            dead_volume_m3: 1e-3,
+            pressure_friction_fraction: 0.02,
+            static_friction_pressure_pa: 2.0 * BAR,
+            friction_velocity_m_s: 1e-3,
+            end_stop_stiffness_n_per_m: 1e8,
+            end_stop_damping_n_s_per_m: 1e6,
+        },
+    )
     .unwrap();
     let (aa, ab) = (
         std::f64::consts::PI * 0.01,
@@ -380,44 +416,115 @@ fn cylinder_static_force_and_chamber_volumes() {
 
 #[test]
 fn end_stops_are_a_spring_and_damper_beyond_the_limits() {
-    let e = EndStops::new("telescope", 0.0, 10.0, 1e6, 1e5).unwrap();
+    let e = EndStops::new(0.0, 10.0, 1e6, 1e5);
     assert!((e.force(10.01, 0.1) - (-1e6 * 0.01 - 1e5 * 0.1)).abs() < 1e-6);
     assert!((e.force(-0.02, -0.1) - (1e6 * 0.02 + 1e5 * 0.1)).abs() < 1e-6);
 }
 
 #[test]
 fn bad_parameters_are_refused_naming_the_parameter_and_value() {
-    let e = Orifice::from_nominal("luffing.directional_valve", f64::NAN, 5e5).unwrap_err();
+    // Errors quote the file's name and unit, whatever built the parameters.
+    let e =
+        Orifice::from_nominal("luffing.directional_valve", &nominal(f64::NAN, 5.0)).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "luffing.directional_valve.nominal_flow_m3_s = NaN: must be a positive, finite number"
+        "luffing.directional_valve.nominal_flow_l_min = NaN: must be a positive, finite number"
     );
-    let e = Orifice::from_nominal("x", -0.01, 5e5).unwrap_err();
-    assert!(e.to_string().contains("nominal_flow_m3_s = -0.01"));
-    let e = hydraulics::volume::Volume::new("slew", 0.0).unwrap_err();
+    let e = Orifice::from_nominal("x", &nominal(-0.01, 5.0)).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "slew.volume_m3 = 0: must be a positive, finite number"
+        "x.nominal_flow_l_min = -0.01: must be a positive, finite number"
     );
     let mut p = CylinderParams {
         bore_diameter_m: 0.2,
         rod_diameter_m: 0.2,
         stroke_m: 1.0,
+        retracted_length_m: 2.0,
         dead_volume_m3: 1e-3,
         pressure_friction_fraction: 0.0,
         static_friction_pressure_pa: 0.0,
         friction_velocity_m_s: 1e-3,
-        end_stop_stiffness_n_m: 1e8,
-        end_stop_damping_n_s_m: 0.0,
+        end_stop_stiffness_n_per_m: 1e8,
+        end_stop_damping_n_s_per_m: 0.0,
     };
     assert_eq!(
-        Cylinder::new(&p).unwrap_err().to_string(),
-        "cylinder.rod_diameter_m = 0.2: must be smaller than bore_diameter_m"
+        Cylinder::new("luffing.cylinder", &p)
+            .unwrap_err()
+            .to_string(),
+        "luffing.cylinder.rod_diameter_m = 0.2: must be smaller than bore_diameter_m = 0.2"
     );
     p.rod_diameter_m = 0.1;
-    p.dead_volume_m3 = -1.0;
-    assert!(Cylinder::new(&p)
+    p.dead_volume_m3 = -1e-3;
+    assert_eq!(
+        Cylinder::new("c", &p).unwrap_err().to_string(),
+        "c.dead_volume_l = -1: must be a positive, finite number"
+    );
+    p.dead_volume_m3 = 1e-3;
+    p.pressure_friction_fraction = 0.5;
+    assert_eq!(
+        Cylinder::new("c", &p).unwrap_err().to_string(),
+        "c.pressure_friction_fraction = 0.5: must be within [0, 0.5)"
+    );
+    let dynamics = ValveDynamics {
+        bandwidth_hz: 5.0,
+        damping_ratio: 0.8,
+        lap: 0.5,
+    };
+    assert_eq!(
+        DirectionalValve::new("v", &nominal(100.0, 5.0), &dynamics)
+            .unwrap_err()
+            .to_string(),
+        "directional_valve.lap = 0.5: must be within [0, 0.5)"
+    );
+}
+
+#[test]
+fn a_table_read_from_a_file_is_converted_to_si_and_checked_in_the_files_units() {
+    // Hand conversions: 1 l/min = 1e-3/60 m³/s, 1 bar = 1e5 Pa, 1 cm³/rev = 1e-6/(2π) m³/rad.
+    let m: MotorParams = toml::from_str(
+        "displacement_cm3_per_rev = 200.0\nvolumetric_efficiency = 0.9\nmechanical_efficiency = 0.9\n\
+         creep_pressure_drop_bar = 5.0\nmax_speed_pressure_drop_bar = 10.0\nmax_speed_rad_s = 78.0",
+    )
+    .unwrap();
+    assert!((m.displacement_m3_rad / (200e-6 / std::f64::consts::TAU) - 1.0).abs() < 1e-15);
+    assert_eq!(m.creep_pressure_drop_pa, 5.0e5);
+    assert_eq!(m.max_speed_pressure_drop_pa, 10.0e5);
+    let c: CounterbalanceParams = toml::from_str(
+        "nominal_flow_l_min = 650.0\nnominal_pressure_drop_bar = 16.0\ncracking_pressure_bar = 200.0\n\
+         pilot_area_ratio = 4.0\npilot_pressure_limit_bar = 50.0\nspring_band_bar = 295.0\n\
+         check_cracking_pressure_bar = 1.0\ncheck_spring_band_bar = 1.0\nleakage_l_min_per_bar = 0.6",
+    )
+    .unwrap();
+    assert!((c.nominal_flow_m3_s / (650.0e-3 / 60.0) - 1.0).abs() < 1e-15);
+    assert_eq!(c.pilot_limit_pa, 50.0e5);
+    assert!((c.leakage_m3_s_pa / (0.6e-3 / 60.0 / 1e5) - 1.0).abs() < 1e-15);
+    // A bad value is reported in the file's unit, as the file has it.
+    let bad = MotorParams {
+        max_speed_pressure_drop_pa: 4.0e5,
+        ..m
+    };
+    assert_eq!(
+        Motor::new("slew.motor", &bad).unwrap_err().to_string(),
+        "slew.motor.max_speed_pressure_drop_bar = 4: must not be below creep_pressure_drop_bar = 5 \
+         (eq. 2.65 would give negative viscous friction)"
+    );
+    let thin = CounterbalanceParams {
+        nominal_flow_m3_s: 0.0,
+        ..c
+    };
+    assert_eq!(
+        thin.check("telescope.counterbalance")
+            .unwrap_err()
+            .to_string(),
+        "telescope.counterbalance.nominal_flow_l_min = 0: must be a positive, finite number"
+    );
+    // Unknown and missing fields are refused by name.
+    let e = toml::from_str::<NominalFlow>("nominal_flow_l_min = 1.0\nnominal_pressure_drop = 5.0")
         .unwrap_err()
-        .to_string()
-        .contains("dead_volume_m3 = -1"));
+        .to_string();
+    assert!(e.contains("nominal_pressure_drop"), "{e}");
+    let e = toml::from_str::<NominalFlow>("nominal_flow_l_min = 1.0")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("nominal_pressure_drop_bar"), "{e}");
 }

@@ -1,8 +1,10 @@
 //! `model/gangway.toml`: every parameter that is not mechanism geometry or mass, typed.
 //!
-//! Field names carry the file's units (bar, l/min, cm3/rev, degrees at this edge); the
-//! `*_pa`, `*_m3_s` … accessors give SI. Unknown fields are rejected, and
-//! [`Params::validate`] checks ranges with errors that name file, field and value.
+//! The file's names carry its units (bar, l/min, cm3/rev, degrees at this edge). The
+//! hydraulic tables are declared once, in the `hydraulics` crate ([`hydraulics::parameters!`]):
+//! SI fields read from the file's names and units, each with one range. Unknown fields are
+//! rejected, and [`Params::validate`] checks ranges with errors that name file, field and
+//! value in the file's unit.
 
 mod hydraulic;
 
@@ -19,7 +21,7 @@ use crate::validate::Checker;
 pub struct Params {
     pub kinematics: DhLengths,
     pub luff_cylinder_geometry: LuffCylinderAnchors,
-    pub fluid: Fluid,
+    pub fluid: FluidParams,
     pub directional_valve: ValveDynamics,
     pub slew: SlewCircuit,
     pub luffing: LuffingCircuit,
@@ -218,6 +220,11 @@ impl PhysicalCylinders {
 }
 
 impl Params {
+    /// The telescope winch's drum radius, in m (present: checked when the model loads).
+    pub fn telescope_drum_radius_m(&self) -> f64 {
+        self.telescope.drum_radius_m.unwrap_or(1.0)
+    }
+
     /// Parses and validates `text`, read from `file` (the name is used in errors).
     pub fn from_toml(file: &str, text: &str) -> Result<Params> {
         let params: Params = toml::from_str(text).map_err(|e| Error::toml(file, text, &e))?;
@@ -247,12 +254,14 @@ impl Params {
         g.positive("l4_m", a.l4_m)?;
         g.positive("l2_m", a.l2_m)?;
 
-        self.fluid.validate(&c.table("fluid"))?;
+        let hydraulic = |e| Error::parameter(file, e);
+        self.fluid.check("fluid").map_err(hydraulic)?;
         self.directional_valve
-            .validate(&c.table("directional_valve"))?;
-        self.slew.validate(&c.table("slew"))?;
-        self.luffing.validate(&c.table("luffing"))?;
-        self.telescope.validate(&c.table("telescope"))?;
+            .check("directional_valve")
+            .map_err(hydraulic)?;
+        self.slew.check("slew").map_err(hydraulic)?;
+        self.luffing.check("luffing").map_err(hydraulic)?;
+        self.telescope.check("telescope").map_err(hydraulic)?;
 
         let js = c.table("joint_stops");
         let stops = &self.joint_stops;

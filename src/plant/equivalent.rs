@@ -51,7 +51,7 @@ impl EquivalentPlant {
             dh: model.dh(),
             luff: model.luff_geometry(),
             retracted_length_m: model.params.luffing.cylinder.retracted_length_m,
-            drum_radius_m: model.params.telescope.drum_radius(),
+            drum_radius_m: model.params.telescope_drum_radius_m(),
             gangway_in_vessel: mech.joint_frame(mech.actuated[0], &poses),
             q: *q,
             rates: [0.0; 3],

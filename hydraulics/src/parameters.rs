@@ -1,0 +1,262 @@
+//! Parameters declared once: each field is SI inside, read from a parameter file under a
+//! name that carries the file's unit, and checked against one range.
+//!
+//! [`parameters!`](crate::parameters) declares a struct from lines like
+//! `setting_pa = "setting_bar" in Bar, NonNegative;`. It gives the struct, its
+//! `Deserialize` (the file names, the file's units converted to SI, unknown fields
+//! refused) and `check(table)`, which tests every field's range and reports the first
+//! failure by its file name and file-unit value. The components check their parameter
+//! struct when they are built; nothing else checks it again.
+
+use crate::error::ParamError;
+
+/// The unit a parameter has in a file; SI inside.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Unit {
+    /// Already SI (m, Pa, rad/s, N/m, a ratio …).
+    Si,
+    Bar,
+    LitrePerMinute,
+    Litre,
+    /// Displacement per revolution, cm³/rev, to m³/rad (so that T = Δp·D).
+    Cm3PerRev,
+    /// Laminar leakage, l/min per bar, to m³/s per Pa.
+    LitrePerMinutePerBar,
+}
+
+impl Unit {
+    #[inline]
+    pub fn to_si(self, v: f64) -> f64 {
+        match self {
+            Unit::Si => v,
+            Unit::Bar => v * 1.0e5,
+            Unit::LitrePerMinute => v / 60_000.0,
+            Unit::Litre => v * 1.0e-3,
+            Unit::Cm3PerRev => v * 1.0e-6 / (2.0 * std::f64::consts::PI),
+            Unit::LitrePerMinutePerBar => v / 60_000.0 / 1.0e5,
+        }
+    }
+
+    /// The file's value of an SI value, rounded to 12 significant digits so that an error
+    /// quotes the number the file holds.
+    pub fn from_si(self, v: f64) -> f64 {
+        let file = match self {
+            Unit::Si => return v,
+            Unit::Bar => v / 1.0e5,
+            Unit::LitrePerMinute => v * 60_000.0,
+            Unit::Litre => v * 1.0e3,
+            Unit::Cm3PerRev => v * (2.0 * std::f64::consts::PI) / 1.0e-6,
+            Unit::LitrePerMinutePerBar => v * 60_000.0 * 1.0e5,
+        };
+        if file.is_finite() && file != 0.0 {
+            format!("{file:.11e}").parse().unwrap_or(file)
+        } else {
+            file
+        }
+    }
+}
+
+/// The values a parameter may take. Every range refuses NaN and infinities.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Range {
+    Positive,
+    NonNegative,
+    /// (0, 1]: an efficiency.
+    Fraction,
+    /// [0, upper).
+    Below(f64),
+}
+
+impl Range {
+    pub fn contains(self, v: f64) -> bool {
+        v.is_finite()
+            && match self {
+                Range::Positive => v > 0.0,
+                Range::NonNegative => v >= 0.0,
+                Range::Fraction => v > 0.0 && v <= 1.0,
+                Range::Below(upper) => (0.0..upper).contains(&v),
+            }
+    }
+
+    pub fn describe(self) -> String {
+        match self {
+            Range::Positive => "must be a positive, finite number".into(),
+            Range::NonNegative => "must be a non-negative, finite number".into(),
+            Range::Fraction => "must be within (0, 1]".into(),
+            Range::Below(upper) => format!("must be within [0, {upper})"),
+        }
+    }
+
+    /// Checks the SI value `si` of the field `file_name` (in `unit` in the file) of `table`.
+    pub fn check(
+        self,
+        table: &str,
+        file_name: &'static str,
+        unit: Unit,
+        si: f64,
+    ) -> Result<(), ParamError> {
+        if self.contains(si) {
+            Ok(())
+        } else {
+            Err(ParamError::new(
+                table,
+                file_name,
+                unit.from_si(si),
+                self.describe(),
+            ))
+        }
+    }
+}
+
+/// The dotted path of a sub-table, for errors.
+pub fn sub_table(table: &str, name: &str) -> String {
+    if table.is_empty() {
+        name.to_string()
+    } else {
+        format!("{table}.{name}")
+    }
+}
+
+/// Declares a parameter struct once. Each line is one field:
+///
+/// - `name = "file_name" in Unit, Range;`: an `f64`, SI inside, `Unit` in the file;
+/// - `name ?= "file_name" in Unit, Range;`: an optional `f64`;
+/// - `name: Type = "table";`: a sub-table with a `check(table)` (one declared with this
+///   macro);
+/// - `name ?: Type = "table";`: an optional sub-table.
+///
+/// `Unit` is a [`Unit`] and `Range` a [`Range`] variant, without their paths. The struct
+/// gets `Deserialize` from the file's names and units (unknown fields are refused) and
+/// `check(table)`, which tests every range, sub-tables included, then the method named
+/// after `where` (`pub struct X where consistent { … }`), for rules between fields.
+#[macro_export]
+macro_rules! parameters {
+    (
+        $(#[$meta:meta])*
+        pub struct $name:ident $(where $rule:ident)? { $($body:tt)* }
+    ) => {
+        $crate::__parameters_munch! { [$(#[$meta])*] $name [$($rule)?] [] [] $($body)* }
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __parameters_munch {
+    // Scalar.
+    ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*] [$($entries:tt)*]
+     $(#[$fm:meta])* $field:ident = $fname:literal in $unit:ident, $range:ident $(($arg:expr))? ;
+     $($tail:tt)*) => {
+        $crate::__parameters_munch! {
+            [$($m)*] $name [$($rule)?]
+            [$($fields)* $(#[$fm])* pub $field: f64,]
+            [$($entries)* (scalar $field $fname f64 ; , $unit, $crate::parameters::Range::$range $(($arg))?)]
+            $($tail)*
+        }
+    };
+    // Optional scalar.
+    ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*] [$($entries:tt)*]
+     $(#[$fm:meta])* $field:ident ?= $fname:literal in $unit:ident, $range:ident $(($arg:expr))? ;
+     $($tail:tt)*) => {
+        $crate::__parameters_munch! {
+            [$($m)*] $name [$($rule)?]
+            [$($fields)* $(#[$fm])* pub $field: Option<f64>,]
+            [$($entries)* (optional $field $fname Option<f64> ; , $unit, $crate::parameters::Range::$range $(($arg))?)]
+            $($tail)*
+        }
+    };
+    // Sub-table.
+    ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*] [$($entries:tt)*]
+     $(#[$fm:meta])* $field:ident : $ty:ident = $fname:literal ;
+     $($tail:tt)*) => {
+        $crate::__parameters_munch! {
+            [$($m)*] $name [$($rule)?]
+            [$($fields)* $(#[$fm])* pub $field: $ty,]
+            [$($entries)* (table $field $fname $ty ;)]
+            $($tail)*
+        }
+    };
+    // Optional sub-table.
+    ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*] [$($entries:tt)*]
+     $(#[$fm:meta])* $field:ident ?: $ty:ident = $fname:literal ;
+     $($tail:tt)*) => {
+        $crate::__parameters_munch! {
+            [$($m)*] $name [$($rule)?]
+            [$($fields)* $(#[$fm])* pub $field: Option<$ty>,]
+            [$($entries)* (optional_table $field $fname Option<$ty> ;)]
+            $($tail)*
+        }
+    };
+    // Done.
+    ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*]
+     [$(($kind:ident $field:ident $fname:literal $fty:ty ; $($extra:tt)*))*]) => {
+        $($m)*
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct $name {
+            $($fields)*
+        }
+
+        impl<'de> ::serde::Deserialize<'de> for $name {
+            fn deserialize<D: ::serde::Deserializer<'de>>(
+                deserializer: D,
+            ) -> ::core::result::Result<Self, D::Error> {
+                #[derive(::serde::Deserialize)]
+                #[serde(deny_unknown_fields)]
+                struct File {
+                    $( #[serde(rename = $fname)] $field: $fty, )*
+                }
+                let f = <File as ::serde::Deserialize>::deserialize(deserializer)?;
+                Ok($name { $( $field: $crate::__parameter_to_si!($kind, f.$field $($extra)*), )* })
+            }
+        }
+
+        impl $name {
+            /// Checks every field's range (sub-tables too); an error names `table`, the
+            /// field's file name and its value in the file's unit.
+            pub fn check(&self, table: &str) -> ::core::result::Result<(), $crate::ParamError> {
+                $( $crate::__parameter_check!($kind, self.$field, table, $fname $($extra)*)?; )*
+                $( self.$rule(table)?; )?
+                Ok(())
+            }
+        }
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __parameter_to_si {
+    (scalar, $v:expr, $unit:ident, $range:expr) => {
+        $crate::parameters::Unit::$unit.to_si($v)
+    };
+    (optional, $v:expr, $unit:ident, $range:expr) => {
+        $v.map(|v| $crate::parameters::Unit::$unit.to_si(v))
+    };
+    (table, $v:expr) => {
+        $v
+    };
+    (optional_table, $v:expr) => {
+        $v
+    };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __parameter_check {
+    (scalar, $v:expr, $table:expr, $fname:literal, $unit:ident, $range:expr) => {
+        $range.check($table, $fname, $crate::parameters::Unit::$unit, $v)
+    };
+    (optional, $v:expr, $table:expr, $fname:literal, $unit:ident, $range:expr) => {
+        match $v {
+            Some(v) => $range.check($table, $fname, $crate::parameters::Unit::$unit, v),
+            None => Ok(()),
+        }
+    };
+    (table, $v:expr, $table:expr, $fname:literal) => {
+        $v.check(&$crate::parameters::sub_table($table, $fname))
+    };
+    (optional_table, $v:expr, $table:expr, $fname:literal) => {
+        match &$v {
+            Some(t) => t.check(&$crate::parameters::sub_table($table, $fname)),
+            None => Ok(()),
+        }
+    };
+}
