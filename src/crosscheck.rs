@@ -109,9 +109,7 @@ pub fn cross_check(
     recorders: Option<[&mut dyn Sink; 2]>,
 ) -> Result<CrossCheck> {
     let stepping = scenario.stepping;
-    let runner = |backend| -> Result<Runner> {
-        Runner::per_plant_step(scenario.simulation(model, backend)?, scenario.controller())
-    };
+    let runner = |backend| -> Result<Runner> { scenario.runner(model, backend) };
     let never = AtomicBool::new(false);
     let end = scenario.end_tick();
     let [mut rec_mb, mut rec_eq] = match recorders {

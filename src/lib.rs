@@ -13,6 +13,7 @@
 pub mod axis;
 pub mod contact;
 pub mod control;
+pub mod control_summary;
 pub mod crosscheck;
 pub mod equivalent_inertia;
 pub mod error;

@@ -1,5 +1,6 @@
 //! The gangway model: the mechanism (`gangway.urdf`) and its parameters (`gangway.toml`),
-//! loaded together and checked against each other.
+//! loaded together and checked against each other, and its control system (`control.toml`).
+//! A model folder holds all three; [`Model::from_sources`] takes the embedded control file.
 
 use std::path::{Path, PathBuf};
 
@@ -10,11 +11,13 @@ use crate::joints::JointPositions;
 use crate::kinematics::DhChain;
 use crate::luff_geometry::LuffGeometry;
 use crate::mechanism::Mechanism;
-use crate::params::Params;
+use crate::params::{ControlParams, Params};
 
 /// The default model, compiled in so the binary runs from anywhere.
 pub const EMBEDDED_URDF: &str = include_str!("../model/gangway.urdf");
 pub const EMBEDDED_PARAMS: &str = include_str!("../model/gangway.toml");
+pub const EMBEDDED_CONTROL: &str = include_str!("../model/control.toml");
+const CONTROL_EMBEDDED_NAME: &str = "model/control.toml (embedded)";
 
 /// The default meshes, compiled in beside the default model.
 const EMBEDDED_MESHES: &[(&str, &[u8])] = &[
@@ -57,6 +60,10 @@ pub struct Model {
     pub dir: Option<PathBuf>,
     /// The parameter file as read, for errors found after loading.
     pub params_file: String,
+    /// The control system (`control.toml`).
+    pub control: ControlParams,
+    /// The control file as read, for errors found after loading.
+    pub control_file: String,
 }
 
 impl Model {
@@ -84,13 +91,17 @@ impl Model {
         };
         let (urdf_file, urdf) = read("gangway.urdf")?;
         let (params_file, params) = read("gangway.toml")?;
-        Self::from_sources(
+        let (control_file, control) = read("control.toml")?;
+        let mut model = Self::from_sources(
             &urdf_file,
             &urdf,
             &params_file,
             &params,
             Some(dir.to_path_buf()),
-        )
+        )?;
+        model.control = ControlParams::from_toml(&control_file, &control)?;
+        model.control_file = control_file;
+        Ok(model)
     }
 
     /// Parses both documents and checks that they agree.
@@ -132,6 +143,8 @@ impl Model {
             params,
             dir,
             params_file: params_file.to_string(),
+            control: ControlParams::from_toml(CONTROL_EMBEDDED_NAME, EMBEDDED_CONTROL)?,
+            control_file: CONTROL_EMBEDDED_NAME.to_string(),
         };
         model.check_consistency(params_file)?;
         Ok(model)

@@ -6,9 +6,10 @@ use std::time::{Duration, Instant};
 use serde::Serialize;
 
 use crate::axis::{Axis, PerAxis};
+use crate::control_summary::{ControlStats, ControlSummary};
 use crate::error::Result;
 use crate::model::Model;
-use crate::runner::{Flow, Runner, Sink};
+use crate::runner::{Flow, Sink};
 use crate::scenario::Scenario;
 use crate::simulation::Outputs;
 
@@ -59,6 +60,9 @@ pub struct Summary {
     pub telescope: CircuitStats,
     pub joint_ranges: JointRanges,
     pub peak_contact_force_n: f64,
+    /// What the control system achieved (PLC runs).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub control: Option<ControlSummary>,
     /// Stopped by Ctrl-C before the scenario's end.
     pub interrupted: bool,
     /// With --realtime: steps that finished after their wall-clock deadline.
@@ -157,8 +161,7 @@ impl Sink for Pacer {
 
 /// Runs `scenario` to its end (or until `stop`), recording if asked.
 pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<Summary> {
-    let sim = scenario.simulation(model, scenario.backend)?;
-    let mut runner = Runner::per_plant_step(sim, scenario.controller())?;
+    let mut runner = scenario.runner(model, scenario.backend)?;
     let mut stats = Statistics {
         sums: PerAxis::default(),
         peaks: PerAxis::from_fn(|_| [f64::NEG_INFINITY; 2]),
@@ -169,7 +172,8 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
     };
     let dt = scenario.stepping.mechanics_step_s;
     let mut pacer = opts.realtime.then(|| Pacer::new(dt));
-    let mut sinks: Vec<&mut dyn Sink> = vec![&mut stats];
+    let mut control = ControlStats::new();
+    let mut sinks: Vec<&mut dyn Sink> = vec![&mut stats, &mut control];
     if let Some(p) = pacer.as_mut() {
         sinks.push(p);
     }
@@ -211,6 +215,7 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
             telescope_m: stats.ranges.telescope.clone(),
         },
         peak_contact_force_n: stats.peak_contact_n,
+        control: (scenario.control == crate::scenario::Control::Plc).then_some(control.summary),
         interrupted: end.interrupted,
         missed_deadlines: pacer.map_or(0, |p| p.missed),
     })

@@ -2,10 +2,15 @@
 //! to bottom:
 //!
 //! ```text
-//! if the tick starts a controller cycle:  frame = sensors(sim) → commands = controller.cycle(frame)
-//! sim.tick(commands.valves)
-//! if the tick ends a plant step:          every sink observes sim.outputs()
+//! if the tick starts a controller cycle:  link.send_up(sensors(sim, operator(t)))
+//!                                         frame = link.latest_up()  → commands = controller.cycle(frame)
+//!                                         link.send_down(commands)
+//! sim.tick(link.latest_down().valves)
+//! if the tick ends a plant step:          every sink observes sim.outputs() and the commands
 //! ```
+//!
+//! The link ([`Link`]) holds each frame for its transport delay (and a seeded jitter) and
+//! hands on the newest that has arrived: sample-and-hold both ways, as over ADS.
 //!
 //! The controller's cycle is a whole number of ticks, so "is it time for X" is never a
 //! float comparison. Sinks (the recorder, the summary, the cross-check, the static settling
@@ -13,9 +18,13 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::control::{CommandFrame, Controller, Operator};
+use rand::Rng;
+use rand_chacha::rand_core::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::control::{CommandFrame, Controller, ModeEvent, OperatorTimeline, SensorFrame};
 use crate::error::{Error, Result};
-use crate::sensors;
+use crate::sensors::Sensors;
 use crate::simulation::{Outputs, Simulation};
 
 /// Whether the run goes on after a sink has looked.
@@ -33,6 +42,11 @@ pub trait Sink {
     }
     /// The state after a plant step.
     fn observe(&mut self, out: &Outputs) -> Result<Flow>;
+    /// Before [`Sink::observe`]: the commands the plant stepped under, and the controller's
+    /// mode changes since the last plant step.
+    fn observe_control(&mut self, _commands: &CommandFrame, _events: &[ModeEvent]) -> Result<()> {
+        Ok(())
+    }
     /// The run is over (also after an error, so that a recording keeps what it has).
     fn finish(&mut self) -> Result<()> {
         Ok(())
@@ -50,15 +64,108 @@ pub struct RunEnd {
     pub stopped: bool,
 }
 
+/// Between plant and controller: a transport delay each way, in ticks, plus a uniform
+/// jitter of up to `jitter_ticks`; each side gets the newest frame that has arrived.
+#[derive(Debug, Clone)]
+pub struct Link {
+    pub sensor_delay_ticks: u64,
+    pub command_delay_ticks: u64,
+    pub jitter_ticks: u64,
+    rng: ChaCha8Rng,
+    /// (arrival tick, frame) in flight, plant → controller.
+    up: Vec<(u64, SensorFrame)>,
+    /// (arrival tick, sent tick, frame) in flight, controller → plant.
+    down: Vec<(u64, u64, CommandFrame)>,
+    latest_up: Option<SensorFrame>,
+    latest_down: (u64, CommandFrame),
+}
+
+impl Link {
+    /// No delay: the controller sees the frame sampled this tick, the plant its answer.
+    pub fn direct() -> Link {
+        Link::new(0, 0, 0, 0)
+    }
+
+    pub fn new(
+        sensor_delay_ticks: u64,
+        command_delay_ticks: u64,
+        jitter_ticks: u64,
+        seed: u64,
+    ) -> Link {
+        Link {
+            sensor_delay_ticks,
+            command_delay_ticks,
+            jitter_ticks,
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            up: Vec::new(),
+            down: Vec::new(),
+            latest_up: None,
+            latest_down: (0, CommandFrame::default()),
+        }
+    }
+
+    fn jitter(&mut self) -> u64 {
+        if self.jitter_ticks == 0 {
+            0
+        } else {
+            self.rng.random_range(0..=self.jitter_ticks)
+        }
+    }
+
+    fn send_up(&mut self, tick: u64, frame: SensorFrame) {
+        let arrival = tick + self.sensor_delay_ticks + self.jitter();
+        self.up.push((arrival, frame));
+    }
+
+    /// The newest sensor frame (by sample time) that has arrived by `tick`.
+    fn receive_up(&mut self, tick: u64) -> Option<SensorFrame> {
+        let latest = &mut self.latest_up;
+        self.up.retain(|(arrival, frame)| {
+            if *arrival <= tick {
+                if latest.is_none_or(|l| frame.time_s > l.time_s) {
+                    *latest = Some(*frame);
+                }
+                false
+            } else {
+                true
+            }
+        });
+        self.latest_up
+    }
+
+    fn send_down(&mut self, tick: u64, commands: CommandFrame) {
+        let arrival = tick + self.command_delay_ticks + self.jitter();
+        self.down.push((arrival, tick, commands));
+    }
+
+    /// The newest command frame (by send time) that has arrived by `tick`.
+    fn receive_down(&mut self, tick: u64) -> &CommandFrame {
+        let latest = &mut self.latest_down;
+        self.down.retain(|(arrival, sent, frame)| {
+            if *arrival <= tick {
+                if *sent >= latest.0 {
+                    *latest = (*sent, *frame);
+                }
+                false
+            } else {
+                true
+            }
+        });
+        &self.latest_down.1
+    }
+}
+
 /// A simulation and the controller that sets its valves.
 pub struct Runner {
     sim: Simulation,
     controller: Box<dyn Controller>,
     /// Controller cycle, in ticks.
     cycle_ticks: u64,
-    commands: CommandFrame,
-    /// The operator's panel as the controller sees it.
-    operator: Operator,
+    link: Link,
+    sensors: Sensors,
+    /// The operator at the panel.
+    operator: OperatorTimeline,
+    events: Vec<ModeEvent>,
 }
 
 impl Runner {
@@ -77,9 +184,29 @@ impl Runner {
             sim,
             controller,
             cycle_ticks,
-            commands: CommandFrame::default(),
-            operator: Operator::default(),
+            link: Link::direct(),
+            sensors: Sensors::default(),
+            operator: OperatorTimeline::default(),
+            events: Vec::new(),
         })
+    }
+
+    /// The link between plant and controller (default: direct).
+    pub fn with_link(mut self, link: Link) -> Runner {
+        self.link = link;
+        self
+    }
+
+    /// The sensors' resolution (default: exact).
+    pub fn with_sensors(mut self, sensors: Sensors) -> Runner {
+        self.sensors = sensors;
+        self
+    }
+
+    /// The operator's timeline (default: hands off, no buttons).
+    pub fn with_operator(mut self, operator: OperatorTimeline) -> Runner {
+        self.operator = operator;
+        self
     }
 
     /// A runner whose controller cycles once a plant step.
@@ -142,12 +269,24 @@ impl Runner {
                 break;
             }
             if tick.is_multiple_of(self.cycle_ticks) {
-                let frame = sensors::sample(&self.sim.outputs(), self.operator);
-                self.commands = self.controller.cycle(&frame)?;
+                let out = self.sim.outputs();
+                let frame = self.sensors.sample(&out, self.operator.at(out.time_s));
+                self.link.send_up(tick, frame);
+                if let Some(frame) = self.link.receive_up(tick) {
+                    let commands = self.controller.cycle(&frame)?;
+                    self.events.extend(self.controller.events());
+                    self.link.send_down(tick, commands);
+                }
             }
-            self.sim.tick(&self.commands.valves)?;
+            let valves = self.link.receive_down(tick).valves;
+            self.sim.tick(&valves)?;
             if self.sim.tick_count().is_multiple_of(plant_ticks) {
                 let out = self.sim.outputs();
+                let commands = *self.link.receive_down(tick);
+                for s in sinks.iter_mut() {
+                    s.observe_control(&commands, &self.events)?;
+                }
+                self.events.clear();
                 for s in sinks.iter_mut() {
                     if s.observe(&out)? == Flow::Stop {
                         end.stopped = true;

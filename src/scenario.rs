@@ -36,11 +36,15 @@ use serde::Deserialize;
 
 use crate::axis::PerAxis;
 use crate::contact::TurbineContact;
-use crate::control::{Controller, ValveTimeline};
+use crate::control::operator_timeline::OperatorEntry;
+use crate::control::{Controller, OperatorTimeline, Plc, PlcDesign, ValveTimeline};
 use crate::error::{Error, Result};
 use crate::joints::JointPositions;
 use crate::model::Model;
+use crate::params::ControlParams;
 use crate::plant::Backend;
+use crate::runner::{Link, Runner};
+use crate::sensors::Sensors;
 use crate::simulation::{Simulation, Stepping};
 use crate::vessel_motion::MotionSource;
 
@@ -78,6 +82,10 @@ pub const EMBEDDED: &[(&str, &str)] = &[
         include_str!("../model/scenarios/local-waves.toml"),
     ),
     ("landing", include_str!("../model/scenarios/landing.toml")),
+    (
+        "operation-normal",
+        include_str!("../model/scenarios/operation-normal.toml"),
+    ),
 ];
 
 /// The names of the shipped scenarios, in the order of [`EMBEDDED`].
@@ -91,6 +99,19 @@ pub fn embedded_names() -> Vec<&'static str> {
 pub enum Control {
     /// The valve timeline of `[commands]` ([`ValveTimeline`]).
     Valves,
+    /// The gangway's control system ([`Plc`]), driven by the `[[operator]]` timeline.
+    Plc,
+}
+
+/// `[plc]`: this scenario's changes to `control.toml`.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlcSection {
+    pub pressure_feedback: Option<bool>,
+    pub compensate_rotations: Option<bool>,
+    pub sensor_delay_s: Option<f64>,
+    pub command_delay_s: Option<f64>,
+    pub jitter_s: Option<f64>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -176,6 +197,10 @@ pub struct ScenarioFile {
     pub steps: StepsSection,
     #[serde(default)]
     pub record: RecordSection,
+    #[serde(default)]
+    pub operator: Vec<OperatorEntry>,
+    #[serde(default)]
+    pub plc: PlcSection,
 }
 
 /// A checked scenario, in SI.
@@ -192,9 +217,22 @@ pub struct Scenario {
     /// `[commands]`: per axis, (time s, effort) points for the valve timeline.
     pub timeline: ValveTimeline,
     pub stepping: Stepping,
+    /// The operator at the panel (`[[operator]]`).
+    pub operator: OperatorTimeline,
+    /// The control system's parameters: `control.toml` with the scenario's `[plc]`.
+    pub control_params: ControlParams,
     pub transforms_hz: f64,
     /// Sea state name (or "calm", or the CSV path) for summaries.
     pub vessel_label: String,
+}
+
+/// The line (1-based) of the `n`-th (1-based) `header` line, for errors in arrays of tables.
+fn nth_line(text: &str, header: &str, n: usize) -> usize {
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| l.trim() == header)
+        .nth(n.saturating_sub(1))
+        .map_or(1, |(i, _)| i + 1)
 }
 
 /// The line (1-based) of `key` in `[table]` (or at the top for ""), for error messages.
@@ -474,6 +512,30 @@ impl Scenario {
                 "must be within [1, 1000] Hz",
             ));
         }
+        let operator =
+            OperatorTimeline::from_entries(&f.operator).map_err(|(n, message)| Error::Syntax {
+                file: file.to_string(),
+                line: nth_line(text, "[[operator]]", n),
+                message: format!("operator entry {n}: {message}"),
+            })?;
+        let mut control_params = model.control;
+        let o = f.plc;
+        if let Some(v) = o.pressure_feedback {
+            control_params.pressure_feedback.enabled = v;
+        }
+        if let Some(v) = o.compensate_rotations {
+            control_params.position.compensate_rotations = v;
+        }
+        if let Some(v) = o.sensor_delay_s {
+            control_params.link.sensor_delay_s = v;
+        }
+        if let Some(v) = o.command_delay_s {
+            control_params.link.command_delay_s = v;
+        }
+        if let Some(v) = o.jitter_s {
+            control_params.link.jitter_s = v;
+        }
+        control_params.validate(file)?;
         Ok(Scenario {
             name: name.to_string(),
             description: f.description,
@@ -486,6 +548,8 @@ impl Scenario {
                 points: PerAxis::new(c.slew.clone(), c.luff.clone(), c.telescope.clone()),
             },
             stepping,
+            operator,
+            control_params,
             transforms_hz: hz,
             vessel_label: label,
         })
@@ -580,10 +644,47 @@ impl Scenario {
     }
 
     /// The controller the scenario names (`control`).
-    pub fn controller(&self) -> Box<dyn Controller> {
-        match self.control {
+    pub fn controller(&self, model: &Model) -> Result<Box<dyn Controller>> {
+        Ok(match self.control {
             Control::Valves => Box::new(self.timeline.clone()),
-        }
+            Control::Plc => Box::new(Plc::new(self.control_params, PlcDesign::from_model(model)?)),
+        })
+    }
+
+    /// The scenario ready to run on `backend`: the simulation, its controller at its cycle
+    /// (the valve timeline once a plant step, the PLC at `cycle_s`), the link, the
+    /// encoders and the operator.
+    pub fn runner(&self, model: &Model, backend: Backend) -> Result<Runner> {
+        let sim = self.simulation(model, backend)?;
+        let tick_s = self.stepping.hydraulic_step_s();
+        let ticks = |field: &str, s: f64| -> Result<u64> {
+            let n = (s / tick_s).round();
+            if (n * tick_s - s).abs() > 1e-9 * s.max(1.0) {
+                return Err(Error::invalid(
+                    &model.control_file,
+                    field,
+                    s,
+                    format!("must be a whole number of hydraulic steps ({tick_s} s)"),
+                ));
+            }
+            Ok(n as u64)
+        };
+        let c = &self.control_params;
+        let runner = match self.control {
+            Control::Valves => Runner::per_plant_step(sim, self.controller(model)?)?,
+            Control::Plc => {
+                let cycle = ticks("cycle_s", c.cycle_s)?.max(1);
+                Runner::new(sim, self.controller(model)?, cycle)?.with_link(Link::new(
+                    ticks("link.sensor_delay_s", c.link.sensor_delay_s)?,
+                    ticks("link.command_delay_s", c.link.command_delay_s)?,
+                    ticks("link.jitter_s", c.link.jitter_s)?,
+                    c.link.seed,
+                ))
+            }
+        };
+        Ok(runner
+            .with_operator(self.operator.clone())
+            .with_sensors(Sensors::from_params(&c.encoders)))
     }
 
     /// The tick at which the scenario ends.

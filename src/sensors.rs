@@ -4,9 +4,43 @@
 
 use crate::axis::PerAxis;
 use crate::control::{MotionReference, Operator, SensorFrame};
+use crate::params::EncoderParams;
 use crate::simulation::Outputs;
 
-/// Samples the sensors.
+/// The sensors' own properties.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Sensors {
+    /// Encoder steps (rad, rad, m); 0: exact.
+    pub encoder_resolution: PerAxis<f64>,
+}
+
+impl Sensors {
+    pub fn from_params(p: &EncoderParams) -> Sensors {
+        Sensors {
+            encoder_resolution: PerAxis::new(
+                p.slew_resolution_rad,
+                p.luff_resolution_rad,
+                p.telescope_resolution_m,
+            ),
+        }
+    }
+
+    /// Samples the sensors, the encoders rounded to their steps.
+    pub fn sample(&self, out: &Outputs, operator: Operator) -> SensorFrame {
+        let mut frame = sample(out, operator);
+        frame.encoders = frame.encoders.map(|a, v| {
+            let step = self.encoder_resolution[a];
+            if step > 0.0 {
+                (v / step).round() * step
+            } else {
+                v
+            }
+        });
+        frame
+    }
+}
+
+/// Samples the sensors, exactly.
 pub fn sample(out: &Outputs, operator: Operator) -> SensorFrame {
     let q = out.joints.positions.as_vector();
     let v = &out.vessel;

@@ -20,6 +20,7 @@
 //! heave (m), roll, pitch, yaw (rad), then their rates (m/s, rad/s), then the four slots
 //! 12–15 unused.
 
+use super::status::Status;
 use crate::axis::PerAxis;
 
 /// The operator's panel: the four joystick axes and the mode buttons.
@@ -65,6 +66,8 @@ pub struct CommandFrame {
     pub brakes: PerAxis<bool>,
     /// Alarm bits (room for the safety logic).
     pub alarms: u32,
+    /// What the control system publishes (None: a scripted controller).
+    pub status: Option<Status>,
 }
 
 impl SensorFrame {
@@ -114,6 +117,7 @@ impl CommandFrame {
             valves: PerAxis::new(f64::from(s[6]), f64::from(s[7]), f64::from(s[8])),
             brakes: PerAxis::new(s[9] >= 0.5, s[10] >= 0.5, s[11] >= 0.5),
             alarms: s[13].max(0.0) as u32,
+            status: None,
         }
     }
 }

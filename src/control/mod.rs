@@ -3,10 +3,19 @@
 //! valve timeline ([`ValveTimeline`]) is one; the PLC control system and a remote PLC over
 //! ADS are others. Nothing here knows the simulation: the runner ties the two together.
 
+pub mod design;
+pub mod filters;
 pub mod frames;
+pub mod operator_timeline;
+pub mod plc;
+pub mod status;
 pub mod valve_timeline;
 
+pub use design::PlcDesign;
 pub use frames::{CommandFrame, MotionReference, Operator, SensorFrame};
+pub use operator_timeline::OperatorTimeline;
+pub use plc::Plc;
+pub use status::{Mode, ModeEvent, Status};
 pub use valve_timeline::ValveTimeline;
 
 use crate::error::Result;
@@ -17,4 +26,8 @@ pub trait Controller: Send {
     fn name(&self) -> &str;
     /// One cycle: the frame sampled at its start in, the commands for the cycle out.
     fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame>;
+    /// Mode changes and refused requests since the last call (none for a scripted one).
+    fn events(&mut self) -> Vec<ModeEvent> {
+        Vec::new()
+    }
 }

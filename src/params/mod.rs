@@ -6,8 +6,10 @@
 //! rejected, and [`Params::validate`] checks ranges with errors that name file, field and
 //! value in the file's unit.
 
+mod control;
 mod hydraulic;
 
+pub use control::*;
 pub use hydraulic::*;
 
 use serde::Deserialize;

@@ -1,0 +1,101 @@
+//! The PLC's signal processing (section 2.3): first-order low- and high-pass filters
+//! (eq. 2.83-2.85) and the differentiator for uncertain sample times (section 2.3.2).
+
+/// First-order low-pass, y_k = β x_k + (1 − β) y_{k−1}, β = dt/(τ + dt) (eq. 2.83-2.84).
+/// The first sample sets the state, so that a filter switched on under a steady signal
+/// starts settled (the spec leaves y_0 open; 0 would make a pressure filter jump by the
+/// whole load pressure).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LowPass {
+    pub time_constant_s: f64,
+    y: Option<f64>,
+}
+
+impl LowPass {
+    pub fn new(time_constant_s: f64) -> LowPass {
+        LowPass {
+            time_constant_s,
+            y: None,
+        }
+    }
+
+    /// The output after input `x`, `dt_s` after the last.
+    pub fn step(&mut self, x: f64, dt_s: f64) -> f64 {
+        let y = match self.y {
+            None => x,
+            Some(prev) => {
+                let beta = dt_s / (self.time_constant_s + dt_s);
+                beta * x + (1.0 - beta) * prev
+            }
+        };
+        self.y = Some(y);
+        y
+    }
+
+    pub fn output(&self) -> f64 {
+        self.y.unwrap_or(0.0)
+    }
+}
+
+/// First-order high-pass, the input less its low-pass (eq. 2.85).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HighPass {
+    low: LowPass,
+}
+
+impl HighPass {
+    pub fn new(time_constant_s: f64) -> HighPass {
+        HighPass {
+            low: LowPass::new(time_constant_s),
+        }
+    }
+
+    pub fn step(&mut self, x: f64, dt_s: f64) -> f64 {
+        x - self.low.step(x, dt_s)
+    }
+}
+
+/// The differentiator for uncertain sample times (section 2.3.2): a new derivative only
+/// when the input changes, over the time since it last changed; held otherwise, and zero
+/// once the input has not changed for `timeout_s` (the link has stopped).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Differentiator {
+    pub timeout_s: f64,
+    last: Option<(f64, f64)>,
+    derivative: f64,
+}
+
+impl Differentiator {
+    pub fn new(timeout_s: f64) -> Differentiator {
+        Differentiator {
+            timeout_s,
+            last: None,
+            derivative: 0.0,
+        }
+    }
+
+    /// The derivative estimate after reading `input` at time `t_s`.
+    pub fn update(&mut self, input: f64, t_s: f64) -> f64 {
+        match self.last {
+            None => self.last = Some((input, t_s)),
+            Some((previous, since)) => {
+                // Exact comparison on purpose: the value is held until a new one arrives.
+                #[allow(clippy::float_cmp)]
+                if input != previous {
+                    let dt = t_s - since;
+                    if dt > 0.0 {
+                        self.derivative = (input - previous) / dt;
+                    }
+                    self.last = Some((input, t_s));
+                } else if t_s - since > self.timeout_s {
+                    self.derivative = 0.0;
+                }
+            }
+        }
+        self.derivative
+    }
+
+    pub fn derivative(&self) -> f64 {
+        self.derivative
+    }
+}

@@ -1,0 +1,396 @@
+//! The gangway's control system, as the spec's PLC runs it (section 3.4, figs. 3.6-3.8),
+//! one cycle at a time on the sensor frame alone.
+//!
+//! ```text
+//! encoders ─ FK ─ r_tip,g ─┐                          (eq. 2.33)  r_tip,w = r_o + R r_tip,g
+//! MRU ─ r_o, R, rates ─────┤
+//! buttons ─ mode ──────────┤  AMC:  r_sp,w moved by the joystick (ρ, φ, z) or, in bumper
+//!                          │        mode, by the force loop on ρ;
+//!                          │        r_err,w = r_sp,w − r_tip,w                 (eq. 2.34)
+//!                          │        r_sp,g  = r_tip,g + Rᵀ r_err,w             (eq. 2.35)
+//!                          │        q_sp = IK(r_sp,g), q̇_sp = J⁻¹ ṙ_sp,g
+//!                          │        u = K_p (q_sp − q) + q̇_sp / q̇_max          (eq. 3.2-3.3)
+//!                          │  manual: u = joystick
+//! pressures ─ p_L ─ HP ────┴─ u_luff −= K_pf HP(p_L)                           (eq. 2.78-2.80)
+//!                              u → deadband/span compensation → valves
+//! ```
+//!
+//! R is the vessel's attitude (world ← gangway); with `compensate_rotations = false` it is
+//! the identity, as in the spec's TwinCAT program ("rotation of vectors has not been
+//! implemented"). The spec writes R_g^w for world → gangway, so its R_g^{w −1} is our R.
+
+use nalgebra::{Isometry3, Rotation3, Vector3};
+
+use super::design::PlcDesign;
+use super::filters::{Differentiator, HighPass};
+use super::status::{CommandParts, Mode, ModeEvent, Status, BUTTON_AMC, BUTTON_BUMPER};
+use super::{CommandFrame, Controller, SensorFrame};
+use crate::axis::{Axis, PerAxis};
+use crate::error::Result;
+use crate::joints::JointPositions;
+use crate::kinematics::{cartesian_to_cylindrical, cylindrical_to_cartesian};
+use crate::params::ControlParams;
+
+/// The vessel's pose as the PLC reckons it, and the gangway's mounting on it.
+struct VesselFrame {
+    /// World ← vessel (the spec's R_g^{w −1}).
+    rotation: Rotation3<f64>,
+    origin: Vector3<f64>,
+    /// Vessel ← gangway.
+    mounting: Isometry3<f64>,
+}
+
+impl VesselFrame {
+    /// A gangway-frame point in the world (eq. 2.33).
+    fn to_world(&self, p_g: &Vector3<f64>) -> Vector3<f64> {
+        self.origin + self.rotation * (self.mounting * nalgebra::Point3::from(*p_g)).coords
+    }
+
+    /// A world point in the gangway frame.
+    fn to_gangway(&self, p_w: &Vector3<f64>) -> Vector3<f64> {
+        let p_v = self.rotation.inverse() * (p_w - self.origin);
+        (self.mounting.inverse() * nalgebra::Point3::from(p_v)).coords
+    }
+
+    /// A world vector in the gangway frame.
+    fn vector_to_gangway(&self, v_w: &Vector3<f64>) -> Vector3<f64> {
+        self.mounting.rotation.inverse() * (self.rotation.inverse() * v_w)
+    }
+}
+
+/// The in-process PLC.
+pub struct Plc {
+    p: ControlParams,
+    design: PlcDesign,
+    mode: Mode,
+    setpoint_w: Vector3<f64>,
+    /// Cycles run: the PLC's own clock.
+    cycles: u64,
+    /// The command when AMC was left, and when: the output ramps from it.
+    exit_from: Option<(PerAxis<f64>, f64)>,
+    pressure_filter: HighPass,
+    /// The encoders' rates (for the summary of the joint speeds; section 2.3.2).
+    rates: PerAxis<Differentiator>,
+    /// A valve was saturated last cycle: the setpoint integrators stop (anti-windup).
+    saturated: bool,
+    last_output: PerAxis<f64>,
+    refused: Option<String>,
+    events: Vec<ModeEvent>,
+    status: Status,
+}
+
+impl Plc {
+    pub fn new(p: ControlParams, design: PlcDesign) -> Plc {
+        Plc {
+            pressure_filter: HighPass::new(1.0 / design.luff_natural_frequency_rad_s),
+            rates: PerAxis::from_fn(|_| Differentiator::new(p.differentiator.timeout_s)),
+            p,
+            design,
+            mode: Mode::Manual,
+            setpoint_w: Vector3::zeros(),
+            cycles: 0,
+            exit_from: None,
+            saturated: false,
+            last_output: PerAxis::default(),
+            refused: None,
+            events: Vec::new(),
+            status: Status::default(),
+        }
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// The pressure feedback's high-pass time constant, τ_pf = 1/ω_mh (eq. 2.80), in s.
+    pub fn pressure_feedback_time_constant_s(&self) -> f64 {
+        1.0 / self.design.luff_natural_frequency_rad_s
+    }
+
+    fn log(&mut self, time_s: f64, mode: Mode, reason: Option<String>) {
+        self.events.push(ModeEvent {
+            time_s,
+            mode,
+            reason,
+        });
+    }
+
+    /// World ← vessel rotation and the vessel origin in the world, from the MRU.
+    fn vessel_frame(&self, f: &SensorFrame) -> VesselFrame {
+        let d = f.motion_reference.pose;
+        let r = if self.p.position.compensate_rotations {
+            Rotation3::from_euler_angles(d[3], d[4], d[5])
+        } else {
+            Rotation3::identity()
+        };
+        VesselFrame {
+            rotation: r,
+            origin: Vector3::new(d[0], d[1], d[2]),
+            mounting: self.design.mounting,
+        }
+    }
+
+    /// The joint setpoint for a local setpoint, or why there is none.
+    fn joint_setpoint(&self, r_sp_g: &Vector3<f64>) -> std::result::Result<JointPositions, String> {
+        let q = self
+            .design
+            .dh
+            .inverse(r_sp_g)
+            .map_err(|e| format!("setpoint outside the workspace ({e})"))?;
+        for a in Axis::ALL {
+            let (lo, hi) = self.design.joint_limits[a];
+            let v = q.as_vector()[a.index()];
+            if !(lo..=hi).contains(&v) {
+                return Err(format!(
+                    "setpoint outside the workspace: {} {v:.4} beyond [{lo:.4}, {hi:.4}]",
+                    a.name()
+                ));
+            }
+        }
+        Ok(q)
+    }
+
+    /// Decides the mode from the buttons; refusals are logged once per reason.
+    fn update_mode(
+        &mut self,
+        t: f64,
+        f: &SensorFrame,
+        r_tip_w: &Vector3<f64>,
+        r_tip_g: &Vector3<f64>,
+    ) {
+        let b = f.operator.buttons;
+        let wants_amc = b & (BUTTON_AMC | BUTTON_BUMPER) != 0;
+        let wants_bumper = b & BUTTON_BUMPER != 0;
+        let refuse = |plc: &mut Plc, reason: String| {
+            if plc.refused.as_deref() != Some(reason.as_str()) {
+                plc.log(t, plc.mode, Some(reason.clone()));
+                plc.refused = Some(reason);
+            }
+        };
+        match (self.mode, wants_amc) {
+            (Mode::Manual, true) => {
+                // Eq. 2.33: the tip's world position is the setpoint.
+                match self.joint_setpoint(r_tip_g) {
+                    Ok(_) => {
+                        self.setpoint_w = *r_tip_w;
+                        self.mode = Mode::Amc;
+                        self.exit_from = None;
+                        self.refused = None;
+                        self.log(t, Mode::Amc, None);
+                    }
+                    Err(reason) => refuse(self, format!("AMC refused: {reason}")),
+                }
+            }
+            (Mode::Amc | Mode::Bumper, false) => self.leave_amc(t, None),
+            _ => {}
+        }
+        if self.mode == Mode::Amc && wants_bumper {
+            let min = self.p.bumper.min_contact_force_n;
+            if f.bumper_force_n >= min {
+                self.mode = Mode::Bumper;
+                self.refused = None;
+                self.log(t, Mode::Bumper, None);
+            } else {
+                refuse(
+                    self,
+                    format!(
+                        "bumper refused: no contact ({:.0} N < {min:.0} N)",
+                        f.bumper_force_n
+                    ),
+                );
+            }
+        } else if self.mode == Mode::Bumper && !wants_bumper {
+            self.mode = Mode::Amc;
+            self.log(t, Mode::Amc, None);
+        }
+        if !wants_amc && !wants_bumper {
+            self.refused = None;
+        }
+    }
+
+    fn leave_amc(&mut self, t: f64, reason: Option<String>) {
+        self.mode = Mode::Manual;
+        self.exit_from = Some((self.last_output, t));
+        self.log(t, Mode::Manual, reason);
+    }
+
+    /// The hover loop: the valve commands and their parts, or why AMC must end.
+    fn hover(
+        &mut self,
+        f: &SensorFrame,
+        dt: f64,
+        q: &JointPositions,
+        r_tip_g: &Vector3<f64>,
+    ) -> std::result::Result<(PerAxis<f64>, PerAxis<CommandParts>), String> {
+        let frame = self.vessel_frame(f);
+        let j = f.operator.joystick;
+        let s = &self.p.setpoint;
+        // Setpoint generation (section 3.4.1, fig. 3.6): the joystick's rates in (ρ, φ, z)
+        // about the slew axis; in bumper mode the force loop sets ρ̇ (section 3.4.3).
+        let mut rates = Vector3::new(
+            j[0] * s.radial_speed_m_s,
+            j[1] * s.slew_speed_rad_s,
+            j[2] * s.vertical_speed_m_s,
+        );
+        if self.mode == Mode::Bumper {
+            let b = &self.p.bumper;
+            let error = b.force_setpoint_n - f.bumper_force_n;
+            rates.x =
+                (b.gain_m_s_per_n * error).clamp(-b.max_radial_speed_m_s, b.max_radial_speed_m_s);
+        }
+        let local_sp = frame.to_gangway(&self.setpoint_w);
+        let mut sp_rate_g = Vector3::zeros();
+        if !self.saturated && rates.norm() > 0.0 {
+            let mut cyl = cartesian_to_cylindrical(&local_sp);
+            cyl += rates * dt;
+            let moved = cylindrical_to_cartesian(&cyl);
+            sp_rate_g = (moved - local_sp) / dt;
+            self.setpoint_w = frame.to_world(&moved);
+        }
+        // Eq. 2.33-2.35: r_sp,g = r_tip,g + Rᵀ r_err,w.
+        let r_err_w = self.setpoint_w - frame.to_world(r_tip_g);
+        let r_sp_g = r_tip_g + frame.vector_to_gangway(&r_err_w);
+        let q_sp = self.joint_setpoint(&r_sp_g)?;
+        // The setpoint's velocity in the gangway frame: the world-fixed point seen from the
+        // moving vessel, ṙ_sp,v = −Rᵀ v_o − ω × r_sp,v (ω in the vessel frame), plus the
+        // joystick's.
+        let mut v_sp_g = sp_rate_g;
+        if self.p.position.rate_feed_forward {
+            let m = &f.motion_reference;
+            let v_o = Vector3::new(m.rates[0], m.rates[1], m.rates[2]);
+            let w = if self.p.position.compensate_rotations {
+                Vector3::new(m.rates[3], m.rates[4], m.rates[5])
+            } else {
+                Vector3::zeros()
+            };
+            let r_sp_v = (frame.mounting * nalgebra::Point3::from(r_sp_g)).coords;
+            let v_v = -(frame.rotation.inverse() * v_o) - w.cross(&r_sp_v);
+            v_sp_g += frame.mounting.rotation.inverse() * v_v;
+        }
+        let q_dot_sp = self
+            .design
+            .dh
+            .joint_velocity(&q_sp, &v_sp_g)
+            .unwrap_or_else(|_| Vector3::zeros());
+        let gains = PerAxis::new(
+            self.p.position.slew_gain_per_rad,
+            self.p.position.luff_gain_per_rad,
+            self.p.position.telescope_gain_per_m,
+        );
+        let mut parts = PerAxis::<CommandParts>::default();
+        let mut u = PerAxis::default();
+        for a in Axis::ALL {
+            let k = a.index();
+            let mut e = q_sp.as_vector()[k] - q.as_vector()[k];
+            if a == Axis::Slew {
+                e = (e + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI;
+            }
+            let part = &mut parts[a];
+            part.proportional = gains[a] * e;
+            part.feed_forward = q_dot_sp[k] / self.design.max_joint_speed[a];
+            u[a] = part.proportional + part.feed_forward;
+        }
+        Ok((u, parts))
+    }
+}
+
+/// The valves' overlap compensated: a command past zero opens beyond the overlap at once,
+/// the rest of the stroke scaled to fit (section 3.4.2).
+pub fn deadband_compensation(u: f64, overlap: f64) -> f64 {
+    if u.abs() < 1e-6 {
+        0.0
+    } else {
+        u.signum() * (overlap + (1.0 - overlap) * u.abs().min(1.0))
+    }
+}
+
+/// Eq. 2.78: the load pressure p_L = p_A − p_B/μ_c, in Pa.
+pub fn load_pressure_pa(p_a_pa: f64, p_b_pa: f64, area_ratio: f64) -> f64 {
+    p_a_pa - p_b_pa / area_ratio
+}
+
+impl Controller for Plc {
+    fn name(&self) -> &str {
+        "plc"
+    }
+
+    fn cycle(&mut self, f: &SensorFrame) -> Result<CommandFrame> {
+        // The PLC's own clock: the frame's time stamp may be late or repeated over the link.
+        let dt = self.p.cycle_s;
+        let t = self.cycles as f64 * dt;
+        self.cycles += 1;
+        let enc = f.encoders;
+        for a in Axis::ALL {
+            self.rates[a].update(enc[a], t);
+        }
+        let q = JointPositions::new(enc.slew, enc.luff, enc.telescope);
+        let r_tip_g = self.design.dh.tip_position(&q);
+        let r_tip_w = self.vessel_frame(f).to_world(&r_tip_g);
+        self.update_mode(t, f, &r_tip_w, &r_tip_g);
+
+        let j = f.operator.joystick;
+        let manual = PerAxis::new(j[1], j[2], j[0]);
+        let mut parts = PerAxis::<CommandParts>::default();
+        let mut u = match self.mode {
+            Mode::Manual => manual,
+            Mode::Amc | Mode::Bumper => match self.hover(f, dt, &q, &r_tip_g) {
+                Ok((u, p)) => {
+                    parts = p;
+                    u
+                }
+                Err(reason) => {
+                    self.leave_amc(t, Some(format!("AMC ended: {reason}")));
+                    manual
+                }
+            },
+        };
+        // Bumpless exit: ramp from the last AMC command to the joystick's.
+        if let (Mode::Manual, Some((from, since))) = (self.mode, self.exit_from) {
+            let ramp = self.p.setpoint.exit_ramp_s;
+            let w = if ramp > 0.0 {
+                ((t - since) / ramp).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            if w >= 1.0 {
+                self.exit_from = None;
+            }
+            u = PerAxis::from_fn(|a| (1.0 - w) * from[a] + w * u[a]);
+        }
+        // Pressure feedback on the luffing (eq. 2.78-2.80), in every mode.
+        let [p_a, p_b] = f.pressures_pa.luff;
+        let p_l_bar = load_pressure_pa(p_a, p_b, self.design.luff_area_ratio) / 1e5;
+        let hp = self.pressure_filter.step(p_l_bar, dt);
+        if self.p.pressure_feedback.enabled {
+            parts.luff.pressure_feedback = -self.p.pressure_feedback.gain_per_bar * hp;
+            u.luff += parts.luff.pressure_feedback;
+        }
+        self.saturated = Axis::ALL.iter().any(|&a| u[a].abs() >= 1.0);
+        let u = u.map(|_, v| v.clamp(-1.0, 1.0));
+        self.last_output = u;
+        let overlap = self.p.deadband.overlap;
+        let valves = u.map(|a, v| {
+            let out = deadband_compensation(v, overlap);
+            parts[a].deadband = out - v;
+            out
+        });
+        self.status = Status {
+            mode: self.mode,
+            setpoint_w: matches!(self.mode, Mode::Amc | Mode::Bumper)
+                .then(|| self.setpoint_w.into()),
+            tip_w: r_tip_w.into(),
+            force_setpoint_n: (self.mode == Mode::Bumper).then_some(self.p.bumper.force_setpoint_n),
+            parts,
+        };
+        Ok(CommandFrame {
+            valves,
+            status: Some(self.status),
+            ..CommandFrame::default()
+        })
+    }
+
+    fn events(&mut self) -> Vec<ModeEvent> {
+        std::mem::take(&mut self.events)
+    }
+}

@@ -1,0 +1,149 @@
+//! What a controlled run achieved, per phase (section 4.4): the hover error (the norm of
+//! eq. 2.34, between the PLC's world setpoint and the plant's true tip), the contact force
+//! in bumper mode, each valve's peak utilisation, and the mode timeline.
+//!
+//! Phases: "amc hold" is AMC with the setpoint at rest (the operator not driving, the
+//! spec's accuracy condition); "amc" all of AMC; "bumper" the force-controlled time.
+
+use serde::Serialize;
+
+use crate::axis::PerAxis;
+use crate::control::{CommandFrame, Mode, ModeEvent};
+use crate::error::Result;
+use crate::runner::{Flow, Sink};
+use crate::simulation::Outputs;
+
+/// Running statistics of one quantity.
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct Stat {
+    pub samples: u64,
+    pub min: f64,
+    pub max: f64,
+    pub mean: f64,
+    pub rms: f64,
+    #[serde(skip)]
+    sum: f64,
+    #[serde(skip)]
+    sum_sq: f64,
+}
+
+impl Stat {
+    fn add(&mut self, v: f64) {
+        if self.samples == 0 {
+            self.min = v;
+            self.max = v;
+        }
+        self.samples += 1;
+        self.min = self.min.min(v);
+        self.max = self.max.max(v);
+        self.sum += v;
+        self.sum_sq += v * v;
+        let n = self.samples as f64;
+        self.mean = self.sum / n;
+        self.rms = (self.sum_sq / n).sqrt();
+    }
+}
+
+/// One phase's numbers.
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct PhaseStats {
+    pub duration_s: f64,
+    /// |r_sp,w − r_tip,w|, in mm.
+    pub tip_error_mm: Stat,
+    /// The contact force, in N.
+    pub contact_force_n: Stat,
+    /// Peak |valve command| per axis.
+    pub peak_valve: PerAxis<f64>,
+}
+
+/// A mode change or refusal, as the summary lists it.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModeLine {
+    pub time_s: f64,
+    pub mode: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+}
+
+/// The control part of a run's summary.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct ControlSummary {
+    pub amc_hold: PhaseStats,
+    pub amc: PhaseStats,
+    pub bumper: PhaseStats,
+    /// Peak |valve command| per axis over the whole run.
+    pub peak_valve: PerAxis<f64>,
+    pub modes: Vec<ModeLine>,
+}
+
+/// The sink that gathers it.
+#[derive(Debug, Default)]
+pub struct ControlStats {
+    pub summary: ControlSummary,
+    commands: CommandFrame,
+    last_setpoint: Option<[f64; 3]>,
+    last_time_s: Option<f64>,
+}
+
+impl ControlStats {
+    pub fn new() -> ControlStats {
+        ControlStats::default()
+    }
+}
+
+fn add_phase(p: &mut PhaseStats, dt: f64, error_mm: f64, force_n: f64, valves: &PerAxis<f64>) {
+    p.duration_s += dt;
+    p.tip_error_mm.add(error_mm);
+    p.contact_force_n.add(force_n);
+    for (a, v) in valves.iter() {
+        p.peak_valve[a] = p.peak_valve[a].max(v.abs());
+    }
+}
+
+impl Sink for ControlStats {
+    fn observe_control(&mut self, commands: &CommandFrame, events: &[ModeEvent]) -> Result<()> {
+        self.commands = *commands;
+        self.summary.modes.extend(events.iter().map(|e| ModeLine {
+            time_s: e.time_s,
+            mode: e.mode.name(),
+            reason: e.reason.clone(),
+        }));
+        Ok(())
+    }
+
+    fn start(&mut self, out: &Outputs) -> Result<()> {
+        self.last_time_s = Some(out.time_s);
+        Ok(())
+    }
+
+    fn observe(&mut self, out: &Outputs) -> Result<Flow> {
+        let dt = out.time_s - self.last_time_s.unwrap_or(out.time_s);
+        self.last_time_s = Some(out.time_s);
+        let valves = self.commands.valves;
+        for (a, v) in valves.iter() {
+            self.summary.peak_valve[a] = self.summary.peak_valve[a].max(v.abs());
+        }
+        let Some(status) = self.commands.status else {
+            return Ok(Flow::Continue);
+        };
+        let force = out.contact.force_n.norm();
+        if let Some(sp) = status.setpoint_w {
+            let (tip, _) = out.tip_in_world();
+            let sp = nalgebra::Vector3::from(sp);
+            let error_mm = (sp - tip).norm() * 1e3;
+            let s = &mut self.summary;
+            match status.mode {
+                Mode::Amc => {
+                    add_phase(&mut s.amc, dt, error_mm, force, &valves);
+                    if self.last_setpoint == status.setpoint_w {
+                        add_phase(&mut s.amc_hold, dt, error_mm, force, &valves);
+                    }
+                }
+                Mode::Bumper => add_phase(&mut s.bumper, dt, error_mm, force, &valves),
+                Mode::Manual => {}
+            }
+        }
+        self.last_setpoint = status.setpoint_w;
+        Ok(Flow::Continue)
+    }
+}

@@ -1,0 +1,161 @@
+//! `model/control.toml`: the control system's parameters and the link between it and the
+//! plant (section 3.4, section 4.1.1).
+
+use serde::Deserialize;
+
+use crate::error::{Error, Result};
+use crate::validate::Checker;
+
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LinkParams {
+    /// Transport delay of the sensor frame, plant → PLC, in s.
+    pub sensor_delay_s: f64,
+    /// Transport delay of the command frame, PLC → plant, in s.
+    pub command_delay_s: f64,
+    /// Each frame is late by a further uniform [0, jitter_s], in s.
+    pub jitter_s: f64,
+    /// Seed of the jitter.
+    pub seed: u64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EncoderParams {
+    pub slew_resolution_rad: f64,
+    pub luff_resolution_rad: f64,
+    pub telescope_resolution_m: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PositionParams {
+    pub slew_gain_per_rad: f64,
+    pub luff_gain_per_rad: f64,
+    pub telescope_gain_per_m: f64,
+    /// Compensate the vessel's roll, pitch and yaw too (the spec: translations only).
+    pub compensate_rotations: bool,
+    /// Feed the vessel's rates forward (beyond the spec).
+    pub rate_feed_forward: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SetpointParams {
+    pub radial_speed_m_s: f64,
+    pub slew_speed_rad_s: f64,
+    pub vertical_speed_m_s: f64,
+    /// On leaving AMC the output ramps to the joystick's over this time, in s.
+    pub exit_ramp_s: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BumperParams {
+    pub force_setpoint_n: f64,
+    pub gain_m_s_per_n: f64,
+    pub max_radial_speed_m_s: f64,
+    pub min_contact_force_n: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PressureFeedbackParams {
+    pub enabled: bool,
+    /// K_pf of eq. 2.79: valve command per bar of high-passed load pressure.
+    pub gain_per_bar: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DeadbandParams {
+    /// The valves' overlap the PLC compensates, as a fraction of the stroke.
+    pub overlap: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DifferentiatorParams {
+    pub timeout_s: f64,
+}
+
+/// The whole file.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlParams {
+    /// The PLC cycle, in s.
+    pub cycle_s: f64,
+    pub link: LinkParams,
+    pub encoders: EncoderParams,
+    pub position: PositionParams,
+    pub setpoint: SetpointParams,
+    pub bumper: BumperParams,
+    pub pressure_feedback: PressureFeedbackParams,
+    pub deadband: DeadbandParams,
+    pub differentiator: DifferentiatorParams,
+}
+
+impl ControlParams {
+    /// Parses and checks `text`, read from `file`.
+    pub fn from_toml(file: &str, text: &str) -> Result<ControlParams> {
+        let p: ControlParams = toml::from_str(text).map_err(|e| Error::toml(file, text, &e))?;
+        p.validate(file)?;
+        Ok(p)
+    }
+
+    /// Range checks; errors name the file, the field and the value.
+    pub fn validate(&self, file: &str) -> Result<()> {
+        let c = Checker::new(file);
+        c.within("cycle_s", self.cycle_s, 1e-4, 0.1)?;
+        let l = c.table("link");
+        l.within("sensor_delay_s", self.link.sensor_delay_s, 0.0, 1.0)?;
+        l.within("command_delay_s", self.link.command_delay_s, 0.0, 1.0)?;
+        l.within("jitter_s", self.link.jitter_s, 0.0, 1.0)?;
+        let e = c.table("encoders");
+        e.positive("slew_resolution_rad", self.encoders.slew_resolution_rad)?;
+        e.positive("luff_resolution_rad", self.encoders.luff_resolution_rad)?;
+        e.positive(
+            "telescope_resolution_m",
+            self.encoders.telescope_resolution_m,
+        )?;
+        let p = c.table("position");
+        p.within(
+            "slew_gain_per_rad",
+            self.position.slew_gain_per_rad,
+            0.0,
+            1e4,
+        )?;
+        p.within(
+            "luff_gain_per_rad",
+            self.position.luff_gain_per_rad,
+            0.0,
+            1e4,
+        )?;
+        p.within(
+            "telescope_gain_per_m",
+            self.position.telescope_gain_per_m,
+            0.0,
+            1e4,
+        )?;
+        let s = c.table("setpoint");
+        s.non_negative("radial_speed_m_s", self.setpoint.radial_speed_m_s)?;
+        s.non_negative("slew_speed_rad_s", self.setpoint.slew_speed_rad_s)?;
+        s.non_negative("vertical_speed_m_s", self.setpoint.vertical_speed_m_s)?;
+        s.within("exit_ramp_s", self.setpoint.exit_ramp_s, 0.0, 60.0)?;
+        let b = c.table("bumper");
+        b.positive("force_setpoint_n", self.bumper.force_setpoint_n)?;
+        b.within("gain_m_s_per_n", self.bumper.gain_m_s_per_n, 0.0, 1e-2)?;
+        b.non_negative("max_radial_speed_m_s", self.bumper.max_radial_speed_m_s)?;
+        b.non_negative("min_contact_force_n", self.bumper.min_contact_force_n)?;
+        c.table("pressure_feedback").within(
+            "gain_per_bar",
+            self.pressure_feedback.gain_per_bar,
+            0.0,
+            1.0,
+        )?;
+        c.table("deadband")
+            .within("overlap", self.deadband.overlap, 0.0, 0.2)?;
+        c.table("differentiator")
+            .within("timeout_s", self.differentiator.timeout_s, 1e-3, 10.0)
+    }
+}
