@@ -53,6 +53,8 @@ pub struct Summary {
     pub wall_time_s: f64,
     /// Simulated seconds per wall second.
     pub real_time_factor: f64,
+    /// Wall time spent in the controller's cycles, in s.
+    pub controller_wall_time_s: f64,
     pub mechanics_step_s: f64,
     pub hydraulic_substeps: usize,
     pub slew: CircuitStats,
@@ -172,8 +174,12 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
     };
     let dt = scenario.stepping.mechanics_step_s;
     let mut pacer = opts.realtime.then(|| Pacer::new(dt));
+    let plc = scenario.control == crate::scenario::Control::Plc;
     let mut control = ControlStats::new();
-    let mut sinks: Vec<&mut dyn Sink> = vec![&mut stats, &mut control];
+    let mut sinks: Vec<&mut dyn Sink> = vec![&mut stats];
+    if plc {
+        sinks.push(&mut control);
+    }
     if let Some(p) = pacer.as_mut() {
         sinks.push(p);
     }
@@ -204,6 +210,7 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
         sim_time_s: sim_time,
         wall_time_s: wall,
         real_time_factor: sim_time / wall.max(1e-9),
+        controller_wall_time_s: runner.controller_wall_s(),
         mechanics_step_s: dt,
         hydraulic_substeps: scenario.stepping.hydraulic_substeps,
         slew: circuit(Axis::Slew),
@@ -215,7 +222,7 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
             telescope_m: stats.ranges.telescope.clone(),
         },
         peak_contact_force_n: stats.peak_contact_n,
-        control: (scenario.control == crate::scenario::Control::Plc).then_some(control.summary),
+        control: plc.then_some(control.summary),
         interrupted: end.interrupted,
         missed_deadlines: pacer.map_or(0, |p| p.missed),
     })

@@ -113,12 +113,19 @@ impl Link {
     }
 
     fn send_up(&mut self, tick: u64, frame: SensorFrame) {
+        if self.sensor_delay_ticks == 0 && self.jitter_ticks == 0 {
+            self.latest_up = Some(frame);
+            return;
+        }
         let arrival = tick + self.sensor_delay_ticks + self.jitter();
         self.up.push((arrival, frame));
     }
 
     /// The newest sensor frame (by sample time) that has arrived by `tick`.
     fn receive_up(&mut self, tick: u64) -> Option<SensorFrame> {
+        if self.up.is_empty() {
+            return self.latest_up;
+        }
         let latest = &mut self.latest_up;
         self.up.retain(|(arrival, frame)| {
             if *arrival <= tick {
@@ -134,12 +141,19 @@ impl Link {
     }
 
     fn send_down(&mut self, tick: u64, commands: CommandFrame) {
+        if self.command_delay_ticks == 0 && self.jitter_ticks == 0 {
+            self.latest_down = (tick, commands);
+            return;
+        }
         let arrival = tick + self.command_delay_ticks + self.jitter();
         self.down.push((arrival, tick, commands));
     }
 
     /// The newest command frame (by send time) that has arrived by `tick`.
     fn receive_down(&mut self, tick: u64) -> &CommandFrame {
+        if self.down.is_empty() {
+            return &self.latest_down.1;
+        }
         let latest = &mut self.latest_down;
         self.down.retain(|(arrival, sent, frame)| {
             if *arrival <= tick {
@@ -166,6 +180,8 @@ pub struct Runner {
     /// The operator at the panel.
     operator: OperatorTimeline,
     events: Vec<ModeEvent>,
+    /// Wall time spent in the controller's cycles.
+    controller_wall: std::time::Duration,
 }
 
 impl Runner {
@@ -188,6 +204,7 @@ impl Runner {
             sensors: Sensors::default(),
             operator: OperatorTimeline::default(),
             events: Vec::new(),
+            controller_wall: std::time::Duration::ZERO,
         })
     }
 
@@ -217,6 +234,11 @@ impl Runner {
 
     pub fn simulation(&self) -> &Simulation {
         &self.sim
+    }
+
+    /// Wall time spent in the controller's cycles so far, in s.
+    pub fn controller_wall_s(&self) -> f64 {
+        self.controller_wall.as_secs_f64()
     }
 
     pub fn controller_name(&self) -> &str {
@@ -273,7 +295,9 @@ impl Runner {
                 let frame = self.sensors.sample(&out, self.operator.at(out.time_s));
                 self.link.send_up(tick, frame);
                 if let Some(frame) = self.link.receive_up(tick) {
+                    let started = std::time::Instant::now();
                     let commands = self.controller.cycle(&frame)?;
+                    self.controller_wall += started.elapsed();
                     self.events.extend(self.controller.events());
                     self.link.send_down(tick, commands);
                 }

@@ -86,6 +86,18 @@ pub const EMBEDDED: &[(&str, &str)] = &[
         "operation-normal",
         include_str!("../model/scenarios/operation-normal.toml"),
     ),
+    (
+        "operation-severe",
+        include_str!("../model/scenarios/operation-severe.toml"),
+    ),
+    (
+        "operation-local",
+        include_str!("../model/scenarios/operation-local.toml"),
+    ),
+    (
+        "pressure-feedback",
+        include_str!("../model/scenarios/pressure-feedback.toml"),
+    ),
 ];
 
 /// The names of the shipped scenarios, in the order of [`EMBEDDED`].
@@ -217,6 +229,8 @@ pub struct Scenario {
     /// `[commands]`: per axis, (time s, effort) points for the valve timeline.
     pub timeline: ValveTimeline,
     pub stepping: Stepping,
+    /// The directional valves' bandwidth instead of `gangway.toml`'s, in Hz.
+    pub valve_bandwidth_hz: Option<f64>,
     /// The operator at the panel (`[[operator]]`).
     pub operator: OperatorTimeline,
     /// The control system's parameters: `control.toml` with the scenario's `[plc]`.
@@ -548,6 +562,7 @@ impl Scenario {
                 points: PerAxis::new(c.slew.clone(), c.luff.clone(), c.telescope.clone()),
             },
             stepping,
+            valve_bandwidth_hz: None,
             operator,
             control_params,
             transforms_hz: hz,
@@ -634,6 +649,16 @@ impl Scenario {
     /// A simulation of the scenario's start on `backend` (the scenario's own, or the other
     /// for a cross-check).
     pub fn simulation(&self, model: &Model, backend: Backend) -> Result<Simulation> {
+        let changed;
+        let model = match self.valve_bandwidth_hz {
+            Some(hz) => {
+                let mut m = model.clone();
+                m.params.directional_valve.bandwidth_hz = hz;
+                changed = m;
+                &changed
+            }
+            None => model,
+        };
         Simulation::new(
             model,
             backend,

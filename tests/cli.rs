@@ -153,7 +153,7 @@ fn edited_model(name: &str, file: &str, edit: impl Fn(String) -> String) -> Path
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("model");
     let dir = std::env::temp_dir().join(format!("gangway-cli-{name}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    for f in ["gangway.urdf", "gangway.toml"] {
+    for f in ["gangway.urdf", "gangway.toml", "control.toml"] {
         let text = std::fs::read_to_string(src.join(f)).unwrap();
         let text = if f == file { edit(text) } else { text };
         std::fs::write(dir.join(f), text).unwrap();
@@ -169,6 +169,15 @@ fn bad_model_files_are_refused_with_file_field_and_value() {
     let e = refused(&["--model", dir.to_str().unwrap(), "sizing"]);
     assert!(
         e.contains("gangway.toml: luffing.cylinder.rod_diameter_m = 0.25: must be smaller"),
+        "{e}"
+    );
+
+    let dir = edited_model("cycle", "control.toml", |t| {
+        t.replace("cycle_s = 0.001", "cycle_s = -1")
+    });
+    let e = refused(&["--model", dir.to_str().unwrap(), "sizing"]);
+    assert!(
+        e.contains("control.toml: cycle_s = -1: must be within [0.0001, 0.1]"),
         "{e}"
     );
 

@@ -74,7 +74,10 @@ pub struct Plc {
     /// A valve was saturated last cycle: the setpoint integrators stop (anti-windup).
     saturated: bool,
     last_output: PerAxis<f64>,
+    /// AMC was refused or ended on its own: it waits for the button's release.
     refused: Option<String>,
+    /// The bumper's refusal was logged for this press.
+    bumper_refused: bool,
     events: Vec<ModeEvent>,
     status: Status,
 }
@@ -93,6 +96,7 @@ impl Plc {
             saturated: false,
             last_output: PerAxis::default(),
             refused: None,
+            bumper_refused: false,
             events: Vec::new(),
             status: Status::default(),
         }
@@ -161,13 +165,14 @@ impl Plc {
         let b = f.operator.buttons;
         let wants_amc = b & (BUTTON_AMC | BUTTON_BUMPER) != 0;
         let wants_bumper = b & BUTTON_BUMPER != 0;
+        // A refusal is logged once per press; a mode that ended on its own waits for the
+        // button to be pressed again.
         let refuse = |plc: &mut Plc, reason: String| {
-            if plc.refused.as_deref() != Some(reason.as_str()) {
-                plc.log(t, plc.mode, Some(reason.clone()));
-                plc.refused = Some(reason);
-            }
+            plc.log(t, plc.mode, Some(reason.clone()));
+            plc.refused = Some(reason);
         };
         match (self.mode, wants_amc) {
+            (Mode::Manual, true) if self.refused.is_some() => {}
             (Mode::Manual, true) => {
                 // Eq. 2.33: the tip's world position is the setpoint.
                 match self.joint_setpoint(r_tip_g) {
@@ -184,27 +189,30 @@ impl Plc {
             (Mode::Amc | Mode::Bumper, false) => self.leave_amc(t, None),
             _ => {}
         }
+        // A held bumper button engages at contact; the refusal is logged once per press.
         if self.mode == Mode::Amc && wants_bumper {
             let min = self.p.bumper.min_contact_force_n;
             if f.bumper_force_n >= min {
                 self.mode = Mode::Bumper;
-                self.refused = None;
+                self.bumper_refused = false;
                 self.log(t, Mode::Bumper, None);
-            } else {
-                refuse(
-                    self,
-                    format!(
-                        "bumper refused: no contact ({:.0} N < {min:.0} N)",
-                        f.bumper_force_n
-                    ),
+            } else if !self.bumper_refused {
+                self.bumper_refused = true;
+                let reason = format!(
+                    "bumper refused: no contact ({:.0} N < {min:.0} N)",
+                    f.bumper_force_n
                 );
+                self.log(t, self.mode, Some(reason));
             }
         } else if self.mode == Mode::Bumper && !wants_bumper {
             self.mode = Mode::Amc;
             self.log(t, Mode::Amc, None);
         }
-        if !wants_amc && !wants_bumper {
+        if !wants_amc {
             self.refused = None;
+        }
+        if !wants_bumper {
+            self.bumper_refused = false;
         }
     }
 
@@ -340,7 +348,9 @@ impl Controller for Plc {
                     u
                 }
                 Err(reason) => {
-                    self.leave_amc(t, Some(format!("AMC ended: {reason}")));
+                    let reason = format!("AMC ended: {reason}");
+                    self.leave_amc(t, Some(reason.clone()));
+                    self.refused = Some(reason);
                     manual
                 }
             },

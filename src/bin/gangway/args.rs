@@ -87,6 +87,15 @@ pub struct ScenarioOverrides {
     /// Override the duration, in s.
     #[arg(long, allow_hyphen_values = true)]
     pub duration: Option<f64>,
+    /// Override the directional valves' bandwidth (gangway.toml), in Hz.
+    #[arg(long)]
+    pub valve_bandwidth_hz: Option<f64>,
+    /// Switch the PLC's pressure feedback on or off (control.toml).
+    #[arg(long, value_parser = ["on", "off"])]
+    pub pressure_feedback: Option<String>,
+    /// Transport delay of the link each way (plant → PLC and PLC → plant), in ms.
+    #[arg(long)]
+    pub delay_ms: Option<f64>,
 }
 
 impl ScenarioOverrides {
@@ -107,6 +116,30 @@ impl ScenarioOverrides {
                 ));
             }
             scenario.duration_s = d;
+        }
+        if let Some(hz) = self.valve_bandwidth_hz {
+            if !(hz.is_finite() && hz > 0.0 && hz <= 1000.0) {
+                return Err(Error::argument(
+                    "--valve-bandwidth-hz",
+                    hz,
+                    "must be within (0, 1000] Hz",
+                ));
+            }
+            scenario.valve_bandwidth_hz = Some(hz);
+        }
+        if let Some(pf) = &self.pressure_feedback {
+            scenario.control_params.pressure_feedback.enabled = pf == "on";
+        }
+        if let Some(ms) = self.delay_ms {
+            if !(ms.is_finite() && (0.0..=1000.0).contains(&ms)) {
+                return Err(Error::argument(
+                    "--delay-ms",
+                    ms,
+                    "must be within [0, 1000] ms",
+                ));
+            }
+            scenario.control_params.link.sensor_delay_s = ms * 1e-3;
+            scenario.control_params.link.command_delay_s = ms * 1e-3;
         }
         Ok(())
     }

@@ -112,6 +112,40 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
             overhead.into(),
         );
     }
+    // The control system's cost: the operational cycle in severe waves under the PLC at its
+    // 1 ms cycle, the share of the wall time spent in its cycles (best of three).
+    let mut plc = Scenario::load(model, "operation-severe")?;
+    plc.duration_s = 60.0;
+    let mut best: Option<Summary> = None;
+    for _ in 0..3 {
+        let opts = RunOptions {
+            realtime: false,
+            sinks: Vec::new(),
+            stop: &stop,
+        };
+        let summary = run(model, &plc, opts)?;
+        if best
+            .as_ref()
+            .is_none_or(|b| summary.wall_time_s < b.wall_time_s)
+        {
+            best = Some(summary);
+        }
+    }
+    let summary = best.expect("three runs");
+    let share = 100.0 * summary.controller_wall_time_s / summary.wall_time_s.max(1e-9);
+    if !json {
+        println!(
+            "{:28} {:8.0}x real time ({:.3} s for 60 s of operation-severe)",
+            "multibody_rtf_plc", summary.real_time_factor, summary.wall_time_s
+        );
+        println!(
+            "{:28} {share:8.1} % of that run, at a {} ms cycle",
+            "plc_cost",
+            model.control.cycle_s * 1e3
+        );
+    }
+    results.insert("multibody_rtf_plc".into(), summary.real_time_factor.into());
+    results.insert("plc_cost_percent".into(), share.into());
     results.insert("duration_s".into(), 60.0.into());
     results.insert(
         "mechanics_step_s".into(),

@@ -1,0 +1,317 @@
+//! The control system against independent values: the filters' analytic responses, the
+//! differentiator's truncation bound, the hover loop's analytic error bound, the bumper's
+//! setpoint, and the link's determinism.
+
+mod common;
+
+use gangway::control::filters::{Differentiator, HighPass, LowPass};
+use gangway::control::plc::{deadband_compensation, load_pressure_pa};
+use gangway::control::PlcDesign;
+use gangway::params::ControlParams;
+use gangway::run::{run, RunOptions, Summary};
+use gangway::scenario::Scenario;
+use gangway::Model;
+use rand::Rng;
+use rand_chacha::rand_core::SeedableRng;
+use std::sync::atomic::AtomicBool;
+
+fn run_text(model: &Model, name: &str, text: &str) -> Summary {
+    let scenario = Scenario::parse(model, name, &format!("{name}.toml"), text, None).unwrap();
+    let stop = AtomicBool::new(false);
+    run(
+        model,
+        &scenario,
+        RunOptions {
+            realtime: false,
+            sinks: Vec::new(),
+            stop: &stop,
+        },
+    )
+    .unwrap()
+}
+
+#[test]
+fn low_pass_step_response_is_the_discrete_exponential_and_close_to_the_continuous_one() {
+    // Eq. 2.83-2.84 on a unit step from rest: y_k = 1 − (1 − β)^k exactly, and within
+    // O(dt/τ) of 1 − exp(−t/τ).
+    let (tau, dt) = (0.2, 1e-3);
+    let mut f = LowPass::new(tau);
+    f.step(0.0, dt);
+    let beta = dt / (tau + dt);
+    for k in 1..=1000 {
+        let y = f.step(1.0, dt);
+        let exact = 1.0 - (1.0 - beta).powi(k);
+        assert!((y - exact).abs() < 1e-12, "k = {k}: {y} vs {exact}");
+        let continuous = 1.0 - (-(k as f64) * dt / tau).exp();
+        assert!(
+            (y - continuous).abs() < dt / tau,
+            "k = {k}: {y} vs {continuous}"
+        );
+    }
+    // The high-pass is the input less the low-pass (eq. 2.85): its step response decays as
+    // (1 − β)^k.
+    let mut h = HighPass::new(tau);
+    h.step(0.0, dt);
+    for k in 1..=500 {
+        let y = h.step(1.0, dt);
+        assert!((y - (1.0 - beta).powi(k)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn differentiator_on_a_sine_sampled_at_random_intervals_is_the_secant_of_the_new_samples() {
+    // Values arrive at random times and are held between; the estimate is the secant over
+    // the last change, within f'''·Δt²/24 of the derivative at the interval's midpoint.
+    let (a, w) = (2.0, 3.0);
+    let f = |t: f64| a * (w * t).sin();
+    let mut d = Differentiator::new(0.1);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let (mut t, mut last_sample_t) = (0.0, 0.0);
+    let mut held = f(0.0);
+    d.update(held, 0.0);
+    let mut checked = 0;
+    while t < 5.0 {
+        t += 1e-3;
+        if rng.random_range(0.0..1.0) < 0.3 {
+            let dt = t - last_sample_t;
+            held = f(t);
+            let est = d.update(held, t);
+            let mid = 0.5 * (t + last_sample_t);
+            let bound = a * w.powi(3) * dt * dt / 24.0 + 1e-9;
+            assert!(
+                (est - a * w * (w * mid).cos()).abs() <= bound,
+                "t = {t}: {est}"
+            );
+            last_sample_t = t;
+            checked += 1;
+        } else {
+            d.update(held, t);
+        }
+    }
+    assert!(checked > 1000);
+    // The input stops changing: the estimate holds, then drops to zero after the timeout.
+    let held_est = d.derivative();
+    assert_eq!(d.update(held, t + 0.05), held_est);
+    assert_eq!(d.update(held, t + 0.2), 0.0);
+}
+
+#[test]
+fn deadband_compensation_jumps_the_overlap_and_keeps_the_full_stroke() {
+    let lap = 0.01;
+    assert_eq!(deadband_compensation(0.0, lap), 0.0);
+    assert!((deadband_compensation(1e-3, lap) - (lap + (1.0 - lap) * 1e-3)).abs() < 1e-15);
+    assert!((deadband_compensation(-1e-3, lap) + (lap + (1.0 - lap) * 1e-3)).abs() < 1e-15);
+    assert_eq!(deadband_compensation(1.0, lap), 1.0);
+    assert_eq!(deadband_compensation(-1.0, lap), -1.0);
+    // Eq. 2.78: the load pressure is the force over the piston area.
+    let (a_a, a_b, p_a, p_b) = (0.049, 0.025, 120e5, 30e5);
+    let f = p_a * a_a - p_b * a_b;
+    assert!((load_pressure_pa(p_a, p_b, a_a / a_b) - f / a_a).abs() < 1e-6);
+}
+
+#[test]
+fn the_plc_design_follows_eq_2_76_to_2_80_and_3_3() {
+    let model = common::model();
+    let d = PlcDesign::from_model(&model).unwrap();
+    // q̇_max of the luff: nominal flow over piston area over dL/dθ, by hand at parked.
+    let p = &model.params;
+    let cyl = &p.luffing.cylinder;
+    let area = std::f64::consts::FRAC_PI_4 * cyl.bore_diameter_m.powi(2);
+    let luff = model.luff_geometry();
+    let h = 1e-6;
+    let dl = (luff.length(h) - luff.length(-h)) / (2.0 * h);
+    let q = 650.0 / 60_000.0;
+    common::assert_rel(
+        "luff q_dot_max",
+        d.max_joint_speed.luff,
+        q / area / dl,
+        1e-6,
+    );
+    // ω_mh lies between the spec's "about 3 Hz" bounds of a 1-10 Hz mode.
+    let f_mh = d.luff_natural_frequency_rad_s / std::f64::consts::TAU;
+    assert!((1.0..10.0).contains(&f_mh), "{f_mh} Hz");
+}
+
+/// A calm-sea or heave-only hold: AMC from 1 s, `extra` operator entries after.
+fn hold(sea: &str, duration_s: f64, extra: &str) -> String {
+    format!(
+        r#"
+duration_s = {duration_s}
+dynamics = "multibody"
+control = "plc"
+[vessel]
+{sea}
+[initial]
+telescope_m = 1.5
+[[operator]]
+time_s = 1.0
+buttons = ["amc"]
+{extra}
+"#
+    )
+}
+
+#[test]
+fn amc_under_pure_heave_stays_within_the_p_loops_analytic_bound() {
+    // Heave A sin(ωt) at the tip is a luff angle of amplitude A/R; with the P loop alone
+    // (crossover ω_c = K_p q̇_max) the error amplitude is ω (A/R)/ω_c in angle, ω A/ω_c at
+    // the tip. The feed-forward only removes error, so the tip error stays below it.
+    let mut model = common::model();
+    let (a, w) = (1.0, 0.3);
+    model.params.sea_states.insert(
+        "heave".into(),
+        toml::from_str(&format!(
+            "heave_m = [{{ amplitude = {a}, frequency_rad_s = {w} }}]"
+        ))
+        .unwrap(),
+    );
+    let s = run_text(&model, "heave", &hold("sea_state = \"heave\"", 40.0, ""));
+    let d = PlcDesign::from_model(&model).unwrap();
+    let omega_c = model.control.position.luff_gain_per_rad * d.max_joint_speed.luff;
+    let bound_mm = w * a / omega_c * 1e3;
+    let c = s.control.unwrap();
+    let max = c.amc.tip_error_mm.max;
+    assert!(c.amc.duration_s > 38.0, "AMC held {} s", c.amc.duration_s);
+    assert!(
+        max < bound_mm,
+        "tip error {max} mm, P-loop bound {bound_mm} mm"
+    );
+    // And the loop does work: the heave moved the vessel by A, the tip by far less.
+    assert!(max < 0.1 * a * 1e3);
+}
+
+#[test]
+fn bumper_on_a_calm_sea_holds_the_force_setpoint_within_5_percent() {
+    let model = common::model();
+    let text = hold(
+        "sea_state = \"calm\"",
+        60.0,
+        r#"[[operator]]
+time_s = 2.0
+joystick = [0.4, 0.0, 0.0, 0.0]
+buttons = ["amc", "bumper"]
+[[operator]]
+time_s = 30.0
+joystick = [0.0, 0.0, 0.0, 0.0]
+"#,
+    );
+    let s = run_text(&model, "calm-bumper", &text);
+    let c = s.control.unwrap();
+    let set = model.control.bumper.force_setpoint_n;
+    assert!(
+        c.bumper.duration_s > 30.0,
+        "bumper for {} s",
+        c.bumper.duration_s
+    );
+    // The phase mean includes the first second's rise from contact: a few per cent of it.
+    let mean = c.bumper.contact_force_n.mean;
+    assert!(
+        (mean - set).abs() < 0.05 * set,
+        "mean force {mean} N over the bumper phase, setpoint {set} N"
+    );
+    assert!(c.modes.iter().any(|m| m.mode == "bumper"));
+}
+
+#[test]
+fn the_same_seed_gives_the_same_run_with_jitter_and_delay() {
+    let model = common::model();
+    let text = hold("sea_state = \"normal\"", 8.0, "")
+        + "[plc]\nsensor_delay_s = 0.005\ncommand_delay_s = 0.005\njitter_s = 0.003\n";
+    let a = run_text(&model, "jitter", &text).control.unwrap();
+    let b = run_text(&model, "jitter", &text).control.unwrap();
+    assert_eq!(
+        a.amc.tip_error_mm.max.to_bits(),
+        b.amc.tip_error_mm.max.to_bits()
+    );
+    assert_eq!(
+        a.amc.tip_error_mm.rms.to_bits(),
+        b.amc.tip_error_mm.rms.to_bits()
+    );
+    let direct = run_text(&model, "direct", &hold("sea_state = \"normal\"", 8.0, ""));
+    assert_ne!(
+        a.amc.tip_error_mm.rms.to_bits(),
+        direct.control.unwrap().amc.tip_error_mm.rms.to_bits(),
+        "the link's delay must change the run"
+    );
+}
+
+#[test]
+fn amc_outside_the_workspace_is_refused_and_logged() {
+    // Parked at the luff's upper limit, a +1 m vertical setpoint move is out of reach: AMC
+    // ends, with its reason, and is not re-entered while the button stays held.
+    let model = common::model();
+    let text = r#"
+duration_s = 6.0
+dynamics = "multibody"
+control = "plc"
+[vessel]
+sea_state = "calm"
+[initial]
+luff_deg = 14.9
+telescope_m = 1.0
+[[operator]]
+time_s = 0.5
+buttons = ["amc"]
+[[operator]]
+time_s = 1.0
+joystick = [0.0, 0.0, 1.0, 0.0]
+"#;
+    let c = run_text(&model, "reach", text).control.unwrap();
+    let ended: Vec<_> = c
+        .modes
+        .iter()
+        .filter(|m| {
+            m.reason
+                .as_deref()
+                .is_some_and(|r| r.contains("outside the workspace"))
+        })
+        .collect();
+    assert_eq!(ended.len(), 1, "{:?}", c.modes);
+    assert_eq!(ended[0].mode, "manual");
+}
+
+#[test]
+fn bad_control_input_is_one_line_naming_file_field_and_value() {
+    let text = include_str!("../model/control.toml");
+    let e = ControlParams::from_toml(
+        "control.toml",
+        &text.replace("cycle_s = 0.001", "cycle_s = 0"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert_eq!(e, "control.toml: cycle_s = 0: must be within [0.0001, 0.1]");
+    let e = ControlParams::from_toml(
+        "control.toml",
+        &text.replace("luff_gain_per_rad = 30.0", "luff_gain_per_rad = nan"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("control.toml: position.luff_gain_per_rad = NaN"),
+        "{e}"
+    );
+    // An operator timeline out of order names its entry.
+    let model = common::model();
+    let bad = hold(
+        "sea_state = \"calm\"",
+        5.0,
+        "[[operator]]\ntime_s = 0.5\nbuttons = []\n",
+    );
+    let e = Scenario::parse(&model, "bad", "bad.toml", &bad, None)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("bad.toml:")
+            && e.contains("operator entry 2: time_s = 0.5: times must be finite"),
+        "{e}"
+    );
+    let bad = hold(
+        "sea_state = \"calm\"",
+        5.0,
+        "[[operator]]\ntime_s = 2.0\nbuttons = [\"hover\"]\n",
+    );
+    let e = Scenario::parse(&model, "bad", "bad.toml", &bad, None)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("unknown button \"hover\""), "{e}");
+}
