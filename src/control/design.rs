@@ -22,6 +22,9 @@ pub struct PlcDesign {
     /// (eq. 3.3). The pressure compensator holds the valves at their nominal drop, so the
     /// full-open flow is the nominal flow.
     pub max_joint_speed: PerAxis<f64>,
+    /// The same for negative speeds. The luffing cylinder meters in on the rod side when
+    /// it lowers, so it is faster by A_a/A_b there.
+    pub max_joint_speed_negative: PerAxis<f64>,
     /// The joints' travel (lower, upper), in rad or m.
     pub joint_limits: PerAxis<(f64, f64)>,
     /// Cylinder area ratio μ_c = A_a/A_b (eq. 2.78).
@@ -51,6 +54,8 @@ impl PlcDesign {
                 / luff.length_rate_per_angle(parked.luff_angle_rad),
             motor_speed(&p.telescope) * p.telescope_drum_radius_m(),
         );
+        let mut max_joint_speed_negative = max_joint_speed;
+        max_joint_speed_negative.luff *= a_a / a_b;
         // Eq. 2.77: k_x = β A_a²/V_a + β A_b²/V_b, each chamber with its line (the node the
         // counterbalance closes off);
         // eq. 2.76 with the luff inertia on the cylinder (eq. 2.44).
@@ -69,6 +74,7 @@ impl PlcDesign {
             dh: model.dh(),
             mounting: mech.joint_frame(mech.actuated[0], &poses),
             max_joint_speed,
+            max_joint_speed_negative,
             joint_limits: PerAxis::from_fn(|a| {
                 let j = mech.actuated_joint(a.index());
                 (j.lower, j.upper)

@@ -296,7 +296,12 @@ impl Plc {
             }
             let part = &mut parts[a];
             part.proportional = gains[a] * e;
-            part.feed_forward = q_dot_sp[k] / self.design.max_joint_speed[a];
+            let q_dot_max = if q_dot_sp[k] >= 0.0 {
+                self.design.max_joint_speed[a]
+            } else {
+                self.design.max_joint_speed_negative[a]
+            };
+            part.feed_forward = q_dot_sp[k] / q_dot_max;
             u[a] = part.proportional + part.feed_forward;
         }
         Ok((u, parts))
