@@ -105,6 +105,39 @@ pub fn main(model: &Model, a: RunArgs) -> Result<()> {
         if summary.interrupted { ", interrupted" } else { "" },
         out.map(|out| format!(", recorded to {}", out.display())).unwrap_or_default(),
     );
+    if let Some(c) = &summary.control {
+        for (name, p) in [
+            ("amc hold", &c.amc_hold),
+            ("amc", &c.amc),
+            ("bumper", &c.bumper),
+        ] {
+            if p.duration_s > 0.0 {
+                eprintln!(
+                    "  {name:9} {:6.1} s: tip error max {:6.1} mm rms {:5.1} mm; contact force {:5.0} / {:5.0} / {:5.0} N (min / mean / max); peak valve slew {:.2} luff {:.2} telescope {:.2}",
+                    p.duration_s,
+                    p.tip_error_mm.max,
+                    p.tip_error_mm.rms,
+                    p.contact_force_n.min,
+                    p.contact_force_n.mean,
+                    p.contact_force_n.max,
+                    p.peak_valve.slew,
+                    p.peak_valve.luff,
+                    p.peak_valve.telescope,
+                );
+            }
+        }
+        for m in &c.modes {
+            eprintln!(
+                "  {:8.3} s  {}{}",
+                m.time_s,
+                m.mode,
+                m.reason
+                    .as_ref()
+                    .map(|r| format!(" ({r})"))
+                    .unwrap_or_default()
+            );
+        }
+    }
     Ok(())
 }
 
