@@ -13,17 +13,13 @@ use crate::error::Result;
 use crate::runner::{Flow, Sink};
 use crate::simulation::Outputs;
 
-/// Running statistics of one quantity.
-#[derive(Debug, Clone, Copy, Default, Serialize)]
+/// Running statistics of one quantity; the mean and RMS are derived when serialized.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Stat {
     pub samples: u64,
     pub min: f64,
     pub max: f64,
-    pub mean: f64,
-    pub rms: f64,
-    #[serde(skip)]
     sum: f64,
-    #[serde(skip)]
     sum_sq: f64,
 }
 
@@ -38,9 +34,27 @@ impl Stat {
         self.max = self.max.max(v);
         self.sum += v;
         self.sum_sq += v * v;
-        let n = self.samples as f64;
-        self.mean = self.sum / n;
-        self.rms = (self.sum_sq / n).sqrt();
+    }
+
+    pub fn mean(&self) -> f64 {
+        self.sum / (self.samples.max(1) as f64)
+    }
+
+    pub fn rms(&self) -> f64 {
+        (self.sum_sq / (self.samples.max(1) as f64)).sqrt()
+    }
+}
+
+impl Serialize for Stat {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("Stat", 5)?;
+        st.serialize_field("samples", &self.samples)?;
+        st.serialize_field("min", &self.min)?;
+        st.serialize_field("max", &self.max)?;
+        st.serialize_field("mean", &self.mean())?;
+        st.serialize_field("rms", &self.rms())?;
+        st.end()
     }
 }
 

@@ -149,10 +149,11 @@ impl Link {
         self.down.push((arrival, tick, commands));
     }
 
-    /// The newest command frame (by send time) that has arrived by `tick`.
-    fn receive_down(&mut self, tick: u64) -> &CommandFrame {
+    /// Takes in the command frames that have arrived by `tick`: [`Link::commands`] is then
+    /// the newest by send time.
+    fn receive_down(&mut self, tick: u64) {
         if self.down.is_empty() {
-            return &self.latest_down.1;
+            return;
         }
         let latest = &mut self.latest_down;
         self.down.retain(|(arrival, sent, frame)| {
@@ -165,6 +166,10 @@ impl Link {
                 true
             }
         });
+    }
+
+    /// The commands the plant is under.
+    fn commands(&self) -> &CommandFrame {
         &self.latest_down.1
     }
 }
@@ -302,13 +307,12 @@ impl Runner {
                     self.link.send_down(tick, commands);
                 }
             }
-            let valves = self.link.receive_down(tick).valves;
-            self.sim.tick(&valves)?;
+            self.link.receive_down(tick);
+            self.sim.tick(&self.link.commands().valves)?;
             if self.sim.tick_count().is_multiple_of(plant_ticks) {
                 let out = self.sim.outputs();
-                let commands = *self.link.receive_down(tick);
                 for s in sinks.iter_mut() {
-                    s.observe_control(&commands, &self.events)?;
+                    s.observe_control(self.link.commands(), &self.events)?;
                 }
                 self.events.clear();
                 for s in sinks.iter_mut() {

@@ -27,40 +27,33 @@ impl Sensors {
 
     /// Samples the sensors, the encoders rounded to their steps.
     pub fn sample(&self, out: &Outputs, operator: Operator) -> SensorFrame {
-        let mut frame = sample(out, operator);
-        frame.encoders = frame.encoders.map(|a, v| {
-            let step = self.encoder_resolution[a];
-            if step > 0.0 {
-                (v / step).round() * step
-            } else {
-                v
-            }
-        });
-        frame
-    }
-}
-
-/// Samples the sensors, exactly.
-pub fn sample(out: &Outputs, operator: Operator) -> SensorFrame {
-    let q = out.joints.positions.as_vector();
-    let v = &out.vessel;
-    let d = v.dofs;
-    // Euler rates are not what a motion reference unit integrates; it reports the body
-    // rates and the velocity of its origin, which is what the vessel state carries.
-    let w = v.angular_velocity_rad_s;
-    let u = v.velocity_m_s;
-    SensorFrame {
-        time_s: out.time_s,
-        encoders: PerAxis::from_fn(|a| q[a.index()]),
-        pressures_pa: out
-            .circuits
-            .as_ref()
-            .map(|_, c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]),
-        bumper_force_n: out.contact.force_n.norm(),
-        motion_reference: MotionReference {
-            pose: d,
-            rates: [u.x, u.y, u.z, w.x, w.y, w.z],
-        },
-        operator,
+        let q = out.joints.positions.as_vector();
+        let v = &out.vessel;
+        let d = v.dofs;
+        // Euler rates are not what a motion reference unit integrates; it reports the body
+        // rates and the velocity of its origin, which is what the vessel state carries.
+        let w = v.angular_velocity_rad_s;
+        let u = v.velocity_m_s;
+        SensorFrame {
+            time_s: out.time_s,
+            encoders: PerAxis::from_fn(|a| {
+                let (v, step) = (q[a.index()], self.encoder_resolution[a]);
+                if step > 0.0 {
+                    (v / step).round() * step
+                } else {
+                    v
+                }
+            }),
+            pressures_pa: out
+                .circuits
+                .as_ref()
+                .map(|_, c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]),
+            bumper_force_n: out.contact.force_n.norm(),
+            motion_reference: MotionReference {
+                pose: d,
+                rates: [u.x, u.y, u.z, w.x, w.y, w.z],
+            },
+            operator,
+        }
     }
 }

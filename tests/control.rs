@@ -110,7 +110,7 @@ fn deadband_compensation_jumps_the_overlap_and_keeps_the_full_stroke() {
 }
 
 #[test]
-fn the_plc_design_follows_eq_2_76_to_2_80_and_3_3() {
+fn the_plc_feed_forward_speed_is_the_nominal_flow_through_the_luff_geometry_eq_3_3() {
     let model = common::model();
     let d = PlcDesign::from_model(&model).unwrap();
     // q̇_max of the luff: nominal flow over piston area over dL/dθ, by hand at parked.
@@ -127,9 +127,6 @@ fn the_plc_design_follows_eq_2_76_to_2_80_and_3_3() {
         q / area / dl,
         1e-6,
     );
-    // ω_mh lies between the spec's "about 3 Hz" bounds of a 1-10 Hz mode.
-    let f_mh = d.luff_natural_frequency_rad_s / std::f64::consts::TAU;
-    assert!((1.0..10.0).contains(&f_mh), "{f_mh} Hz");
 }
 
 /// A calm-sea or heave-only hold: AMC from 1 s, `extra` operator entries after.
@@ -204,7 +201,7 @@ joystick = [0.0, 0.0, 0.0, 0.0]
         c.bumper.duration_s
     );
     // The phase mean includes the first second's rise from contact: a few per cent of it.
-    let mean = c.bumper.contact_force_n.mean;
+    let mean = c.bumper.contact_force_n.mean();
     assert!(
         (mean - set).abs() < 0.05 * set,
         "mean force {mean} N over the bumper phase, setpoint {set} N"
@@ -224,13 +221,13 @@ fn the_same_seed_gives_the_same_run_with_jitter_and_delay() {
         b.amc.tip_error_mm.max.to_bits()
     );
     assert_eq!(
-        a.amc.tip_error_mm.rms.to_bits(),
-        b.amc.tip_error_mm.rms.to_bits()
+        a.amc.tip_error_mm.rms().to_bits(),
+        b.amc.tip_error_mm.rms().to_bits()
     );
     let direct = run_text(&model, "direct", &hold("sea_state = \"normal\"", 8.0, ""));
     assert_ne!(
-        a.amc.tip_error_mm.rms.to_bits(),
-        direct.control.unwrap().amc.tip_error_mm.rms.to_bits(),
+        a.amc.tip_error_mm.rms().to_bits(),
+        direct.control.unwrap().amc.tip_error_mm.rms().to_bits(),
         "the link's delay must change the run"
     );
 }
@@ -314,4 +311,92 @@ fn bad_control_input_is_one_line_naming_file_field_and_value() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("unknown button \"hover\""), "{e}");
+}
+
+/// Luff A pressures over a window of a run, one per plant step.
+struct LuffPressure {
+    from_s: f64,
+    to_s: f64,
+    samples: Vec<f64>,
+}
+
+impl gangway::runner::Sink for LuffPressure {
+    fn observe(
+        &mut self,
+        out: &gangway::simulation::Outputs,
+    ) -> gangway::Result<gangway::runner::Flow> {
+        if (self.from_s..self.to_s).contains(&out.time_s) {
+            self.samples
+                .push(out.circuits.luff.actuator_a_pressure_pa());
+        }
+        Ok(gangway::runner::Flow::Continue)
+    }
+}
+
+/// The luff A pressure's oscillation over 3-8 s of the slow lowering: (frequency Hz,
+/// largest deviation from the mean, bar).
+fn lowering_oscillation(model: &Model, pressure_feedback: bool, valve_hz: f64) -> (f64, f64) {
+    let mut scenario = Scenario::load(model, "pressure-feedback").unwrap();
+    scenario.control_params.pressure_feedback.enabled = pressure_feedback;
+    scenario.valve_bandwidth_hz = Some(valve_hz);
+    let (from_s, to_s) = (3.0, 8.0);
+    let mut sink = LuffPressure {
+        from_s,
+        to_s,
+        samples: vec![],
+    };
+    let stop = AtomicBool::new(false);
+    let opts = RunOptions {
+        realtime: false,
+        sinks: vec![&mut sink],
+        stop: &stop,
+    };
+    run(model, &scenario, opts).unwrap();
+    let x = &sink.samples;
+    let mean = x.iter().sum::<f64>() / x.len() as f64;
+    let crossings = x
+        .windows(2)
+        .filter(|w| (w[0] - mean) * (w[1] - mean) < 0.0)
+        .count();
+    let amplitude = x.iter().map(|v| (v - mean).abs()).fold(0.0, f64::max) / 1e5;
+    (crossings as f64 / 2.0 / (to_s - from_s), amplitude)
+}
+
+#[test]
+fn the_slowly_lowered_boom_rings_at_the_mechanical_hydraulic_frequency_of_eq_2_76() {
+    // Without pressure feedback the boom on its oil column oscillates while lowering slowly
+    // (section 4.3: "about 3 Hz"); the PLC's ω_mh (eq. 2.76-2.77, from the data sheet)
+    // predicts the multibody's frequency.
+    let model = common::model();
+    let (f, amplitude) = lowering_oscillation(&model, false, 5.0);
+    let d = PlcDesign::from_model(&model).unwrap();
+    let f_mh = d.luff_natural_frequency_rad_s / std::f64::consts::TAU;
+    assert!(
+        amplitude > 10.0,
+        "no oscillation to speak of: {amplitude} bar"
+    );
+    common::assert_rel("oscillation frequency, Hz", f, f_mh, 0.2);
+}
+
+#[test]
+fn pressure_feedback_removes_the_lowering_oscillation_with_the_15_hz_valve_and_halves_it_at_5_hz() {
+    // Section 4.3, fig. 4.8: with the 15 Hz valve the oscillation is "virtually eliminated",
+    // with 5 Hz it is "marginal".
+    let model = common::model();
+    let (_, off_5) = lowering_oscillation(&model, false, 5.0);
+    let (_, on_5) = lowering_oscillation(&model, true, 5.0);
+    let (_, off_15) = lowering_oscillation(&model, false, 15.0);
+    let (_, on_15) = lowering_oscillation(&model, true, 15.0);
+    assert!(
+        on_15 < 0.01 * off_15,
+        "15 Hz: {on_15} bar with, {off_15} bar without"
+    );
+    assert!(
+        on_5 < 0.5 * off_5,
+        "5 Hz: {on_5} bar with, {off_5} bar without"
+    );
+    assert!(
+        on_5 > 10.0 * on_15,
+        "5 Hz is marginal: {on_5} bar against {on_15} bar"
+    );
 }

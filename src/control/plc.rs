@@ -22,7 +22,7 @@
 use nalgebra::{Isometry3, Rotation3, Vector3};
 
 use super::design::PlcDesign;
-use super::filters::{Differentiator, HighPass};
+use super::filters::HighPass;
 use super::status::{CommandParts, Mode, ModeEvent, Status, BUTTON_AMC, BUTTON_BUMPER};
 use super::{CommandFrame, Controller, SensorFrame};
 use crate::axis::{Axis, PerAxis};
@@ -69,8 +69,6 @@ pub struct Plc {
     /// The command when AMC was left, and when: the output ramps from it.
     exit_from: Option<(PerAxis<f64>, f64)>,
     pressure_filter: HighPass,
-    /// The encoders' rates (for the summary of the joint speeds; section 2.3.2).
-    rates: PerAxis<Differentiator>,
     /// A valve was saturated last cycle: the setpoint integrators stop (anti-windup).
     saturated: bool,
     last_output: PerAxis<f64>,
@@ -86,7 +84,6 @@ impl Plc {
     pub fn new(p: ControlParams, design: PlcDesign) -> Plc {
         Plc {
             pressure_filter: HighPass::new(1.0 / design.luff_natural_frequency_rad_s),
-            rates: PerAxis::from_fn(|_| Differentiator::new(p.differentiator.timeout_s)),
             p,
             design,
             mode: Mode::Manual,
@@ -104,11 +101,6 @@ impl Plc {
 
     pub fn mode(&self) -> Mode {
         self.mode
-    }
-
-    /// The pressure feedback's high-pass time constant, τ_pf = 1/ω_mh (eq. 2.80), in s.
-    pub fn pressure_feedback_time_constant_s(&self) -> f64 {
-        1.0 / self.design.luff_natural_frequency_rad_s
     }
 
     fn log(&mut self, time_s: f64, mode: Mode, reason: Option<String>) {
@@ -226,11 +218,12 @@ impl Plc {
     fn hover(
         &mut self,
         f: &SensorFrame,
+        frame: &VesselFrame,
         dt: f64,
         q: &JointPositions,
         r_tip_g: &Vector3<f64>,
+        r_tip_w: &Vector3<f64>,
     ) -> std::result::Result<(PerAxis<f64>, PerAxis<CommandParts>), String> {
-        let frame = self.vessel_frame(f);
         let j = f.operator.joystick;
         let s = &self.p.setpoint;
         // Setpoint generation (section 3.4.1, fig. 3.6): the joystick's rates in (ρ, φ, z)
@@ -256,7 +249,7 @@ impl Plc {
             self.setpoint_w = frame.to_world(&moved);
         }
         // Eq. 2.33-2.35: r_sp,g = r_tip,g + Rᵀ r_err,w.
-        let r_err_w = self.setpoint_w - frame.to_world(r_tip_g);
+        let r_err_w = self.setpoint_w - r_tip_w;
         let r_sp_g = r_tip_g + frame.vector_to_gangway(&r_err_w);
         let q_sp = self.joint_setpoint(&r_sp_g)?;
         // The setpoint's velocity in the gangway frame: the world-fixed point seen from the
@@ -334,12 +327,10 @@ impl Controller for Plc {
         let t = self.cycles as f64 * dt;
         self.cycles += 1;
         let enc = f.encoders;
-        for a in Axis::ALL {
-            self.rates[a].update(enc[a], t);
-        }
         let q = JointPositions::new(enc.slew, enc.luff, enc.telescope);
         let r_tip_g = self.design.dh.tip_position(&q);
-        let r_tip_w = self.vessel_frame(f).to_world(&r_tip_g);
+        let frame = self.vessel_frame(f);
+        let r_tip_w = frame.to_world(&r_tip_g);
         self.update_mode(t, f, &r_tip_w, &r_tip_g);
 
         let j = f.operator.joystick;
@@ -347,7 +338,7 @@ impl Controller for Plc {
         let mut parts = PerAxis::<CommandParts>::default();
         let mut u = match self.mode {
             Mode::Manual => manual,
-            Mode::Amc | Mode::Bumper => match self.hover(f, dt, &q, &r_tip_g) {
+            Mode::Amc | Mode::Bumper => match self.hover(f, &frame, dt, &q, &r_tip_g, &r_tip_w) {
                 Ok((u, p)) => {
                     parts = p;
                     u

@@ -27,14 +27,6 @@ impl Mode {
             Mode::Bumper => "bumper",
         }
     }
-
-    pub fn from_code(code: u32) -> Mode {
-        match code {
-            1 => Mode::Amc,
-            2 => Mode::Bumper,
-            _ => Mode::Manual,
-        }
-    }
 }
 
 /// The parts of one axis's command, for the recording.

@@ -73,12 +73,6 @@ pub struct DeadbandParams {
     pub overlap: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DifferentiatorParams {
-    pub timeout_s: f64,
-}
-
 /// The whole file.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -92,7 +86,6 @@ pub struct ControlParams {
     pub bumper: BumperParams,
     pub pressure_feedback: PressureFeedbackParams,
     pub deadband: DeadbandParams,
-    pub differentiator: DifferentiatorParams,
 }
 
 impl ControlParams {
@@ -154,8 +147,6 @@ impl ControlParams {
             1.0,
         )?;
         c.table("deadband")
-            .within("overlap", self.deadband.overlap, 0.0, 0.2)?;
-        c.table("differentiator")
-            .within("timeout_s", self.differentiator.timeout_s, 1e-3, 10.0)
+            .within("overlap", self.deadband.overlap, 0.0, 0.2)
     }
 }
