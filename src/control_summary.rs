@@ -13,6 +13,13 @@ use crate::error::Result;
 use crate::runner::{Flow, Sink};
 use crate::simulation::Outputs;
 
+/// The hover error, |r_sp,w − r_tip,w| (eq. 2.34) between the controller's world setpoint
+/// and the plant's true tip, in m; None outside AMC.
+pub fn hover_error_m(out: &Outputs, commands: &CommandFrame) -> Option<f64> {
+    let sp = commands.status?.setpoint_w?;
+    Some((nalgebra::Vector3::from(sp) - out.tip_in_world().0).norm())
+}
+
 /// Running statistics of one quantity; the mean and RMS are derived when serialized.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Stat {
@@ -141,10 +148,8 @@ impl Sink for ControlStats {
             return Ok(Flow::Continue);
         };
         let force = out.contact.force_n.norm();
-        if let Some(sp) = status.setpoint_w {
-            let (tip, _) = out.tip_in_world();
-            let sp = nalgebra::Vector3::from(sp);
-            let error_mm = (sp - tip).norm() * 1e3;
+        if let Some(error_m) = hover_error_m(out, &self.commands) {
+            let error_mm = error_m * 1e3;
             let s = &mut self.summary;
             match status.mode {
                 Mode::Amc => {

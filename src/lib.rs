@@ -27,6 +27,7 @@ pub mod mechanism;
 pub mod model;
 pub mod params;
 pub mod plant;
+pub mod pressure_feedback;
 #[cfg(feature = "recording")]
 pub mod recording;
 pub mod run;

@@ -313,53 +313,12 @@ fn bad_control_input_is_one_line_naming_file_field_and_value() {
     assert!(e.contains("unknown button \"hover\""), "{e}");
 }
 
-/// Luff A pressures over a window of a run, one per plant step.
-struct LuffPressure {
-    from_s: f64,
-    to_s: f64,
-    samples: Vec<f64>,
-}
-
-impl gangway::runner::Sink for LuffPressure {
-    fn observe(
-        &mut self,
-        out: &gangway::simulation::Outputs,
-    ) -> gangway::Result<gangway::runner::Flow> {
-        if (self.from_s..self.to_s).contains(&out.time_s) {
-            self.samples
-                .push(out.circuits.luff.actuator_a_pressure_pa());
-        }
-        Ok(gangway::runner::Flow::Continue)
-    }
-}
-
-/// The luff A pressure's oscillation over 3-8 s of the slow lowering: (frequency Hz,
-/// largest deviation from the mean, bar).
+/// The luff A pressure's oscillation in the slow lowering: (frequency Hz, amplitude bar).
 fn lowering_oscillation(model: &Model, pressure_feedback: bool, valve_hz: f64) -> (f64, f64) {
-    let mut scenario = Scenario::load(model, "pressure-feedback").unwrap();
-    scenario.control_params.pressure_feedback.enabled = pressure_feedback;
-    scenario.valve_bandwidth_hz = Some(valve_hz);
-    let (from_s, to_s) = (3.0, 8.0);
-    let mut sink = LuffPressure {
-        from_s,
-        to_s,
-        samples: vec![],
-    };
-    let stop = AtomicBool::new(false);
-    let opts = RunOptions {
-        realtime: false,
-        sinks: vec![&mut sink],
-        stop: &stop,
-    };
-    run(model, &scenario, opts).unwrap();
-    let x = &sink.samples;
-    let mean = x.iter().sum::<f64>() / x.len() as f64;
-    let crossings = x
-        .windows(2)
-        .filter(|w| (w[0] - mean) * (w[1] - mean) < 0.0)
-        .count();
-    let amplitude = x.iter().map(|v| (v - mean).abs()).fold(0.0, f64::max) / 1e5;
-    (crossings as f64 / 2.0 / (to_s - from_s), amplitude)
+    let scenario = Scenario::load(model, "pressure-feedback").unwrap();
+    let c =
+        gangway::pressure_feedback::case(model, &scenario, valve_hz, pressure_feedback).unwrap();
+    (c.frequency_hz, c.amplitude_bar)
 }
 
 #[test]

@@ -223,7 +223,7 @@ fn instance_in(path: &str, series: &str) -> usize {
     let model = common::model();
     let s = Scenario::load(&model, "luff-step").unwrap();
     let sim = Simulation::new(&model, s.backend, &s.initial, s.motion, s.stepping).unwrap();
-    let groups = recording::signals::groups(&sim.outputs());
+    let groups = recording::signals::groups(&sim.outputs(), None);
     let g = groups.iter().find(|g| g.path == path).unwrap();
     g.series.iter().position(|s| s == series).unwrap()
 }
@@ -399,4 +399,87 @@ fn the_same_run_recorded_twice_logs_the_same_values_bit_for_bit() {
         a.len()
     );
     assert!(a == b, "the two recordings differ");
+}
+
+#[test]
+fn a_controlled_run_records_its_mode_setpoint_error_and_command_parts() {
+    // Calm sea, AMC from 1 s: the setpoint drawn in 3D is where the tip was when AMC began
+    // (eq. 2.33), the logged error is the distance between the two, and the commands' parts
+    // add up to the command before the deadband compensation.
+    let model = common::model();
+    let text = r#"
+duration_s = 3.0
+dynamics = "multibody"
+control = "plc"
+[vessel]
+sea_state = "normal"
+[initial]
+telescope_m = 1.5
+[[operator]]
+time_s = 1.0
+buttons = ["amc"]
+"#;
+    let scenario = Scenario::parse(&model, "hold", "hold.toml", text, None).unwrap();
+    let out = temp("hold.rrd");
+    let rec = recording::to_file("gangway-test", &out, &[""]).unwrap();
+    let mut recorder = Recorder::new(rec, &model, "", scenario.transforms_hz, 1.0)
+        .unwrap()
+        .with_control();
+    let stop = AtomicBool::new(false);
+    let options = RunOptions {
+        realtime: false,
+        sinks: vec![&mut recorder],
+        stop: &stop,
+    };
+    let summary = run(&model, &scenario, options).unwrap();
+    let r = Readback::open(&out);
+    let entities = r.entities();
+    for e in [
+        "/world/setpoint",
+        "/control/mode",
+        "/control/tip_error",
+        "/control/parts_luff",
+    ] {
+        assert!(entities.contains(e), "{e} missing from {entities:?}");
+    }
+    let mode = r.series("/control/mode", 0);
+    assert_eq!(at(&mode, 0.5).1, 0.0, "manual before the button");
+    assert_eq!(at(&mode, 2.0).1, 1.0, "AMC after it");
+    // The setpoint: first drawn at AMC entry, where the tip was (the trail's point then).
+    let setpoints = r.rows::<rerun::components::Position3D>("/world/setpoint", "positions");
+    let (t0, first) = setpoints
+        .iter()
+        .find(|(_, p)| !p.is_empty())
+        .unwrap()
+        .clone();
+    assert!((t0 - 1.0).abs() < 0.03, "setpoint first drawn at {t0} s");
+    let trails = r.rows::<rerun::components::LineStrip3D>("/world/tip_trail", "strips");
+    let (_, strip) = trails
+        .iter()
+        .min_by(|a, b| (a.0 - t0).abs().total_cmp(&(b.0 - t0).abs()))
+        .unwrap();
+    let tip = strip[0].0.last().unwrap();
+    let sp = first[0].0;
+    let gap =
+        ((sp.x() - tip.x()).powi(2) + (sp.y() - tip.y()).powi(2) + (sp.z() - tip.z()).powi(2))
+            .sqrt();
+    assert!(gap < 0.05, "setpoint {sp:?} vs tip {tip:?}: {gap} m");
+    // The logged error's maximum is the summary's.
+    let error = r.series("/control/tip_error", 0);
+    let logged_max = error
+        .iter()
+        .map(|(_, v)| *v)
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    assert_eq!(logged_max, summary.control.unwrap().amc.tip_error_mm.max);
+    // P + feed-forward + pressure feedback + deadband = the luff valve's command.
+    let parts: Vec<_> = (0..4).map(|k| r.series("/control/parts_luff", k)).collect();
+    let command = r.series(
+        "/control/commands",
+        instance(&recorder, "control/commands", "luff_valve"),
+    );
+    let (_, u) = at(&command, 2.5);
+    let sum: f64 = parts.iter().map(|p| at(p, 2.5).1).sum();
+    assert!((sum - u).abs() < 1e-12, "parts {sum} vs command {u}");
+    let _ = std::fs::remove_file(&out);
 }

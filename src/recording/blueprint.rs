@@ -36,6 +36,19 @@ pub fn blueprint(roots: &[&str]) -> Blueprint {
                     plot("telescope force (kN)", &["forces/telescope"]).into(),
                     plot("contact force (kN)", &["forces/contact"]).into(),
                     plot("spools and commands", &["valves/**"]).into(),
+                    plot("control: hover error (mm)", &["control/tip_error"]).into(),
+                    plot("control: bumper force (kN)", &["control/bumper"]).into(),
+                    plot("control: mode", &["control/mode"]).into(),
+                    plot("control: commands", &["control/commands"]).into(),
+                    plot(
+                        "control: command parts",
+                        &[
+                            "control/parts_slew",
+                            "control/parts_luff",
+                            "control/parts_telescope",
+                        ],
+                    )
+                    .into(),
                     plot("flows (l/min)", &["flows/**"]).into(),
                     plot("vessel (m)", &["vessel/translation"]).into(),
                     plot("vessel (deg)", &["vessel/rotation"]).into(),

@@ -8,7 +8,8 @@
 //! - plot groups, one entity each with one series per instance (see [`signals`]):
 //!   `pressures/<circuit>` (bar), `valves/<circuit>`, `flows/<circuit>` (l/min),
 //!   `joints/{angles,rates,telescope}`, `forces/{slew,luff,telescope,contact}` (kN, kN·m),
-//!   `vessel/{translation,rotation}` (m, deg).
+//!   `vessel/{translation,rotation}` (m, deg); for a controlled run `control/{mode,tip_error,
+//!   bumper,commands,parts_<axis>}` and `world/setpoint`.
 //!
 //! One timeline, `sim_time`, in seconds. Plots (every step) and 3D frames (at the scenario's
 //! rate) are buffered and sent as columns once per send period (1 s of sim time for a file,
@@ -27,6 +28,7 @@ pub use sink::{open, to_file, Live};
 
 use rerun::RecordingStream;
 
+use crate::control::{CommandFrame, ModeEvent};
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::runner::{Flow, Sink};
@@ -56,6 +58,8 @@ pub struct Recorder {
     live: bool,
     /// Started at the first `record`, after the static data is logged.
     worker: Option<worker::Worker>,
+    /// The control system's last commands, for a controlled run ([`Recorder::with_control`]).
+    control: Option<CommandFrame>,
 }
 
 impl Recorder {
@@ -77,7 +81,15 @@ impl Recorder {
             next_send_tick: 0,
             live: false,
             worker: None,
+            control: None,
         })
+    }
+
+    /// Records the control system too: its mode, hover error, bumper force and setpoint,
+    /// commands and their parts as plots, the hover setpoint in 3D.
+    pub fn with_control(mut self) -> Recorder {
+        self.control = Some(CommandFrame::default());
+        self
     }
 
     /// Marks the stream as also going to a live viewer: if the viewer goes away (closed by
@@ -91,13 +103,22 @@ impl Recorder {
     /// Records the state after a plant step: plots every step, the 3D scene at its rate.
     fn record(&mut self, s: &Outputs) -> Result<()> {
         if self.plots.is_none() {
-            self.plots = Some(signals::PlotColumns::new(&self.rec, &self.root, s)?);
+            self.plots = Some(signals::PlotColumns::new(
+                &self.rec,
+                &self.root,
+                s,
+                self.control.as_ref(),
+            )?);
             self.worker = Some(worker::Worker::start(&self.rec, self.live)?);
         }
         if let Some(p) = &mut self.plots {
-            p.push(s);
+            p.push(s, self.control.as_ref());
         }
-        self.scene.push(s);
+        let setpoint = self
+            .control
+            .and_then(|c| c.status)
+            .and_then(|st| st.setpoint_w);
+        self.scene.push(s, setpoint);
         let period = s.ticks(self.send_period_s);
         if self.next_send_tick == 0 {
             self.next_send_tick = period;
@@ -139,6 +160,13 @@ impl Recorder {
 impl Sink for Recorder {
     fn start(&mut self, out: &Outputs) -> Result<()> {
         self.record(out)
+    }
+
+    fn observe_control(&mut self, commands: &CommandFrame, _: &[ModeEvent]) -> Result<()> {
+        if let Some(c) = &mut self.control {
+            *c = *commands;
+        }
+        Ok(())
     }
 
     fn observe(&mut self, out: &Outputs) -> Result<Flow> {

@@ -170,6 +170,12 @@ impl SceneColumns {
                 .with_colors([rerun::Color::from_rgb(60, 160, 230)]),
         )?;
         log(
+            self.path("world/setpoint"),
+            &rerun::Points3D::update_fields()
+                .with_radii([0.15])
+                .with_colors([rerun::Color::from_rgb(250, 200, 30)]),
+        )?;
+        log(
             self.path("world/contact_force"),
             &rerun::Arrows3D::update_fields()
                 .with_radii([0.05])
@@ -178,8 +184,8 @@ impl SceneColumns {
         Ok(())
     }
 
-    /// Buffers a frame if one is due at the state's time.
-    pub fn push(&mut self, s: &Outputs) {
+    /// Buffers a frame if one is due at the state's time, with the hover setpoint if any.
+    pub fn push(&mut self, s: &Outputs, setpoint_w: Option<[f64; 3]>) {
         if s.tick < self.next_tick {
             return;
         }
@@ -199,6 +205,9 @@ impl SceneColumns {
         self.pending
             .contact
             .push((v32(&c.point_m), v32(&(c.force_n * ARROW_M_PER_N))));
+        self.pending
+            .setpoints
+            .push(setpoint_w.map(|p| p.map(|v| v as f32)));
         self.pending.times_s.push(s.time_s);
         if s.tick >= self.next_trail_tick {
             self.next_trail_tick += s.ticks(TRAIL_PERIOD_S);
@@ -229,6 +238,8 @@ pub struct SceneBatch {
     poses: Vec<[([f32; 3], [f32; 4]); 5]>,
     cylinder: Vec<[[f32; 3]; 2]>,
     contact: Vec<([f32; 3], [f32; 3])>,
+    /// The hover setpoint per frame (none outside AMC).
+    setpoints: Vec<Option<[f32; 3]>>,
     trail_times_s: Vec<f64>,
     trails: Vec<Vec<[f32; 3]>>,
 }
@@ -273,8 +284,15 @@ impl SceneBatch {
             .with_origins(self.contact.iter().map(|c| c.0))
             .columns_of_unit_batches()
             .map_err(rerun_error)?;
-        rec.send_columns(self.path("world/contact_force"), [time], columns)
+        rec.send_columns(self.path("world/contact_force"), [time.clone()], columns)
             .map_err(rerun_error)?;
+        if self.setpoints.iter().any(Option::is_some) {
+            let columns = rerun::Points3D::new(self.setpoints.iter().flatten().copied())
+                .columns(self.setpoints.iter().map(|p| usize::from(p.is_some())))
+                .map_err(rerun_error)?;
+            rec.send_columns(self.path("world/setpoint"), [time], columns)
+                .map_err(rerun_error)?;
+        }
         if !self.trails.is_empty() {
             let time = TimeColumn::new_duration_secs(TIMELINE, self.trail_times_s.iter().copied());
             let path = self.path("world/tip_trail");

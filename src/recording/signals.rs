@@ -8,6 +8,8 @@ use std::sync::Arc;
 use rerun::external::arrow::array::{ArrayRef, Float64Array};
 use rerun::{RecordingStream, TimeColumn};
 
+use crate::axis::Axis;
+use crate::control::CommandFrame;
 use crate::error::Result;
 use crate::simulation::Outputs;
 
@@ -23,8 +25,13 @@ pub struct Group {
 }
 
 /// Calls `f(group, series, value)` for every plotted signal of the step, in a fixed order and
-/// in plot units. `group` and `series` are formatted only if `f` calls them.
-pub fn for_each(s: &Outputs, mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn() -> String, f64)) {
+/// in plot units, with the control system's when `control` holds its commands. `group` and
+/// `series` are formatted only if `f` calls them.
+pub fn for_each(
+    s: &Outputs,
+    control: Option<&CommandFrame>,
+    mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn() -> String, f64),
+) {
     for (axis, c) in s.circuits.iter() {
         let circuit = axis.circuit();
         // The circuit reports pressures, then the valve, then flows: three groups.
@@ -103,12 +110,68 @@ pub fn for_each(s: &Outputs, mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn() ->
     for (group, series, v) in fixed {
         f(&|| group.to_string(), &|| series.to_string(), v);
     }
+    if let Some(c) = control {
+        control_signals(s, c, &mut f);
+    }
+}
+
+/// The control system's signals: its mode, the hover error (eq. 2.34, against the plant's
+/// true tip), the contact force against its setpoint, the commands and their parts. NaN
+/// where the controller has none (no setpoint outside AMC, no force setpoint outside bumper).
+fn control_signals(
+    s: &Outputs,
+    c: &CommandFrame,
+    f: &mut impl FnMut(&dyn Fn() -> String, &dyn Fn() -> String, f64),
+) {
+    let status = c.status;
+    let mode = status.map_or(f64::NAN, |st| st.mode as u8 as f64);
+    let error_mm = crate::control_summary::hover_error_m(s, c).map_or(f64::NAN, |e| e * 1e3);
+    let force_setpoint_kn = status
+        .and_then(|st| st.force_setpoint_n)
+        .map_or(f64::NAN, |v| v / 1e3);
+    let fixed: [(&str, &str, f64); 4] = [
+        ("control/mode", "mode_manual0_amc1_bumper2", mode),
+        ("control/tip_error", "tip_error_mm", error_mm),
+        (
+            "control/bumper",
+            "contact_force_kn",
+            s.contact.force_n.norm() / 1e3,
+        ),
+        ("control/bumper", "force_setpoint_kn", force_setpoint_kn),
+    ];
+    for (group, series, v) in fixed {
+        f(&|| group.to_string(), &|| series.to_string(), v);
+    }
+    for a in Axis::ALL {
+        f(
+            &|| "control/commands".to_string(),
+            &|| format!("{}_valve", a.name()),
+            c.valves[a],
+        );
+    }
+    for a in Axis::ALL {
+        let p = status.map(|st| st.parts[a]);
+        let part =
+            |v: fn(&crate::control::status::CommandParts) -> f64| p.as_ref().map_or(f64::NAN, v);
+        for (series, v) in [
+            ("proportional", part(|p| p.proportional)),
+            ("feed_forward", part(|p| p.feed_forward)),
+            ("pressure_feedback", part(|p| p.pressure_feedback)),
+            ("deadband", part(|p| p.deadband)),
+        ] {
+            f(
+                &|| format!("control/parts_{}", a.name()),
+                &|| series.to_string(),
+                v,
+            );
+        }
+    }
 }
 
 /// The groups of `s`, in order: consecutive signals with the same group path form one.
-pub fn groups(s: &Outputs) -> Vec<Group> {
+pub fn groups(s: &Outputs, control: Option<&CommandFrame>) -> Vec<Group> {
     let mut groups: Vec<Group> = Vec::new();
-    for_each(s, |group, series, _| {
+    for_each(s, control, |group, series, _| {
         let path = group();
         match groups.last_mut() {
             Some(g) if g.path == path => g.series.push(series()),
@@ -141,8 +204,13 @@ pub struct PlotBatch {
 impl PlotColumns {
     /// Columns for the signals of `s`, under `root`; names each series in the legend
     /// (`<root> <series>` under a root, so overlaid runs are told apart).
-    pub fn new(rec: &RecordingStream, root: &str, s: &Outputs) -> Result<PlotColumns> {
-        let groups = groups(s);
+    pub fn new(
+        rec: &RecordingStream,
+        root: &str,
+        s: &Outputs,
+        control: Option<&CommandFrame>,
+    ) -> Result<PlotColumns> {
+        let groups = groups(s, control);
         let label = root.trim_end_matches('/');
         for g in &groups {
             let names = g.series.iter().map(|n| {
@@ -175,10 +243,10 @@ impl PlotColumns {
     }
 
     /// Appends the step's row.
-    pub fn push(&mut self, s: &Outputs) {
+    pub fn push(&mut self, s: &Outputs, control: Option<&CommandFrame>) {
         let p = &mut self.pending;
         let before = p.values.len();
-        for_each(s, |_, _, v| p.values.push(v));
+        for_each(s, control, |_, _, v| p.values.push(v));
         debug_assert_eq!(p.values.len() - before, p.width);
         p.times_s.push(s.time_s);
     }

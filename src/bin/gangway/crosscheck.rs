@@ -38,13 +38,18 @@ fn recorded(model: &Model, scenario: &Scenario, path: &std::path::Path) -> Resul
     let roots = gangway::crosscheck::ROOTS;
     let rec = recording::to_file("gangway-crosscheck", path, &roots)?;
     let recorder = |root: &str| {
-        Recorder::new(
+        let r = Recorder::new(
             rec.clone(),
             model,
             root,
             scenario.transforms_hz,
             recording::FILE_SEND_PERIOD_S,
-        )
+        )?;
+        Ok::<_, gangway::Error>(if scenario.control == gangway::scenario::Control::Plc {
+            r.with_control()
+        } else {
+            r
+        })
     };
     let (mut mb, mut eq) = (recorder(roots[0])?, recorder(roots[1])?);
     cross_check(model, scenario, Some([&mut mb, &mut eq]))

@@ -5,6 +5,7 @@ mod args;
 mod bench;
 mod crosscheck;
 mod inertia;
+mod pressure_feedback;
 mod progress;
 mod run;
 mod sizing;
@@ -45,6 +46,8 @@ enum Command {
     Static(static_pose::StaticArgs),
     /// Run a scenario on both backends with identical inputs; report where they differ.
     Crosscheck(crosscheck::CrosscheckArgs),
+    /// Fig. 4.8: the slow luff down with and without pressure feedback, 5 and 15 Hz valves.
+    PressureFeedback(pressure_feedback::PressureFeedbackArgs),
 }
 
 /// The command line, with the shipped scenarios listed from the embedded table, so that
@@ -94,6 +97,7 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::Bench(a) => bench::main(&model, a),
         Command::Static(a) => static_pose::main(&model, a),
         Command::Crosscheck(a) => crosscheck::main(&model, a),
+        Command::PressureFeedback(a) => pressure_feedback::main(&model, a),
     }
 }
 

@@ -175,6 +175,11 @@ fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Record
     } else {
         recorder
     };
+    let recorder = if scenario.control == gangway::scenario::Control::Plc {
+        recorder.with_control()
+    } else {
+        recorder
+    };
     Ok((Some(Box::new(recorder)), out))
 }
 
