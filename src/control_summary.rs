@@ -3,7 +3,9 @@
 //! in bumper mode, each valve's peak utilisation, and the mode timeline.
 //!
 //! Phases: "amc hold" is AMC with the setpoint at rest (the operator not driving, the
-//! spec's accuracy condition); "amc" all of AMC; "bumper" the force-controlled time.
+//! spec's accuracy condition); "amc" all of AMC; "bumper" the force-controlled time;
+//! "bumper settled" the same from [`BUMPER_SETTLE_S`] after it engaged (at first contact,
+//! when the force starts from the engagement threshold).
 
 use serde::Serialize;
 
@@ -12,6 +14,9 @@ use crate::control::{CommandFrame, Mode, ModeEvent};
 use crate::error::Result;
 use crate::runner::{Flow, Sink};
 use crate::simulation::Outputs;
+
+/// How long after the bumper engages its force is counted as settled, in s.
+pub const BUMPER_SETTLE_S: f64 = 2.0;
 
 /// The hover error, |r_sp,w − r_tip,w| (eq. 2.34) between the controller's world setpoint
 /// and the plant's true tip, in m; None outside AMC.
@@ -92,6 +97,7 @@ pub struct ControlSummary {
     pub amc_hold: PhaseStats,
     pub amc: PhaseStats,
     pub bumper: PhaseStats,
+    pub bumper_settled: PhaseStats,
     /// Peak |valve command| per axis over the whole run.
     pub peak_valve: PerAxis<f64>,
     pub modes: Vec<ModeLine>,
@@ -103,6 +109,9 @@ pub struct ControlStats {
     pub summary: ControlSummary,
     commands: CommandFrame,
     last_setpoint: Option<[f64; 3]>,
+    last_mode: Mode,
+    /// When the bumper last engaged, in s.
+    bumper_since_s: f64,
     last_time_s: Option<f64>,
 }
 
@@ -158,11 +167,20 @@ impl Sink for ControlStats {
                         add_phase(&mut s.amc_hold, dt, error_mm, force, &valves);
                     }
                 }
-                Mode::Bumper => add_phase(&mut s.bumper, dt, error_mm, force, &valves),
+                Mode::Bumper => {
+                    if self.last_mode != Mode::Bumper {
+                        self.bumper_since_s = out.time_s;
+                    }
+                    add_phase(&mut s.bumper, dt, error_mm, force, &valves);
+                    if out.time_s - self.bumper_since_s >= BUMPER_SETTLE_S {
+                        add_phase(&mut s.bumper_settled, dt, error_mm, force, &valves);
+                    }
+                }
                 Mode::Manual => {}
             }
         }
         self.last_setpoint = status.setpoint_w;
+        self.last_mode = status.mode;
         Ok(Flow::Continue)
     }
 }

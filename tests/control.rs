@@ -359,3 +359,73 @@ fn pressure_feedback_removes_the_lowering_oscillation_with_the_15_hz_valve_and_h
         "5 Hz is marginal: {on_5} bar against {on_15} bar"
     );
 }
+
+/// The luff's AMC command (P + feed-forward) after each plant step, with the mode.
+#[derive(Default)]
+struct LuffCommand {
+    commands: gangway::control::CommandFrame,
+    rows: Vec<(f64, gangway::control::Mode, f64)>,
+}
+
+impl gangway::runner::Sink for LuffCommand {
+    fn observe_control(
+        &mut self,
+        c: &gangway::control::CommandFrame,
+        _: &[gangway::control::ModeEvent],
+    ) -> gangway::Result<()> {
+        self.commands = *c;
+        Ok(())
+    }
+
+    fn observe(
+        &mut self,
+        out: &gangway::simulation::Outputs,
+    ) -> gangway::Result<gangway::runner::Flow> {
+        if let Some(st) = self.commands.status {
+            let p = st.parts.luff;
+            self.rows
+                .push((out.time_s, st.mode, p.proportional + p.feed_forward));
+        }
+        Ok(gangway::runner::Flow::Continue)
+    }
+}
+
+#[test]
+fn amc_is_entered_without_a_jump_in_the_valve_command() {
+    // Entered at mid-wave in severe heave, where the vessel moves fastest (0.94 m/s): the
+    // whole compensation would be a luff command near 0.4 at once; the entry ramp starts it
+    // from zero and grows it no faster than the ramp allows.
+    let model = common::model();
+    let text = hold("sea_state = \"severe\"", 14.0, "").replace("time_s = 1.0", "time_s = 10.0");
+    let scenario = Scenario::parse(&model, "entry", "entry.toml", &text, None).unwrap();
+    let mut sink = LuffCommand::default();
+    let stop = AtomicBool::new(false);
+    let opts = RunOptions {
+        realtime: false,
+        sinks: vec![&mut sink],
+        stop: &stop,
+    };
+    run(&model, &scenario, opts).unwrap();
+    let amc: Vec<_> = sink
+        .rows
+        .iter()
+        .filter(|r| r.1 == gangway::control::Mode::Amc)
+        .collect();
+    let entry_s = amc[0].0;
+    let full = amc.iter().map(|r| r.2.abs()).fold(0.0, f64::max);
+    assert!(full > 0.2, "the compensation is large here: {full}");
+    let ramp_s = model.control.setpoint.entry_ramp_s;
+    assert!(
+        amc[0].2.abs() < 0.01 * full,
+        "first AMC command {}",
+        amc[0].2
+    );
+    for w in amc.windows(2) {
+        let (dt, du) = (w[1].0 - w[0].0, (w[1].2 - w[0].2).abs());
+        assert!(
+            du <= 2.0 * full * dt / ramp_s + 0.01,
+            "a jump of {du} at {} s (entry at {entry_s} s)",
+            w[1].0
+        );
+    }
+}

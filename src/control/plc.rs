@@ -66,6 +66,8 @@ pub struct Plc {
     setpoint_w: Vector3<f64>,
     /// Cycles run: the PLC's own clock.
     cycles: u64,
+    /// When AMC began, on the PLC's clock, in s.
+    amc_since_s: f64,
     /// The command when AMC was left, and when: the output ramps from it.
     exit_from: Option<(PerAxis<f64>, f64)>,
     pressure_filter: HighPass,
@@ -89,6 +91,7 @@ impl Plc {
             mode: Mode::Manual,
             setpoint_w: Vector3::zeros(),
             cycles: 0,
+            amc_since_s: 0.0,
             exit_from: None,
             saturated: false,
             last_output: PerAxis::default(),
@@ -170,6 +173,7 @@ impl Plc {
                 match self.joint_setpoint(r_tip_g) {
                     Ok(_) => {
                         self.setpoint_w = *r_tip_w;
+                        self.amc_since_s = t;
                         self.mode = Mode::Amc;
                         self.exit_from = None;
                         self.refused = None;
@@ -215,8 +219,21 @@ impl Plc {
     }
 
     /// The hover loop: the valve commands and their parts, or why AMC must end.
+    /// The share of the hover compensation at PLC time `t`: 0 at AMC entry, 1 after the
+    /// entry ramp.
+    fn entry_weight(&self, t: f64) -> f64 {
+        let ramp = self.p.setpoint.entry_ramp_s;
+        if ramp > 0.0 {
+            ((t - self.amc_since_s) / ramp).clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
     fn hover(
         &mut self,
+        t: f64,
         f: &SensorFrame,
         frame: &VesselFrame,
         dt: f64,
@@ -239,8 +256,28 @@ impl Plc {
             rates.x =
                 (b.gain_m_s_per_n * error).clamp(-b.max_radial_speed_m_s, b.max_radial_speed_m_s);
         }
-        let local_sp = frame.to_gangway(&self.setpoint_w);
+        let mut local_sp = frame.to_gangway(&self.setpoint_w);
+        // A world-fixed point seen from the moving vessel moves at ṙ_v = −Rᵀ v_o − ω × r_v
+        // (ω in the vessel frame); here in the gangway frame, at the setpoint.
+        let m = &f.motion_reference;
+        let v_o = Vector3::new(m.rates[0], m.rates[1], m.rates[2]);
+        let omega = if self.p.position.compensate_rotations {
+            Vector3::new(m.rates[3], m.rates[4], m.rates[5])
+        } else {
+            Vector3::zeros()
+        };
+        let r_sp_v = (frame.mounting * nalgebra::Point3::from(local_sp)).coords;
+        let world_fixed_g = frame.mounting.rotation.inverse()
+            * (-(frame.rotation.inverse() * v_o) - omega.cross(&r_sp_v));
+        // Bumpless entry: over the entry ramp the setpoint is carried along with the vessel
+        // by the fraction (1 − w) of its motion, so that the command grows from zero with w
+        // instead of jumping to the whole compensation.
+        let w = self.entry_weight(t);
         let mut sp_rate_g = Vector3::zeros();
+        if w < 1.0 {
+            local_sp -= (1.0 - w) * world_fixed_g * dt;
+            self.setpoint_w = frame.to_world(&local_sp);
+        }
         if !self.saturated && rates.norm() > 0.0 {
             let mut cyl = cartesian_to_cylindrical(&local_sp);
             cyl += rates * dt;
@@ -252,21 +289,11 @@ impl Plc {
         let r_err_w = self.setpoint_w - r_tip_w;
         let r_sp_g = r_tip_g + frame.vector_to_gangway(&r_err_w);
         let q_sp = self.joint_setpoint(&r_sp_g)?;
-        // The setpoint's velocity in the gangway frame: the world-fixed point seen from the
-        // moving vessel, ṙ_sp,v = −Rᵀ v_o − ω × r_sp,v (ω in the vessel frame), plus the
-        // joystick's.
+        // The setpoint's velocity in the gangway frame: the joystick's, and the world-fixed
+        // point's (its share w during the entry ramp) from the motion reference unit's rates.
         let mut v_sp_g = sp_rate_g;
         if self.p.position.rate_feed_forward {
-            let m = &f.motion_reference;
-            let v_o = Vector3::new(m.rates[0], m.rates[1], m.rates[2]);
-            let w = if self.p.position.compensate_rotations {
-                Vector3::new(m.rates[3], m.rates[4], m.rates[5])
-            } else {
-                Vector3::zeros()
-            };
-            let r_sp_v = (frame.mounting * nalgebra::Point3::from(r_sp_g)).coords;
-            let v_v = -(frame.rotation.inverse() * v_o) - w.cross(&r_sp_v);
-            v_sp_g += frame.mounting.rotation.inverse() * v_v;
+            v_sp_g += w * world_fixed_g;
         }
         let q_dot_sp = self
             .design
@@ -338,18 +365,20 @@ impl Controller for Plc {
         let mut parts = PerAxis::<CommandParts>::default();
         let mut u = match self.mode {
             Mode::Manual => manual,
-            Mode::Amc | Mode::Bumper => match self.hover(f, &frame, dt, &q, &r_tip_g, &r_tip_w) {
-                Ok((u, p)) => {
-                    parts = p;
-                    u
+            Mode::Amc | Mode::Bumper => {
+                match self.hover(t, f, &frame, dt, &q, &r_tip_g, &r_tip_w) {
+                    Ok((u, p)) => {
+                        parts = p;
+                        u
+                    }
+                    Err(reason) => {
+                        let reason = format!("AMC ended: {reason}");
+                        self.leave_amc(t, Some(reason.clone()));
+                        self.refused = Some(reason);
+                        manual
+                    }
                 }
-                Err(reason) => {
-                    let reason = format!("AMC ended: {reason}");
-                    self.leave_amc(t, Some(reason.clone()));
-                    self.refused = Some(reason);
-                    manual
-                }
-            },
+            }
         };
         // Bumpless exit: ramp from the last AMC command to the joystick's.
         if let (Mode::Manual, Some((from, since))) = (self.mode, self.exit_from) {

@@ -45,6 +45,8 @@ pub struct SetpointParams {
     pub radial_speed_m_s: f64,
     pub slew_speed_rad_s: f64,
     pub vertical_speed_m_s: f64,
+    /// On entering AMC the compensation ramps in over this time, in s.
+    pub entry_ramp_s: f64,
     /// On leaving AMC the output ramps to the joystick's over this time, in s.
     pub exit_ramp_s: f64,
 }
@@ -134,6 +136,7 @@ impl ControlParams {
         s.non_negative("radial_speed_m_s", self.setpoint.radial_speed_m_s)?;
         s.non_negative("slew_speed_rad_s", self.setpoint.slew_speed_rad_s)?;
         s.non_negative("vertical_speed_m_s", self.setpoint.vertical_speed_m_s)?;
+        s.within("entry_ramp_s", self.setpoint.entry_ramp_s, 0.0, 60.0)?;
         s.within("exit_ramp_s", self.setpoint.exit_ramp_s, 0.0, 60.0)?;
         let b = c.table("bumper");
         b.positive("force_setpoint_n", self.bumper.force_setpoint_n)?;
