@@ -360,6 +360,25 @@ fn pressure_feedback_removes_the_lowering_oscillation_with_the_15_hz_valve_and_h
     );
 }
 
+#[test]
+fn pressure_feedback_adds_damping_the_ring_down_decays_faster() {
+    // Once the lowering stops, the boom rings down; the logarithmic decrement of the luff
+    // pressure's peaks is the damping. Pressure feedback must at least double it.
+    let model = common::model();
+    let scenario = Scenario::load(&model, "pressure-feedback").unwrap();
+    let case = |pf| gangway::pressure_feedback::case(&model, &scenario, 5.0, pf).unwrap();
+    let off = case(false)
+        .log_decrement
+        .expect("without feedback it rings for several periods");
+    // With feedback it may ring down within a period: no second peak is infinite damping.
+    let on = case(true).log_decrement.unwrap_or(f64::INFINITY);
+    assert!(off > 0.0, "a decaying ring-down: {off}");
+    assert!(
+        on > 2.0 * off,
+        "log decrement {on} with feedback, {off} without"
+    );
+}
+
 /// The luff's AMC command (P + feed-forward) after each plant step, with the mode.
 #[derive(Default)]
 struct LuffCommand {

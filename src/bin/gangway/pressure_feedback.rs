@@ -30,11 +30,13 @@ fn print_cases(cases: &Vec<Case>) {
     );
     for c in cases {
         println!(
-            "  valve {:4.0} Hz  pressure feedback {:3}  {:5.2} Hz  {:7.2} bar",
+            "  valve {:4.0} Hz  pressure feedback {:3}  {:5.2} Hz  {:7.2} bar  ring-down log decrement {}",
             c.valve_bandwidth_hz,
             if c.pressure_feedback { "on" } else { "off" },
             c.frequency_hz,
-            c.amplitude_bar
+            c.amplitude_bar,
+            c.log_decrement
+                .map_or("- (rung down within a period)".to_string(), |d| format!("{d:.2}"))
         );
     }
 }
