@@ -75,11 +75,10 @@ pub struct Plc {
     saturated: bool,
     last_output: PerAxis<f64>,
     /// AMC was refused or ended on its own: it waits for the button's release.
-    refused: Option<String>,
+    amc_latched: bool,
     /// The bumper's refusal was logged for this press.
     bumper_refused: bool,
     events: Vec<ModeEvent>,
-    status: Status,
 }
 
 impl Plc {
@@ -95,15 +94,10 @@ impl Plc {
             exit_from: None,
             saturated: false,
             last_output: PerAxis::default(),
-            refused: None,
+            amc_latched: false,
             bumper_refused: false,
             events: Vec::new(),
-            status: Status::default(),
         }
-    }
-
-    pub fn mode(&self) -> Mode {
-        self.mode
     }
 
     fn log(&mut self, time_s: f64, mode: Mode, reason: Option<String>) {
@@ -163,11 +157,11 @@ impl Plc {
         // A refusal is logged once per press; a mode that ended on its own waits for the
         // button to be pressed again.
         let refuse = |plc: &mut Plc, reason: String| {
-            plc.log(t, plc.mode, Some(reason.clone()));
-            plc.refused = Some(reason);
+            plc.log(t, plc.mode, Some(reason));
+            plc.amc_latched = true;
         };
         match (self.mode, wants_amc) {
-            (Mode::Manual, true) if self.refused.is_some() => {}
+            (Mode::Manual, true) if self.amc_latched => {}
             (Mode::Manual, true) => {
                 // Eq. 2.33: the tip's world position is the setpoint.
                 match self.joint_setpoint(r_tip_g) {
@@ -176,7 +170,6 @@ impl Plc {
                         self.amc_since_s = t;
                         self.mode = Mode::Amc;
                         self.exit_from = None;
-                        self.refused = None;
                         self.log(t, Mode::Amc, None);
                     }
                     Err(reason) => refuse(self, format!("AMC refused: {reason}")),
@@ -205,7 +198,7 @@ impl Plc {
             self.log(t, Mode::Amc, None);
         }
         if !wants_amc {
-            self.refused = None;
+            self.amc_latched = false;
         }
         if !wants_bumper {
             self.bumper_refused = false;
@@ -372,9 +365,8 @@ impl Controller for Plc {
                         u
                     }
                     Err(reason) => {
-                        let reason = format!("AMC ended: {reason}");
-                        self.leave_amc(t, Some(reason.clone()));
-                        self.refused = Some(reason);
+                        self.leave_amc(t, Some(format!("AMC ended: {reason}")));
+                        self.amc_latched = true;
                         manual
                     }
                 }
@@ -410,7 +402,7 @@ impl Controller for Plc {
             parts[a].deadband = out - v;
             out
         });
-        self.status = Status {
+        let status = Status {
             mode: self.mode,
             setpoint_w: matches!(self.mode, Mode::Amc | Mode::Bumper)
                 .then(|| self.setpoint_w.into()),
@@ -420,7 +412,7 @@ impl Controller for Plc {
         };
         Ok(CommandFrame {
             valves,
-            status: Some(self.status),
+            status: Some(status),
             ..CommandFrame::default()
         })
     }
