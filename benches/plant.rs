@@ -22,6 +22,7 @@ fn run(model: &Model, backend: Backend) -> f64 {
         realtime: false,
         sinks: Vec::new(),
         stop: &stop,
+        controller: None,
     };
     run_scenario(model, &scenario, opts).unwrap().sim_time_s
 }

@@ -52,6 +52,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             realtime: false,
             sinks: vec![&mut recorder],
             stop: &stop,
+            controller: None,
         },
     )?;
     println!(

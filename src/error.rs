@@ -42,6 +42,9 @@ pub enum Error {
         value: String,
         reason: String,
     },
+    /// A peer (a PLC over ADS) is unreachable or refused a request.
+    #[error("{peer}: {message}")]
+    Peer { peer: String, message: String },
     /// A computation has no answer at this input (a singular Jacobian, an unreachable point).
     #[error("{0}")]
     Domain(String),

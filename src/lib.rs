@@ -17,6 +17,7 @@ pub mod control_summary;
 pub mod crosscheck;
 pub mod equivalent_inertia;
 pub mod error;
+pub mod hil;
 pub mod hydraulic_circuits;
 pub mod inertia_report;
 pub mod joint_space_dynamics;

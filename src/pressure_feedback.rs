@@ -85,6 +85,7 @@ pub fn case(
         realtime: false,
         sinks: vec![&mut sink],
         stop: &stop,
+        controller: None,
     };
     run(model, &scenario, opts)?;
     let x = &sink.samples;

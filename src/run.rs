@@ -6,6 +6,7 @@ use std::time::{Duration, Instant};
 use serde::Serialize;
 
 use crate::axis::{Axis, PerAxis};
+use crate::control::{Alarm, Controller};
 use crate::control_summary::{ControlStats, ControlSummary};
 use crate::error::Result;
 use crate::model::Model;
@@ -69,6 +70,11 @@ pub struct Summary {
     pub interrupted: bool,
     /// With --realtime: steps that finished after their wall-clock deadline.
     pub missed_deadlines: u64,
+    /// Alarms, in the order raised.
+    pub alarms: Vec<Alarm>,
+    /// The hardware-in-the-loop link (`gangway hil`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hil: Option<crate::hil::HilSummary>,
 }
 
 /// How to run.
@@ -79,6 +85,9 @@ pub struct RunOptions<'a> {
     pub sinks: Vec<&'a mut dyn Sink>,
     /// Set to stop early (Ctrl-C).
     pub stop: &'a AtomicBool,
+    /// In place of the scenario's controller: a controller and its cycle in ticks, over a
+    /// direct link (a PLC over ADS, whose link is real).
+    pub controller: Option<(Box<dyn Controller>, u64)>,
 }
 
 fn range() -> Range {
@@ -101,9 +110,15 @@ struct Statistics {
     peak_contact_n: f64,
     steps: u64,
     time_s: f64,
+    alarms: Vec<Alarm>,
 }
 
 impl Sink for Statistics {
+    fn observe_alarms(&mut self, alarms: &[Alarm]) -> Result<()> {
+        self.alarms.extend_from_slice(alarms);
+        Ok(())
+    }
+
     fn observe(&mut self, out: &Outputs) -> Result<Flow> {
         self.steps += 1;
         self.time_s = out.time_s;
@@ -164,6 +179,9 @@ impl Sink for Pacer {
 /// Runs `scenario` to its end (or until `stop`), recording if asked.
 pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<Summary> {
     let mut runner = scenario.runner(model, scenario.backend)?;
+    if let Some((controller, cycle_ticks)) = opts.controller.take() {
+        runner = runner.with_controller(controller, cycle_ticks)?;
+    }
     let mut stats = Statistics {
         sums: PerAxis::default(),
         peaks: PerAxis::from_fn(|_| [f64::NEG_INFINITY; 2]),
@@ -171,6 +189,7 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
         peak_contact_n: 0.0,
         steps: 0,
         time_s: 0.0,
+        alarms: Vec::new(),
     };
     let dt = scenario.stepping.mechanics_step_s;
     let mut pacer = opts.realtime.then(|| Pacer::new(dt));
@@ -225,5 +244,7 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
         control: plc.then_some(control.summary),
         interrupted: end.interrupted,
         missed_deadlines: pacer.map_or(0, |p| p.missed),
+        alarms: stats.alarms,
+        hil: None,
     })
 }

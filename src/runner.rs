@@ -22,7 +22,7 @@ use rand::Rng;
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::control::{CommandFrame, Controller, ModeEvent, OperatorTimeline, SensorFrame};
+use crate::control::{Alarm, CommandFrame, Controller, ModeEvent, OperatorTimeline, SensorFrame};
 use crate::error::{Error, Result};
 use crate::sensors::Sensors;
 use crate::simulation::{Outputs, Simulation};
@@ -45,6 +45,11 @@ pub trait Sink {
     /// Before [`Sink::observe`]: the commands the plant stepped under, and the controller's
     /// mode changes since the last plant step.
     fn observe_control(&mut self, _commands: &CommandFrame, _events: &[ModeEvent]) -> Result<()> {
+        Ok(())
+    }
+    /// Alarms raised since the last plant step (called only when there are some), before
+    /// [`Sink::observe`].
+    fn observe_alarms(&mut self, _alarms: &[Alarm]) -> Result<()> {
         Ok(())
     }
     /// The run is over (also after an error, so that a recording keeps what it has).
@@ -185,6 +190,7 @@ pub struct Runner {
     /// The operator at the panel.
     operator: OperatorTimeline,
     events: Vec<ModeEvent>,
+    alarms: Vec<Alarm>,
     /// Wall time spent in the controller's cycles.
     controller_wall: std::time::Duration,
 }
@@ -209,8 +215,27 @@ impl Runner {
             sensors: Sensors::default(),
             operator: OperatorTimeline::default(),
             events: Vec::new(),
+            alarms: Vec::new(),
             controller_wall: std::time::Duration::ZERO,
         })
+    }
+
+    /// Another controller at another cycle (in ticks), over a direct link: a remote PLC
+    /// in place of the scenario's own, whose link is real.
+    pub fn with_controller(
+        mut self,
+        controller: Box<dyn Controller>,
+        cycle_ticks: u64,
+    ) -> Result<Runner> {
+        if cycle_ticks == 0 {
+            return Err(Error::Domain(
+                "the controller cycle must be at least one tick".into(),
+            ));
+        }
+        self.controller = controller;
+        self.cycle_ticks = cycle_ticks;
+        self.link = Link::direct();
+        Ok(self)
     }
 
     /// The link between plant and controller (default: direct).
@@ -304,6 +329,7 @@ impl Runner {
                     let commands = self.controller.cycle(&frame)?;
                     self.controller_wall += started.elapsed();
                     self.events.extend(self.controller.events());
+                    self.alarms.extend(self.controller.alarms());
                     self.link.send_down(tick, commands);
                 }
             }
@@ -315,6 +341,12 @@ impl Runner {
                     s.observe_control(self.link.commands(), &self.events)?;
                 }
                 self.events.clear();
+                if !self.alarms.is_empty() {
+                    for s in sinks.iter_mut() {
+                        s.observe_alarms(&self.alarms)?;
+                    }
+                    self.alarms.clear();
+                }
                 for s in sinks.iter_mut() {
                     if s.observe(&out)? == Flow::Stop {
                         end.stopped = true;

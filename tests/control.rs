@@ -25,6 +25,7 @@ fn run_text(model: &Model, name: &str, text: &str) -> Summary {
             realtime: false,
             sinks: Vec::new(),
             stop: &stop,
+            controller: None,
         },
     )
     .unwrap()
@@ -423,6 +424,7 @@ fn amc_is_entered_without_a_jump_in_the_valve_command() {
         realtime: false,
         sinks: vec![&mut sink],
         stop: &stop,
+        controller: None,
     };
     run(&model, &scenario, opts).unwrap();
     let amc: Vec<_> = sink

@@ -3,8 +3,8 @@
 //! luff cylinder as long as the geometry says, and what a killed or interrupted run leaves.
 
 mod common;
+mod readback;
 
-use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::atomic::AtomicBool;
@@ -16,75 +16,10 @@ use gangway::recording::{self, Recorder};
 use gangway::run::{run, RunOptions};
 use gangway::scenario::Scenario;
 use gangway::simulation::Simulation;
+use readback::Readback;
 
 fn temp(name: &str) -> PathBuf {
     std::env::temp_dir().join(format!("gangway-test-{}-{name}", std::process::id()))
-}
-
-/// A recording as rerun decodes it.
-struct Readback {
-    store: rerun::ChunkStore,
-}
-
-impl Readback {
-    fn open(path: &Path) -> Readback {
-        let mut file = std::fs::File::open(path).unwrap();
-        let stores =
-            rerun::ChunkStore::from_rrd_reader(&rerun::ChunkStoreConfig::DEFAULT, &mut file)
-                .unwrap();
-        let store = stores
-            .into_values()
-            .find(|s| s.id().kind() == rerun::StoreKind::Recording)
-            .expect("a recording store");
-        Readback { store }
-    }
-
-    fn entities(&self) -> BTreeSet<String> {
-        self.store
-            .all_entities_sorted()
-            .iter()
-            .map(|e| e.to_string())
-            .collect()
-    }
-
-    /// Every (sim time in s, instances of the row) of the component named `component` (a
-    /// substring of its identifier) logged at `entity` on the timeline, sorted by time.
-    fn rows<C: rerun::Component + Clone>(
-        &self,
-        entity: &str,
-        component: &str,
-    ) -> Vec<(f64, Vec<C>)> {
-        let mut out = vec![];
-        for chunk in self.store.physical_chunks() {
-            if chunk.entity_path().to_string() != entity || chunk.is_static() {
-                continue;
-            }
-            let Some(times) = chunk.timelines().get(&recording::TIMELINE.into()) else {
-                continue;
-            };
-            let Some(id) = chunk
-                .component_descriptors()
-                .find(|d| d.component.as_str().contains(component))
-                .map(|d| d.component)
-            else {
-                continue;
-            };
-            // A duration timeline counts nanoseconds.
-            for (t, v) in times.times_raw().iter().zip(chunk.iter_component::<C>(id)) {
-                out.push((*t as f64 * 1e-9, v.to_vec()));
-            }
-        }
-        out.sort_by(|a, b| a.0.total_cmp(&b.0));
-        out
-    }
-
-    /// The series of instance `k` of the scalars at `entity`.
-    fn series(&self, entity: &str, k: usize) -> Vec<(f64, f64)> {
-        self.rows::<rerun::components::Scalar>(entity, "scalars")
-            .into_iter()
-            .map(|(t, v)| (t, v[k].0 .0))
-            .collect()
-    }
 }
 
 /// The instance index of `series` in the plot group `path`.
@@ -109,6 +44,7 @@ fn record(scenario: &Scenario, out: &Path) -> Recorder {
         realtime: false,
         sinks: vec![&mut r],
         stop: &stop,
+        controller: None,
     };
     run(&model, scenario, options).unwrap();
     r
@@ -430,6 +366,7 @@ buttons = ["amc"]
         realtime: false,
         sinks: vec![&mut recorder],
         stop: &stop,
+        controller: None,
     };
     let summary = run(&model, &scenario, options).unwrap();
     let r = Readback::open(&out);

@@ -8,6 +8,7 @@ use std::sync::atomic::AtomicBool;
 use std::sync::{Arc, Mutex};
 
 use gangway::control::{CommandFrame, Controller, SensorFrame};
+use gangway::hil::Layout;
 use gangway::runner::{Flow, Runner, Sink};
 use gangway::simulation::{Outputs, Simulation, Stepping};
 use gangway::vessel_motion::MotionSource;
@@ -160,18 +161,31 @@ fn the_sensor_frame_reports_the_joints_pressures_and_vessel_and_maps_onto_the_ad
     );
     assert_eq!(last.motion_reference.pose, out.vessel.dofs);
     assert_eq!(last.bumper_force_n, out.contact.force_n.norm());
-    // The twin → PLC array: encoders at 4–6, pressures in bar at 7–12, force at 13.
-    let s = last.to_slots();
-    assert_eq!(s[4], q.slew_angle_rad as f32);
-    assert_eq!(s[9], (luff.actuator_a_pressure_pa() / 1e5) as f32);
-    assert_eq!(s[10], (luff.actuator_b_pressure_pa() / 1e5) as f32);
-    // The PLC → twin array: valve efforts at 6–8, brakes at 9–11, alarms at 13.
-    let mut slots = [0.0f32; 16];
-    slots[6..9].copy_from_slice(&[0.25, -0.5, 1.0]);
-    slots[10] = 1.0;
-    slots[13] = 5.0;
-    let c = CommandFrame::from_slots(&slots);
-    assert_eq!(c.valves, PerAxis::new(0.25, -0.5, 1.0));
-    assert_eq!(c.brakes, PerAxis::new(false, true, false));
-    assert_eq!(c.alarms, 5);
+    // The twin → PLC array of the shipped layout: encoders at 4–6, pressures in bar at
+    // 7–12, force at 13, the echo at 15 (the spec's appendix C.3).
+    let layout = Layout::default_layout();
+    let mut bufs = vec![Vec::new(); 2];
+    layout.encode(&last, 1.0, &mut bufs);
+    let real = |b: &[u8], k: usize| f32::from_le_bytes(b[4 * k..4 * k + 4].try_into().unwrap());
+    let input = &bufs[0];
+    assert_eq!(input.len(), 64);
+    assert_eq!(real(input, 4), q.slew_angle_rad as f32);
+    assert_eq!(real(input, 9), (luff.actuator_a_pressure_pa() / 1e5) as f32);
+    assert_eq!(
+        real(input, 10),
+        (luff.actuator_b_pressure_pa() / 1e5) as f32
+    );
+    assert_eq!(real(input, 13), last.bumper_force_n as f32);
+    assert_eq!(real(input, 15), 1.0);
+    // The motion array: heave at 2, roll at 3.
+    assert_eq!(real(&bufs[1], 2), out.vessel.dofs[2] as f32);
+    assert_eq!(real(&bufs[1], 3), out.vessel.dofs[3] as f32);
+    // The PLC → twin array: valve efforts at 6–8, the test bit at 15.
+    let mut slots = vec![0u8; 64];
+    for (k, v) in [(6, 0.25f32), (7, -0.5), (8, 1.0), (15, 1.0)] {
+        slots[4 * k..4 * k + 4].copy_from_slice(&v.to_le_bytes());
+    }
+    let f = layout.decode(&[slots]);
+    assert_eq!(f.efforts, PerAxis::new(0.25, -0.5, 1.0));
+    assert_eq!(f.test_bit, 1.0);
 }

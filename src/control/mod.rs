@@ -3,6 +3,7 @@
 //! valve timeline ([`ValveTimeline`]) is one; the PLC control system and a remote PLC over
 //! ADS are others. Nothing here knows the simulation: the runner ties the two together.
 
+pub mod alarm;
 pub mod design;
 pub mod filters;
 pub mod frames;
@@ -11,6 +12,7 @@ pub mod plc;
 pub mod status;
 pub mod valve_timeline;
 
+pub use alarm::{Alarm, Severity};
 pub use design::PlcDesign;
 pub use frames::{CommandFrame, MotionReference, Operator, SensorFrame};
 pub use operator_timeline::OperatorTimeline;
@@ -28,6 +30,10 @@ pub trait Controller: Send {
     fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame>;
     /// Mode changes and refused requests since the last call (none for a scripted one).
     fn events(&mut self) -> Vec<ModeEvent> {
+        Vec::new()
+    }
+    /// Alarms raised since the last call.
+    fn alarms(&mut self) -> Vec<Alarm> {
         Vec::new()
     }
 }

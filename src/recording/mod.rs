@@ -9,7 +9,8 @@
 //!   `pressures/<circuit>` (bar), `valves/<circuit>`, `flows/<circuit>` (l/min),
 //!   `joints/{angles,rates,telescope}`, `forces/{slew,luff,telescope,contact}` (kN, kN·m),
 //!   `vessel/{translation,rotation}` (m, deg); for a controlled run `control/{mode,tip_error,
-//!   bumper,commands,parts_<axis>}` and `world/setpoint`.
+//!   bumper,commands,parts_<axis>}` and `world/setpoint`;
+//! - `alarms`: a text log, one entry per alarm at its simulated time, with its severity.
 //!
 //! One timeline, `sim_time`, in seconds. Plots (every step) and 3D frames (at the scenario's
 //! rate) are buffered and sent as columns once per send period (1 s of sim time for a file,
@@ -17,18 +18,20 @@
 //! readable up to about a second before the kill. The static scene is flushed at once.
 
 mod blueprint;
+mod hil;
 mod scene;
 pub mod signals;
 mod sink;
 mod worker;
 
 pub use blueprint::blueprint;
+pub use hil::log_hil;
 pub use scene::{CHAIN, LUFF_CYLINDER};
 pub use sink::{open, to_file, Live};
 
-use rerun::RecordingStream;
+pub use rerun::RecordingStream;
 
-use crate::control::{CommandFrame, ModeEvent};
+use crate::control::{Alarm, CommandFrame, ModeEvent};
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::runner::{Flow, Sink};
@@ -60,6 +63,8 @@ pub struct Recorder {
     worker: Option<worker::Worker>,
     /// The control system's last commands, for a controlled run ([`Recorder::with_control`]).
     control: Option<CommandFrame>,
+    /// Alarms not yet sent.
+    alarms: Vec<Alarm>,
 }
 
 impl Recorder {
@@ -82,6 +87,7 @@ impl Recorder {
             live: false,
             worker: None,
             control: None,
+            alarms: Vec::new(),
         })
     }
 
@@ -109,7 +115,7 @@ impl Recorder {
                 s,
                 self.control.as_ref(),
             )?);
-            self.worker = Some(worker::Worker::start(&self.rec, self.live)?);
+            self.worker = Some(worker::Worker::start(&self.rec, &self.root, self.live)?);
         }
         if let Some(p) = &mut self.plots {
             p.push(s, self.control.as_ref());
@@ -134,6 +140,7 @@ impl Recorder {
         let batch = worker::Batch {
             plots: self.plots.as_mut().map(|p| p.take()),
             scene: self.scene.take(),
+            alarms: std::mem::take(&mut self.alarms),
         };
         match &mut self.worker {
             Some(w) => w.submit(batch),
@@ -166,6 +173,11 @@ impl Sink for Recorder {
         if let Some(c) = &mut self.control {
             *c = *commands;
         }
+        Ok(())
+    }
+
+    fn observe_alarms(&mut self, alarms: &[Alarm]) -> Result<()> {
+        self.alarms.extend_from_slice(alarms);
         Ok(())
     }
 

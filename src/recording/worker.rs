@@ -9,14 +9,18 @@ use rerun::RecordingStream;
 
 use crate::error::{Error, Result};
 
-use super::rerun_error;
+use crate::control::Alarm;
+
 use super::scene::SceneBatch;
 use super::signals::PlotBatch;
+use super::{rerun_error, TIMELINE};
 
 /// One send period's data.
 pub struct Batch {
     pub plots: Option<PlotBatch>,
     pub scene: SceneBatch,
+    /// Alarms raised in the period, for the text log at `<root>alarms`.
+    pub alarms: Vec<Alarm>,
 }
 
 /// The sending thread; its first error ends it and is returned by [`Worker::finish`].
@@ -49,8 +53,9 @@ impl Flusher {
 
 impl Worker {
     /// Starts the thread on a clone of `rec`. `live`: the stream also goes to a viewer.
-    pub fn start(rec: &RecordingStream, live: bool) -> Result<Worker> {
+    pub fn start(rec: &RecordingStream, root: &str, live: bool) -> Result<Worker> {
         let rec = rec.clone();
+        let alarms_path = format!("{root}alarms");
         let (tx, rx) = mpsc::channel::<Batch>();
         let handle = std::thread::Builder::new()
             .name("gangway-recording".into())
@@ -66,6 +71,14 @@ impl Worker {
                         p.send(&rec)?;
                     }
                     batch.scene.send(&rec)?;
+                    for a in &batch.alarms {
+                        rec.set_duration_secs(TIMELINE, a.time_s);
+                        rec.log(
+                            alarms_path.as_str(),
+                            &rerun::TextLog::new(a.line()).with_level(a.severity.level()),
+                        )
+                        .map_err(rerun_error)?;
+                    }
                     // Each batch reaches the file about at once: a kill loses at most one.
                     flusher.check(rec.flush_async())?;
                 }

@@ -73,6 +73,7 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
                     realtime: false,
                     sinks,
                     stop: &stop,
+                    controller: None,
                 };
                 let summary = run(model, &scenario, opts)?;
                 drop(recorder);
@@ -122,6 +123,7 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
             realtime: false,
             sinks: Vec::new(),
             stop: &stop,
+            controller: None,
         };
         let summary = run(model, &plc, opts)?;
         if best

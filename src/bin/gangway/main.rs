@@ -4,6 +4,7 @@
 mod args;
 mod bench;
 mod crosscheck;
+mod hil;
 mod inertia;
 mod pressure_feedback;
 mod progress;
@@ -46,6 +47,8 @@ enum Command {
     Static(static_pose::StaticArgs),
     /// Run a scenario on both backends with identical inputs; report where they differ.
     Crosscheck(crosscheck::CrosscheckArgs),
+    /// Hardware in the loop: a PLC over ADS drives the twin in real time.
+    Hil(hil::HilArgs),
     /// Fig. 4.8: the slow luff down with and without pressure feedback, 5 and 15 Hz valves.
     PressureFeedback(pressure_feedback::PressureFeedbackArgs),
 }
@@ -57,6 +60,7 @@ fn command() -> clap::Command {
     let help = format!("A shipped scenario ({names}) or a scenario file");
     Cli::command()
         .mut_subcommand("run", |c| c.mut_arg("scenario", |a| a.help(help.clone())))
+        .mut_subcommand("hil", |c| c.mut_arg("scenario", |a| a.help(help.clone())))
         .mut_subcommand("crosscheck", |c| {
             c.mut_arg("scenario", |a| a.help(help.clone()))
         })
@@ -98,6 +102,7 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::Static(a) => static_pose::main(&model, a),
         Command::Crosscheck(a) => crosscheck::main(&model, a),
         Command::PressureFeedback(a) => pressure_feedback::main(&model, a),
+        Command::Hil(a) => hil::main(&model, a),
     }
 }
 

@@ -1,6 +1,6 @@
 //! `gangway run`: a scenario to a recording and a summary.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
@@ -44,17 +44,60 @@ pub fn no_recording(flag: &str) -> Error {
 pub fn main(model: &Model, a: RunArgs) -> Result<()> {
     let mut scenario = Scenario::load(model, &a.scenario)?;
     a.overrides.apply(model, &mut scenario)?;
-    // Created before the run, so a bad path fails before any work is done.
-    let summary_file = a
-        .summary
-        .as_ref()
-        .map(|path| {
-            std::fs::File::create(path).map_err(|source| Error::Write {
+    let summary_file = create_summary_file(a.summary.as_deref())?;
+    let stop = stop_on_ctrl_c();
+    let mut recording = recorder(model, &scenario, &a.record)?;
+    let mut progress =
+        (scenario.duration_s > 1.0).then(|| Progress::new(&scenario.name, scenario.duration_s));
+    let mut sinks: Vec<&mut dyn Sink> = Vec::new();
+    if let Some(r) = recording.sink.as_deref_mut() {
+        sinks.push(r);
+    }
+    if let Some(p) = progress.as_mut() {
+        sinks.push(p);
+    }
+    let opts = RunOptions {
+        realtime: a.realtime,
+        sinks,
+        stop: &stop,
+        controller: None,
+    };
+    let summary = run(model, &scenario, opts)?;
+    write_summary(summary_file, a.summary.as_deref(), &summary)?;
+    print_summary(&summary, recording.out.as_deref());
+    Ok(())
+}
+
+/// The summary file, created before the run so that a bad path fails before any work.
+pub fn create_summary_file(path: Option<&Path>) -> Result<Option<std::fs::File>> {
+    path.map(|path| {
+        std::fs::File::create(path).map_err(|source| Error::Write {
+            file: path.display().to_string(),
+            source,
+        })
+    })
+    .transpose()
+}
+
+/// Writes the summary as JSON into the file made by [`create_summary_file`].
+pub fn write_summary(
+    file: Option<std::fs::File>,
+    path: Option<&Path>,
+    summary: &impl serde::Serialize,
+) -> Result<()> {
+    if let (Some(mut file), Some(path)) = (file, path) {
+        use std::io::Write;
+        file.write_all(crate::to_json(summary).as_bytes())
+            .map_err(|source| Error::Write {
                 file: path.display().to_string(),
                 source,
-            })
-        })
-        .transpose()?;
+            })?;
+    }
+    Ok(())
+}
+
+/// The stop flag that Ctrl-C raises.
+pub fn stop_on_ctrl_c() -> Arc<AtomicBool> {
     let stop = Arc::new(AtomicBool::new(false));
     {
         let stop = stop.clone();
@@ -67,30 +110,11 @@ pub fn main(model: &Model, a: RunArgs) -> Result<()> {
             }
         });
     }
-    let (mut recorder, out) = recorder(model, &scenario, &a.record)?;
-    let mut progress =
-        (scenario.duration_s > 1.0).then(|| Progress::new(&scenario.name, scenario.duration_s));
-    let mut sinks: Vec<&mut dyn Sink> = Vec::new();
-    if let Some(r) = recorder.as_deref_mut() {
-        sinks.push(r);
-    }
-    if let Some(p) = progress.as_mut() {
-        sinks.push(p);
-    }
-    let opts = RunOptions {
-        realtime: a.realtime,
-        sinks,
-        stop: &stop,
-    };
-    let summary = run(model, &scenario, opts)?;
-    if let (Some(mut file), Some(path)) = (summary_file, &a.summary) {
-        use std::io::Write;
-        file.write_all(crate::to_json(&summary).as_bytes())
-            .map_err(|source| Error::Write {
-                file: path.display().to_string(),
-                source,
-            })?;
-    }
+    stop
+}
+
+/// The summary's lines on stderr.
+pub fn print_summary(summary: &gangway::run::Summary, out: Option<&Path>) {
     let l = &summary.luffing;
     eprintln!(
         "{}: {:.1} s simulated in {:.2} s ({:.0}x real time, {}), luff A peak {:.1} bar mean {:.1} bar, peak contact {:.0} N{}{}",
@@ -138,16 +162,34 @@ pub fn main(model: &Model, a: RunArgs) -> Result<()> {
             );
         }
     }
-    Ok(())
+    for a in &summary.alarms {
+        eprintln!("  {}", a.line());
+    }
 }
 
-/// A recorder, if any, and the file it writes.
-type Recording = (Option<Box<dyn Sink>>, Option<PathBuf>);
+/// A recorder, if any, the file it writes and its stream (for what is logged after the run).
+pub struct Recording {
+    pub sink: Option<Box<dyn Sink>>,
+    pub out: Option<PathBuf>,
+    #[cfg(feature = "recording")]
+    pub stream: Option<gangway::recording::RecordingStream>,
+}
+
+impl Recording {
+    fn none() -> Recording {
+        Recording {
+            sink: None,
+            out: None,
+            #[cfg(feature = "recording")]
+            stream: None,
+        }
+    }
+}
 
 /// The recorder the arguments ask for, and the file it writes: a file by default; with a
 /// live viewer, a file only when --out names one.
 #[cfg(feature = "recording")]
-fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Recording> {
+pub fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Recording> {
     use gangway::recording::{self, Live, Recorder};
     let live = if a.spawn {
         Some(Live::Spawn)
@@ -161,7 +203,7 @@ fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Record
         (None, Some(_)) => None,
     };
     if out.is_none() && live.is_none() {
-        return Ok((None, None));
+        return Ok(Recording::none());
     }
     let rec = recording::open("gangway", out.as_deref(), live.as_ref(), &[""])?;
     let period = if live.is_some() {
@@ -169,7 +211,7 @@ fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Record
     } else {
         recording::FILE_SEND_PERIOD_S
     };
-    let recorder = Recorder::new(rec, model, "", scenario.transforms_hz, period)?;
+    let recorder = Recorder::new(rec.clone(), model, "", scenario.transforms_hz, period)?;
     let recorder = if live.is_some() {
         recorder.with_live_viewer()
     } else {
@@ -180,13 +222,17 @@ fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Record
     } else {
         recorder
     };
-    Ok((Some(Box::new(recorder)), out))
+    Ok(Recording {
+        sink: Some(Box::new(recorder)),
+        out,
+        stream: Some(rec),
+    })
 }
 
 #[cfg(not(feature = "recording"))]
-fn recorder(_: &Model, _: &Scenario, a: &RecordArgs) -> Result<Recording> {
+pub fn recorder(_: &Model, _: &Scenario, a: &RecordArgs) -> Result<Recording> {
     match (a.no_record, &a.out, a.spawn, &a.connect) {
-        (true, ..) => Ok((None, None)),
+        (true, ..) => Ok(Recording::none()),
         (false, Some(_), ..) => Err(no_recording("--out")),
         (false, None, true, _) => Err(no_recording("--spawn")),
         (false, None, false, Some(_)) => Err(no_recording("--connect")),

@@ -1,0 +1,119 @@
+//! `gangway hil`: a PLC over ADS drives the twin in real time.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use clap::Args;
+
+use gangway::hil::{self, HilOptions, Layout, LinkConfig, PlcAddress};
+use gangway::runner::Sink;
+use gangway::scenario::Scenario;
+use gangway::{Error, Model, Result};
+
+use crate::args::{RecordArgs, ScenarioOverrides};
+use crate::run::{create_summary_file, print_summary, recorder, stop_on_ctrl_c, write_summary};
+
+#[derive(Args)]
+pub struct HilArgs {
+    /// The PLC: its AMS NetId, optionally @HOST[:TCP_PORT] (default host: the NetId's first
+    /// four numbers; default port 48898).
+    #[arg(long, value_name = "AMS_NET_ID[@HOST[:PORT]]")]
+    plc: String,
+    /// The PLC runtime's AMS port.
+    #[arg(long, default_value_t = 851)]
+    ads_port: u16,
+    /// Where the signals sit in the PLC's variables (default: the spec's arrays,
+    /// model/hil_layout.toml).
+    #[arg(long, value_name = "FILE")]
+    layout: Option<PathBuf>,
+    /// A shipped scenario or a scenario file: the vessel motion, the start, the operator.
+    #[arg(long)]
+    scenario: String,
+    #[command(flatten)]
+    overrides: ScenarioOverrides,
+    #[command(flatten)]
+    record: RecordArgs,
+    /// Write the summary as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    summary: Option<PathBuf>,
+    /// The exchange cycle, in ms (a whole number of hydraulic steps).
+    #[arg(long, default_value_t = 1.0)]
+    cycle_ms: f64,
+    /// Each ADS request's timeout, in ms; the valves go neutral within one cycle plus it.
+    #[arg(long, default_value_t = 50.0)]
+    timeout_ms: f64,
+}
+
+fn milliseconds(argument: &str, ms: f64, max: f64) -> Result<Duration> {
+    if !(ms.is_finite() && ms > 0.0 && ms <= max) {
+        return Err(Error::argument(
+            argument,
+            ms,
+            format!("must be within (0, {max}] ms"),
+        ));
+    }
+    Ok(Duration::from_secs_f64(ms * 1e-3))
+}
+
+pub fn main(model: &Model, a: HilArgs) -> Result<()> {
+    let address = PlcAddress::parse(&a.plc, a.ads_port, "--plc")?;
+    let layout = match &a.layout {
+        Some(path) => Layout::load(path)?,
+        None => Layout::default_layout(),
+    };
+    let link = LinkConfig {
+        address,
+        layout,
+        cycle: milliseconds("--cycle-ms", a.cycle_ms, 1000.0)?,
+        timeout: milliseconds("--timeout-ms", a.timeout_ms, 10_000.0)?,
+    };
+    let mut scenario = Scenario::load(model, &a.scenario)?;
+    a.overrides.apply(model, &mut scenario)?;
+    let summary_file = create_summary_file(a.summary.as_deref())?;
+    let stop = stop_on_ctrl_c();
+    // Connected before the recording is opened: an unreachable PLC leaves no empty file.
+    let exchange = hil::connect(&link)?;
+    let mut recording = recorder(model, &scenario, &a.record)?;
+    let mut sinks: Vec<&mut dyn Sink> = Vec::new();
+    if let Some(r) = recording.sink.as_deref_mut() {
+        sinks.push(r);
+    }
+    let summary = hil::run(
+        model,
+        &scenario,
+        HilOptions {
+            link,
+            exchange,
+            sinks,
+            stop: &stop,
+        },
+    )?;
+    #[cfg(feature = "recording")]
+    if let (Some(rec), Some(h)) = (&recording.stream, &summary.hil) {
+        gangway::recording::log_hil(rec, h)?;
+    }
+    write_summary(summary_file, a.summary.as_deref(), &summary)?;
+    print_summary(&summary, recording.out.as_deref());
+    if let Some(h) = &summary.hil {
+        let p = |q: &hil::Percentiles| {
+            format!("p50 {} p95 {} p99 {} max {} µs", q.p50, q.p95, q.p99, q.max)
+        };
+        eprintln!(
+            "  link: {} exchanges, round trip {}; latency test {} toggles, echo {}",
+            h.exchanges,
+            p(&h.round_trip_us),
+            h.toggles,
+            p(&h.echo_us)
+        );
+        eprintln!(
+            "  pacing: cycle lateness {}; {} missed deadlines; {} link losses, {} reconnects, {} frames out of order, {} neutral cycles",
+            p(&h.step_lateness_us),
+            h.missed_deadlines,
+            h.link_losses,
+            h.reconnects,
+            h.frames_out_of_order,
+            h.neutral_cycles
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,506 @@
+//! `gangway hil` against a real third-party ADS peer on loopback: pyads' test server
+//! (`tests/peers/ads_plc.py`) playing the PLC. Each test runs the twin paced to the wall
+//! clock for a few seconds, so control data really crosses ADS both ways.
+
+mod readback;
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::sync::{Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+use readback::Readback;
+use serde_json::Value;
+
+/// One real-time run at a time: two beside each other on two cores would measure each
+/// other's load, not the link.
+static REAL_TIME: Mutex<()> = Mutex::new(());
+
+fn serial() -> MutexGuard<'static, ()> {
+    REAL_TIME.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn temp(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("gangway-hil-{}-{name}", std::process::id()))
+}
+
+/// A free TCP port on loopback.
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+/// The PLC stand-in, started and listening.
+struct Peer {
+    child: Child,
+    stats: PathBuf,
+}
+
+impl Peer {
+    fn start(port: u16, name: &str, extra: &[&str]) -> Peer {
+        let stats = temp(&format!("{name}-peer.json"));
+        let _ = std::fs::remove_file(&stats);
+        let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/peers/ads_plc.py");
+        let mut child = Command::new("python3")
+            .arg(script)
+            .args(["--port", &port.to_string(), "--stats"])
+            .arg(&stats)
+            .args(extra)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .expect("python3 runs (the ADS peer needs pyads: pip install pyads==3.6)");
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        assert_eq!(
+            line.trim(),
+            "ready",
+            "the ADS peer did not start (pyads missing?)"
+        );
+        Peer { child, stats }
+    }
+
+    /// What the peer saw (its file is rewritten every 100 ms and at the end).
+    fn stats(&self) -> Value {
+        serde_json::from_str(&std::fs::read_to_string(&self.stats).unwrap()).unwrap()
+    }
+
+    fn kill(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+
+    /// Ends it gracefully (its stats written last).
+    fn stop(mut self) -> Value {
+        let _ = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status();
+        let _ = self.child.wait();
+        self.stats()
+    }
+}
+
+impl Drop for Peer {
+    fn drop(&mut self) {
+        self.kill();
+    }
+}
+
+fn plc(port: u16) -> String {
+    format!("127.0.0.1.1.1@127.0.0.1:{port}")
+}
+
+/// `gangway hil` with `args`, recording to `<name>.rrd` and summarising to `<name>.json`.
+fn hil_command(port: u16, name: &str, args: &[&str]) -> (Command, PathBuf, PathBuf) {
+    let out = temp(&format!("{name}.rrd"));
+    let summary = temp(&format!("{name}.json"));
+    let _ = std::fs::remove_file(&out);
+    let mut c = Command::new(env!("CARGO_BIN_EXE_gangway"));
+    c.args(["hil", "--plc", &plc(port)])
+        .args(args)
+        .arg("--out")
+        .arg(&out)
+        .arg("--summary")
+        .arg(&summary);
+    (c, out, summary)
+}
+
+fn finished(o: &Output, summary: &Path) -> Value {
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "gangway hil failed: {stderr}");
+    serde_json::from_str(&std::fs::read_to_string(summary).unwrap()).unwrap()
+}
+
+fn alarms(s: &Value) -> Vec<String> {
+    s["alarms"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|a| a["message"].as_str().unwrap().to_string())
+        .collect()
+}
+
+fn num(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+#[test]
+fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_runs() {
+    let _one = serial();
+    let port = free_port();
+    let target_rad = 0.2;
+    let peer = Peer::start(
+        port,
+        "slots",
+        &["--luff-target-rad", &target_rad.to_string()],
+    );
+    let (mut c, out, summary) = hil_command(
+        port,
+        "slots",
+        &["--scenario", "luff-step", "--duration", "4"],
+    );
+    let o = c.output().unwrap();
+    let s = finished(&o, &summary);
+    let p = peer.stop();
+    let h = &s["hil"];
+    let input: Vec<f64> = p["last_input"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(num)
+        .collect();
+    let motion: Vec<f64> = p["last_motion"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(num)
+        .collect();
+    // The last frame the PLC got is the twin's state at the end, in the layout's units:
+    // angles in rad (within the run's range, given in degrees), pressures in bar.
+    let r = &s["joint_ranges"];
+    let luff = input[5];
+    let (lo, hi) = (num(&r["luff_deg"]["min"]), num(&r["luff_deg"]["max"]));
+    assert!(
+        (lo.to_radians() - 1e-4..=hi.to_radians() + 1e-4).contains(&luff),
+        "luff {luff} rad outside [{lo}, {hi}] deg"
+    );
+    let slew = input[4];
+    let (lo, hi) = (num(&r["slew_deg"]["min"]), num(&r["slew_deg"]["max"]));
+    assert!((lo.to_radians() - 1e-4..=hi.to_radians() + 1e-4).contains(&slew));
+    let tele = input[6];
+    let (lo, hi) = (num(&r["telescope_m"]["min"]), num(&r["telescope_m"]["max"]));
+    assert!((lo - 1e-4..=hi + 1e-4).contains(&tele));
+    for (k, circuit) in [(7, "slew"), (9, "luffing"), (11, "telescope")] {
+        for (side, port) in [(0, "port_a"), (1, "port_b")] {
+            let bar = input[k + side];
+            let peak = num(&s[circuit][port]["peak_bar"]);
+            assert!(
+                bar >= 0.0 && bar <= peak + 1e-3,
+                "{circuit} {port}: {bar} bar, peak {peak}"
+            );
+        }
+    }
+    // The luff holds its load: the A side carries it, tens of bar (not Pa, not MPa).
+    assert!((10.0..300.0).contains(&input[9]), "luff A {} bar", input[9]);
+    assert_eq!(input[13], 0.0, "no contact in luff-step");
+    // The motion array: a calm sea, and the simulated time within a cycle or two.
+    assert!(motion[..12].iter().all(|v| v.abs() < 1e-9), "{motion:?}");
+    let t = num(&s["sim_time_s"]);
+    assert!(
+        (motion[12] - t).abs() < 0.01,
+        "sim time {} vs {t}",
+        motion[12]
+    );
+    // PLC → twin: the peer's luff loop drives the boom towards its target (it starts at
+    // the parked angle, below it).
+    let luff_min = num(&r["luff_deg"]["min"]).to_radians();
+    assert!(
+        (luff - target_rad).abs() < 0.5 * (luff_min - target_rad).abs(),
+        "luff went from {luff_min} to {luff} rad, target {target_rad}"
+    );
+    // The latency test: ~10 toggles a second, each returned; the twin's turnaround (read
+    // to echo written) under two cycles: the echo goes out in the first write after the
+    // read, not a cycle later (the spec's double peak).
+    let toggles = num(&h["toggles"]);
+    assert!(toggles >= 25.0, "{toggles} toggles in 4 s");
+    assert!(num(&h["echo_us"]["count"]) >= toggles - 2.0);
+    assert!(num(&h["echo_us"]["p50"]) < 2000.0, "{}", h["echo_us"]);
+    let plc_side = p["latencies_ms"].as_array().unwrap().len();
+    assert!(
+        plc_side as f64 >= toggles - 3.0,
+        "{plc_side} echoes seen by the PLC"
+    );
+    // Every exchange's round trip is in the histogram.
+    let bins: f64 = h["round_trip_bins"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(num)
+        .sum();
+    assert_eq!(bins, num(&h["exchanges"]));
+    assert!(
+        num(&h["exchanges"]) > 2000.0,
+        "{} exchanges in 4 s at 1 ms",
+        h["exchanges"]
+    );
+    assert_eq!(num(&h["link_losses"]), 0.0);
+    assert!(alarms(&s).is_empty(), "{:?}", alarms(&s));
+    // The recording holds the histogram and the latency table.
+    let rec = Readback::open(&out);
+    let e = rec.entities();
+    assert!(e.contains("/hil/round_trip_histogram"), "{e:?}");
+    let doc = rec.texts("/hil/latency").join("\n");
+    assert!(
+        doc.contains("ADS round trip") && doc.contains("p95"),
+        "{doc}"
+    );
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+}
+
+#[test]
+fn a_killed_plc_sends_the_valves_neutral_within_the_bound_and_a_restarted_one_resumes() {
+    let _one = serial();
+    let port = free_port();
+    let mut peer = Peer::start(port, "killed", &["--luff-target-rad", "0.2"]);
+    let (mut c, out, summary) = hil_command(
+        port,
+        "killed",
+        &[
+            "--scenario",
+            "luff-step",
+            "--duration",
+            "6",
+            "--timeout-ms",
+            "50",
+        ],
+    );
+    let child = c.stderr(Stdio::piped()).spawn().unwrap();
+    let t0 = Instant::now();
+    std::thread::sleep(Duration::from_millis(2000));
+    peer.kill();
+    std::thread::sleep(Duration::from_millis(1500));
+    let peer2 = Peer::start(port, "killed2", &["--luff-target-rad", "0.2"]);
+    let o = child.wait_with_output().unwrap();
+    assert!(t0.elapsed() < Duration::from_secs(20));
+    let s = finished(&o, &summary);
+    let p2 = peer2.stop();
+    let h = &s["hil"];
+    // The run went on to its end.
+    assert!((num(&s["sim_time_s"]) - 6.0).abs() < 1e-6);
+    assert!(num(&h["link_losses"]) >= 1.0);
+    assert!(num(&h["reconnects"]) >= 1.0);
+    // Neutral within one exchange cycle plus the timeout (and the cycle that applies it).
+    let delay = num(&h["max_neutral_delay_ms"]);
+    assert!(
+        delay > 0.0 && delay <= 1.0 + 50.0 + 1.0,
+        "neutral after {delay} ms"
+    );
+    // ~1.5 s without a PLC: that many cycles neutral, at 1 ms.
+    let neutral = num(&h["neutral_cycles"]);
+    assert!(
+        (1000.0..2500.0).contains(&neutral),
+        "{neutral} neutral cycles"
+    );
+    let a = alarms(&s);
+    let lost = a.iter().position(|m| m.contains("PLC link lost"));
+    let restored = a.iter().position(|m| m.contains("restored"));
+    let resumed = a.iter().position(|m| m.contains("resumed"));
+    assert!(
+        lost < restored && restored <= resumed && lost.is_some(),
+        "{a:?}"
+    );
+    // Control resumed: the second PLC got frames and the twin applied them.
+    assert!(
+        num(&p2["writes"]) > 1000.0,
+        "{} writes to the restarted PLC",
+        p2["writes"]
+    );
+    // The alarm is in the recording, at its simulated time.
+    let logs = Readback::open(&out).texts("/alarms");
+    assert!(logs.iter().any(|l| l.contains("PLC link lost")), "{logs:?}");
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+}
+
+#[test]
+fn a_reply_after_the_timeout_drops_the_connection_and_no_frame_is_applied_out_of_order() {
+    let _one = serial();
+    let port = free_port();
+    let peer = Peer::start(
+        port,
+        "late",
+        &["--freeze-after", "1.0", "--freeze-s", "0.3", "--sequence"],
+    );
+    let layout = temp("late-layout.toml");
+    let text = gangway::hil::layout::DEFAULT_LAYOUT
+        .replace("test_bit = 15 }", "test_bit = 15, sequence = 14 }");
+    assert!(text.contains("sequence = 14"));
+    std::fs::write(&layout, text).unwrap();
+    let (mut c, out, summary) = hil_command(
+        port,
+        "late",
+        &[
+            "--scenario",
+            "luff-step",
+            "--duration",
+            "3",
+            "--timeout-ms",
+            "50",
+            "--layout",
+            layout.to_str().unwrap(),
+        ],
+    );
+    let s = finished(&c.output().unwrap(), &summary);
+    let p = peer.stop();
+    let h = &s["hil"];
+    assert_eq!(num(&h["link_losses"]), 1.0, "{h}");
+    assert_eq!(num(&h["reconnects"]), 1.0, "{h}");
+    assert_eq!(num(&h["frames_out_of_order"]), 0.0, "{h}");
+    assert!(p["froze"].as_bool().unwrap());
+    let a = alarms(&s);
+    assert!(
+        a.iter()
+            .any(|m| m.contains("PLC link lost") && m.contains("read")),
+        "{a:?}"
+    );
+    // After the reconnection, frames flow again (at full speed about 2 s of 1 ms cycles;
+    // on two loaded cores the peer answers more slowly).
+    assert!(num(&h["frames_applied"]) > 1000.0, "{h}");
+    assert!(num(&p["writes"]) > 1000.0, "{}", p["writes"]);
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+    let _ = std::fs::remove_file(&layout);
+}
+
+#[test]
+fn a_nan_effort_from_the_plc_goes_neutral_with_an_alarm_and_never_reaches_the_plant() {
+    let _one = serial();
+    let port = free_port();
+    let peer = Peer::start(port, "nan", &["--nan-after", "0.5"]);
+    let (mut c, out, summary) =
+        hil_command(port, "nan", &["--scenario", "luff-step", "--duration", "2"]);
+    let s = finished(&c.output().unwrap(), &summary);
+    drop(peer);
+    let h = &s["hil"];
+    // NaN from 0.5 s on: most of the remaining 1500 cycles' frames held it.
+    assert!(num(&h["non_finite_commands"]) > 750.0, "{h}");
+    let a = alarms(&s);
+    // Raised once, at its onset.
+    let nan: Vec<_> = a
+        .iter()
+        .filter(|m| m.contains("slew_effort = NaN"))
+        .collect();
+    assert_eq!(nan.len(), 1, "{a:?}");
+    for circuit in ["slew", "luffing", "telescope"] {
+        for port in ["port_a", "port_b"] {
+            assert!(num(&s[circuit][port]["peak_bar"]).is_finite());
+        }
+    }
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+}
+
+#[test]
+fn ctrl_c_ends_a_hil_run_cleanly_with_its_summary_and_recording_complete() {
+    let _one = serial();
+    let port = free_port();
+    let peer = Peer::start(port, "ctrlc", &[]);
+    let (mut c, out, summary) = hil_command(
+        port,
+        "ctrlc",
+        &["--scenario", "luff-step", "--duration", "60"],
+    );
+    let child = c.stderr(Stdio::piped()).spawn().unwrap();
+    std::thread::sleep(Duration::from_millis(2500));
+    let sent = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let o = child.wait_with_output().unwrap();
+    let s = finished(&o, &summary);
+    drop(peer);
+    assert_eq!(s["interrupted"], true);
+    let stopped = num(&s["sim_time_s"]);
+    assert!((1.0..10.0).contains(&stopped), "{stopped}");
+    assert!(num(&s["hil"]["exchanges"]) > 500.0);
+    let rec = Readback::open(&out);
+    let luff = rec.series("/pressures/luffing", 0);
+    assert!(
+        (luff.last().unwrap().0 - stopped).abs() < 1e-6,
+        "recorded to {:?}",
+        luff.last()
+    );
+    assert!(rec.texts("/hil/latency").len() == 1);
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+}
+
+/// `gangway hil` that must fail before running: one line, exit code 2, no recording.
+fn refused(port: u16, name: &str, args: &[&str]) -> String {
+    let (mut c, out, _) = hil_command(port, name, args);
+    let o = c.output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr).to_string();
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(
+        !out.exists(),
+        "a recording was left by a run that did not start"
+    );
+    stderr
+}
+
+#[test]
+fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line() {
+    let _one = serial();
+    let port = free_port();
+    let run = ["--scenario", "luff-step", "--duration", "1"];
+    // Nobody listens.
+    let e = refused(port, "absent", &run);
+    assert!(e.contains("cannot connect"), "{e}");
+    // Malformed addresses.
+    for (bad, says) in [
+        ("1.2.3.4.1", "six numbers"),
+        ("1.2.3.4.1.300", "`300`"),
+        ("1.2.3.4.1.1@", "empty"),
+        ("1.2.3.4.1.1@127.0.0.1:0", "TCP port"),
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_gangway"))
+            .args([
+                "hil",
+                "--plc",
+                bad,
+                "--scenario",
+                "luff-step",
+                "--no-record",
+            ])
+            .output()
+            .unwrap();
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(e.contains("--plc") && e.contains(says), "{bad}: {e}");
+    }
+    // A layout file with a typo in a signal's name: the file and its line.
+    let typo = temp("typo.toml");
+    std::fs::write(
+        &typo,
+        gangway::hil::layout::DEFAULT_LAYOUT.replace("slew_angle_rad = 4", "slew_angel_rad = 4"),
+    )
+    .unwrap();
+    let e = refused(
+        port,
+        "typo",
+        &[&run[..], &["--layout", typo.to_str().unwrap()]].concat(),
+    );
+    assert!(
+        e.contains("typo.toml:") && e.contains("slew_angel_rad"),
+        "{e}"
+    );
+    // A PLC whose sensor array is 8 REAL, not 16; one without the motion array.
+    let peer = Peer::start(port, "short", &["--input-length", "8"]);
+    let e = refused(port, "short", &run);
+    assert!(
+        e.contains("model/hil_layout.toml")
+            && e.contains("symbol[1].length")
+            && e.contains("32 bytes"),
+        "{e}"
+    );
+    drop(peer);
+    let port = free_port();
+    let peer = Peer::start(port, "nomotion", &["--no-motion"]);
+    let e = refused(port, "nomotion", &run);
+    assert!(
+        e.contains("P_Unity.adsMotion") && e.contains("0x710"),
+        "{e}"
+    );
+    drop(peer);
+    let _ = std::fs::remove_file(&typo);
+}

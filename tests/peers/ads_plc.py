@@ -1,0 +1,219 @@
+#!/usr/bin/env python3
+"""A PLC stand-in for tests/hil.rs: pyads' third-party ADS test server (PyPI pyads 3.6)
+with a handler that plays the PLC's part.
+
+- It declares the PLC variables of a layout (the shipped one by default) before any
+  client connects, and answers an unknown symbol with ADS error 0x710 (the bare test server
+  would kill the connection instead: one of its flaws, worked around here, not in the twin).
+- Its "PLC program" runs on every write of the sensor array: a proportional luff loop
+  towards --luff-target-rad, so that control data crosses ADS both ways.
+- Its latency test toggles the test bit every 100 ms and times how long the twin takes to
+  return it (the spec's section 4.1.1, measured on the PLC's side).
+- Faults on request: --freeze-after S answers one read late (after --freeze-s), --nan-after
+  S sends a NaN slew effort from then on, --sequence writes a cycle counter.
+- It writes what it saw as JSON to --stats every 100 ms and when it ends (SIGTERM).
+"""
+
+import argparse
+import json
+import math
+import os
+import signal
+import struct
+import sys
+import threading
+import time
+
+from pyads import constants
+from pyads.testserver import AdsTestServer, AdvancedHandler, PLCVariable
+from pyads.testserver.handler import AmsResponseData
+
+OUT = "P_Unity.adsOutput"  # PLC -> twin
+IN = "P_Unity.adsInput"  # twin -> PLC
+MOTION = "P_Unity.adsMotion"  # twin -> PLC
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--port", type=int, required=True)
+ap.add_argument("--stats", required=True)
+ap.add_argument("--luff-target-rad", type=float, default=0.0)
+ap.add_argument("--gain", type=float, default=3.0)
+ap.add_argument("--input-length", type=int, default=16, help="REALs in adsInput (16 = right)")
+ap.add_argument("--no-motion", action="store_true", help="do not declare adsMotion")
+ap.add_argument("--freeze-after", type=float, default=None)
+ap.add_argument("--freeze-s", type=float, default=0.3)
+ap.add_argument("--nan-after", type=float, default=None)
+ap.add_argument("--sequence", action="store_true", help="a cycle counter in adsOutput[14]")
+args = ap.parse_args()
+
+lock = threading.Lock()
+state = {
+    "writes": 0,
+    "reads": 0,
+    "last_input": None,
+    "last_motion": None,
+    "toggles": 0,
+    "latencies_ms": [],
+    "froze": False,
+}
+bit = 0.0
+toggled_at = None
+started = None
+sequence = 0
+
+
+def reals(b):
+    return list(struct.unpack("<%df" % (len(b) // 4), b))
+
+
+class Plc(AdvancedHandler):
+    def handle_request(self, request):
+        global started, sequence
+        command_id = struct.unpack("<H", request.ams_header.command_id)[0]
+        data = request.ams_header.data
+        group = struct.unpack("<I", data[:4])[0] if len(data) >= 4 else None
+        if command_id == constants.ADSCOMMAND_READWRITE:
+            if group in (constants.ADSIGRP_SYM_HNDBYNAME, constants.ADSIGRP_SYM_INFOBYNAMEEX):
+                wlen = struct.unpack("<I", data[12:16])[0]
+                name = data[16 : 16 + wlen].decode().strip("\x00")
+                try:
+                    self.get_variable_by_name(name)
+                except KeyError:
+                    flags = struct.unpack("<H", request.ams_header.state_flags)[0] | 1
+                    return AmsResponseData(
+                        struct.pack("<H", flags),
+                        request.ams_header.error_code,
+                        struct.pack("<I", 0x710),
+                    )
+        if command_id == constants.ADSCOMMAND_READWRITE and group == constants.ADSIGRP_SUMUP_WRITE:
+            return self.sum_write(request, data)
+        if command_id == constants.ADSCOMMAND_READ:
+            now = time.monotonic()
+            if started is None:
+                started = now
+            with lock:
+                state["reads"] += 1
+            if (
+                args.freeze_after is not None
+                and not state["froze"]
+                and now - started > args.freeze_after
+            ):
+                state["froze"] = True
+                time.sleep(args.freeze_s)  # a reply after the client's timeout
+            out = self.get_variable_by_name(OUT)
+            v = reals(out.value)
+            v[15] = bit
+            if args.sequence:
+                sequence += 1
+                v[14] = float(sequence)
+            if args.nan_after is not None and now - started > args.nan_after:
+                v[6] = float("nan")
+            out.value = struct.pack("<16f", *v)
+        response = super().handle_request(request)
+        if command_id == constants.ADSCOMMAND_WRITE:
+            self.after_write(data)
+        return response
+
+    def sum_write(self, request, data):
+        # The test server's own sum write looks variables up by index group and offset, not
+        # by handle (its flaw): TwinCAT takes handles there (index group 0xF005).
+        n = struct.unpack("<I", data[4:8])[0]
+        wlen = struct.unpack("<I", data[12:16])[0]
+        body = data[16 : 16 + wlen]
+        offset = 12 * n
+        for i in range(n):
+            group, handle, size = struct.unpack("<III", body[12 * i : 12 * i + 12])
+            value = body[offset : offset + size]
+            offset += size
+            self.get_variable_by_handle(handle).value = value
+            self.after_write(struct.pack("<II", group, handle))
+        flags = struct.unpack("<H", request.ams_header.state_flags)[0] | 1
+        content = struct.pack("<I", 4 * n) + bytes(4 * n)
+        return AmsResponseData(
+            struct.pack("<H", flags), request.ams_header.error_code, bytes(4) + content
+        )
+
+    def after_write(self, data):
+        group, offset = struct.unpack("<II", data[:8])
+        if group != constants.ADSIGRP_SYM_VALBYHND:
+            return
+        var = self.get_variable_by_handle(offset)
+        v = reals(var.value)
+        with lock:
+            if var.name == MOTION:
+                state["last_motion"] = v
+                return
+            if var.name != IN:
+                return
+            state["writes"] += 1
+            state["last_input"] = v
+            if toggled_at is not None and v[15] == bit and state["pending"]:
+                state["latencies_ms"].append((time.monotonic() - toggled_at) * 1e3)
+                state["pending"] = False
+        # The PLC program: a proportional luff loop on the luff angle (slot 5).
+        effort = max(-1.0, min(1.0, args.gain * (args.luff_target_rad - v[5])))
+        out = self.get_variable_by_name(OUT)
+        o = reals(out.value)
+        o[6], o[7], o[8] = 0.0, effort, 0.0
+        out.value = struct.pack("<16f", *o)
+
+
+def toggler():
+    global bit, toggled_at
+    while True:
+        time.sleep(0.1)
+        if started is None:
+            continue
+        with lock:
+            bit = 1.0 - bit
+            toggled_at = time.monotonic()
+            state["toggles"] += 1
+            state["pending"] = True
+
+
+def dump():
+    with lock:
+        text = json.dumps(state)
+    tmp = args.stats + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, args.stats)
+
+
+def dumper():
+    while True:
+        time.sleep(0.1)
+        # The test server keeps every request it ever got (its flaw): an hour at 3 kHz
+        # would fill the memory.
+        server.request_history.clear()
+        dump()
+
+
+state["pending"] = False
+handler = Plc()
+handler.add_variable(PLCVariable(OUT, bytes(64), constants.ADST_REAL32, "ARRAY [0..15] OF REAL"))
+n = args.input_length
+handler.add_variable(
+    PLCVariable(IN, bytes(4 * n), constants.ADST_REAL32, "ARRAY [0..%d] OF REAL" % (n - 1))
+)
+if not args.no_motion:
+    handler.add_variable(
+        PLCVariable(MOTION, bytes(64), constants.ADST_REAL32, "ARRAY [0..15] OF REAL")
+    )
+server = AdsTestServer(handler=handler, ip_address="127.0.0.1", port=args.port, logging=False)
+
+
+def stop(*_):
+    dump()
+    os._exit(0)
+
+
+signal.signal(signal.SIGTERM, stop)
+server.server.listen(5)
+server.start()
+threading.Thread(target=toggler, daemon=True).start()
+threading.Thread(target=dumper, daemon=True).start()
+# The server thread listens once started; give it a moment, then say so.
+time.sleep(0.2)
+print("ready", flush=True)
+while True:
+    time.sleep(1)

@@ -1,0 +1,95 @@
+//! Recordings read back through rerun's own decoder (ChunkStore), for the tests.
+
+#![allow(dead_code)]
+
+use std::collections::BTreeSet;
+use std::path::Path;
+
+use gangway::recording;
+
+/// A recording as rerun decodes it.
+pub struct Readback {
+    store: rerun::ChunkStore,
+}
+
+impl Readback {
+    pub fn open(path: &Path) -> Readback {
+        let mut file = std::fs::File::open(path).unwrap();
+        let stores =
+            rerun::ChunkStore::from_rrd_reader(&rerun::ChunkStoreConfig::DEFAULT, &mut file)
+                .unwrap();
+        let store = stores
+            .into_values()
+            .find(|s| s.id().kind() == rerun::StoreKind::Recording)
+            .expect("a recording store");
+        Readback { store }
+    }
+
+    pub fn entities(&self) -> BTreeSet<String> {
+        self.store
+            .all_entities_sorted()
+            .iter()
+            .map(|e| e.to_string())
+            .collect()
+    }
+
+    /// Every (sim time in s, instances of the row) of the component named `component` (a
+    /// substring of its identifier) logged at `entity` on the timeline, sorted by time.
+    pub fn rows<C: rerun::Component + Clone>(
+        &self,
+        entity: &str,
+        component: &str,
+    ) -> Vec<(f64, Vec<C>)> {
+        let mut out = vec![];
+        for chunk in self.store.physical_chunks() {
+            if chunk.entity_path().to_string() != entity || chunk.is_static() {
+                continue;
+            }
+            let Some(times) = chunk.timelines().get(&recording::TIMELINE.into()) else {
+                continue;
+            };
+            let Some(id) = chunk
+                .component_descriptors()
+                .find(|d| d.component.as_str().contains(component))
+                .map(|d| d.component)
+            else {
+                continue;
+            };
+            // A duration timeline counts nanoseconds.
+            for (t, v) in times.times_raw().iter().zip(chunk.iter_component::<C>(id)) {
+                out.push((*t as f64 * 1e-9, v.to_vec()));
+            }
+        }
+        out.sort_by(|a, b| a.0.total_cmp(&b.0));
+        out
+    }
+
+    /// Every text logged at `entity` (a text log's or a document's), static or not.
+    pub fn texts(&self, entity: &str) -> Vec<String> {
+        let mut out = vec![];
+        for chunk in self.store.physical_chunks() {
+            if chunk.entity_path().to_string() != entity {
+                continue;
+            }
+            let Some(id) = chunk
+                .component_descriptors()
+                .find(|d| d.component.as_str().ends_with(":text"))
+                .map(|d| d.component)
+            else {
+                continue;
+            };
+            for v in chunk.iter_component::<rerun::components::Text>(id) {
+                out.extend(v.iter().map(|t| t.0.to_string()));
+            }
+        }
+        out
+    }
+
+    /// The series of instance `k` of the scalars at `entity`.
+    pub fn series(&self, entity: &str, k: usize) -> Vec<(f64, f64)> {
+        self.rows::<rerun::components::Scalar>(entity, "scalars")
+            .into_iter()
+            .map(|(t, v)| (t, v[k].0 .0))
+            .collect()
+    }
+}
