@@ -7,7 +7,7 @@ use clap::Args;
 
 use gangway::hil::{self, HilOptions, Layout, LinkConfig, PlcAddress};
 use gangway::runner::Sink;
-use gangway::scenario::Scenario;
+use gangway::scenario::{Control, Scenario};
 use gangway::{Error, Model, Result};
 
 use crate::args::{RecordArgs, ScenarioOverrides};
@@ -69,6 +69,9 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
     };
     let mut scenario = Scenario::load(model, &a.scenario)?;
     a.overrides.apply(model, &mut scenario)?;
+    // The PLC takes the scenario's controller's place: no valve timeline, and none of the
+    // in-process PLC's status (mode, setpoint) to record or summarise.
+    scenario.control = Control::Valves;
     let summary_file = create_summary_file(a.summary.as_deref())?;
     let stop = stop_on_ctrl_c();
     // Connected before the recording is opened: an unreachable PLC leaves no empty file.
