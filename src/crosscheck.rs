@@ -63,6 +63,28 @@ fn sample(s: &Outputs) -> [f64; 9] {
 /// Entity roots of the two backends in a cross-check recording.
 pub const ROOTS: [&str; 2] = ["multibody/", "equivalent/"];
 
+/// The series' colours per root: the multibody in blues, the equivalent backend in oranges,
+/// so that each backend is recognised at a glance in an overlaid plot (rerun 0.36 draws no
+/// dashed lines). A group's series take the shades in order.
+pub const PALETTES: [&[[u8; 3]]; 2] = [
+    &[
+        [31, 119, 180],
+        [23, 190, 207],
+        [57, 59, 121],
+        [107, 174, 214],
+        [8, 69, 148],
+        [158, 202, 225],
+    ],
+    &[
+        [255, 127, 14],
+        [214, 39, 40],
+        [253, 174, 107],
+        [140, 45, 4],
+        [241, 105, 19],
+        [253, 208, 162],
+    ],
+];
+
 /// The multibody run's signals at every plant step, for the equivalent run to compare with.
 struct Reference {
     samples: Vec<(f64, [f64; 9])>,

@@ -28,6 +28,7 @@ pub mod mechanism;
 pub mod model;
 pub mod params;
 pub mod plant;
+pub mod plot_groups;
 pub mod pressure_feedback;
 #[cfg(feature = "recording")]
 pub mod recording;

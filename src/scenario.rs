@@ -24,7 +24,9 @@
 //! hydraulic_substeps = 2
 //!
 //! [record]                        # optional
-//! transforms_hz = 50.0
+//! transforms_hz = 50.0            # 3D frames
+//! plots_hz = 50.0                 # plot samples/s: min and max per 2/50 s (default: every step)
+//! groups = ["pressures", "joints/angles"]   # plot groups (default: all)
 //! ```
 //!
 //! `control` and its sections leave room for what comes next (controller modes, setpoints,
@@ -43,6 +45,7 @@ use crate::joints::JointPositions;
 use crate::model::Model;
 use crate::params::ControlParams;
 use crate::plant::Backend;
+use crate::plot_groups::{PlotOptions, GROUP_PATHS};
 use crate::runner::{Link, Runner};
 use crate::sensors::Sensors;
 use crate::simulation::{Simulation, Stepping};
@@ -171,12 +174,17 @@ pub struct StepsSection {
     pub solver_iterations: Option<usize>,
 }
 
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RecordSection {
     /// Rate of the 3D transforms, in Hz of simulated time.
     #[serde(default = "default_transforms_hz")]
     pub transforms_hz: f64,
+    /// Rate of the plots, in Hz of simulated time (min and max per interval); default:
+    /// every plant step.
+    pub plots_hz: Option<f64>,
+    /// The plot groups to record, by path or prefix; default: all.
+    pub groups: Option<Vec<String>>,
 }
 
 fn default_transforms_hz() -> f64 {
@@ -187,6 +195,8 @@ impl Default for RecordSection {
     fn default() -> Self {
         RecordSection {
             transforms_hz: default_transforms_hz(),
+            plots_hz: None,
+            groups: None,
         }
     }
 }
@@ -236,6 +246,8 @@ pub struct Scenario {
     /// The control system's parameters: `control.toml` with the scenario's `[plc]`.
     pub control_params: ControlParams,
     pub transforms_hz: f64,
+    /// Which plots the recording holds, at what rate (`[record] plots_hz`, `groups`).
+    pub plots: PlotOptions,
     /// Sea state name (or "calm", or the CSV path) for summaries.
     pub vessel_label: String,
 }
@@ -526,6 +538,27 @@ impl Scenario {
                 "must be within [1, 1000] Hz",
             ));
         }
+        let every_steps = match f.record.plots_hz {
+            None => 1,
+            Some(hz) => Scenario::plot_interval(hz, stepping.mechanics_step_s)
+                .map_err(|reason| bad("record", "plots_hz", &hz, &reason))?,
+        };
+        if let Some(groups) = &f.record.groups {
+            for g in groups {
+                if !GROUP_PATHS.iter().any(|p| PlotOptions::matches(g, p)) {
+                    return Err(bad(
+                        "record",
+                        "groups",
+                        &g,
+                        &format!("is no plot group (there are: {})", GROUP_PATHS.join(", ")),
+                    ));
+                }
+            }
+        }
+        let plots = PlotOptions {
+            every_steps,
+            groups: f.record.groups.clone(),
+        };
         let operator =
             OperatorTimeline::from_entries(&f.operator).map_err(|(n, message)| Error::Syntax {
                 file: file.to_string(),
@@ -566,6 +599,7 @@ impl Scenario {
             operator,
             control_params,
             transforms_hz: hz,
+            plots,
             vessel_label: label,
         })
     }
@@ -710,6 +744,20 @@ impl Scenario {
         Ok(runner
             .with_operator(self.operator.clone())
             .with_sensors(Sensors::from_params(&c.encoders)))
+    }
+
+    /// Plant steps per plot interval for `plots_hz` samples per second (the nearest whole
+    /// number): each interval gives two samples, its minimum and maximum, so an interval
+    /// is 2 / `plots_hz`; at the plant step's own rate, every step is recorded as it is.
+    pub fn plot_interval(plots_hz: f64, plant_step_s: f64) -> std::result::Result<usize, String> {
+        let max = 1.0 / plant_step_s;
+        if !(plots_hz.is_finite() && plots_hz > 0.0 && plots_hz <= max * (1.0 + 1e-9)) {
+            return Err(format!(
+                "must be within (0, {max}] Hz (the plant step's rate)"
+            ));
+        }
+        let steps = (2.0 * max / plots_hz).round() as usize;
+        Ok(if steps <= 2 { 1 } else { steps })
     }
 
     /// The tick at which the scenario ends.

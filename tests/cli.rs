@@ -386,6 +386,13 @@ fn run_refuses_bad_arguments_and_missing_peers_in_one_line() {
     assert!(run(&["--heel-deg", "90"]).contains("--heel-deg = 90"));
     assert!(run(&["--sea", "stormy"]).contains("--sea = stormy"));
     assert!(run(&["--dynamics", "rigid"]).contains("rigid"));
+    for hz in ["0", "nan", "1000"] {
+        let e = run(&["--plots-hz", hz]);
+        assert!(
+            e.contains("--plots-hz = ") && e.contains("(0, 500] Hz"),
+            "{e}"
+        );
+    }
     let e = refused(&["run", "--scenario", "luff-step", "--connect", "notaurl"]);
     assert!(e.contains("--connect = notaurl"), "{e}");
     // Nothing listens on port 1: a missing viewer is an error, not a silent retry.

@@ -38,7 +38,8 @@ fn record(scenario: &Scenario, out: &Path) -> Recorder {
         scenario.transforms_hz,
         recording::FILE_SEND_PERIOD_S,
     )
-    .unwrap();
+    .unwrap()
+    .with_plots(scenario.plots.clone());
     let stop = AtomicBool::new(false);
     let options = RunOptions {
         realtime: false,
@@ -418,5 +419,193 @@ buttons = ["amc"]
     let (_, u) = at(&command, 2.5);
     let sum: f64 = parts.iter().map(|p| at(p, 2.5).1).sum();
     assert!((sum - u).abs() < 1e-12, "parts {sum} vs command {u}");
+    let _ = std::fs::remove_file(&out);
+}
+
+/// The luff step (a pressure spike at the valve's opening), recorded at `plots_hz` (None:
+/// every plant step); the luff A pressure series, the file's size and the summary's peak.
+fn luff_step_at(plots_hz: Option<f64>, name: &str) -> (Vec<(f64, f64)>, u64, f64) {
+    let model = common::model();
+    let mut scenario = Scenario::load(&model, "luff-step").unwrap();
+    scenario.duration_s = 3.0;
+    if let Some(hz) = plots_hz {
+        scenario.plots.every_steps =
+            Scenario::plot_interval(hz, scenario.stepping.mechanics_step_s).unwrap();
+    }
+    let out = temp(name);
+    let r = record(&scenario, &out);
+    let k = instance(&r, "pressures/luffing", "actuator_a_bar");
+    let series = Readback::open(&out).series("/pressures/luffing", k);
+    let size = std::fs::metadata(&out).unwrap().len();
+    let _ = std::fs::remove_file(&out);
+    // The summary's peak, from a run without a recorder: the simulation's every step.
+    let stop = AtomicBool::new(false);
+    let options = RunOptions {
+        realtime: false,
+        sinks: vec![],
+        stop: &stop,
+        controller: None,
+    };
+    let summary = run(&model, &scenario, options).unwrap();
+    (series, size, summary.luffing.port_a.peak_bar)
+}
+
+fn peak(series: &[(f64, f64)]) -> f64 {
+    series.iter().map(|v| v.1).fold(f64::NEG_INFINITY, f64::max)
+}
+
+#[test]
+fn decimated_plots_keep_every_peak_and_shrink_with_the_rate() {
+    let (full, full_size, summary_peak) = luff_step_at(None, "full.rrd");
+    let (ten, ten_size, _) = luff_step_at(Some(20.0), "twenty.rrd");
+    let (hundred, hundred_size, _) = luff_step_at(Some(100.0), "hundred.rrd");
+    // 3 s of 2 ms steps and the start: 1501 rows; at 20 samples/s, min/max pairs over 0.1 s
+    // (50 steps): 31 intervals (the last one short), two rows each.
+    assert_eq!(full.len(), 1501);
+    assert_eq!(ten.len(), 2 * 31);
+    assert_eq!(hundred.len(), 2 * 151);
+    // The true peak, between the samples a 20 Hz sampler would take, is kept exactly; so
+    // is the summary's, which is computed at every step whatever the recording keeps.
+    let true_peak = peak(&full);
+    let sampled = full
+        .iter()
+        .filter(|(t, _)| ((t * 10.0).round() / 10.0 - t).abs() < 1e-9)
+        .map(|v| v.1)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(
+        sampled < true_peak - 0.5,
+        "sampling every 0.1 s keeps {sampled} of {true_peak} bar"
+    );
+    assert_eq!(peak(&ten), true_peak);
+    assert_eq!(peak(&hundred), true_peak);
+    assert_eq!(summary_peak, true_peak);
+    // And the lowest value too; each decimated sample is a value the full rate has.
+    let low = |s: &[(f64, f64)]| s.iter().map(|v| v.1).fold(f64::INFINITY, f64::min);
+    assert_eq!(low(&ten), low(&full));
+    assert!(ten.iter().all(|v| full.iter().any(|f| f.1 == v.1)));
+    // The file shrinks with the rate.
+    assert!(
+        ten_size < hundred_size && hundred_size < full_size,
+        "{ten_size} < {hundred_size} < {full_size} bytes"
+    );
+}
+
+#[test]
+fn a_scenario_records_only_its_plot_groups_and_refuses_one_that_does_not_exist() {
+    let model = common::model();
+    let base = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("model/scenarios/luff-step.toml"),
+    )
+    .unwrap();
+    let text =
+        format!("{base}\n[record]\ngroups = [\"pressures\", \"joints/angles\"]\nplots_hz = 50.0\n");
+    let mut scenario = Scenario::parse(&model, "groups", "groups.toml", &text, None).unwrap();
+    scenario.duration_s = 1.0;
+    let out = temp("groups.rrd");
+    record(&scenario, &out);
+    let e = Readback::open(&out).entities();
+    for present in [
+        "/pressures/luffing",
+        "/pressures/slew",
+        "/pressures/telescope",
+        "/joints/angles",
+    ] {
+        assert!(e.contains(present), "{present}: {e:?}");
+    }
+    for absent in [
+        "/joints/rates",
+        "/valves/luffing",
+        "/flows/luffing",
+        "/forces/luff",
+        "/vessel/rotation",
+    ] {
+        assert!(!e.contains(absent), "{absent}: {e:?}");
+    }
+    assert!(
+        e.contains("/world/vessel/tower/king/boom"),
+        "the 3D scene stays"
+    );
+    let _ = std::fs::remove_file(&out);
+    // A group that does not exist, a rate above the plant's: the file, the line, the field.
+    let bad = format!("{base}\n[record]\ngroups = [\"pressure\"]\n");
+    let e = Scenario::parse(&model, "bad", "bad.toml", &bad, None)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("bad.toml:")
+            && e.contains("record.groups = pressure")
+            && e.contains("pressures/luffing"),
+        "{e}"
+    );
+    for hz in ["0.0", "501.0", "nan"] {
+        let bad = format!("{base}\n[record]\nplots_hz = {hz}\n");
+        let e = Scenario::parse(&model, "bad", "bad.toml", &bad, None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("record.plots_hz") && e.contains("500"),
+            "{hz}: {e}"
+        );
+    }
+}
+
+#[test]
+fn the_group_list_that_scenarios_are_checked_against_is_what_the_recorder_plots() {
+    let model = common::model();
+    let scenario = Scenario::load(&model, "operation-normal").unwrap();
+    let sim = scenario.simulation(&model, scenario.backend).unwrap();
+    let control = gangway::control::CommandFrame::default();
+    let paths: Vec<String> = recording::signals::groups(&sim.outputs(), Some(&control))
+        .into_iter()
+        .map(|g| g.path)
+        .collect();
+    assert_eq!(paths, gangway::plot_groups::GROUP_PATHS);
+}
+
+#[test]
+fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
+    let out = temp("blueprint.rrd");
+    let rec = recording::to_file("gangway-test", &out, &gangway::crosscheck::ROOTS).unwrap();
+    drop(rec);
+    let bp = Readback::open_blueprint(&out);
+    let legends: Vec<String> = bp
+        .entities()
+        .into_iter()
+        .filter(|e| e.ends_with("/PlotLegend"))
+        .collect();
+    // One per time-series view: the three pressures and sixteen tabs.
+    assert_eq!(legends.len(), 19, "{legends:?}");
+    let names = bp.texts_of("ViewBlueprint:display_name");
+    let luffing = names
+        .iter()
+        .find(|n| n.starts_with("luffing pressures"))
+        .unwrap();
+    assert_eq!(
+        luffing,
+        "luffing pressures (bar) · blue: multibody, orange: equivalent"
+    );
+    // Every time-series view sets its time axis (a file: the whole run).
+    let axes = bp
+        .entities()
+        .into_iter()
+        .filter(|e| e.ends_with("/TimeAxis"))
+        .count();
+    assert_eq!(axes, 19);
+    let _ = std::fs::remove_file(&out);
+    // For a live viewer too (a scrolling window of the last minute), with the legend on the
+    // left, over the oldest data of the window.
+    let rec = rerun::RecordingStreamBuilder::new("gangway-test")
+        .save(&out)
+        .unwrap();
+    recording::send_blueprint(&rec, "gangway-test", &[""], true).unwrap();
+    drop(rec);
+    let bp = Readback::open_blueprint(&out);
+    let windows = bp
+        .entities()
+        .into_iter()
+        .filter(|e| e.ends_with("/TimeAxis"))
+        .count();
+    assert_eq!(windows, 19);
+    assert_eq!(recording::LIVE_WINDOW_S, 60.0);
     let _ = std::fs::remove_file(&out);
 }

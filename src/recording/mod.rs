@@ -24,7 +24,7 @@ pub mod signals;
 mod sink;
 mod worker;
 
-pub use blueprint::blueprint;
+pub use blueprint::{send as send_blueprint, LIVE_WINDOW_S};
 pub use hil::log_hil;
 pub use scene::{CHAIN, LUFF_CYLINDER};
 pub use sink::{open, to_file, Live};
@@ -41,6 +41,8 @@ use crate::simulation::Outputs;
 pub const TIMELINE: &str = "sim_time";
 /// Send period for a file: a killed run loses at most about this much sim time.
 pub const FILE_SEND_PERIOD_S: f64 = 1.0;
+/// Send period for a file whose plots are decimated (`plots_hz`).
+pub const DECIMATED_SEND_PERIOD_S: f64 = 10.0;
 /// Send period with a live viewer, short enough to look continuous.
 pub const LIVE_SEND_PERIOD_S: f64 = 0.1;
 
@@ -65,6 +67,10 @@ pub struct Recorder {
     control: Option<CommandFrame>,
     /// Alarms not yet sent.
     alarms: Vec<Alarm>,
+    /// Which plots, at what rate.
+    plot_options: signals::PlotOptions,
+    /// The series' colours (a cross-check gives each backend its own family).
+    palette: Option<&'static [[u8; 3]]>,
 }
 
 impl Recorder {
@@ -88,6 +94,8 @@ impl Recorder {
             worker: None,
             control: None,
             alarms: Vec::new(),
+            plot_options: signals::PlotOptions::full(),
+            palette: None,
         })
     }
 
@@ -95,6 +103,19 @@ impl Recorder {
     /// commands and their parts as plots, the hover setpoint in 3D.
     pub fn with_control(mut self) -> Recorder {
         self.control = Some(CommandFrame::default());
+        self
+    }
+
+    /// Records only the plot groups and at the rate of `options` (the summary's peaks are
+    /// the simulation's own, at every step, whatever the recording keeps).
+    pub fn with_plots(mut self, options: signals::PlotOptions) -> Recorder {
+        self.plot_options = options;
+        self
+    }
+
+    /// Draws the series in the colours of `palette` (one per series of a group, cycled).
+    pub fn with_palette(mut self, palette: &'static [[u8; 3]]) -> Recorder {
+        self.palette = Some(palette);
         self
     }
 
@@ -114,6 +135,8 @@ impl Recorder {
                 &self.root,
                 s,
                 self.control.as_ref(),
+                &self.plot_options,
+                self.palette,
             )?);
             self.worker = Some(worker::Worker::start(&self.rec, &self.root, self.live)?);
         }
@@ -125,7 +148,7 @@ impl Recorder {
             .and_then(|c| c.status)
             .and_then(|st| st.setpoint_w);
         self.scene.push(s, setpoint);
-        let period = s.ticks(self.send_period_s);
+        let period = s.ticks(self.send_period());
         if self.next_send_tick == 0 {
             self.next_send_tick = period;
         }
@@ -134,6 +157,17 @@ impl Recorder {
             self.submit()?;
         }
         Ok(())
+    }
+
+    /// The send period: a decimated file's chunks would be mostly rerun's per-chunk
+    /// overhead at 1 s, so it sends every [`DECIMATED_SEND_PERIOD_S`] (a killed run loses
+    /// up to that much).
+    fn send_period(&self) -> f64 {
+        if self.plot_options.every_steps > 1 && !self.live {
+            self.send_period_s.max(DECIMATED_SEND_PERIOD_S)
+        } else {
+            self.send_period_s
+        }
     }
 
     fn submit(&mut self) -> Result<()> {
@@ -150,6 +184,9 @@ impl Recorder {
 
     /// Sends what is buffered and waits until everything is written.
     fn flush_all(&mut self) -> Result<()> {
+        if let Some(p) = &mut self.plots {
+            p.close_interval();
+        }
         self.submit()?;
         match &mut self.worker {
             Some(w) => w.finish(),

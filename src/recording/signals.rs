@@ -14,6 +14,7 @@ use crate::error::Result;
 use crate::simulation::Outputs;
 
 use super::{rerun_error, TIMELINE};
+pub use crate::plot_groups::PlotOptions;
 
 /// One plot group: an entity whose series are instances of one `Scalars` row.
 #[derive(Debug, Clone, PartialEq)]
@@ -184,10 +185,27 @@ pub fn groups(s: &Outputs, control: Option<&CommandFrame>) -> Vec<Group> {
     groups
 }
 
-/// Buffers one row of every signal per step between sends.
+/// One interval's extremes per signal, for min/max decimation.
+struct Extremes {
+    /// (value, step in interval) of the minimum and the maximum; NaN until a finite value.
+    min: Vec<(f64, usize)>,
+    max: Vec<(f64, usize)>,
+    /// Steps seen in this interval, and the first and last times.
+    steps: usize,
+    first_s: f64,
+    last_s: f64,
+}
+
+/// Buffers the rows of the selected signals between sends, every step or decimated.
 pub struct PlotColumns {
     /// The rows since the last send.
     pending: PlotBatch,
+    /// Per signal of [`for_each`]: recorded or not.
+    selected: Vec<bool>,
+    every_steps: usize,
+    extremes: Extremes,
+    /// The step's selected values (scratch).
+    row: Vec<f64>,
 }
 
 /// Rows taken from [`PlotColumns`], to be sent (on any thread).
@@ -202,15 +220,26 @@ pub struct PlotBatch {
 }
 
 impl PlotColumns {
-    /// Columns for the signals of `s`, under `root`; names each series in the legend
-    /// (`<root> <series>` under a root, so overlaid runs are told apart).
+    /// Columns for the signals of `s` that `options` selects, under `root`; names each
+    /// series in the legend (`<root> <series>` under a root, so overlaid runs are told
+    /// apart), in the colours of `palette` if given (one per series of a group, cycled).
     pub fn new(
         rec: &RecordingStream,
         root: &str,
         s: &Outputs,
         control: Option<&CommandFrame>,
+        options: &PlotOptions,
+        palette: Option<&[[u8; 3]]>,
     ) -> Result<PlotColumns> {
-        let groups = groups(s, control);
+        let all = groups(s, control);
+        let selected: Vec<bool> = all
+            .iter()
+            .flat_map(|g| std::iter::repeat_n(options.selects(&g.path), g.series.len()))
+            .collect();
+        let groups: Vec<Group> = all
+            .into_iter()
+            .filter(|g| options.selects(&g.path))
+            .collect();
         let label = root.trim_end_matches('/');
         for g in &groups {
             let names = g.series.iter().map(|n| {
@@ -220,20 +249,35 @@ impl PlotColumns {
                     format!("{label} {n}")
                 }
             });
-            rec.log_static(
-                format!("{root}{}", g.path),
-                &rerun::SeriesLines::new().with_names(names),
-            )
-            .map_err(rerun_error)?;
+            let mut lines = rerun::SeriesLines::new().with_names(names);
+            if let Some(p) = palette {
+                lines = lines.with_colors((0..g.series.len()).map(|k| {
+                    let [r, g, b] = p[k % p.len()];
+                    rerun::Color::from_rgb(r, g, b)
+                }));
+            }
+            rec.log_static(format!("{root}{}", g.path), &lines)
+                .map_err(rerun_error)?;
         }
+        let width: usize = groups.iter().map(|g| g.series.len()).sum();
         Ok(PlotColumns {
             pending: PlotBatch {
                 root: root.to_string(),
-                width: groups.iter().map(|g| g.series.len()).sum(),
+                width,
                 groups: groups.into(),
                 times_s: vec![],
                 values: vec![],
             },
+            selected,
+            every_steps: options.every_steps.max(1),
+            extremes: Extremes {
+                min: vec![(f64::NAN, 0); width],
+                max: vec![(f64::NAN, 0); width],
+                steps: 0,
+                first_s: 0.0,
+                last_s: 0.0,
+            },
+            row: Vec::with_capacity(width),
         })
     }
 
@@ -242,13 +286,64 @@ impl PlotColumns {
         &self.pending.groups
     }
 
-    /// Appends the step's row.
+    /// Takes in the step: its row, or its part of the interval's extremes.
     pub fn push(&mut self, s: &Outputs, control: Option<&CommandFrame>) {
+        self.row.clear();
+        let (row, selected) = (&mut self.row, &self.selected);
+        let mut k = 0;
+        for_each(s, control, |_, _, v| {
+            if selected[k] {
+                row.push(v);
+            }
+            k += 1;
+        });
+        debug_assert_eq!(row.len(), self.pending.width);
+        if self.every_steps == 1 {
+            self.pending.values.extend_from_slice(&self.row);
+            self.pending.times_s.push(s.time_s);
+            return;
+        }
+        let x = &mut self.extremes;
+        if x.steps == 0 {
+            x.first_s = s.time_s;
+        }
+        x.last_s = s.time_s;
+        for (i, &v) in self.row.iter().enumerate() {
+            if v.is_nan() {
+                continue;
+            }
+            if x.min[i].0.is_nan() || v < x.min[i].0 {
+                x.min[i] = (v, x.steps);
+            }
+            if x.max[i].0.is_nan() || v > x.max[i].0 {
+                x.max[i] = (v, x.steps);
+            }
+        }
+        x.steps += 1;
+        if x.steps == self.every_steps {
+            self.close_interval();
+        }
+    }
+
+    /// Emits the interval's two rows (its first and last step's times): per signal, the
+    /// extreme that came first, then the other.
+    pub fn close_interval(&mut self) {
+        let x = &mut self.extremes;
+        if x.steps == 0 {
+            return;
+        }
         let p = &mut self.pending;
-        let before = p.values.len();
-        for_each(s, control, |_, _, v| p.values.push(v));
-        debug_assert_eq!(p.values.len() - before, p.width);
-        p.times_s.push(s.time_s);
+        for (min, max) in x.min.iter().zip(&x.max) {
+            p.values.push(if min.1 <= max.1 { min.0 } else { max.0 });
+        }
+        for (min, max) in x.min.iter().zip(&x.max) {
+            p.values.push(if min.1 <= max.1 { max.0 } else { min.0 });
+        }
+        p.times_s.push(x.first_s);
+        p.times_s.push(x.last_s);
+        x.min.fill((f64::NAN, 0));
+        x.max.fill((f64::NAN, 0));
+        x.steps = 0;
     }
 
     /// The rows buffered so far; the buffer starts again, empty, with room for as many.

@@ -7,7 +7,7 @@ use rerun::RecordingStream;
 
 use crate::error::{Error, Result};
 
-use super::blueprint::blueprint;
+use super::blueprint;
 
 /// Where a live copy of the stream goes.
 #[derive(Debug, Clone)]
@@ -72,7 +72,7 @@ pub fn open(
         source: std::io::Error::other(e.to_string()),
     };
     let uri = live.map(live_uri).transpose()?;
-    let builder = rerun::RecordingStreamBuilder::new(app).with_blueprint(blueprint(roots));
+    let builder = rerun::RecordingStreamBuilder::new(app);
     let rec = match (out, uri) {
         (Some(path), None) => builder.save(path).map_err(|e| file_error(path, &e))?,
         (None, Some(uri)) => builder
@@ -91,6 +91,7 @@ pub fn open(
         }
     };
     rec.set_log_time_enabled(false);
+    blueprint::send(&rec, app, roots, live.is_some())?;
     Ok(rec)
 }
 

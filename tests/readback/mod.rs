@@ -14,14 +14,23 @@ pub struct Readback {
 
 impl Readback {
     pub fn open(path: &Path) -> Readback {
+        Readback::open_kind(path, rerun::StoreKind::Recording)
+    }
+
+    /// The recording's blueprint.
+    pub fn open_blueprint(path: &Path) -> Readback {
+        Readback::open_kind(path, rerun::StoreKind::Blueprint)
+    }
+
+    fn open_kind(path: &Path, kind: rerun::StoreKind) -> Readback {
         let mut file = std::fs::File::open(path).unwrap();
         let stores =
             rerun::ChunkStore::from_rrd_reader(&rerun::ChunkStoreConfig::DEFAULT, &mut file)
                 .unwrap();
         let store = stores
             .into_values()
-            .find(|s| s.id().kind() == rerun::StoreKind::Recording)
-            .expect("a recording store");
+            .find(|s| s.id().kind() == kind)
+            .expect("a store of that kind");
         Readback { store }
     }
 
@@ -66,14 +75,23 @@ impl Readback {
 
     /// Every text logged at `entity` (a text log's or a document's), static or not.
     pub fn texts(&self, entity: &str) -> Vec<String> {
+        self.texts_where(|e| e == entity, ":text")
+    }
+
+    /// Every text of the component `component` (its identifier's end), at any entity.
+    pub fn texts_of(&self, component: &str) -> Vec<String> {
+        self.texts_where(|_| true, component)
+    }
+
+    fn texts_where(&self, entity: impl Fn(&str) -> bool, component: &str) -> Vec<String> {
         let mut out = vec![];
         for chunk in self.store.physical_chunks() {
-            if chunk.entity_path().to_string() != entity {
+            if !entity(&chunk.entity_path().to_string()) {
                 continue;
             }
             let Some(id) = chunk
                 .component_descriptors()
-                .find(|d| d.component.as_str().ends_with(":text"))
+                .find(|d| d.component.as_str().ends_with(component))
                 .map(|d| d.component)
             else {
                 continue;

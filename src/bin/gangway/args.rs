@@ -96,6 +96,10 @@ pub struct ScenarioOverrides {
     /// Transport delay of the link each way (plant → PLC and PLC → plant), in ms.
     #[arg(long)]
     pub delay_ms: Option<f64>,
+    /// Record the plots at this rate, keeping each interval's minimum and maximum, in Hz
+    /// (default: the scenario's `[record] plots_hz`, or every plant step).
+    #[arg(long)]
+    pub plots_hz: Option<f64>,
 }
 
 impl ScenarioOverrides {
@@ -140,6 +144,11 @@ impl ScenarioOverrides {
             }
             scenario.control_params.link.sensor_delay_s = ms * 1e-3;
             scenario.control_params.link.command_delay_s = ms * 1e-3;
+        }
+        if let Some(hz) = self.plots_hz {
+            scenario.plots.every_steps =
+                Scenario::plot_interval(hz, scenario.stepping.mechanics_step_s)
+                    .map_err(|reason| Error::argument("--plots-hz", hz, reason))?;
         }
         Ok(())
     }

@@ -37,21 +37,23 @@ fn recorded(model: &Model, scenario: &Scenario, path: &std::path::Path) -> Resul
     use gangway::recording::{self, Recorder};
     let roots = gangway::crosscheck::ROOTS;
     let rec = recording::to_file("gangway-crosscheck", path, &roots)?;
-    let recorder = |root: &str| {
+    let recorder = |k: usize| {
         let r = Recorder::new(
             rec.clone(),
             model,
-            root,
+            roots[k],
             scenario.transforms_hz,
             recording::FILE_SEND_PERIOD_S,
-        )?;
+        )?
+        .with_plots(scenario.plots.clone())
+        .with_palette(gangway::crosscheck::PALETTES[k]);
         Ok::<_, gangway::Error>(if scenario.control == gangway::scenario::Control::Plc {
             r.with_control()
         } else {
             r
         })
     };
-    let (mut mb, mut eq) = (recorder(roots[0])?, recorder(roots[1])?);
+    let (mut mb, mut eq) = (recorder(0)?, recorder(1)?);
     cross_check(model, scenario, Some([&mut mb, &mut eq]))
 }
 

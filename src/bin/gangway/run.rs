@@ -211,7 +211,8 @@ pub fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Re
     } else {
         recording::FILE_SEND_PERIOD_S
     };
-    let recorder = Recorder::new(rec.clone(), model, "", scenario.transforms_hz, period)?;
+    let recorder = Recorder::new(rec.clone(), model, "", scenario.transforms_hz, period)?
+        .with_plots(scenario.plots.clone());
     let recorder = if live.is_some() {
         recorder.with_live_viewer()
     } else {
