@@ -360,24 +360,47 @@ fn a_reply_after_the_timeout_drops_the_connection_and_no_frame_is_applied_out_of
 }
 
 #[test]
-fn a_nan_effort_from_the_plc_goes_neutral_with_an_alarm_and_never_reaches_the_plant() {
+fn a_nan_effort_goes_neutral_and_an_overdriven_one_is_clamped_each_with_one_alarm() {
     let _one = serial();
     let port = free_port();
-    let peer = Peer::start(port, "nan", &["--nan-after", "0.5"]);
+    let peer = Peer::start(
+        port,
+        "nan",
+        &["--nan-after", "0.5", "--overdrive-after", "1.0"],
+    );
     let (mut c, out, summary) =
         hil_command(port, "nan", &["--scenario", "luff-step", "--duration", "2"]);
     let s = finished(&c.output().unwrap(), &summary);
     drop(peer);
     let h = &s["hil"];
-    // NaN from 0.5 s on: most of the remaining 1500 cycles' frames held it.
+    // NaN from 0.5 s on, 1.7 from 1 s on: most of the remaining cycles' frames held them.
     assert!(num(&h["non_finite_commands"]) > 750.0, "{h}");
+    assert!(num(&h["clamped_commands"]) > 500.0, "{h}");
     let a = alarms(&s);
-    // Raised once, at its onset.
+    // Each raised once, at its onset.
     let nan: Vec<_> = a
         .iter()
         .filter(|m| m.contains("slew_effort = NaN"))
         .collect();
     assert_eq!(nan.len(), 1, "{a:?}");
+    let clamped: Vec<_> = a
+        .iter()
+        .filter(|m| m.contains("luff_effort = 1.7") && m.contains("clamped to 1"))
+        .collect();
+    assert_eq!(clamped.len(), 1, "{a:?}");
+    // What reached the plant: the slew valve at neutral, the luff command never above 1.
+    let rec = Readback::open(&out);
+    let slew = rec.series("/valves/slew", 0);
+    let luff = rec.series("/valves/luffing", 0);
+    assert!(slew
+        .iter()
+        .filter(|(t, _)| *t > 0.7)
+        .all(|(_, v)| *v == 0.0));
+    assert!(luff.iter().all(|(_, v)| v.is_finite() && v.abs() <= 1.0));
+    assert!(
+        luff.iter().any(|(t, v)| *t > 1.2 && *v == 1.0),
+        "clamped to 1, not neutral"
+    );
     for circuit in ["slew", "luffing", "telescope"] {
         for port in ["port_a", "port_b"] {
             assert!(num(&s[circuit][port]["peak_bar"]).is_finite());

@@ -401,13 +401,6 @@ impl Layout {
             .filter(move |s| s.direction == direction)
     }
 
-    /// Whether a signal has a slot.
-    pub fn carries(&self, signal: Signal) -> bool {
-        self.symbols
-            .iter()
-            .any(|s| s.slots.iter().any(|&(g, _)| g == signal))
-    }
-
     /// The twin → PLC symbols' bytes for a sensor frame, one buffer per symbol.
     pub fn encode(&self, frame: &SensorFrame, test_echo: f64, out: &mut [Vec<u8>]) {
         for (s, buf) in self.symbols(Direction::ToPlc).zip(out.iter_mut()) {

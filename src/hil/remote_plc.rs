@@ -36,7 +36,6 @@ pub struct PacingStats {
     pub lateness_us: Histogram<u64>,
     /// Cycles that started more than one cycle late.
     pub missed_deadlines: u64,
-    pub cycles: u64,
     /// PLC frames applied.
     pub frames_applied: u64,
     /// Frames refused for a sequence lower than one applied.
@@ -110,7 +109,6 @@ impl RemotePlc {
             stats: PacingStats {
                 lateness_us: histogram(),
                 missed_deadlines: 0,
-                cycles: 0,
                 frames_applied: 0,
                 frames_out_of_order: 0,
                 non_finite_commands: 0,
@@ -146,7 +144,6 @@ impl RemotePlc {
         if late > self.cycle {
             self.stats.missed_deadlines += 1;
         }
-        self.stats.cycles += 1;
         epoch
     }
 

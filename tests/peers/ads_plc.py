@@ -10,7 +10,8 @@ with a handler that plays the PLC's part.
 - Its latency test toggles the test bit every 100 ms and times how long the twin takes to
   return it (the spec's section 4.1.1, measured on the PLC's side).
 - Faults on request: --freeze-after S answers one read late (after --freeze-s), --nan-after
-  S sends a NaN slew effort from then on, --sequence writes a cycle counter.
+  S sends a NaN slew effort from then on, --overdrive-after S a luff effort of 1.7, and
+  --sequence writes a cycle counter.
 - It writes what it saw as JSON to --stats every 100 ms and when it ends (SIGTERM).
 """
 
@@ -42,6 +43,7 @@ ap.add_argument("--no-motion", action="store_true", help="do not declare adsMoti
 ap.add_argument("--freeze-after", type=float, default=None)
 ap.add_argument("--freeze-s", type=float, default=0.3)
 ap.add_argument("--nan-after", type=float, default=None)
+ap.add_argument("--overdrive-after", type=float, default=None, help="luff effort 1.7 from then")
 ap.add_argument("--sequence", action="store_true", help="a cycle counter in adsOutput[14]")
 args = ap.parse_args()
 
@@ -107,6 +109,8 @@ class Plc(AdvancedHandler):
                 v[14] = float(sequence)
             if args.nan_after is not None and now - started > args.nan_after:
                 v[6] = float("nan")
+            if args.overdrive_after is not None and now - started > args.overdrive_after:
+                v[7] = 1.7
             out.value = struct.pack("<16f", *v)
         response = super().handle_request(request)
         if command_id == constants.ADSCOMMAND_WRITE:
