@@ -140,10 +140,25 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
         "slots",
         &["--luff-target-rad", &target_rad.to_string()],
     );
+    // The luff step's start in the spec's normal waves, with the operator at the panel from
+    // 0.5 s: every joystick axis and both buttons held.
+    let base = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("model/scenarios/luff-step.toml"),
+    )
+    .unwrap()
+    .replace("sea_state = \"calm\"", "sea_state = \"normal\"");
+    let file = temp("slots-scenario.toml");
+    std::fs::write(
+        &file,
+        format!(
+            "{base}\n[[operator]]\ntime_s = 0.5\njoystick = [0.25, -0.5, 0.75, 1.0]\nbuttons = [\"amc\", \"bumper\"]\n"
+        ),
+    )
+    .unwrap();
     let (mut c, out, summary) = hil_command(
         port,
         "slots",
-        &["--scenario", "luff-step", "--duration", "4"],
+        &["--scenario", file.to_str().unwrap(), "--duration", "4"],
     );
     let o = c.output().unwrap();
     let s = finished(&o, &summary);
@@ -189,14 +204,38 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
     // The luff holds its load: the A side carries it, tens of bar (not Pa, not MPa).
     assert!((10.0..300.0).contains(&input[9]), "luff A {} bar", input[9]);
     assert_eq!(input[13], 0.0, "no contact in luff-step");
-    // The motion array: a calm sea, and the simulated time within a cycle or two.
-    assert!(motion[..12].iter().all(|v| v.abs() < 1e-9), "{motion:?}");
+    // The operator's panel: the four axes at 0..3, the buttons' bits (AMC 1, bumper 2) at 14.
+    assert_eq!(&input[..4], &[0.25, -0.5, 0.75, 1.0]);
+    assert_eq!(input[14], 3.0);
+    // The motion array: the simulated time within a cycle or two of the end, and the
+    // vessel's pose at that time as the sea state gives it (m, rad), to REAL's precision.
     let t = num(&s["sim_time_s"]);
     assert!(
         (motion[12] - t).abs() < 0.01,
         "sim time {} vs {t}",
         motion[12]
     );
+    let model = gangway::Model::embedded().unwrap();
+    let sea = gangway::scenario::Scenario::load(&model, file.to_str().unwrap()).unwrap();
+    // The motion reference unit reads the vessel's state of the plant step the tick is in.
+    let tick_s = sea.stepping.hydraulic_step_s();
+    let per_step = sea.stepping.hydraulic_substeps as f64;
+    let plant_s = ((motion[12] / tick_s).round() / per_step).floor() * per_step * tick_s;
+    let pose = sea.motion.sample(plant_s).value;
+    assert!(
+        pose[2].abs() > 0.01,
+        "the sea moves the vessel: heave {}",
+        pose[2]
+    );
+    for k in 0..6 {
+        let tolerance = 1e-5 * (1.0 + pose[k].abs());
+        assert!(
+            (motion[k] - pose[k]).abs() < tolerance,
+            "dof {k}: {} vs {}",
+            motion[k],
+            pose[k]
+        );
+    }
     // PLC → twin: the peer's luff loop drives the boom towards its target (it starts at
     // the parked angle, below it).
     let luff_min = num(&r["luff_deg"]["min"]).to_radians();
@@ -242,6 +281,7 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
     );
     let _ = std::fs::remove_file(&out);
     let _ = std::fs::remove_file(&summary);
+    let _ = std::fs::remove_file(&file);
 }
 
 #[test]
@@ -490,6 +530,11 @@ fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line(
         let e = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2));
         assert!(e.contains("--plc") && e.contains(says), "{bad}: {e}");
+    }
+    // The in-process link's and PLC's knobs do not apply.
+    for flag in [["--delay-ms", "5"], ["--pressure-feedback", "on"]] {
+        let e = refused(port, "knob", &[&run[..], &flag[..]].concat());
+        assert!(e.contains(flag[0]) && e.contains("does not apply"), "{e}");
     }
     // A layout file with a typo in a signal's name: the file and its line.
     let typo = temp("typo.toml");

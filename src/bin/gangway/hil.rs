@@ -67,6 +67,23 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
         cycle: milliseconds("--cycle-ms", a.cycle_ms, 1000.0)?,
         timeout: milliseconds("--timeout-ms", a.timeout_ms, 10_000.0)?,
     };
+    // The link is real and the control system is the PLC's: the in-process ones' knobs
+    // do not apply.
+    for (flag, given) in [
+        ("--delay-ms", a.overrides.delay_ms.is_some()),
+        (
+            "--pressure-feedback",
+            a.overrides.pressure_feedback.is_some(),
+        ),
+    ] {
+        if given {
+            return Err(Error::argument(
+                flag,
+                "(given)",
+                "does not apply to hil: the link is ADS and the control system is the PLC's",
+            ));
+        }
+    }
     let mut scenario = Scenario::load(model, &a.scenario)?;
     a.overrides.apply(model, &mut scenario)?;
     // The PLC takes the scenario's controller's place: no valve timeline, and none of the
