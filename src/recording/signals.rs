@@ -202,6 +202,7 @@ pub struct PlotColumns {
     pending: PlotBatch,
     /// Per signal of [`for_each`]: recorded or not.
     selected: Vec<bool>,
+    all_selected: bool,
     every_steps: usize,
     extremes: Extremes,
     /// The step's selected values (scratch).
@@ -268,6 +269,7 @@ impl PlotColumns {
                 times_s: vec![],
                 values: vec![],
             },
+            all_selected: selected.iter().all(|&s| s),
             selected,
             every_steps: options.every_steps.max(1),
             extremes: Extremes {
@@ -288,6 +290,13 @@ impl PlotColumns {
 
     /// Takes in the step: its row, or its part of the interval's extremes.
     pub fn push(&mut self, s: &Outputs, control: Option<&CommandFrame>) {
+        if self.every_steps == 1 && self.all_selected {
+            // The default, every signal at every step: straight into the batch.
+            let p = &mut self.pending;
+            for_each(s, control, |_, _, v| p.values.push(v));
+            p.times_s.push(s.time_s);
+            return;
+        }
         self.row.clear();
         let (row, selected) = (&mut self.row, &self.selected);
         let mut k = 0;
