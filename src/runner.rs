@@ -179,6 +179,16 @@ impl Link {
     }
 }
 
+/// A controller's cycle must be at least one tick.
+fn check_cycle(cycle_ticks: u64) -> Result<()> {
+    if cycle_ticks == 0 {
+        return Err(Error::Domain(
+            "the controller cycle must be at least one tick".into(),
+        ));
+    }
+    Ok(())
+}
+
 /// A simulation and the controller that sets its valves.
 pub struct Runner {
     sim: Simulation,
@@ -202,11 +212,7 @@ impl Runner {
         controller: Box<dyn Controller>,
         cycle_ticks: u64,
     ) -> Result<Runner> {
-        if cycle_ticks == 0 {
-            return Err(Error::Domain(
-                "the controller cycle must be at least one tick".into(),
-            ));
-        }
+        check_cycle(cycle_ticks)?;
         Ok(Runner {
             sim,
             controller,
@@ -227,11 +233,7 @@ impl Runner {
         controller: Box<dyn Controller>,
         cycle_ticks: u64,
     ) -> Result<Runner> {
-        if cycle_ticks == 0 {
-            return Err(Error::Domain(
-                "the controller cycle must be at least one tick".into(),
-            ));
-        }
+        check_cycle(cycle_ticks)?;
         self.controller = controller;
         self.cycle_ticks = cycle_ticks;
         self.link = Link::direct();

@@ -715,18 +715,9 @@ impl Scenario {
     /// encoders and the operator.
     pub fn runner(&self, model: &Model, backend: Backend) -> Result<Runner> {
         let sim = self.simulation(model, backend)?;
-        let tick_s = self.stepping.hydraulic_step_s();
         let ticks = |field: &str, s: f64| -> Result<u64> {
-            let n = (s / tick_s).round();
-            if (n * tick_s - s).abs() > 1e-9 * s.max(1.0) {
-                return Err(Error::invalid(
-                    &model.control_file,
-                    field,
-                    s,
-                    format!("must be a whole number of hydraulic steps ({tick_s} s)"),
-                ));
-            }
-            Ok(n as u64)
+            self.whole_ticks(s)
+                .map_err(|reason| Error::invalid(&model.control_file, field, s, reason))
         };
         let c = &self.control_params;
         let runner = match self.control {
@@ -758,6 +749,18 @@ impl Scenario {
         }
         let steps = (2.0 * max / plots_hz).round() as usize;
         Ok(if steps <= 2 { 1 } else { steps })
+    }
+
+    /// A duration as a whole number of hydraulic steps (ticks), or why it is not one.
+    pub fn whole_ticks(&self, s: f64) -> std::result::Result<u64, String> {
+        let tick_s = self.stepping.hydraulic_step_s();
+        let n = (s / tick_s).round();
+        if (n * tick_s - s).abs() > 1e-9 * s.max(1.0) {
+            return Err(format!(
+                "must be a whole number of hydraulic steps ({tick_s} s)"
+            ));
+        }
+        Ok(n as u64)
     }
 
     /// The tick at which the scenario ends.

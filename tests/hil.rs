@@ -531,6 +531,12 @@ fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line(
         assert_eq!(o.status.code(), Some(2));
         assert!(e.contains("--plc") && e.contains(says), "{bad}: {e}");
     }
+    // A cycle that is no whole number of ticks: refused before any connection is tried.
+    let e = refused(port, "cycle", &[&run[..], &["--cycle-ms", "1.5"]].concat());
+    assert!(
+        e.contains("--cycle-ms = 1.5") && e.contains("whole number"),
+        "{e}"
+    );
     // The in-process link's and PLC's knobs do not apply.
     for flag in [["--delay-ms", "5"], ["--pressure-feedback", "on"]] {
         let e = refused(port, "knob", &[&run[..], &flag[..]].concat());

@@ -147,10 +147,20 @@ pub struct HilOptions<'a> {
     pub link: LinkConfig,
     /// The connection made by [`connect`].
     pub exchange: exchange::Exchange,
+    /// The exchange cycle in ticks, from [`cycle_ticks`].
+    pub cycle_ticks: u64,
     /// More sinks: a recorder, a progress bar.
     pub sinks: Vec<&'a mut dyn Sink>,
     /// Set to stop early (Ctrl-C).
     pub stop: &'a AtomicBool,
+}
+
+/// The exchange cycle of `link` in the scenario's ticks (it must be a whole number).
+pub fn cycle_ticks(scenario: &Scenario, link: &LinkConfig) -> Result<u64> {
+    let cycle_s = link.cycle.as_secs_f64();
+    scenario
+        .whole_ticks(cycle_s)
+        .map_err(|reason| Error::argument("--cycle-ms", cycle_s * 1e3, reason))
 }
 
 /// Connects to the PLC and starts the communication thread: an unreachable PLC, or one
@@ -162,19 +172,6 @@ pub fn connect(link: &LinkConfig) -> Result<exchange::Exchange> {
 /// Runs `scenario` with the PLC of `opts.exchange` in the controller's place, paced to the
 /// wall clock.
 pub fn run(model: &Model, scenario: &Scenario, opts: HilOptions) -> Result<Summary> {
-    let tick_s = scenario.stepping.hydraulic_step_s();
-    let cycle_s = opts.link.cycle.as_secs_f64();
-    let n = (cycle_s / tick_s).round();
-    if n < 1.0 || (n * tick_s - cycle_s).abs() > 1e-9 {
-        return Err(Error::argument(
-            "--cycle-ms",
-            cycle_s * 1e3,
-            format!(
-                "must be a whole number of hydraulic steps ({} ms)",
-                tick_s * 1e3
-            ),
-        ));
-    }
     let link = opts.link;
     let (plc, report) = RemotePlc::new(
         opts.exchange,
@@ -190,7 +187,7 @@ pub fn run(model: &Model, scenario: &Scenario, opts: HilOptions) -> Result<Summa
             realtime: false,
             sinks: opts.sinks,
             stop: opts.stop,
-            controller: Some((Box::new(plc), n as u64)),
+            controller: Some((Box::new(plc), opts.cycle_ticks)),
         },
     );
     let report = report.lock().ok().and_then(|mut r| r.take());

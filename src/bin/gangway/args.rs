@@ -154,6 +154,30 @@ impl ScenarioOverrides {
     }
 }
 
+/// What `run` and `hil` share: the scenario, its overrides, the recording and the summary.
+#[derive(Args)]
+pub struct ScenarioRunArgs {
+    /// A shipped scenario or a scenario file (the help lists them).
+    #[arg(long)]
+    pub scenario: String,
+    #[command(flatten)]
+    pub overrides: ScenarioOverrides,
+    #[command(flatten)]
+    pub record: RecordArgs,
+    /// Write the summary as JSON to this file.
+    #[arg(long, value_name = "FILE")]
+    pub summary: Option<PathBuf>,
+}
+
+impl ScenarioRunArgs {
+    /// The scenario with the overrides applied.
+    pub fn scenario(&self, model: &Model) -> Result<Scenario> {
+        let mut scenario = Scenario::load(model, &self.scenario)?;
+        self.overrides.apply(model, &mut scenario)?;
+        Ok(scenario)
+    }
+}
+
 /// Where a run's recording goes.
 #[derive(Args)]
 pub struct RecordArgs {

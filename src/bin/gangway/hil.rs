@@ -7,10 +7,10 @@ use clap::Args;
 
 use gangway::hil::{self, HilOptions, Layout, LinkConfig, PlcAddress};
 use gangway::runner::Sink;
-use gangway::scenario::{Control, Scenario};
+use gangway::scenario::Control;
 use gangway::{Error, Model, Result};
 
-use crate::args::{RecordArgs, ScenarioOverrides};
+use crate::args::ScenarioRunArgs;
 use crate::run::{create_summary_file, print_summary, recorder, stop_on_ctrl_c, write_summary};
 
 #[derive(Args)]
@@ -26,16 +26,8 @@ pub struct HilArgs {
     /// model/hil_layout.toml).
     #[arg(long, value_name = "FILE")]
     layout: Option<PathBuf>,
-    /// A shipped scenario or a scenario file: the vessel motion, the start, the operator.
-    #[arg(long)]
-    scenario: String,
     #[command(flatten)]
-    overrides: ScenarioOverrides,
-    #[command(flatten)]
-    record: RecordArgs,
-    /// Write the summary as JSON to this file.
-    #[arg(long, value_name = "FILE")]
-    summary: Option<PathBuf>,
+    run: ScenarioRunArgs,
     /// The exchange cycle, in ms (a whole number of hydraulic steps).
     #[arg(long, default_value_t = 1.0)]
     cycle_ms: f64,
@@ -70,10 +62,10 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
     // The link is real and the control system is the PLC's: the in-process ones' knobs
     // do not apply.
     for (flag, given) in [
-        ("--delay-ms", a.overrides.delay_ms.is_some()),
+        ("--delay-ms", a.run.overrides.delay_ms.is_some()),
         (
             "--pressure-feedback",
-            a.overrides.pressure_feedback.is_some(),
+            a.run.overrides.pressure_feedback.is_some(),
         ),
     ] {
         if given {
@@ -84,16 +76,16 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
             ));
         }
     }
-    let mut scenario = Scenario::load(model, &a.scenario)?;
-    a.overrides.apply(model, &mut scenario)?;
+    let mut scenario = a.run.scenario(model)?;
     // The PLC takes the scenario's controller's place: no valve timeline, and none of the
     // in-process PLC's status (mode, setpoint) to record or summarise.
     scenario.control = Control::Valves;
-    let summary_file = create_summary_file(a.summary.as_deref())?;
+    let summary_file = create_summary_file(a.run.summary.as_deref())?;
     let stop = stop_on_ctrl_c();
+    let cycle_ticks = hil::cycle_ticks(&scenario, &link)?;
     // Connected before the recording is opened: an unreachable PLC leaves no empty file.
     let exchange = hil::connect(&link)?;
-    let mut recording = recorder(model, &scenario, &a.record)?;
+    let mut recording = recorder(model, &scenario, &a.run.record)?;
     let mut sinks: Vec<&mut dyn Sink> = Vec::new();
     if let Some(r) = recording.sink.as_deref_mut() {
         sinks.push(r);
@@ -104,6 +96,7 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
         HilOptions {
             link,
             exchange,
+            cycle_ticks,
             sinks,
             stop: &stop,
         },
@@ -112,7 +105,7 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
     if let (Some(rec), Some(h)) = (&recording.stream, &summary.hil) {
         gangway::recording::log_hil(rec, h)?;
     }
-    write_summary(summary_file, a.summary.as_deref(), &summary)?;
+    write_summary(summary_file, a.run.summary.as_deref(), &summary)?;
     print_summary(&summary, recording.out.as_deref());
     if let Some(h) = &summary.hil {
         let p = |q: &hil::Percentiles| {

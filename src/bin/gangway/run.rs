@@ -11,21 +11,13 @@ use gangway::runner::Sink;
 use gangway::scenario::Scenario;
 use gangway::{Error, Model, Result};
 
-use crate::args::{RecordArgs, ScenarioOverrides};
+use crate::args::{RecordArgs, ScenarioRunArgs};
 use crate::progress::Progress;
 
 #[derive(Args)]
 pub struct RunArgs {
-    /// A shipped scenario or a scenario file (the help lists them).
-    #[arg(long)]
-    scenario: String,
     #[command(flatten)]
-    overrides: ScenarioOverrides,
-    #[command(flatten)]
-    record: RecordArgs,
-    /// Write the summary as JSON to this file.
-    #[arg(long, value_name = "FILE")]
-    summary: Option<PathBuf>,
+    run: ScenarioRunArgs,
     /// Pace simulated time to wall time and count missed deadlines.
     #[arg(long)]
     realtime: bool,
@@ -42,11 +34,10 @@ pub fn no_recording(flag: &str) -> Error {
 }
 
 pub fn main(model: &Model, a: RunArgs) -> Result<()> {
-    let mut scenario = Scenario::load(model, &a.scenario)?;
-    a.overrides.apply(model, &mut scenario)?;
-    let summary_file = create_summary_file(a.summary.as_deref())?;
+    let scenario = a.run.scenario(model)?;
+    let summary_file = create_summary_file(a.run.summary.as_deref())?;
     let stop = stop_on_ctrl_c();
-    let mut recording = recorder(model, &scenario, &a.record)?;
+    let mut recording = recorder(model, &scenario, &a.run.record)?;
     let mut progress =
         (scenario.duration_s > 1.0).then(|| Progress::new(&scenario.name, scenario.duration_s));
     let mut sinks: Vec<&mut dyn Sink> = Vec::new();
@@ -63,7 +54,7 @@ pub fn main(model: &Model, a: RunArgs) -> Result<()> {
         controller: None,
     };
     let summary = run(model, &scenario, opts)?;
-    write_summary(summary_file, a.summary.as_deref(), &summary)?;
+    write_summary(summary_file, a.run.summary.as_deref(), &summary)?;
     print_summary(&summary, recording.out.as_deref());
     Ok(())
 }
