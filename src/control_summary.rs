@@ -176,7 +176,7 @@ impl Sink for ControlStats {
                         add_phase(&mut s.bumper_settled, dt, error_mm, force, &valves);
                     }
                 }
-                Mode::Manual => {}
+                Mode::Manual | Mode::Disconnect | Mode::Safe => {}
             }
         }
         self.last_setpoint = status.setpoint_w;

@@ -11,12 +11,14 @@
 //! - [`sizing`]: Table 3.4 (appendix D).
 
 pub mod axis;
+pub mod brakes;
 pub mod contact;
 pub mod control;
 pub mod control_summary;
 pub mod crosscheck;
 pub mod equivalent_inertia;
 pub mod error;
+pub mod faults;
 pub mod hil;
 pub mod hydraulic_circuits;
 pub mod inertia_report;
@@ -28,6 +30,7 @@ pub mod mechanism;
 pub mod model;
 pub mod params;
 pub mod plant;
+pub mod plant_alarms;
 pub mod plot_groups;
 pub mod pressure_feedback;
 #[cfg(feature = "recording")]

@@ -23,7 +23,10 @@ use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::control::{Alarm, CommandFrame, Controller, ModeEvent, OperatorTimeline, SensorFrame};
+use crate::axis::PerAxis;
 use crate::error::{Error, Result};
+use crate::faults::FaultPlayer;
+use crate::plant_alarms::PlantAlarms;
 use crate::sensors::Sensors;
 use crate::simulation::{Outputs, Simulation};
 
@@ -177,6 +180,11 @@ impl Link {
     fn commands(&self) -> &CommandFrame {
         &self.latest_down.1
     }
+
+    /// Ticks since the commands the plant is under were sent.
+    fn command_age(&self, tick: u64) -> u64 {
+        tick.saturating_sub(self.latest_down.0)
+    }
 }
 
 /// A controller's cycle must be at least one tick.
@@ -203,6 +211,26 @@ pub struct Runner {
     alarms: Vec<Alarm>,
     /// Wall time spent in the controller's cycles.
     controller_wall: std::time::Duration,
+    /// The scenario's faults.
+    faults: FaultPlayer,
+    /// The twin's own alarms (None: not watched).
+    plant_alarms: Option<PlantAlarms>,
+    /// The plant's watchdog: commands older than this (beyond the link's delay), in ticks,
+    /// put the valves to neutral and apply the brakes (None: no watchdog).
+    watchdog_ticks: Option<u64>,
+    /// The watchdog has tripped.
+    watchdog_tripped: bool,
+    /// The commands the plant is under this tick (after the watchdog).
+    applied: CommandFrame,
+}
+
+/// What the plant does when the commands stop: valves neutral, brakes applied (they are
+/// spring-applied and released by the control system).
+fn fail_safe() -> CommandFrame {
+    CommandFrame {
+        brakes: PerAxis::new(true, true, true),
+        ..CommandFrame::default()
+    }
 }
 
 impl Runner {
@@ -223,7 +251,35 @@ impl Runner {
             events: Vec::new(),
             alarms: Vec::new(),
             controller_wall: std::time::Duration::ZERO,
+            faults: FaultPlayer::default(),
+            plant_alarms: None,
+            watchdog_ticks: None,
+            watchdog_tripped: false,
+            applied: CommandFrame::default(),
         })
+    }
+
+    /// The faults to play (default: none).
+    pub fn with_faults(mut self, faults: FaultPlayer) -> Runner {
+        self.faults = faults;
+        self
+    }
+
+    /// The twin's own alarms (default: not watched).
+    pub fn with_plant_alarms(mut self, alarms: PlantAlarms) -> Runner {
+        self.plant_alarms = Some(alarms);
+        self
+    }
+
+    /// The plant's watchdog on the command frames, in ticks beyond the link's delays.
+    pub fn with_watchdog(mut self, ticks: u64) -> Runner {
+        self.watchdog_ticks = Some(ticks);
+        self
+    }
+
+    /// The twin's alarm word (the raised plant alarms as bits).
+    pub fn plant_alarm_word(&self) -> u32 {
+        self.plant_alarms.as_ref().map_or(0, PlantAlarms::word)
     }
 
     /// Another controller at another cycle (in ticks), over a direct link: a remote PLC
@@ -322,25 +378,40 @@ impl Runner {
                 end.interrupted = true;
                 break;
             }
+            let t = self.sim.time_s();
+            self.faults.apply_plant(t, &mut self.sim);
+            // A lost link passes no frame either way: each side keeps the newest it had.
+            let link_up = !self.faults.link_lost(t);
             if tick.is_multiple_of(self.cycle_ticks) {
                 let out = self.sim.outputs();
-                let frame = self.sensors.sample(&out, self.operator.at(out.time_s));
-                self.link.send_up(tick, frame);
+                let mut frame = self.sensors.sample(&out, self.operator.at(out.time_s));
+                self.faults.apply_sensors(&mut frame);
+                frame.plant_alarms = self.plant_alarm_word();
+                if link_up {
+                    self.link.send_up(tick, frame);
+                }
                 if let Some(frame) = self.link.receive_up(tick) {
                     let started = std::time::Instant::now();
                     let commands = self.controller.cycle(&frame)?;
                     self.controller_wall += started.elapsed();
                     self.events.extend(self.controller.events());
                     self.alarms.extend(self.controller.alarms());
-                    self.link.send_down(tick, commands);
+                    if link_up {
+                        self.link.send_down(tick, commands);
+                    }
                 }
             }
             self.link.receive_down(tick);
-            self.sim.tick(&self.link.commands().valves)?;
+            self.watch(tick);
+            self.sim.command_brakes(&self.applied.brakes);
+            self.sim.tick(&self.applied.valves)?;
             if self.sim.tick_count().is_multiple_of(plant_ticks) {
                 let out = self.sim.outputs();
+                if let Some(p) = &mut self.plant_alarms {
+                    p.observe(&out, &self.applied, &mut self.alarms);
+                }
                 for s in sinks.iter_mut() {
-                    s.observe_control(self.link.commands(), &self.events)?;
+                    s.observe_control(&self.applied, &self.events)?;
                 }
                 self.events.clear();
                 if !self.alarms.is_empty() {
@@ -361,5 +432,32 @@ impl Runner {
         }
         end.ticks = self.sim.tick_count();
         Ok(end)
+    }
+
+    /// The plant's watchdog: the commands it steps under this tick.
+    fn watch(&mut self, tick: u64) {
+        let allowed = self.watchdog_ticks.map(|w| {
+            w + self.cycle_ticks
+                + self.link.command_delay_ticks
+                + self.link.sensor_delay_ticks
+                + 2 * self.link.jitter_ticks
+        });
+        let stale = allowed.is_some_and(|a| self.link.command_age(tick) > a);
+        if stale != self.watchdog_tripped {
+            self.watchdog_tripped = stale;
+            if let Some(p) = &mut self.plant_alarms {
+                p.watchdog = stale.then(|| {
+                    format!(
+                        "no command frame for {:.0} ms: valves neutral, brakes applied",
+                        self.sim.stepping().time_s(self.link.command_age(tick)) * 1e3
+                    )
+                });
+            }
+        }
+        self.applied = if stale {
+            fail_safe()
+        } else {
+            *self.link.commands()
+        };
     }
 }

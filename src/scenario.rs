@@ -41,10 +41,12 @@ use crate::contact::TurbineContact;
 use crate::control::operator_timeline::OperatorEntry;
 use crate::control::{Controller, OperatorTimeline, Plc, PlcDesign, ValveTimeline};
 use crate::error::{Error, Result};
+use crate::faults::{Fault, FaultPlayer};
 use crate::joints::JointPositions;
 use crate::model::Model;
 use crate::params::ControlParams;
 use crate::plant::Backend;
+use crate::plant_alarms::PlantAlarms;
 use crate::plot_groups::{PlotOptions, GROUP_PATHS};
 use crate::runner::{Link, Runner};
 use crate::sensors::Sensors;
@@ -100,6 +102,38 @@ pub const EMBEDDED: &[(&str, &str)] = &[
     (
         "pressure-feedback",
         include_str!("../model/scenarios/pressure-feedback.toml"),
+    ),
+    (
+        "fault-supply-loss",
+        include_str!("../model/scenarios/fault-supply-loss.toml"),
+    ),
+    (
+        "fault-hose-burst",
+        include_str!("../model/scenarios/fault-hose-burst.toml"),
+    ),
+    (
+        "fault-valve-stuck",
+        include_str!("../model/scenarios/fault-valve-stuck.toml"),
+    ),
+    (
+        "fault-sensor",
+        include_str!("../model/scenarios/fault-sensor.toml"),
+    ),
+    (
+        "fault-telescope-jam",
+        include_str!("../model/scenarios/fault-telescope-jam.toml"),
+    ),
+    (
+        "fault-link-loss",
+        include_str!("../model/scenarios/fault-link-loss.toml"),
+    ),
+    (
+        "fault-brake-fail",
+        include_str!("../model/scenarios/fault-brake-fail.toml"),
+    ),
+    (
+        "imca-telescope-jam",
+        include_str!("../model/scenarios/imca-telescope-jam.toml"),
     ),
 ];
 
@@ -223,6 +257,9 @@ pub struct ScenarioFile {
     pub operator: Vec<OperatorEntry>,
     #[serde(default)]
     pub plc: PlcSection,
+    /// `[[faults]]`: read as tables, checked by [`crate::faults::from_tables`].
+    #[serde(default)]
+    pub faults: Vec<toml::Table>,
 }
 
 /// A checked scenario, in SI.
@@ -250,6 +287,8 @@ pub struct Scenario {
     pub plots: PlotOptions,
     /// Sea state name (or "calm", or the CSV path) for summaries.
     pub vessel_label: String,
+    /// `[[faults]]`, checked.
+    pub faults: Vec<Fault>,
 }
 
 /// The line (1-based) of the `n`-th (1-based) `header` line, for errors in arrays of tables.
@@ -565,6 +604,13 @@ impl Scenario {
                 line: nth_line(text, "[[operator]]", n),
                 message: format!("operator entry {n}: {message}"),
             })?;
+        let faults = crate::faults::from_tables(&f.faults, f.duration_s).map_err(|(n, message)| {
+            Error::Syntax {
+                file: file.to_string(),
+                line: nth_line(text, "[[faults]]", n),
+                message: format!("faults entry {n}: {message}"),
+            }
+        })?;
         let mut control_params = model.control;
         let o = f.plc;
         if let Some(v) = o.pressure_feedback {
@@ -601,6 +647,7 @@ impl Scenario {
             transforms_hz: hz,
             plots,
             vessel_label: label,
+            faults,
         })
     }
 
@@ -732,9 +779,13 @@ impl Scenario {
                 ))
             }
         };
+        let watchdog = ticks("link.watchdog_s", c.link.watchdog_s)?;
         Ok(runner
             .with_operator(self.operator.clone())
-            .with_sensors(Sensors::from_params(&c.encoders)))
+            .with_sensors(Sensors::from_params(&c.encoders))
+            .with_faults(FaultPlayer::new(&self.faults))
+            .with_plant_alarms(PlantAlarms::new(model.params.plant_alarms))
+            .with_watchdog(watchdog))
     }
 
     /// Plant steps per plot interval for `plots_hz` samples per second (the nearest whole

@@ -48,6 +48,7 @@ impl Sensors {
                 .circuits
                 .as_ref()
                 .map(|_, c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]),
+            supply_pressure_pa: out.circuits.slew.supply_pressure_pa(),
             bumper_force_n: out.contact.force_n.norm(),
             motion_reference: MotionReference {
                 pose: d,

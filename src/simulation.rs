@@ -14,6 +14,7 @@ use hydraulics::{ActuatorMotion, Circuit};
 use nalgebra::Vector3;
 
 use crate::axis::{Axis, PerAxis};
+use crate::brakes::Holds;
 use crate::contact::{ContactState, TurbineContact};
 use crate::error::{Error, Result};
 use crate::hydraulic_circuits::Circuits;
@@ -134,6 +135,10 @@ pub struct Simulation {
     /// The end stops' loads at the last plant step, in joint space: slew and luff torques
     /// (N·m), telescope force (N); positive pushes toward the upper limit.
     stop_loads: PerAxis<f64>,
+    /// Brakes and jams.
+    holds: Holds,
+    /// Their loads at the last plant step, in joint space (N·m, N·m, N).
+    hold_loads: PerAxis<f64>,
     /// Actuator motions at the start and the end of the current plant step.
     motions: ActuatorMotions,
     motions_after: ActuatorMotions,
@@ -164,6 +169,12 @@ pub struct Outputs<'a> {
     pub efforts: ActuatorEfforts,
     /// The end stops' share of them, in joint space (N·m, N·m, N).
     pub stop_loads: PerAxis<f64>,
+    /// The brakes' and jams' share, in joint space (N·m, N·m, N).
+    pub hold_loads: PerAxis<f64>,
+    /// The brakes that hold now.
+    pub brakes_engaged: PerAxis<bool>,
+    /// The axes that are jammed.
+    pub jammed: PerAxis<bool>,
     /// The contact in the last plant step, in the world frame.
     pub contact: ContactState,
     /// The vessel at the start of the last plant step.
@@ -225,7 +236,9 @@ impl Simulation {
         let joint_stops = Self::joint_stops(model)?;
         let motions = plant.actuator_motions();
         let joints = plant.joints();
-        let (efforts, stop_loads) = Self::loads(&circuits, &joint_stops, &luff, &joints, &motions);
+        let no_holds = PerAxis::default();
+        let (efforts, stop_loads) =
+            Self::loads(&circuits, &joint_stops, &luff, &joints, &motions, &no_holds);
         Ok(Simulation {
             tick: 0,
             stepping,
@@ -239,6 +252,8 @@ impl Simulation {
             contact_state: ContactState::default(),
             efforts,
             stop_loads,
+            holds: Holds::from_params(&p.brakes),
+            hold_loads: no_holds,
             motions,
             motions_after: motions,
             joints,
@@ -290,27 +305,52 @@ impl Simulation {
         }))
     }
 
-    /// The actuators' loads with the end stops added, and the stops' loads alone.
+    /// The actuators' loads with the end stops and `holds` (joint space) added, and the
+    /// stops' loads alone.
     fn loads(
         c: &Circuits,
         stops: &PerAxis<EndStops>,
         luff: &LuffGeometry,
         joints: &JointState,
         m: &ActuatorMotions,
+        holds: &PerAxis<f64>,
     ) -> (ActuatorEfforts, PerAxis<f64>) {
         let q = joints.positions.as_vector();
         let stop_loads =
             PerAxis::from_fn(|a| stops[a].force(q[a.index()], joints.velocities[a.index()]));
+        let joint = PerAxis::from_fn(|a| stop_loads[a] + holds[a]);
         let mut efforts = PerAxis::from_fn(|a| c[a].actuator_load(&m[a]));
-        efforts.slew.pressure_effort += stop_loads.slew;
+        efforts.slew.pressure_effort += joint.slew;
         // A torque about the luff pivot is, for the one luff coordinate, the cylinder force
         // T / (dl/dθ) (eq. 2.32); the stops are rarely touched, so this costs nothing off them.
-        if stop_loads.luff != 0.0 {
+        if joint.luff != 0.0 {
             efforts.luff.pressure_effort +=
-                stop_loads.luff / luff.length_rate_per_angle(joints.positions.luff_angle_rad);
+                joint.luff / luff.length_rate_per_angle(joints.positions.luff_angle_rad);
         }
-        efforts.telescope.pressure_effort += stop_loads.telescope;
+        efforts.telescope.pressure_effort += joint.telescope;
         (efforts, stop_loads)
+    }
+
+    fn joint_positions(&self) -> PerAxis<f64> {
+        let q = self.joints.positions.as_vector();
+        PerAxis::from_fn(|a| q[a.index()])
+    }
+
+    /// Applies or releases the brakes (the command frame's), at the joints' positions.
+    pub fn command_brakes(&mut self, applied: &PerAxis<bool>) {
+        let q = self.joint_positions();
+        self.holds.command(applied, &q);
+    }
+
+    /// A brake fails or is mended (a fault).
+    pub fn set_brake_failed(&mut self, axis: Axis, failed: bool) {
+        self.holds.set_failed(axis, failed);
+    }
+
+    /// Jams an axis where it stands, or frees it (a fault).
+    pub fn set_jammed(&mut self, axis: Axis, jammed: bool) {
+        let q = self.joint_positions();
+        self.holds.set_jammed(axis, jammed, q[axis]);
     }
 
     /// The tip in the world frame: position and velocity, with the vessel at `vessel`.
@@ -362,12 +402,16 @@ impl Simulation {
     fn step_plant(&mut self) {
         let dt = self.stepping.mechanics_step_s;
         let vessel = self.motion.state(self.time_s());
+        let q_now = self.joint_positions();
+        let v_now = PerAxis::from_fn(|a| self.joints.velocities[a.index()]);
+        let hold_loads = self.holds.loads(&q_now, &v_now);
         let (efforts, stop_loads) = Self::loads(
             &self.circuits,
             &self.joint_stops,
             &self.luff,
             &self.joints,
             &self.motions,
+            &hold_loads,
         );
         let (tip, tip_velocity) = self.tip_in_world(&vessel);
         let q = self.joints.positions;
@@ -394,6 +438,7 @@ impl Simulation {
         self.contact_state = contact;
         self.efforts = efforts;
         self.stop_loads = stop_loads;
+        self.hold_loads = hold_loads;
     }
 
     fn check_finite(&self) -> Result<()> {
@@ -424,6 +469,9 @@ impl Simulation {
             motions: self.motions_after,
             efforts: self.efforts,
             stop_loads: self.stop_loads,
+            hold_loads: self.hold_loads,
+            brakes_engaged: self.holds.engaged(),
+            jammed: self.holds.jammed(),
             contact: self.contact_state,
             vessel: self.vessel,
             circuits: &self.circuits,

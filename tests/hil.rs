@@ -117,11 +117,14 @@ fn finished(o: &Output, summary: &Path) -> Value {
     serde_json::from_str(&std::fs::read_to_string(summary).unwrap()).unwrap()
 }
 
+/// The link's and the remote PLC's alarms (the twin's plant alarms left out: they are the
+/// physics', tested in tests/faults.rs).
 fn alarms(s: &Value) -> Vec<String> {
     s["alarms"]
         .as_array()
         .unwrap()
         .iter()
+        .filter(|a| a["source"].as_str().unwrap().starts_with("hil"))
         .map(|a| a["message"].as_str().unwrap().to_string())
         .collect()
 }

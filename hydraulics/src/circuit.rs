@@ -21,7 +21,7 @@ use crate::flow::PortFlow;
 use crate::fluid::{Fluid, FluidParams, CAVITATION_FLOOR_PA};
 use crate::motor::{Motor, MotorParams, Transmission};
 use crate::network::{solve_shifted, Balance, FIXED, MAX_NODES};
-use crate::orifice::NominalFlow;
+use crate::orifice::{NominalFlow, Orifice};
 use crate::parameters::sub_table;
 use crate::pressure_compensator::{CompensatorParams, PressureCompensator};
 use crate::relief_valve::{ReliefParams, ReliefValve};
@@ -296,6 +296,27 @@ pub struct Circuit {
     rate: [f64; MAX_NODES],
     /// Why the last Newton iteration gave up, if it left the physical range.
     last_failure: Option<StateError>,
+    /// Holes to tank (a burst hose): (node, orifice).
+    leaks: Vec<(usize, Orifice)>,
+    /// The spool is stuck where it is: commands do not move it.
+    spool_stuck: bool,
+}
+
+/// A place in the circuit a fault can act on: a line (A or B) on the valve's side of its
+/// counterbalance valve or on the actuator's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LinePoint {
+    ValveA,
+    ValveB,
+    ActuatorA,
+    ActuatorB,
+}
+
+/// Flow through a leak at one node, for checks: (node pressure, flow out), in Pa and m³/s.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LeakFlow {
+    pub pressure_pa: f64,
+    pub flow_m3_s: f64,
 }
 
 /// How much more compliant than its oil a node with a void is: it takes the step's flow at
@@ -403,7 +424,77 @@ impl Circuit {
             unsettled: 0,
             rate: [0.0; MAX_NODES],
             last_failure: None,
+            leaks: Vec::new(),
+            spool_stuck: false,
         })
+    }
+
+    /// The supply pressure (the power unit's), in Pa.
+    pub fn supply_pressure_pa(&self) -> f64 {
+        self.supply_pa
+    }
+
+    /// Sets the supply pressure (a power unit that trips or recovers), in Pa; it is held
+    /// at or above the tank pressure.
+    pub fn set_supply_pressure_pa(&mut self, p_pa: f64) {
+        self.supply_pa = p_pa.max(self.tank_pa);
+    }
+
+    /// The tank pressure, in Pa.
+    pub fn tank_pressure_pa(&self) -> f64 {
+        self.tank_pa
+    }
+
+    fn node_of(&self, point: LinePoint) -> usize {
+        match point {
+            LinePoint::ValveA => self.nodes.valve_a,
+            LinePoint::ValveB => self.nodes.valve_b,
+            LinePoint::ActuatorA => self.nodes.actuator_a,
+            LinePoint::ActuatorB => self.nodes.actuator_b,
+        }
+    }
+
+    /// Opens (`Some`) or closes (`None`) a hole to tank at `point`: a burst hose. The
+    /// orifice law is the circuit's own (eq. 2.48-2.50, laminar near Δp = 0).
+    pub fn set_leak(&mut self, point: LinePoint, hole: Option<Orifice>) {
+        let node = self.node_of(point);
+        self.leaks.retain(|(n, _)| *n != node);
+        if let Some(o) = hole {
+            self.leaks.push((node, o));
+        }
+    }
+
+    /// The flow out of the hole at `point` at the current pressures (zero without one).
+    pub fn leak_flow(&self, point: LinePoint) -> LeakFlow {
+        let node = self.node_of(point);
+        let p = self.pressure[node];
+        let flow_m3_s = self
+            .leaks
+            .iter()
+            .filter(|(n, _)| *n == node)
+            .map(|(_, o)| o.flow(1.0, p - self.tank_pa).flow_m3_s)
+            .sum();
+        LeakFlow {
+            pressure_pa: p,
+            flow_m3_s,
+        }
+    }
+
+    /// Sticks the spool where it is (`true`) or frees it.
+    pub fn set_spool_stuck(&mut self, stuck: bool) {
+        self.spool_stuck = stuck;
+    }
+
+    /// The spool's step: none while it is stuck.
+    fn advance_spool(&mut self, command: f64, dt: f64) {
+        if !self.spool_stuck {
+            self.valve.spool.advance(command, dt);
+        }
+    }
+
+    /// Whether the cross-port relief passes flow now (beyond `threshold_m3_s`).
+    pub fn relief_open(&self, threshold_m3_s: f64) -> bool {
+        self.relief.is_some() && self.flows.relief_a_to_b.abs() > threshold_m3_s
     }
 
     pub fn name(&self) -> &str {
@@ -615,6 +706,11 @@ impl Circuit {
                 into_actuator[k] = f.check.flow_m3_s - f.main.flow_m3_s;
             }
         }
+        for (node, hole) in &self.leaks {
+            let f = hole.flow(1.0, p[*node] - self.tank_pa);
+            bal.add(*node, FIXED, FIXED, &path(&f));
+            loss += f.flow_m3_s * (p[*node] - self.tank_pa);
+        }
         let mut relief_ab = 0.0;
         if let Some(r) = &self.relief {
             let ab = r.flow(paa, pab);
@@ -706,7 +802,7 @@ impl Circuit {
         self.work.steps += 1;
         match self.integrator {
             Integrator::Explicit => {
-                self.valve.spool.advance(command, dt); // step 2
+                self.advance_spool(command, dt); // step 2
                 let old = self.pressure;
                 let mut p = old;
                 let mut flows = Flows::default();
@@ -745,7 +841,7 @@ impl Circuit {
         splits: u32,
     ) -> Result<(), StateError> {
         let spool = self.valve.spool;
-        self.valve.spool.advance(command, dt); // step 2
+        self.advance_spool(command, dt); // step 2
         if self.try_implicit(dt, iterations, tol)? {
             self.time_s += dt;
             return Ok(());

@@ -43,7 +43,7 @@ pub mod spool;
 pub mod volume;
 
 pub use circuit::{
-    ActuatorLoad, ActuatorMotion, Circuit, CircuitLayout, CircuitParams, CylinderCircuitParams,
+    ActuatorLoad, ActuatorMotion, Circuit, LeakFlow, LinePoint, CircuitLayout, CircuitParams, CylinderCircuitParams,
     Integrator, MotorCircuitParams, Power, Work,
 };
 pub use counterbalance_valve::CounterbalanceParams;

@@ -26,6 +26,10 @@ crate::parameters! {
     }
 }
 
+/// A hole's laminar transition pressure (0.1 bar), in Pa: far below the pressures that
+/// drive a burst hose, so the flow is turbulent where it matters.
+pub const HOLE_LAMINAR_PRESSURE_PA: f64 = 1.0e4;
+
 /// A flow path sized by its nominal flow at its nominal pressure drop.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Orifice {
@@ -62,6 +66,17 @@ impl Orifice {
         Orifice {
             flow_constant: nominal_flow_m3_s / nominal_pressure_drop_pa.sqrt(),
             laminar_pressure_pa: DEFAULT_LAMINAR_FRACTION * nominal_pressure_drop_pa,
+        }
+    }
+
+    /// A sharp-edged hole of diameter `diameter_m` and discharge coefficient `cd` in oil of
+    /// density `density_kg_m3`: Q = C_d (π d²/4) √(2 Δp/ρ), so K_v = C_d A √(2/ρ); laminar
+    /// below [`HOLE_LAMINAR_PRESSURE_PA`].
+    pub fn hole(diameter_m: f64, cd: f64, density_kg_m3: f64) -> Orifice {
+        let area = std::f64::consts::PI * diameter_m * diameter_m / 4.0;
+        Orifice {
+            flow_constant: cd * area * (2.0 / density_kg_m3).sqrt(),
+            laminar_pressure_pa: HOLE_LAMINAR_PRESSURE_PA,
         }
     }
 

@@ -59,3 +59,68 @@ impl Alarm {
         )
     }
 }
+
+/// The controller's alarm word (the command frame's `alarms`), one bit per condition.
+pub mod bits {
+    pub const SENSOR: u32 = 1;
+    pub const LINK: u32 = 1 << 1;
+    pub const FOLLOWING: u32 = 1 << 2;
+    pub const SUPPLY: u32 = 1 << 3;
+    pub const DISCONNECT_WARNING: u32 = 1 << 4;
+    pub const RETRACTING: u32 = 1 << 5;
+    pub const STOW_ADVISORY: u32 = 1 << 6;
+    pub const SAFE_STATE: u32 = 1 << 7;
+}
+
+/// Conditions raised once each until they clear: an alarm at the raise, an info line at
+/// the clear.
+#[derive(Debug, Clone, Default)]
+pub struct AlarmBoard {
+    /// Raised conditions by key, with their word bit.
+    raised: std::collections::BTreeMap<String, u32>,
+    out: Vec<Alarm>,
+}
+
+impl AlarmBoard {
+    /// Raises `key` (once) or, with `None`, clears it.
+    pub fn set(
+        &mut self,
+        key: &str,
+        bit: u32,
+        t: f64,
+        source: &'static str,
+        raise: Option<(Severity, String)>,
+    ) {
+        match (raise, self.raised.contains_key(key)) {
+            (Some((severity, message)), false) => {
+                self.raised.insert(key.to_string(), bit);
+                self.out.push(Alarm::new(t, severity, source, message));
+            }
+            (None, true) => {
+                self.raised.remove(key);
+                self.out
+                    .push(Alarm::new(t, Severity::Info, source, format!("{key} cleared")));
+            }
+            _ => {}
+        }
+    }
+
+    /// An alarm that is not a condition (an event), at once.
+    pub fn event(&mut self, t: f64, severity: Severity, source: &'static str, message: String) {
+        self.out.push(Alarm::new(t, severity, source, message));
+    }
+
+    pub fn is_raised(&self, key: &str) -> bool {
+        self.raised.contains_key(key)
+    }
+
+    /// The raised conditions' bits.
+    pub fn word(&self) -> u32 {
+        self.raised.values().fold(0, |w, b| w | b)
+    }
+
+    /// The alarms since the last call.
+    pub fn take(&mut self) -> Vec<Alarm> {
+        std::mem::take(&mut self.out)
+    }
+}

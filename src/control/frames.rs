@@ -35,10 +35,16 @@ pub struct SensorFrame {
     pub encoders: PerAxis<f64>,
     /// Actuator port pressures [A, B] of each circuit, in Pa.
     pub pressures_pa: PerAxis<[f64; 2]>,
+    /// The power unit's supply pressure, in Pa.
+    pub supply_pressure_pa: f64,
     /// The bumper's contact force, in N.
     pub bumper_force_n: f64,
     pub motion_reference: MotionReference,
     pub operator: Operator,
+    /// The twin's own alarm word ([`crate::plant_alarms`]): for a PLC over ADS, which
+    /// shows it beside its own; the in-process control system does not read it (it finds
+    /// faults out from the measurements, as a real one must).
+    pub plant_alarms: u32,
 }
 
 /// What the controller writes once per cycle.

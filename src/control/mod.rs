@@ -4,15 +4,18 @@
 //! ADS are others. Nothing here knows the simulation: the runner ties the two together.
 
 pub mod alarm;
+pub mod channel;
 pub mod design;
 pub mod filters;
 pub mod frames;
 pub mod operator_timeline;
 pub mod plc;
 pub mod status;
+pub mod supervision;
 pub mod valve_timeline;
 
-pub use alarm::{Alarm, Severity};
+pub use alarm::{Alarm, AlarmBoard, Severity};
+pub use channel::Channel;
 pub use design::PlcDesign;
 pub use frames::{CommandFrame, MotionReference, Operator, SensorFrame};
 pub use operator_timeline::OperatorTimeline;

@@ -14,7 +14,7 @@
 
 use serde::Deserialize;
 
-use super::status::{BUTTON_AMC, BUTTON_BUMPER};
+use super::status::{BUTTON_AMC, BUTTON_BUMPER, BUTTON_DISCONNECT, BUTTON_RESET};
 use super::Operator;
 
 /// One entry as written.
@@ -38,6 +38,8 @@ pub fn button(name: &str) -> Option<u32> {
     match name {
         "amc" => Some(BUTTON_AMC),
         "bumper" => Some(BUTTON_BUMPER),
+        "disconnect" => Some(BUTTON_DISCONNECT),
+        "reset" => Some(BUTTON_RESET),
         _ => None,
     }
 }
@@ -74,7 +76,7 @@ impl OperatorTimeline {
                             (
                                 n,
                                 format!(
-                                    "buttons = {names:?}: unknown button {name:?}; use amc, bumper"
+                                    "buttons = {names:?}: unknown button {name:?}; use amc, bumper, disconnect, reset"
                                 ),
                             )
                         })?;

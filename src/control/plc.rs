@@ -21,10 +21,16 @@
 
 use nalgebra::{Isometry3, Rotation3, Vector3};
 
+use super::alarm::bits;
+use super::channel::Instrument;
 use super::design::PlcDesign;
 use super::filters::HighPass;
-use super::status::{CommandParts, Mode, ModeEvent, Status, BUTTON_AMC, BUTTON_BUMPER};
-use super::{CommandFrame, Controller, SensorFrame};
+use super::status::{
+    CommandParts, Mode, ModeEvent, Status, BUTTON_AMC, BUTTON_BUMPER, BUTTON_DISCONNECT,
+    BUTTON_RESET,
+};
+use super::supervision::{Findings, Supervisor};
+use super::{Alarm, AlarmBoard, CommandFrame, Controller, SensorFrame, Severity};
 use crate::axis::{Axis, PerAxis};
 use crate::error::Result;
 use crate::joints::JointPositions;
@@ -79,6 +85,21 @@ pub struct Plc {
     /// The bumper's refusal was logged for this press.
     bumper_refused: bool,
     events: Vec<ModeEvent>,
+    supervisor: Supervisor,
+    alarms: AlarmBoard,
+    /// Why the safe state was entered (None: not in it).
+    safe_cause: Option<String>,
+    /// When the emergency disconnect began, on the PLC's clock, in s.
+    disconnect_since_s: f64,
+    /// The last cycle's buttons, for presses.
+    last_buttons: u32,
+    /// Since when each axis's following error has been beyond its limit, in s.
+    following_since_s: PerAxis<Option<f64>>,
+    /// Since when the stow advisory's condition has held (or been gone), in s.
+    stow_since_s: Option<f64>,
+    stow_clear_since_s: Option<f64>,
+    /// The last hover cycle's joint errors q_sp − q (rad, rad, m).
+    following_error: PerAxis<f64>,
 }
 
 impl Plc {
@@ -97,6 +118,210 @@ impl Plc {
             amc_latched: false,
             bumper_refused: false,
             events: Vec::new(),
+            supervisor: Supervisor::new(p.supervision),
+            alarms: AlarmBoard::default(),
+            safe_cause: None,
+            disconnect_since_s: 0.0,
+            last_buttons: 0,
+            following_since_s: PerAxis::default(),
+            stow_since_s: None,
+            stow_clear_since_s: None,
+            following_error: PerAxis::default(),
+        }
+    }
+
+    /// Enters the safe state (valves neutral, brakes applied) for `cause`.
+    fn enter_safe(&mut self, t: f64, cause: String) {
+        if self.mode == Mode::Safe {
+            return;
+        }
+        self.alarms.set(
+            "safe state",
+            bits::SAFE_STATE,
+            t,
+            "plc.safety",
+            Some((
+                Severity::Alarm,
+                format!("safe state: valves neutral, brakes applied ({cause})"),
+            )),
+        );
+        self.mode = Mode::Safe;
+        self.exit_from = None;
+        self.log(t, Mode::Safe, Some(cause.clone()));
+        self.safe_cause = Some(cause);
+    }
+
+    /// The supervisor's findings as alarms, and the safe state where they call for it.
+    fn supervise(&mut self, t: f64, f: &SensorFrame, found: &Findings) {
+        let timeout = self.p.supervision.link_timeout_s;
+        let lost = found.stale_s >= timeout;
+        self.alarms.set(
+            "link",
+            bits::LINK,
+            t,
+            "plc.link",
+            lost.then(|| {
+                (
+                    Severity::Alarm,
+                    format!("link lost: no new sensor frame for {:.0} ms", found.stale_s * 1e3),
+                )
+            }),
+        );
+        for ch in super::Channel::ALL {
+            let why = found.implausible.iter().find(|(c, _)| *c == ch);
+            let key = format!("sensor {}", ch.name());
+            self.alarms.set(
+                &key,
+                bits::SENSOR,
+                t,
+                "plc.sensor",
+                why.map(|(_, w)| (Severity::Alarm, format!("implausible: {w}"))),
+            );
+        }
+        self.alarms.set(
+            "supply",
+            bits::SUPPLY,
+            t,
+            "plc.supply",
+            found.supply_low.then(|| {
+                (
+                    Severity::Alarm,
+                    format!(
+                        "supply lost: {:.0} bar below {:.0} bar",
+                        f.supply_pressure_pa / 1e5,
+                        self.p.supervision.supply_low_bar
+                    ),
+                )
+            }),
+        );
+        let hovering = matches!(self.mode, Mode::Amc | Mode::Bumper | Mode::Disconnect);
+        if lost {
+            self.enter_safe(t, "link lost".into());
+        } else if found.supply_low {
+            self.enter_safe(t, "supply lost".into());
+        } else if hovering {
+            let needed = found.implausible.iter().find(|(c, _)| {
+                matches!(
+                    c.instrument(),
+                    Instrument::Encoder(_) | Instrument::MotionReference
+                )
+            });
+            if let Some((c, _)) = needed {
+                self.enter_safe(t, format!("{} implausible", c.name()));
+            } else if self.mode == Mode::Bumper
+                && found
+                    .implausible
+                    .iter()
+                    .any(|(c, _)| c.instrument() == Instrument::Force)
+            {
+                self.mode = Mode::Amc;
+                self.log(t, Mode::Amc, Some("bumper force implausible".into()));
+            }
+        }
+    }
+
+    /// The safe state's way out: the reset button, once the cause has cleared.
+    fn leave_safe(&mut self, t: f64, f: &SensorFrame, found: &Findings) {
+        let pressed = f.operator.buttons & BUTTON_RESET != 0 && self.last_buttons & BUTTON_RESET == 0;
+        let clear = found.stale_s < self.p.supervision.link_timeout_s
+            && !found.supply_low
+            && found.implausible.is_empty();
+        if pressed && clear {
+            self.alarms.set("safe state", bits::SAFE_STATE, t, "plc.safety", None);
+            self.mode = Mode::Manual;
+            self.safe_cause = None;
+            self.amc_latched = true;
+            self.following_since_s = PerAxis::default();
+            self.log(t, Mode::Manual, Some("reset".into()));
+        }
+    }
+
+    /// The stow advisory: the hover error as measured, or the sea beyond its limits.
+    fn stow_advisory(&mut self, t: f64, f: &SensorFrame, r_tip_w: &Vector3<f64>) {
+        let s = self.p.safety;
+        let d = f.motion_reference.pose;
+        let sea = if d[2].abs() > s.stow_heave_m {
+            Some(format!("heave {:.2} m beyond {:.2} m", d[2], s.stow_heave_m))
+        } else if d[3].abs().max(d[4].abs()) > s.stow_angle_deg.to_radians() {
+            Some(format!(
+                "roll {:.1} deg / pitch {:.1} deg beyond {:.1} deg",
+                d[3].to_degrees(),
+                d[4].to_degrees(),
+                s.stow_angle_deg
+            ))
+        } else {
+            None
+        };
+        let hovering = matches!(self.mode, Mode::Amc | Mode::Bumper);
+        let error = (self.setpoint_w - r_tip_w).norm();
+        let hover = (hovering && error > s.stow_hover_error_m).then(|| {
+            format!(
+                "hover error {:.0} mm beyond {:.0} mm",
+                error * 1e3,
+                s.stow_hover_error_m * 1e3
+            )
+        });
+        let cause = sea.or(hover.filter(|_| {
+            let since = *self.stow_since_s.get_or_insert(t);
+            t - since >= s.stow_hover_s
+        }));
+        if !(hovering && error > s.stow_hover_error_m) {
+            self.stow_since_s = None;
+        }
+        let raised = self.alarms.is_raised("stow advisory");
+        match (cause, raised) {
+            (Some(c), _) => {
+                self.stow_clear_since_s = None;
+                self.alarms.set(
+                    "stow advisory",
+                    bits::STOW_ADVISORY,
+                    t,
+                    "plc.safety",
+                    Some((Severity::Warning, format!("stow advised: {c}"))),
+                );
+            }
+            (None, true) => {
+                let since = *self.stow_clear_since_s.get_or_insert(t);
+                if t - since >= s.stow_clear_s {
+                    self.alarms
+                        .set("stow advisory", bits::STOW_ADVISORY, t, "plc.safety", None);
+                }
+            }
+            (None, false) => {}
+        }
+    }
+
+    /// The following error of each axis in AMC: beyond its limit for the hold time, the
+    /// axis is not following its command (a jam, a burst hose, a stuck valve).
+    fn check_following(&mut self, t: f64, error: &PerAxis<f64>, u: &PerAxis<f64>) {
+        let sv = self.p.supervision;
+        for a in Axis::ALL {
+            let limit = sv.following_error[a.index()];
+            if error[a].abs() <= limit {
+                self.following_since_s[a] = None;
+                continue;
+            }
+            let since = *self.following_since_s[a].get_or_insert(t);
+            if t - since >= sv.following_hold_s {
+                let unit = if a == Axis::Telescope { "m" } else { "rad" };
+                let message = format!(
+                    "{} not following in {} mode: error {:.3} {unit} beyond {limit} {unit} for {:.2} s (command {:.2})",
+                    a.name(),
+                    self.mode.name(),
+                    error[a],
+                    t - since,
+                    u[a]
+                );
+                self.alarms.set(
+                    &format!("{} following", a.name()),
+                    bits::FOLLOWING,
+                    t,
+                    "plc.following",
+                    Some((Severity::Alarm, message)),
+                );
+                self.enter_safe(t, format!("{} not following", a.name()));
+                return;
+            }
         }
     }
 
@@ -178,6 +403,29 @@ impl Plc {
             (Mode::Amc | Mode::Bumper, false) => self.leave_amc(t, None),
             _ => {}
         }
+        // The emergency disconnect: a press in AMC or bumper mode warns, then retracts; the
+        // buttons do not stop it.
+        let disconnect = b & BUTTON_DISCONNECT != 0 && self.last_buttons & BUTTON_DISCONNECT == 0;
+        if disconnect && matches!(self.mode, Mode::Amc | Mode::Bumper) {
+            self.mode = Mode::Disconnect;
+            self.disconnect_since_s = t;
+            let warn = self.p.safety.pre_warning_s;
+            self.alarms.set(
+                "disconnect warning",
+                bits::DISCONNECT_WARNING,
+                t,
+                "plc.safety",
+                Some((
+                    Severity::Warning,
+                    format!("emergency disconnect: retraction in {warn:.1} s, stand clear"),
+                )),
+            );
+            self.log(t, Mode::Disconnect, None);
+            return;
+        }
+        if self.mode == Mode::Disconnect {
+            return;
+        }
         // A held bumper button engages at contact; the refusal is logged once per press.
         if self.mode == Mode::Amc && wants_bumper {
             let min = self.p.bumper.min_contact_force_n;
@@ -243,6 +491,24 @@ impl Plc {
             j[1] * s.slew_speed_rad_s,
             j[2] * s.vertical_speed_m_s,
         );
+        if self.mode == Mode::Disconnect {
+            // The warning holds the tip where it is; then the radius retracts.
+            let sf = self.p.safety;
+            rates = Vector3::zeros();
+            if t - self.disconnect_since_s >= sf.pre_warning_s {
+                rates.x = -sf.retract_speed_m_s;
+                if !self.alarms.is_raised("retracting") {
+                    self.alarms.set("disconnect warning", bits::DISCONNECT_WARNING, t, "plc.safety", None);
+                    self.alarms.set(
+                        "retracting",
+                        bits::RETRACTING,
+                        t,
+                        "plc.safety",
+                        Some((Severity::Alarm, "emergency disconnect: retracting".into())),
+                    );
+                }
+            }
+        }
         if self.mode == Mode::Bumper {
             let b = &self.p.bumper;
             let error = b.force_setpoint_n - f.bumper_force_n;
@@ -307,6 +573,7 @@ impl Plc {
                 e = (e + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
                     - std::f64::consts::PI;
             }
+            self.following_error[a] = e;
             let part = &mut parts[a];
             part.proportional = gains[a] * e;
             let q_dot_max = if q_dot_sp[k] >= 0.0 {
@@ -318,6 +585,25 @@ impl Plc {
             u[a] = part.proportional + part.feed_forward;
         }
         Ok((u, parts))
+    }
+}
+
+impl Plc {
+    /// The safe state's commands: valves neutral, brakes applied.
+    fn safe_commands(&mut self, r_tip_w: &Vector3<f64>) -> CommandFrame {
+        self.last_output = PerAxis::default();
+        CommandFrame {
+            valves: PerAxis::default(),
+            brakes: PerAxis::new(true, true, true),
+            alarms: self.alarms.word(),
+            status: Some(Status {
+                mode: Mode::Safe,
+                setpoint_w: None,
+                tip_w: (*r_tip_w).into(),
+                force_setpoint_n: None,
+                parts: PerAxis::default(),
+            }),
+        }
     }
 }
 
@@ -351,17 +637,49 @@ impl Controller for Plc {
         let r_tip_g = self.design.dh.tip_position(&q);
         let frame = self.vessel_frame(f);
         let r_tip_w = frame.to_world(&r_tip_g);
+        let found = self.supervisor.check(t, f);
+        self.supervise(t, f, &found);
+        if self.mode == Mode::Safe {
+            self.leave_safe(t, f, &found);
+        }
+        if self.mode == Mode::Safe {
+            self.last_buttons = f.operator.buttons;
+            return Ok(self.safe_commands(&r_tip_w));
+        }
         self.update_mode(t, f, &r_tip_w, &r_tip_g);
+        self.last_buttons = f.operator.buttons;
+        if r_tip_w.iter().all(|v| v.is_finite()) {
+            self.stow_advisory(t, f, &r_tip_w);
+        }
 
         let j = f.operator.joystick;
         let manual = PerAxis::new(j[1], j[2], j[0]);
         let mut parts = PerAxis::<CommandParts>::default();
         let mut u = match self.mode {
             Mode::Manual => manual,
-            Mode::Amc | Mode::Bumper => {
+            Mode::Safe => PerAxis::default(),
+            Mode::Amc | Mode::Bumper | Mode::Disconnect => {
                 match self.hover(t, f, &frame, dt, &q, &r_tip_g, &r_tip_w) {
                     Ok((u, p)) => {
                         parts = p;
+                        let error = self.following_error;
+                        self.check_following(t, &error, &u);
+                        if self.mode == Mode::Disconnect
+                            && f.encoders.telescope <= self.p.safety.retracted_m
+                        {
+                            self.alarms.set("retracting", bits::RETRACTING, t, "plc.safety", None);
+                            self.alarms.event(
+                                t,
+                                Severity::Info,
+                                "plc.safety",
+                                "emergency disconnect: retracted, the tip hovers clear".into(),
+                            );
+                            self.mode = Mode::Amc;
+                            self.log(t, Mode::Amc, Some("disconnected".into()));
+                        }
+                        if self.mode == Mode::Safe {
+                            return Ok(self.safe_commands(&r_tip_w));
+                        }
                         u
                     }
                     Err(reason) => {
@@ -388,10 +706,28 @@ impl Controller for Plc {
         // Pressure feedback on the luffing (eq. 2.78-2.80), in every mode.
         let [p_a, p_b] = f.pressures_pa.luff;
         let p_l_bar = load_pressure_pa(p_a, p_b, self.design.luff_area_ratio) / 1e5;
-        let hp = self.pressure_filter.step(p_l_bar, dt);
+        // An implausible transmitter (NaN) does not reach the filter: the feedback pauses.
+        let plausible = p_l_bar.is_finite()
+            && !found.implausible.iter().any(|(c, _)| {
+                matches!(
+                    c,
+                    super::Channel::LuffAPressureBar | super::Channel::LuffBPressureBar
+                )
+            });
+        let hp = if plausible {
+            self.pressure_filter.step(p_l_bar, dt)
+        } else {
+            0.0
+        };
         if self.p.pressure_feedback.enabled {
             parts.luff.pressure_feedback = -self.p.pressure_feedback.gain_per_bar * hp;
             u.luff += parts.luff.pressure_feedback;
+        }
+        // Nothing that is not a number reaches a valve.
+        if let Some(a) = Axis::ALL.iter().find(|&&a| !u[a].is_finite()) {
+            let a = *a;
+            self.enter_safe(t, format!("{} command not finite", a.name()));
+            return Ok(self.safe_commands(&r_tip_w));
         }
         self.saturated = Axis::ALL.iter().any(|&a| u[a].abs() >= 1.0);
         let u = u.map(|_, v| v.clamp(-1.0, 1.0));
@@ -404,7 +740,7 @@ impl Controller for Plc {
         });
         let status = Status {
             mode: self.mode,
-            setpoint_w: matches!(self.mode, Mode::Amc | Mode::Bumper)
+            setpoint_w: matches!(self.mode, Mode::Amc | Mode::Bumper | Mode::Disconnect)
                 .then(|| self.setpoint_w.into()),
             tip_w: r_tip_w.into(),
             force_setpoint_n: (self.mode == Mode::Bumper).then_some(self.p.bumper.force_setpoint_n),
@@ -413,11 +749,16 @@ impl Controller for Plc {
         Ok(CommandFrame {
             valves,
             status: Some(status),
+            alarms: self.alarms.word(),
             ..CommandFrame::default()
         })
     }
 
     fn events(&mut self) -> Vec<ModeEvent> {
         std::mem::take(&mut self.events)
+    }
+
+    fn alarms(&mut self) -> Vec<Alarm> {
+        self.alarms.take()
     }
 }

@@ -6,6 +6,10 @@ use crate::axis::PerAxis;
 /// Mode buttons (bits of [`super::Operator::buttons`]).
 pub const BUTTON_AMC: u32 = 1;
 pub const BUTTON_BUMPER: u32 = 2;
+/// The emergency disconnect: warn, then retract.
+pub const BUTTON_DISCONNECT: u32 = 4;
+/// Leaves the safe state once its cause has cleared.
+pub const BUTTON_RESET: u32 = 8;
 
 /// What the control system is doing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -17,6 +21,11 @@ pub enum Mode {
     Amc = 1,
     /// AMC with the radius set by the contact force.
     Bumper = 2,
+    /// The emergency disconnect: AMC holds while the warning sounds, then the radius
+    /// retracts.
+    Disconnect = 3,
+    /// The safe state: valves neutral, brakes applied, until reset.
+    Safe = 4,
 }
 
 impl Mode {
@@ -25,6 +34,8 @@ impl Mode {
             Mode::Manual => "manual",
             Mode::Amc => "amc",
             Mode::Bumper => "bumper",
+            Mode::Disconnect => "disconnect",
+            Mode::Safe => "safe",
         }
     }
 }

@@ -94,6 +94,10 @@ pub enum Signal {
     RollRateRadS,
     PitchRateRadS,
     YawRateRadS,
+    /// The power unit's supply pressure.
+    SupplyPressureBar,
+    /// The twin's own alarm word (src/plant_alarms.rs: one bit per condition).
+    TwinAlarmWord,
     /// The twin's simulated time, in s.
     SimTimeS,
     /// The latency test's bit, returned.
@@ -156,6 +160,8 @@ impl Signal {
             RollRateRadS => mru.rates[3],
             PitchRateRadS => mru.rates[4],
             YawRateRadS => mru.rates[5],
+            SupplyPressureBar => f.supply_pressure_pa / 1e5,
+            TwinAlarmWord => f64::from(f.plant_alarms),
             SimTimeS => f.time_s,
             TestEcho => test_echo,
             _ => 0.0,

@@ -17,6 +17,9 @@ pub struct LinkParams {
     pub jitter_s: f64,
     /// Seed of the jitter.
     pub seed: u64,
+    /// The plant's watchdog: with no command frame for this long (beyond the link's
+    /// delays and one cycle) the valves go to neutral and the brakes are applied, in s.
+    pub watchdog_s: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
@@ -75,6 +78,58 @@ pub struct DeadbandParams {
     pub overlap: f64,
 }
 
+/// `[supervision]`: what the control system checks of its sensors and its axes.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SupervisionParams {
+    /// Sensor frames whose time stamp has not advanced this long: the link is lost, in s.
+    pub link_timeout_s: f64,
+    /// Encoder rates beyond these are implausible: slew, luff (rad/s), telescope (m/s).
+    pub encoder_rate_limit: [f64; 3],
+    /// A pressure changing faster than this is implausible, in bar/s.
+    pub pressure_rate_limit_bar_s: f64,
+    /// Motion reference unit: a position rate beyond this is implausible, in m/s.
+    pub mru_rate_limit_m_s: f64,
+    /// And an angle rate, in rad/s.
+    pub mru_angle_rate_limit_rad_s: f64,
+    /// Its positions must agree with its integrated rates within this, over the window, in m.
+    pub mru_consistency_m: f64,
+    /// And its angles, in rad.
+    pub mru_consistency_rad: f64,
+    /// The consistency check's memory (exponential), in s.
+    pub mru_window_s: f64,
+    /// Following error limits in AMC: slew, luff (rad), telescope (m).
+    pub following_error: [f64; 3],
+    /// A following error must persist this long, in s.
+    pub following_hold_s: f64,
+    /// Supply pressure below this is a lost supply, in bar.
+    pub supply_low_bar: f64,
+    /// For this long, in s.
+    pub supply_low_s: f64,
+}
+
+/// `[safety]`: the emergency disconnect, the stow advisory and the safe state.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SafetyParams {
+    /// The warning before an emergency disconnect retracts, in s.
+    pub pre_warning_s: f64,
+    /// The radius's retraction speed, in m/s.
+    pub retract_speed_m_s: f64,
+    /// The retraction ends at this telescope extension, in m.
+    pub retracted_m: f64,
+    /// Stow advised when the hover error (as measured) exceeds this, in m ...
+    pub stow_hover_error_m: f64,
+    /// ... for this long, in s.
+    pub stow_hover_s: f64,
+    /// Stow advised when the heave exceeds this, in m.
+    pub stow_heave_m: f64,
+    /// Or the roll or pitch this, in degrees.
+    pub stow_angle_deg: f64,
+    /// The advisory clears after this long below its limits, in s.
+    pub stow_clear_s: f64,
+}
+
 /// The whole file.
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -88,6 +143,8 @@ pub struct ControlParams {
     pub bumper: BumperParams,
     pub pressure_feedback: PressureFeedbackParams,
     pub deadband: DeadbandParams,
+    pub supervision: SupervisionParams,
+    pub safety: SafetyParams,
 }
 
 impl ControlParams {
@@ -106,6 +163,35 @@ impl ControlParams {
         l.within("sensor_delay_s", self.link.sensor_delay_s, 0.0, 1.0)?;
         l.within("command_delay_s", self.link.command_delay_s, 0.0, 1.0)?;
         l.within("jitter_s", self.link.jitter_s, 0.0, 1.0)?;
+        l.within("watchdog_s", self.link.watchdog_s, 0.0, 10.0)?;
+        let v = c.table("supervision");
+        let sv = &self.supervision;
+        v.within("link_timeout_s", sv.link_timeout_s, 1e-4, 10.0)?;
+        for (i, r) in sv.encoder_rate_limit.iter().enumerate() {
+            v.positive(&format!("encoder_rate_limit[{i}]"), *r)?;
+        }
+        for (i, r) in sv.following_error.iter().enumerate() {
+            v.positive(&format!("following_error[{i}]"), *r)?;
+        }
+        v.positive("pressure_rate_limit_bar_s", sv.pressure_rate_limit_bar_s)?;
+        v.positive("mru_rate_limit_m_s", sv.mru_rate_limit_m_s)?;
+        v.positive("mru_angle_rate_limit_rad_s", sv.mru_angle_rate_limit_rad_s)?;
+        v.positive("mru_consistency_m", sv.mru_consistency_m)?;
+        v.positive("mru_consistency_rad", sv.mru_consistency_rad)?;
+        v.within("mru_window_s", sv.mru_window_s, 0.01, 60.0)?;
+        v.within("following_hold_s", sv.following_hold_s, 0.0, 10.0)?;
+        v.positive("supply_low_bar", sv.supply_low_bar)?;
+        v.within("supply_low_s", sv.supply_low_s, 0.0, 10.0)?;
+        let y = c.table("safety");
+        let sf = &self.safety;
+        y.within("pre_warning_s", sf.pre_warning_s, 0.0, 60.0)?;
+        y.positive("retract_speed_m_s", sf.retract_speed_m_s)?;
+        y.non_negative("retracted_m", sf.retracted_m)?;
+        y.positive("stow_hover_error_m", sf.stow_hover_error_m)?;
+        y.within("stow_hover_s", sf.stow_hover_s, 0.0, 60.0)?;
+        y.positive("stow_heave_m", sf.stow_heave_m)?;
+        y.within("stow_angle_deg", sf.stow_angle_deg, 0.0, 45.0)?;
+        y.within("stow_clear_s", sf.stow_clear_s, 0.0, 600.0)?;
         let e = c.table("encoders");
         e.positive("slew_resolution_rad", self.encoders.slew_resolution_rad)?;
         e.positive("luff_resolution_rad", self.encoders.luff_resolution_rad)?;

@@ -29,6 +29,8 @@ pub struct Params {
     pub luffing: LuffingCircuit,
     pub telescope: TelescopeCircuit,
     pub joint_stops: JointStops,
+    pub brakes: crate::brakes::BrakeParams,
+    pub plant_alarms: crate::plant_alarms::PlantAlarmParams,
     pub turbine: Turbine,
     pub contact: Contact,
     pub simulation: Simulation,
@@ -283,6 +285,35 @@ impl Params {
             "luff_damping_n_m_s_per_rad",
             stops.luff_damping_n_m_s_per_rad,
         )?;
+
+        let b = c.table("brakes");
+        let br = &self.brakes;
+        for (name, v) in [
+            ("slew_capacity_n_m", br.slew_capacity_n_m),
+            ("slew_stiffness_n_m_per_rad", br.slew_stiffness_n_m_per_rad),
+            ("telescope_capacity_n", br.telescope_capacity_n),
+            ("telescope_stiffness_n_per_m", br.telescope_stiffness_n_per_m),
+        ] {
+            b.positive(name, v)?;
+        }
+        b.non_negative("slew_damping_n_m_s_per_rad", br.slew_damping_n_m_s_per_rad)?;
+        b.non_negative("telescope_damping_n_s_per_m", br.telescope_damping_n_s_per_m)?;
+
+        let pa = c.table("plant_alarms");
+        let al = &self.plant_alarms;
+        pa.non_negative("relief_flow_l_min", al.relief_flow_l_min)?;
+        pa.non_negative("cavitation_bar", al.cavitation_bar)?;
+        pa.positive("over_pressure_bar", al.over_pressure_bar)?;
+        pa.non_negative("contact_band_n[0]", al.contact_band_n[0])?;
+        pa.less(
+            ("contact_band_n[0]", al.contact_band_n[0]),
+            ("contact_band_n[1]", al.contact_band_n[1]),
+        )?;
+        pa.positive("contact_max_n", al.contact_max_n)?;
+        pa.within("contact_settle_s", al.contact_settle_s, 0.0, 60.0)?;
+        pa.positive("hover_error_m", al.hover_error_m)?;
+        pa.within("on_delay_s", al.on_delay_s, 0.0, 10.0)?;
+        pa.within("off_delay_s", al.off_delay_s, 0.0, 60.0)?;
 
         let t = c.table("turbine");
         t.finite("axis_position_m[0]", self.turbine.axis_position_m[0])?;

@@ -1,0 +1,245 @@
+//! The twin's own alarms: what happens physically, seen from the plant's side (the
+//! controller is not asked). Each condition is debounced (it must hold for `on_delay_s` to
+//! raise and be gone for `off_delay_s` to clear), raised once, and cleared with an info
+//! line. Their word (one bit each, [`PlantAlarms::word`]) goes to a PLC over ADS.
+//!
+//! | bit | condition | source |
+//! | --- | --- | --- |
+//! | 0 | a cross-port relief valve passes flow | `plant.relief` |
+//! | 1 | a node at the cavitation threshold | `plant.cavitation` |
+//! | 2 | a node above the over-pressure limit | `plant.pressure` |
+//! | 3 | an end stop loaded (joint or cylinder) | `plant.end_stop` |
+//! | 4 | the bumper force outside its band once bumper mode has settled, or above its maximum | `plant.contact` |
+//! | 5 | the tip more than `hover_error_m` from the hover setpoint (AMC, bumper) | `plant.hover` |
+//! | 6 | a valve command saturated | `plant.valve` |
+//! | 7 | no command frame within the watchdog: valves neutral, brakes applied | `plant.watchdog` |
+//! | 8 | a brake applied by the command that does not hold (a failed brake) | `plant.brake` |
+
+use serde::Deserialize;
+
+use crate::control::{Alarm, CommandFrame, Mode, Severity};
+use crate::simulation::Outputs;
+
+/// `[plant_alarms]` of `gangway.toml`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlantAlarmParams {
+    /// A relief valve counts as open above this flow, in l/min.
+    pub relief_flow_l_min: f64,
+    /// Cavitation threshold, absolute, in bar.
+    pub cavitation_bar: f64,
+    /// Over-pressure limit, absolute, in bar.
+    pub over_pressure_bar: f64,
+    /// The bumper force band in bumper mode, in N.
+    pub contact_band_n: [f64; 2],
+    /// The band applies once bumper mode has held this long, in s.
+    pub contact_settle_s: f64,
+    /// The bumper force that alarms in any mode, in N.
+    pub contact_max_n: f64,
+    /// The hover error limit, in m.
+    pub hover_error_m: f64,
+    /// A condition must hold this long to raise, in s.
+    pub on_delay_s: f64,
+    /// And be gone this long to clear, in s.
+    pub off_delay_s: f64,
+}
+
+/// The conditions, in bit order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Condition {
+    Relief,
+    Cavitation,
+    OverPressure,
+    EndStop,
+    Contact,
+    Hover,
+    ValveSaturation,
+    Watchdog,
+    Brake,
+}
+
+impl Condition {
+    pub const ALL: [Condition; 9] = [
+        Condition::Relief,
+        Condition::Cavitation,
+        Condition::OverPressure,
+        Condition::EndStop,
+        Condition::Contact,
+        Condition::Hover,
+        Condition::ValveSaturation,
+        Condition::Watchdog,
+        Condition::Brake,
+    ];
+
+    pub fn source(self) -> &'static str {
+        match self {
+            Condition::Relief => "plant.relief",
+            Condition::Cavitation => "plant.cavitation",
+            Condition::OverPressure => "plant.pressure",
+            Condition::EndStop => "plant.end_stop",
+            Condition::Contact => "plant.contact",
+            Condition::Hover => "plant.hover",
+            Condition::ValveSaturation => "plant.valve",
+            Condition::Watchdog => "plant.watchdog",
+            Condition::Brake => "plant.brake",
+        }
+    }
+
+    fn severity(self) -> Severity {
+        match self {
+            Condition::Relief | Condition::EndStop | Condition::ValveSaturation => {
+                Severity::Warning
+            }
+            _ => Severity::Alarm,
+        }
+    }
+
+    pub fn bit(self) -> u32 {
+        1 << (self as u32)
+    }
+}
+
+/// One debounced condition.
+#[derive(Debug, Clone, Copy, Default)]
+struct Latch {
+    raised: bool,
+    /// Since when the condition has differed from `raised`, in s.
+    since_s: Option<f64>,
+}
+
+/// Watches the plant after each plant step.
+#[derive(Debug, Clone)]
+pub struct PlantAlarms {
+    p: PlantAlarmParams,
+    latches: [Latch; 9],
+    /// The watchdog is the runner's: it sets this.
+    pub watchdog: Option<String>,
+    /// Since when the controller has been in bumper mode, in s.
+    bumper_since_s: Option<f64>,
+}
+
+impl PlantAlarms {
+    pub fn new(p: PlantAlarmParams) -> PlantAlarms {
+        PlantAlarms {
+            p,
+            latches: [Latch::default(); 9],
+            watchdog: None,
+            bumper_since_s: None,
+        }
+    }
+
+    /// The raised conditions as bits.
+    pub fn word(&self) -> u32 {
+        Condition::ALL
+            .iter()
+            .filter(|c| self.latches[**c as usize].raised)
+            .fold(0, |w, c| w | c.bit())
+    }
+
+    /// What holds now: each condition's message, or None.
+    fn conditions(&self, out: &Outputs, commands: &CommandFrame) -> [Option<String>; 9] {
+        let p = &self.p;
+        let mut now: [Option<String>; 9] = Default::default();
+        let bar = |pa: f64| pa / 1e5;
+        for (a, c) in out.circuits.iter() {
+            if c.relief_open(p.relief_flow_l_min / 60_000.0) {
+                now[Condition::Relief as usize] = Some(format!("{} relief valve open", a.name()));
+            }
+            let nodes = &c.node_pressures()[..c.node_count()];
+            let low = nodes.iter().cloned().fold(f64::INFINITY, f64::min);
+            let high = nodes.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            if bar(low) <= p.cavitation_bar {
+                now[Condition::Cavitation as usize] = Some(format!(
+                    "{} circuit cavitates: {:.2} bar",
+                    a.circuit(),
+                    bar(low)
+                ));
+            }
+            if bar(high) > p.over_pressure_bar {
+                now[Condition::OverPressure as usize] = Some(format!(
+                    "{} circuit over-pressure: {:.0} bar > {:.0} bar",
+                    a.circuit(),
+                    bar(high),
+                    p.over_pressure_bar
+                ));
+            }
+            if out.stop_loads[a] != 0.0 || c.end_stop_force(&out.motions[a]) != 0.0 {
+                now[Condition::EndStop as usize] = Some(format!("{} end stop hit", a.name()));
+            }
+            // The luffing has no brake: a command to it holds nothing.
+            if a != crate::axis::Axis::Luff && commands.brakes[a] && !out.brakes_engaged[a] {
+                now[Condition::Brake as usize] =
+                    Some(format!("{} brake applied but not holding", a.name()));
+            }
+            if commands.valves[a].abs() >= 1.0 - 1e-9 {
+                now[Condition::ValveSaturation as usize] =
+                    Some(format!("{} valve saturated", a.name()));
+            }
+        }
+        let force = out.contact.force_n.norm();
+        let [lo, hi] = p.contact_band_n;
+        if force > p.contact_max_n {
+            now[Condition::Contact as usize] = Some(format!(
+                "bumper force {force:.0} N above {:.0} N",
+                p.contact_max_n
+            ));
+        } else if self
+            .bumper_since_s
+            .is_some_and(|since| out.time_s - since >= p.contact_settle_s)
+            && !(lo..=hi).contains(&force)
+        {
+            now[Condition::Contact as usize] = Some(format!(
+                "bumper force {force:.0} N outside [{lo:.0}, {hi:.0}] N"
+            ));
+        }
+        if let Some(sp) = commands.status.and_then(|s| s.setpoint_w) {
+            let (tip, _) = out.tip_in_world();
+            let e = (tip - nalgebra::Vector3::from(sp)).norm();
+            if e > p.hover_error_m {
+                now[Condition::Hover as usize] = Some(format!(
+                    "hover error {:.0} mm beyond {:.0} mm",
+                    e * 1e3,
+                    p.hover_error_m * 1e3
+                ));
+            }
+        }
+        now[Condition::Watchdog as usize] = self.watchdog.clone();
+        now
+    }
+
+    /// After a plant step: the alarms raised and cleared.
+    pub fn observe(&mut self, out: &Outputs, commands: &CommandFrame, alarms: &mut Vec<Alarm>) {
+        let bumper = commands.status.is_some_and(|s| s.mode == Mode::Bumper);
+        self.bumper_since_s = match (bumper, self.bumper_since_s) {
+            (true, None) => Some(out.time_s),
+            (true, since) => since,
+            (false, _) => None,
+        };
+        let now = self.conditions(out, commands);
+        let t = out.time_s;
+        for c in Condition::ALL {
+            let latch = &mut self.latches[c as usize];
+            let holds = now[c as usize].is_some();
+            if holds == latch.raised {
+                latch.since_s = None;
+                continue;
+            }
+            let since = *latch.since_s.get_or_insert(t);
+            // The watchdog acts at once; the others are debounced.
+            let delay = match (c, holds) {
+                (Condition::Watchdog, _) => 0.0,
+                (_, true) => self.p.on_delay_s,
+                (_, false) => self.p.off_delay_s,
+            };
+            if t - since + 1e-12 < delay {
+                continue;
+            }
+            latch.raised = holds;
+            latch.since_s = None;
+            match &now[c as usize] {
+                Some(message) => alarms.push(Alarm::new(t, c.severity(), c.source(), message.clone())),
+                None => alarms.push(Alarm::new(t, Severity::Info, c.source(), "cleared".into())),
+            }
+        }
+    }
+}

@@ -1,0 +1,590 @@
+//! Faults, alarms and the safety logic (issue 13): each shipped fault scenario raises its
+//! alarms in order and within their bounds and ends in the safe state it promises; the
+//! physics behind three of them against hand calculations; bad fault entries.
+
+mod common;
+mod readback;
+
+use std::sync::atomic::AtomicBool;
+
+use gangway::axis::{Axis, PerAxis};
+use gangway::control::{Alarm, CommandFrame, Mode, ModeEvent};
+use gangway::recording::{self, Recorder};
+use gangway::run::{run, RunOptions};
+use gangway::runner::{Flow, Sink};
+use gangway::scenario::{Scenario, EMBEDDED};
+use gangway::simulation::Outputs;
+use gangway::Error;
+use hydraulics::LinePoint;
+use nalgebra::Vector3;
+use readback::Readback;
+
+/// One plant step, as the tests need it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Row {
+    t: f64,
+    mode: Option<Mode>,
+    valves: PerAxis<f64>,
+    brakes_commanded: PerAxis<bool>,
+    brakes_engaged: PerAxis<bool>,
+    q: [f64; 3],
+    supply_pa: f64,
+    luff_a_pa: f64,
+    luff_stroke_m: f64,
+    luff_stroke_rate_m_s: f64,
+    leak_m3_s: f64,
+    contact_n: Vector3<f64>,
+    /// The contact force's moment about the slew axis (vessel z through the slew
+    /// bearing), from the tip's position relative to the slew axis, in N·m.
+    contact_slew_moment_n_m: f64,
+    /// The tip's horizontal distance from the slew axis, in m.
+    reach_m: f64,
+    slew_hold_n_m: f64,
+    /// The slew's whole pressure effort (motor, stops and brake), and its Coulomb friction
+    /// bound, at the slew ring, in N·m.
+    slew_effort_n_m: f64,
+    slew_friction_n_m: f64,
+    finite: bool,
+}
+
+#[derive(Default)]
+struct Trace {
+    rows: Vec<Row>,
+    alarms: Vec<Alarm>,
+    commands: CommandFrame,
+}
+
+impl Sink for Trace {
+    fn observe_control(&mut self, commands: &CommandFrame, _: &[ModeEvent]) -> gangway::Result<()> {
+        self.commands = *commands;
+        Ok(())
+    }
+    fn observe_alarms(&mut self, alarms: &[Alarm]) -> gangway::Result<()> {
+        self.alarms.extend_from_slice(alarms);
+        Ok(())
+    }
+    fn observe(&mut self, out: &Outputs) -> gangway::Result<Flow> {
+        let c = &self.commands;
+        let luff = &out.circuits.luff;
+        let q = out.joints.positions.as_vector();
+        let (tip, _) = out.tip_in_world();
+        let v = &out.vessel;
+        // The slew axis: the vessel's z through the slew bearing, found from the mechanism's
+        // first actuated joint at the vessel's pose.
+        let poses = out.mechanism.link_poses(&out.joints.positions);
+        let slew = out
+            .mechanism
+            .joint_frame(out.mechanism.actuated[0], &poses)
+            .translation
+            .vector;
+        let origin = v.position_m + v.attitude * slew;
+        let r = v.attitude.inverse() * (tip - origin);
+        let f = v.attitude.inverse() * out.contact.force_n;
+        let moment = r.cross(&f).z;
+        self.rows.push(Row {
+            t: out.time_s,
+            mode: c.status.map(|s| s.mode),
+            valves: c.valves,
+            brakes_commanded: c.brakes,
+            brakes_engaged: out.brakes_engaged,
+            q: [q[0], q[1], q[2]],
+            supply_pa: out.circuits.slew.supply_pressure_pa(),
+            luff_a_pa: luff.actuator_a_pressure_pa(),
+            luff_stroke_m: out.motions.luff.position,
+            luff_stroke_rate_m_s: out.motions.luff.velocity,
+            leak_m3_s: luff.leak_flow(LinePoint::ActuatorA).flow_m3_s,
+            contact_n: out.contact.force_n,
+            contact_slew_moment_n_m: moment,
+            reach_m: (r.x * r.x + r.y * r.y).sqrt(),
+            slew_hold_n_m: out.hold_loads.slew,
+            slew_effort_n_m: out.efforts.slew.pressure_effort,
+            slew_friction_n_m: out.efforts.slew.coulomb_friction,
+            finite: q.iter().all(|x| x.is_finite())
+                && Axis::ALL.iter().all(|a| c.valves[*a].is_finite()),
+        });
+        Ok(Flow::Continue)
+    }
+}
+
+fn scenario(name: &str) -> Scenario {
+    Scenario::load(&common::model(), name).unwrap()
+}
+
+fn trace(s: &Scenario) -> Trace {
+    let model = common::model();
+    let mut t = Trace::default();
+    let stop = AtomicBool::new(false);
+    let summary = run(
+        &model,
+        s,
+        RunOptions {
+            realtime: false,
+            sinks: vec![&mut t],
+            stop: &stop,
+            controller: None,
+        },
+    )
+    .unwrap();
+    assert_eq!(summary.alarms, t.alarms, "the summary lists the alarms in order");
+    t
+}
+
+fn lines(alarms: &[Alarm]) -> String {
+    alarms.iter().map(|a| a.line()).collect::<Vec<_>>().join("\n")
+}
+
+/// The first alarm from `source` whose message holds `text`.
+fn find<'a>(alarms: &'a [Alarm], source: &str, text: &str) -> Option<&'a Alarm> {
+    alarms
+        .iter()
+        .find(|a| a.source == source && a.message.contains(text))
+}
+
+/// What a fault scenario must show: alarms (source, text, raised within [lo, hi] s), in
+/// this order; the mode at the end; the brakes that hold at the end.
+struct Expect {
+    name: &'static str,
+    alarms: &'static [(&'static str, &'static str, f64, f64)],
+    end_mode: Mode,
+    end_brakes: [bool; 3],
+}
+
+const EXPECTED: &[Expect] = &[
+    // Supply: 250 → 150 bar abs at τ = 1 s takes ln(249/149) = 0.514 s, plus 0.1 s held.
+    Expect {
+        name: "fault-supply-loss",
+        alarms: &[
+            ("plc.supply", "supply lost", 20.60, 20.63),
+            ("plc.safety", "safe state", 20.60, 20.63),
+        ],
+        end_mode: Mode::Safe,
+        end_brakes: [true, false, true],
+    },
+    Expect {
+        name: "fault-hose-burst",
+        alarms: &[
+            ("plant.hover", "hover error", 10.0, 11.0),
+            ("plc.following", "luff not following", 10.0, 11.0),
+            ("plc.safety", "safe state", 10.0, 11.0),
+        ],
+        end_mode: Mode::Safe,
+        end_brakes: [true, false, true],
+    },
+    Expect {
+        name: "fault-valve-stuck",
+        alarms: &[
+            ("plc.following", "telescope not following", 17.0, 22.0),
+            ("plc.safety", "safe state", 17.0, 22.0),
+        ],
+        end_mode: Mode::Safe,
+        end_brakes: [true, false, true],
+    },
+    // The NaN at once; the heave drift at 5 cm/s passes the 5 cm consistency limit of the
+    // 2 s window after −2 ln(1 − 0.05/(0.05·2)) = 1.39 s.
+    Expect {
+        name: "fault-sensor",
+        alarms: &[
+            ("plc.sensor", "luff_a_pressure_bar reads NaN", 12.0, 12.002),
+            ("plc.sensor", "luff_a_pressure_bar cleared", 14.0, 16.1),
+            ("plc.sensor", "heave_m disagrees", 21.2, 21.6),
+            ("plc.safety", "safe state", 21.2, 21.6),
+        ],
+        end_mode: Mode::Safe,
+        end_brakes: [true, false, true],
+    },
+    Expect {
+        name: "fault-telescope-jam",
+        alarms: &[
+            ("plc.following", "telescope not following", 17.0, 20.0),
+            ("plc.safety", "safe state", 17.0, 20.0),
+        ],
+        end_mode: Mode::Safe,
+        end_brakes: [true, false, true],
+    },
+    // The PLC's 20 ms without a new frame, then the plant's 50 ms watchdog (+ one cycle);
+    // the link back at 22 s, the reset at 26 s.
+    Expect {
+        name: "fault-link-loss",
+        alarms: &[
+            ("plc.link", "link lost", 20.020, 20.023),
+            ("plc.safety", "safe state", 20.020, 20.023),
+            ("plant.watchdog", "no command frame", 20.050, 20.055),
+            ("plc.link", "cleared", 22.0, 22.003),
+            ("plant.watchdog", "cleared", 22.0, 22.003),
+            ("plc.safety", "safe state cleared", 26.0, 26.002),
+        ],
+        end_mode: Mode::Manual,
+        end_brakes: [false, false, false],
+    },
+    Expect {
+        name: "fault-brake-fail",
+        alarms: &[
+            ("plc.supply", "supply lost", 10.2, 10.5),
+            ("plc.safety", "safe state", 10.2, 10.5),
+            ("plant.brake", "slew brake applied but not holding", 10.2, 10.6),
+        ],
+        end_mode: Mode::Safe,
+        end_brakes: [false, false, true],
+    },
+    // The IMCA case: the jam at 80 s, the following alarm within 3 s.
+    Expect {
+        name: "imca-telescope-jam",
+        alarms: &[
+            ("plc.following", "telescope not following in bumper mode", 80.0, 83.0),
+            ("plc.safety", "safe state", 80.0, 83.0),
+            ("plant.contact", "above", 80.0, 100.0),
+        ],
+        end_mode: Mode::Safe,
+        end_brakes: [true, false, true],
+    },
+];
+
+#[test]
+fn every_fault_scenario_raises_its_alarms_in_order_and_ends_in_its_safe_state() {
+    let shipped: Vec<&str> = EMBEDDED.iter().map(|(n, _)| *n).collect();
+    for kind in [
+        "supply_loss",
+        "hose_burst",
+        "valve_stuck",
+        "sensor",
+        "telescope_jam",
+        "link_loss",
+        "brake_fail",
+    ] {
+        assert!(
+            EXPECTED.iter().any(|e| {
+                let s = scenario(e.name);
+                s.faults.iter().any(|f| f.kind.name() == kind)
+            }),
+            "no shipped scenario for fault kind {kind}"
+        );
+    }
+    for e in EXPECTED {
+        assert!(shipped.contains(&e.name), "{} is not shipped", e.name);
+        let t = trace(&scenario(e.name));
+        let all = lines(&t.alarms);
+        let mut last = 0;
+        for (source, text, lo, hi) in e.alarms {
+            let k = t.alarms[last..]
+                .iter()
+                .position(|a| a.source == *source && a.message.contains(text))
+                .map(|k| k + last)
+                .unwrap_or_else(|| {
+                    panic!("{}: no {source} \"{text}\" after alarm {last}:\n{all}", e.name)
+                });
+            let a = &t.alarms[k];
+            assert!(
+                (*lo..=*hi).contains(&a.time_s),
+                "{}: {} at {} s, outside [{lo}, {hi}] s:\n{all}",
+                e.name,
+                a.message,
+                a.time_s
+            );
+            last = k + 1;
+        }
+        let end = t.rows.last().unwrap();
+        assert_eq!(end.mode, Some(e.end_mode), "{}: the mode at the end:\n{all}", e.name);
+        assert_eq!(
+            end.brakes_engaged.into_array(),
+            e.end_brakes,
+            "{}: the brakes at the end",
+            e.name
+        );
+        if e.end_mode == Mode::Safe {
+            assert_eq!(end.valves, PerAxis::default(), "{}: valves neutral", e.name);
+        }
+        assert!(t.rows.iter().all(|r| r.finite), "{}: something not finite", e.name);
+    }
+}
+
+/// The supply line bleeds as exp(−t/τ) (the implicit Euler step within h/τ of it), and the
+/// counterbalance valve holds the luffing once the safe state has closed its valve.
+#[test]
+fn a_lost_supply_decays_exponentially_and_the_luffing_is_held() {
+    let s = scenario("fault-supply-loss");
+    let t = trace(&s);
+    let (p0, pt, tau, at) = (250.0e5, 1.0e5, 1.0, 20.0);
+    let h = s.stepping.hydraulic_step_s();
+    for r in t.rows.iter().filter(|r| r.t > at && r.t < at + 5.0) {
+        let exact = pt + (p0 - pt) * (-(r.t - at) / tau).exp();
+        // Implicit Euler's error after n steps of h: about n (h/τ)²/2 of the excess.
+        let n = (r.t - at) / h;
+        let allowed = (p0 - pt) * (n * (h / tau).powi(2) + 1e-9) + 1.0;
+        common::assert_abs(
+            &format!("supply at {:.3} s", r.t),
+            r.supply_pa,
+            exact,
+            allowed,
+            "Pa",
+        );
+    }
+    let safe = t.rows.iter().find(|r| r.mode == Some(Mode::Safe)).unwrap();
+    let end = t.rows.last().unwrap();
+    common::assert_abs(
+        "luff drift in the safe state",
+        end.q[1] - safe.q[1],
+        0.0,
+        1e-3,
+        "rad",
+    );
+}
+
+/// In the safe state the only way out of the burst chamber is the hole: the volume the
+/// piston gives up is what C_d A √(2Δp/ρ), by hand, lets out, less what the oil's
+/// compression gives back.
+#[test]
+fn a_burst_hose_empties_the_chamber_at_the_orifice_flow() {
+    let t = trace(&scenario("fault-hose-burst"));
+    let (d, cd, rho, tank) = (8.0e-3, 0.61, 870.0, 1.0e5);
+    let hole = cd * std::f64::consts::PI * d * d / 4.0;
+    let piston = std::f64::consts::PI * 0.25f64.powi(2) / 4.0;
+    let safe = t.rows.iter().position(|r| r.mode == Some(Mode::Safe)).unwrap();
+    // A second into the safe state, for a second, while the boom sinks.
+    let t0 = t.rows[safe].t + 1.0;
+    let window: Vec<&Row> = t
+        .rows
+        .iter()
+        .filter(|r| r.t >= t0 && r.t < t0 + 1.0 && r.luff_stroke_rate_m_s < 0.0)
+        .collect();
+    assert!(window.len() > 100, "the boom sinks after the safe state: {} steps", window.len());
+    let dt = t.rows[1].t - t.rows[0].t;
+    let hand: f64 = window
+        .iter()
+        .map(|r| hole * (2.0 * (r.luff_a_pa - tank).max(0.0) / rho).sqrt() * dt)
+        .sum();
+    let piston_volume: f64 = window
+        .iter()
+        .map(|r| -piston * r.luff_stroke_rate_m_s * dt)
+        .sum();
+    let (first, last) = (window[0], window[window.len() - 1]);
+    // The chamber's oil decompressing: V/β Δp with V ≤ A × (stroke + 0.1 m of lines).
+    let volume = piston * (first.luff_stroke_m + 0.1);
+    let decompression = volume / 875e6 * (first.luff_a_pa - last.luff_a_pa);
+    common::assert_rel(
+        "volume out of the hole against the piston's",
+        hand,
+        piston_volume + decompression,
+        0.05,
+    );
+    assert!(
+        decompression.abs() < 0.1 * hand,
+        "the compression term is small: {decompression} of {hand} m³"
+    );
+    // The circuit's own hole agrees with the hand formula where the law is turbulent.
+    let r = window[window.len() / 2];
+    common::assert_rel(
+        "leak flow against C_d A sqrt(2 dp / rho)",
+        r.leak_m3_s,
+        hole * (2.0 * (r.luff_a_pa - tank) / rho).sqrt(),
+        0.01,
+    );
+}
+
+/// IMCA 23/25: with the telescope jammed against the tower and the slew braked, the slew
+/// brake carries the contact force's moment about the slew axis (its friction on the lever
+/// of the reach), and the slew does not drift: it moves by at most that moment over the
+/// brake's stiffness.
+#[test]
+fn the_imca_jam_loads_the_slew_brake_with_the_friction_lever_and_the_slew_holds() {
+    let model = common::model();
+    let t = trace(&scenario("imca-telescope-jam"));
+    let safe = t.rows.iter().position(|r| r.mode == Some(Mode::Safe)).unwrap();
+    let braked: Vec<&Row> = t.rows[safe + 500..]
+        .iter()
+        .filter(|r| r.brakes_engaged.slew)
+        .collect();
+    assert!(braked.len() > 5000, "{} braked steps", braked.len());
+    let peak_force = braked.iter().map(|r| r.contact_n.norm()).fold(0.0, f64::max);
+    assert!(peak_force > 6000.0, "the jammed tip is pressed: {peak_force} N");
+    // The moment balance of the braked slew: brake torque = −(r × F)·z, to within the
+    // vessel's accelerations on the slew's inertia (RMS over the braked stretch).
+    let rms = |f: &dyn Fn(&Row) -> f64| {
+        (braked.iter().map(|r| f(r).powi(2)).sum::<f64>() / braked.len() as f64).sqrt()
+    };
+    let moment = rms(&|r| r.contact_slew_moment_n_m);
+    let residual = rms(&|r| r.slew_effort_n_m + r.contact_slew_moment_n_m);
+    let friction = rms(&|r| r.slew_friction_n_m);
+    let brake = rms(&|r| r.slew_hold_n_m);
+    assert!(moment > 1.0e3, "the contact turns the slew: {moment} N·m RMS");
+    // The brake and the locked motor share the moment (measured: 161 of 224 kN·m RMS on the
+    // brake); what is left is the slew's Coulomb friction (19 kN·m RMS), and the vessel's
+    // small accelerations on the slew's inertia.
+    assert!(
+        residual < friction + 0.05 * moment,
+        "slew effort against the contact's moment: residual {residual} N·m RMS, friction {friction}, moment {moment}"
+    );
+    assert!(brake > 0.5 * moment, "the brake carries most of it: {brake} of {moment} N·m");
+    // The friction lever: the moment never exceeds μ F_n R (R the tip's horizontal reach).
+    let mu = model.params.contact.friction_coefficient;
+    for r in &braked {
+        assert!(
+            r.contact_slew_moment_n_m.abs() <= mu * r.contact_n.norm() * r.reach_m * 1.001 + 1.0,
+            "at {} s: {} N·m beyond μ F R = {mu} × {} N × {} m",
+            r.t,
+            r.contact_slew_moment_n_m,
+            r.contact_n.norm(),
+            r.reach_m
+        );
+    }
+    // No free drift: the slew moves by at most the peak moment over the brake's stiffness.
+    let k = model.params.brakes.slew_stiffness_n_m_per_rad;
+    let peak_moment = braked
+        .iter()
+        .map(|r| r.contact_slew_moment_n_m.abs())
+        .fold(0.0, f64::max);
+    let drift = braked
+        .iter()
+        .map(|r| (r.q[0] - braked[0].q[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        drift <= 2.0 * peak_moment / k + 1e-5,
+        "slew drift {drift} rad against {peak_moment} N·m / {k} N·m/rad"
+    );
+}
+
+/// A failed slew brake does not hold: the safe state applies it, it carries nothing and the
+/// locked slew motor carries the heel's gravity torque; in the same run with a working brake
+/// the brake takes its share.
+#[test]
+fn a_failed_brake_carries_nothing_where_a_working_one_takes_the_load() {
+    let model = common::model();
+    let (_, text) = EMBEDDED
+        .iter()
+        .find(|(n, _)| *n == "fault-brake-fail")
+        .unwrap();
+    let working = text.replace(
+        "[[faults]]\nat_s = 1.0\nkind = \"brake_fail\"\naxis = \"slew\"\n",
+        "",
+    );
+    assert_ne!(&working, text);
+    let hold = |text: &str| {
+        let s = Scenario::parse(&model, "brake", "brake.toml", text, None).unwrap();
+        let t = trace(&s);
+        let end = *t.rows.last().unwrap();
+        assert!(end.brakes_commanded.slew, "the safe state applies the slew brake");
+        (end.brakes_engaged.slew, end.slew_hold_n_m.abs(), t.alarms)
+    };
+    let (failed_engaged, failed_hold, failed_alarms) = hold(text);
+    let (working_engaged, _, working_alarms) = hold(&working);
+    assert!(!failed_engaged && failed_hold == 0.0, "{failed_hold} N·m on a failed brake");
+    assert!(working_engaged, "a working brake engages");
+    assert!(find(&failed_alarms, "plant.brake", "not holding").is_some());
+    assert!(find(&working_alarms, "plant.brake", "").is_none(), "{}", lines(&working_alarms));
+}
+
+/// The recording holds every alarm at its simulated time, in the text log at `alarms`.
+#[test]
+fn a_fault_scenarios_recording_reads_back_its_alarms() {
+    let model = common::model();
+    let s = scenario("fault-link-loss");
+    let out = std::env::temp_dir().join("gangway-faults-link-loss.rrd");
+    let rec = recording::to_file("gangway-test", &out, &[""]).unwrap();
+    let mut r = Recorder::new(rec, &model, "", s.transforms_hz, recording::FILE_SEND_PERIOD_S)
+        .unwrap()
+        .with_plots(s.plots.clone());
+    let stop = AtomicBool::new(false);
+    let summary = run(
+        &model,
+        &s,
+        RunOptions {
+            realtime: false,
+            sinks: vec![&mut r],
+            stop: &stop,
+            controller: None,
+        },
+    )
+    .unwrap();
+    drop(r);
+    let logs = Readback::open(&out).texts("/alarms");
+    assert_eq!(logs.len(), summary.alarms.len(), "{logs:?}");
+    for a in &summary.alarms {
+        assert!(logs.iter().any(|l| l.contains(&a.message)), "{} not recorded", a.line());
+    }
+    let _ = std::fs::remove_file(&out);
+}
+
+/// The same faults (noise included) give the same run, bit for bit.
+#[test]
+fn a_fault_run_is_deterministic() {
+    let model = common::model();
+    let (_, text) = EMBEDDED.iter().find(|(n, _)| *n == "fault-sensor").unwrap();
+    let noisy = format!(
+        "{text}\n[[faults]]\nat_s = 6.0\nuntil_s = 9.0\nkind = \"sensor\"\nchannel = \"slew_a_pressure_bar\"\nmode = \"noise\"\nnoise_std = 0.5\nseed = 7\n"
+    );
+    let s = Scenario::parse(&model, "noisy", "noisy.toml", &noisy, None).unwrap();
+    let (a, b) = (trace(&s), trace(&s));
+    assert_eq!(a.alarms, b.alarms);
+    assert_eq!(a.rows, b.rows);
+    assert!(find(&a.alarms, "plc.sensor", "slew_a_pressure_bar").is_none(), "0.5 bar of noise is plausible:\n{}", lines(&a.alarms));
+}
+
+fn error(text: &str) -> String {
+    let model = common::model();
+    match Scenario::parse(&model, "bad", "bad.toml", text, None) {
+        Err(e @ Error::Syntax { .. }) => e.to_string(),
+        other => panic!("expected a syntax error, got {:?}", other.map(|s| s.name)),
+    }
+}
+
+#[test]
+fn bad_fault_entries_name_the_file_line_and_field() {
+    let head = "duration_s = 30.0\ndynamics = \"multibody\"\ncontrol = \"plc\"\n[vessel]\nsea_state = \"calm\"\n";
+    let case = |faults: &str, expect: &[&str]| {
+        let text = format!("{head}{faults}");
+        let e = error(&text);
+        assert_eq!(e.lines().count(), 1, "{e}");
+        assert!(e.starts_with("bad.toml:"), "{e}");
+        for x in expect {
+            assert!(e.contains(x), "{e:?} lacks {x:?}");
+        }
+        e
+    };
+    // Line 6 is the entry's header.
+    let e = case("[[faults]]\nat_s = 1.0\nkind = \"meteor\"\n", &["faults entry 1", "meteor"]);
+    assert!(e.starts_with("bad.toml:6:"), "{e}");
+    case(
+        "[[faults]]\nat_s = 1.0\nkind = \"supply_loss\"\ntime_constant_s = 1.0\ncolour = 3\n",
+        &["colour"],
+    );
+    case(
+        "[[faults]]\nat_s = 1.0\nkind = \"supply_loss\"\n",
+        &["time_constant_s"],
+    );
+    case(
+        "[[faults]]\nat_s = 5.0\nuntil_s = 4.0\nkind = \"link_loss\"\n",
+        &["until_s = 4", "after at_s = 5"],
+    );
+    case(
+        "[[faults]]\nat_s = 40.0\nkind = \"link_loss\"\n",
+        &["at_s = 40", "duration_s"],
+    );
+    case(
+        "[[faults]]\nat_s = 1.0\nkind = \"supply_loss\"\ntime_constant_s = -1.0\n",
+        &["time_constant_s = -1"],
+    );
+    case(
+        "[[faults]]\nat_s = 1.0\nkind = \"brake_fail\"\naxis = \"luff\"\n",
+        &["axis", "no brake"],
+    );
+    case(
+        "[[faults]]\nat_s = 1.0\nkind = \"sensor\"\nchannel = \"heave_m\"\nmode = \"drift\"\n",
+        &["drift_per_s"],
+    );
+    case(
+        "[[faults]]\nat_s = 1.0\nkind = \"sensor\"\nchannel = \"heave_ft\"\nmode = \"nan\"\n",
+        &["heave_ft"],
+    );
+    case(
+        "[[faults]]\nat_s = 1.0\nkind = \"hose_burst\"\ncircuit = \"luff\"\nline = \"a\"\ndiameter_mm = nan\n",
+        &["diameter_mm = NaN"],
+    );
+    // Two on one component that overlap: refused, naming both entries; apart: accepted.
+    let e = case(
+        "[[faults]]\nat_s = 1.0\nuntil_s = 5.0\nkind = \"valve_stuck\"\naxis = \"slew\"\n[[faults]]\nat_s = 4.0\nkind = \"valve_stuck\"\naxis = \"slew\"\n",
+        &["faults entry 2", "overlaps entry 1", "slew valve"],
+    );
+    assert!(e.starts_with("bad.toml:11:"), "{e}");
+    let apart = format!("{head}[[faults]]\nat_s = 1.0\nuntil_s = 5.0\nkind = \"valve_stuck\"\naxis = \"slew\"\n[[faults]]\nat_s = 5.0\nkind = \"valve_stuck\"\naxis = \"slew\"\n[[faults]]\nat_s = 2.0\nkind = \"valve_stuck\"\naxis = \"luff\"\n");
+    let s = Scenario::parse(&common::model(), "ok", "ok.toml", &apart, None).unwrap();
+    assert_eq!(s.faults.len(), 3);
+}
