@@ -237,7 +237,9 @@ impl PlantAlarms {
             latch.raised = holds;
             latch.since_s = None;
             match &now[c as usize] {
-                Some(message) => alarms.push(Alarm::new(t, c.severity(), c.source(), message.clone())),
+                Some(message) => {
+                    alarms.push(Alarm::new(t, c.severity(), c.source(), message.clone()))
+                }
                 None => alarms.push(Alarm::new(t, Severity::Info, c.source(), "cleared".into())),
             }
         }

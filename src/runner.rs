@@ -22,8 +22,8 @@ use rand::Rng;
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::control::{Alarm, CommandFrame, Controller, ModeEvent, OperatorTimeline, SensorFrame};
 use crate::axis::PerAxis;
+use crate::control::{Alarm, CommandFrame, Controller, ModeEvent, OperatorTimeline, SensorFrame};
 use crate::error::{Error, Result};
 use crate::faults::FaultPlayer;
 use crate::plant_alarms::PlantAlarms;

@@ -604,13 +604,14 @@ impl Scenario {
                 line: nth_line(text, "[[operator]]", n),
                 message: format!("operator entry {n}: {message}"),
             })?;
-        let faults = crate::faults::from_tables(&f.faults, f.duration_s).map_err(|(n, message)| {
-            Error::Syntax {
-                file: file.to_string(),
-                line: nth_line(text, "[[faults]]", n),
-                message: format!("faults entry {n}: {message}"),
-            }
-        })?;
+        let faults =
+            crate::faults::from_tables(&f.faults, f.duration_s).map_err(|(n, message)| {
+                Error::Syntax {
+                    file: file.to_string(),
+                    line: nth_line(text, "[[faults]]", n),
+                    message: format!("faults entry {n}: {message}"),
+                }
+            })?;
         let mut control_params = model.control;
         let o = f.plc;
         if let Some(v) = o.pressure_feedback {

@@ -55,6 +55,7 @@ impl Sensors {
                 rates: [u.x, u.y, u.z, w.x, w.y, w.z],
             },
             operator,
+            plant_alarms: 0,
         }
     }
 }

@@ -125,12 +125,19 @@ fn trace(s: &Scenario) -> Trace {
         },
     )
     .unwrap();
-    assert_eq!(summary.alarms, t.alarms, "the summary lists the alarms in order");
+    assert_eq!(
+        summary.alarms, t.alarms,
+        "the summary lists the alarms in order"
+    );
     t
 }
 
 fn lines(alarms: &[Alarm]) -> String {
-    alarms.iter().map(|a| a.line()).collect::<Vec<_>>().join("\n")
+    alarms
+        .iter()
+        .map(|a| a.line())
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// The first alarm from `source` whose message holds `text`.
@@ -221,7 +228,12 @@ const EXPECTED: &[Expect] = &[
         alarms: &[
             ("plc.supply", "supply lost", 10.2, 10.5),
             ("plc.safety", "safe state", 10.2, 10.5),
-            ("plant.brake", "slew brake applied but not holding", 10.2, 10.6),
+            (
+                "plant.brake",
+                "slew brake applied but not holding",
+                10.2,
+                10.6,
+            ),
         ],
         end_mode: Mode::Safe,
         end_brakes: [false, false, true],
@@ -230,7 +242,12 @@ const EXPECTED: &[Expect] = &[
     Expect {
         name: "imca-telescope-jam",
         alarms: &[
-            ("plc.following", "telescope not following in bumper mode", 80.0, 83.0),
+            (
+                "plc.following",
+                "telescope not following in bumper mode",
+                80.0,
+                83.0,
+            ),
             ("plc.safety", "safe state", 80.0, 83.0),
             ("plant.contact", "above", 80.0, 100.0),
         ],
@@ -270,7 +287,10 @@ fn every_fault_scenario_raises_its_alarms_in_order_and_ends_in_its_safe_state() 
                 .position(|a| a.source == *source && a.message.contains(text))
                 .map(|k| k + last)
                 .unwrap_or_else(|| {
-                    panic!("{}: no {source} \"{text}\" after alarm {last}:\n{all}", e.name)
+                    panic!(
+                        "{}: no {source} \"{text}\" after alarm {last}:\n{all}",
+                        e.name
+                    )
                 });
             let a = &t.alarms[k];
             assert!(
@@ -283,7 +303,12 @@ fn every_fault_scenario_raises_its_alarms_in_order_and_ends_in_its_safe_state() 
             last = k + 1;
         }
         let end = t.rows.last().unwrap();
-        assert_eq!(end.mode, Some(e.end_mode), "{}: the mode at the end:\n{all}", e.name);
+        assert_eq!(
+            end.mode,
+            Some(e.end_mode),
+            "{}: the mode at the end:\n{all}",
+            e.name
+        );
         assert_eq!(
             end.brakes_engaged.into_array(),
             e.end_brakes,
@@ -293,7 +318,11 @@ fn every_fault_scenario_raises_its_alarms_in_order_and_ends_in_its_safe_state() 
         if e.end_mode == Mode::Safe {
             assert_eq!(end.valves, PerAxis::default(), "{}: valves neutral", e.name);
         }
-        assert!(t.rows.iter().all(|r| r.finite), "{}: something not finite", e.name);
+        assert!(
+            t.rows.iter().all(|r| r.finite),
+            "{}: something not finite",
+            e.name
+        );
     }
 }
 
@@ -338,7 +367,11 @@ fn a_burst_hose_empties_the_chamber_at_the_orifice_flow() {
     let (d, cd, rho, tank) = (8.0e-3, 0.61, 870.0, 1.0e5);
     let hole = cd * std::f64::consts::PI * d * d / 4.0;
     let piston = std::f64::consts::PI * 0.25f64.powi(2) / 4.0;
-    let safe = t.rows.iter().position(|r| r.mode == Some(Mode::Safe)).unwrap();
+    let safe = t
+        .rows
+        .iter()
+        .position(|r| r.mode == Some(Mode::Safe))
+        .unwrap();
     // A second into the safe state, for a second, while the boom sinks.
     let t0 = t.rows[safe].t + 1.0;
     let window: Vec<&Row> = t
@@ -346,7 +379,11 @@ fn a_burst_hose_empties_the_chamber_at_the_orifice_flow() {
         .iter()
         .filter(|r| r.t >= t0 && r.t < t0 + 1.0 && r.luff_stroke_rate_m_s < 0.0)
         .collect();
-    assert!(window.len() > 100, "the boom sinks after the safe state: {} steps", window.len());
+    assert!(
+        window.len() > 100,
+        "the boom sinks after the safe state: {} steps",
+        window.len()
+    );
     let dt = t.rows[1].t - t.rows[0].t;
     let hand: f64 = window
         .iter()
@@ -388,14 +425,24 @@ fn a_burst_hose_empties_the_chamber_at_the_orifice_flow() {
 fn the_imca_jam_loads_the_slew_brake_with_the_friction_lever_and_the_slew_holds() {
     let model = common::model();
     let t = trace(&scenario("imca-telescope-jam"));
-    let safe = t.rows.iter().position(|r| r.mode == Some(Mode::Safe)).unwrap();
+    let safe = t
+        .rows
+        .iter()
+        .position(|r| r.mode == Some(Mode::Safe))
+        .unwrap();
     let braked: Vec<&Row> = t.rows[safe + 500..]
         .iter()
         .filter(|r| r.brakes_engaged.slew)
         .collect();
     assert!(braked.len() > 5000, "{} braked steps", braked.len());
-    let peak_force = braked.iter().map(|r| r.contact_n.norm()).fold(0.0, f64::max);
-    assert!(peak_force > 6000.0, "the jammed tip is pressed: {peak_force} N");
+    let peak_force = braked
+        .iter()
+        .map(|r| r.contact_n.norm())
+        .fold(0.0, f64::max);
+    assert!(
+        peak_force > 6000.0,
+        "the jammed tip is pressed: {peak_force} N"
+    );
     // The moment balance of the braked slew: brake torque = −(r × F)·z, to within the
     // vessel's accelerations on the slew's inertia (RMS over the braked stretch).
     let rms = |f: &dyn Fn(&Row) -> f64| {
@@ -405,7 +452,10 @@ fn the_imca_jam_loads_the_slew_brake_with_the_friction_lever_and_the_slew_holds(
     let residual = rms(&|r| r.slew_effort_n_m + r.contact_slew_moment_n_m);
     let friction = rms(&|r| r.slew_friction_n_m);
     let brake = rms(&|r| r.slew_hold_n_m);
-    assert!(moment > 1.0e3, "the contact turns the slew: {moment} N·m RMS");
+    assert!(
+        moment > 1.0e3,
+        "the contact turns the slew: {moment} N·m RMS"
+    );
     // The brake and the locked motor share the moment (measured: 161 of 224 kN·m RMS on the
     // brake); what is left is the slew's Coulomb friction (19 kN·m RMS), and the vessel's
     // small accelerations on the slew's inertia.
@@ -413,7 +463,10 @@ fn the_imca_jam_loads_the_slew_brake_with_the_friction_lever_and_the_slew_holds(
         residual < friction + 0.05 * moment,
         "slew effort against the contact's moment: residual {residual} N·m RMS, friction {friction}, moment {moment}"
     );
-    assert!(brake > 0.5 * moment, "the brake carries most of it: {brake} of {moment} N·m");
+    assert!(
+        brake > 0.5 * moment,
+        "the brake carries most of it: {brake} of {moment} N·m"
+    );
     // The friction lever: the moment never exceeds μ F_n R (R the tip's horizontal reach).
     let mu = model.params.contact.friction_coefficient;
     for r in &braked {
@@ -461,15 +514,25 @@ fn a_failed_brake_carries_nothing_where_a_working_one_takes_the_load() {
         let s = Scenario::parse(&model, "brake", "brake.toml", text, None).unwrap();
         let t = trace(&s);
         let end = *t.rows.last().unwrap();
-        assert!(end.brakes_commanded.slew, "the safe state applies the slew brake");
+        assert!(
+            end.brakes_commanded.slew,
+            "the safe state applies the slew brake"
+        );
         (end.brakes_engaged.slew, end.slew_hold_n_m.abs(), t.alarms)
     };
     let (failed_engaged, failed_hold, failed_alarms) = hold(text);
     let (working_engaged, _, working_alarms) = hold(&working);
-    assert!(!failed_engaged && failed_hold == 0.0, "{failed_hold} N·m on a failed brake");
+    assert!(
+        !failed_engaged && failed_hold == 0.0,
+        "{failed_hold} N·m on a failed brake"
+    );
     assert!(working_engaged, "a working brake engages");
     assert!(find(&failed_alarms, "plant.brake", "not holding").is_some());
-    assert!(find(&working_alarms, "plant.brake", "").is_none(), "{}", lines(&working_alarms));
+    assert!(
+        find(&working_alarms, "plant.brake", "").is_none(),
+        "{}",
+        lines(&working_alarms)
+    );
 }
 
 /// The recording holds every alarm at its simulated time, in the text log at `alarms`.
@@ -479,9 +542,15 @@ fn a_fault_scenarios_recording_reads_back_its_alarms() {
     let s = scenario("fault-link-loss");
     let out = std::env::temp_dir().join("gangway-faults-link-loss.rrd");
     let rec = recording::to_file("gangway-test", &out, &[""]).unwrap();
-    let mut r = Recorder::new(rec, &model, "", s.transforms_hz, recording::FILE_SEND_PERIOD_S)
-        .unwrap()
-        .with_plots(s.plots.clone());
+    let mut r = Recorder::new(
+        rec,
+        &model,
+        "",
+        s.transforms_hz,
+        recording::FILE_SEND_PERIOD_S,
+    )
+    .unwrap()
+    .with_plots(s.plots.clone());
     let stop = AtomicBool::new(false);
     let summary = run(
         &model,
@@ -498,7 +567,11 @@ fn a_fault_scenarios_recording_reads_back_its_alarms() {
     let logs = Readback::open(&out).texts("/alarms");
     assert_eq!(logs.len(), summary.alarms.len(), "{logs:?}");
     for a in &summary.alarms {
-        assert!(logs.iter().any(|l| l.contains(&a.message)), "{} not recorded", a.line());
+        assert!(
+            logs.iter().any(|l| l.contains(&a.message)),
+            "{} not recorded",
+            a.line()
+        );
     }
     let _ = std::fs::remove_file(&out);
 }
@@ -515,7 +588,11 @@ fn a_fault_run_is_deterministic() {
     let (a, b) = (trace(&s), trace(&s));
     assert_eq!(a.alarms, b.alarms);
     assert_eq!(a.rows, b.rows);
-    assert!(find(&a.alarms, "plc.sensor", "slew_a_pressure_bar").is_none(), "0.5 bar of noise is plausible:\n{}", lines(&a.alarms));
+    assert!(
+        find(&a.alarms, "plc.sensor", "slew_a_pressure_bar").is_none(),
+        "0.5 bar of noise is plausible:\n{}",
+        lines(&a.alarms)
+    );
 }
 
 fn error(text: &str) -> String {
@@ -540,7 +617,10 @@ fn bad_fault_entries_name_the_file_line_and_field() {
         e
     };
     // Line 6 is the entry's header.
-    let e = case("[[faults]]\nat_s = 1.0\nkind = \"meteor\"\n", &["faults entry 1", "meteor"]);
+    let e = case(
+        "[[faults]]\nat_s = 1.0\nkind = \"meteor\"\n",
+        &["faults entry 1", "meteor"],
+    );
     assert!(e.starts_with("bad.toml:6:"), "{e}");
     case(
         "[[faults]]\nat_s = 1.0\nkind = \"supply_loss\"\ntime_constant_s = 1.0\ncolour = 3\n",

@@ -71,8 +71,8 @@ fn a_layout_that_cannot_work_is_one_line_naming_the_file_and_field() {
         ),
         (
             "heave_m = 2",
-            "heave_m = 2\ntest_echo = 14",
-            "symbol[2].slots.test_echo = 14: is already in P_Unity.adsInput",
+            "heave_m = 2\ntest_echo = 15",
+            "symbol[2].slots.test_echo = 15: is already in P_Unity.adsInput",
         ),
         (
             "name = \"P_Unity.adsMotion\"",

@@ -98,8 +98,12 @@ impl AlarmBoard {
             }
             (None, true) => {
                 self.raised.remove(key);
-                self.out
-                    .push(Alarm::new(t, Severity::Info, source, format!("{key} cleared")));
+                self.out.push(Alarm::new(
+                    t,
+                    Severity::Info,
+                    source,
+                    format!("{key} cleared"),
+                ));
             }
             _ => {}
         }

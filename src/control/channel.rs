@@ -116,10 +116,13 @@ impl Channel {
             SlewAngleRad => Instrument::Encoder(Axis::Slew),
             LuffAngleRad => Instrument::Encoder(Axis::Luff),
             TelescopeExtensionM => Instrument::Encoder(Axis::Telescope),
-            SlewAPressureBar | SlewBPressureBar | LuffAPressureBar | LuffBPressureBar
-            | TelescopeAPressureBar | TelescopeBPressureBar | SupplyPressureBar => {
-                Instrument::Pressure
-            }
+            SlewAPressureBar
+            | SlewBPressureBar
+            | LuffAPressureBar
+            | LuffBPressureBar
+            | TelescopeAPressureBar
+            | TelescopeBPressureBar
+            | SupplyPressureBar => Instrument::Pressure,
             BumperForceN => Instrument::Force,
             _ => Instrument::MotionReference,
         }

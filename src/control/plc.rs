@@ -163,7 +163,10 @@ impl Plc {
             lost.then(|| {
                 (
                     Severity::Alarm,
-                    format!("link lost: no new sensor frame for {:.0} ms", found.stale_s * 1e3),
+                    format!(
+                        "link lost: no new sensor frame for {:.0} ms",
+                        found.stale_s * 1e3
+                    ),
                 )
             }),
         );
@@ -222,12 +225,14 @@ impl Plc {
 
     /// The safe state's way out: the reset button, once the cause has cleared.
     fn leave_safe(&mut self, t: f64, f: &SensorFrame, found: &Findings) {
-        let pressed = f.operator.buttons & BUTTON_RESET != 0 && self.last_buttons & BUTTON_RESET == 0;
+        let pressed =
+            f.operator.buttons & BUTTON_RESET != 0 && self.last_buttons & BUTTON_RESET == 0;
         let clear = found.stale_s < self.p.supervision.link_timeout_s
             && !found.supply_low
             && found.implausible.is_empty();
         if pressed && clear {
-            self.alarms.set("safe state", bits::SAFE_STATE, t, "plc.safety", None);
+            self.alarms
+                .set("safe state", bits::SAFE_STATE, t, "plc.safety", None);
             self.mode = Mode::Manual;
             self.safe_cause = None;
             self.amc_latched = true;
@@ -241,7 +246,10 @@ impl Plc {
         let s = self.p.safety;
         let d = f.motion_reference.pose;
         let sea = if d[2].abs() > s.stow_heave_m {
-            Some(format!("heave {:.2} m beyond {:.2} m", d[2], s.stow_heave_m))
+            Some(format!(
+                "heave {:.2} m beyond {:.2} m",
+                d[2], s.stow_heave_m
+            ))
         } else if d[3].abs().max(d[4].abs()) > s.stow_angle_deg.to_radians() {
             Some(format!(
                 "roll {:.1} deg / pitch {:.1} deg beyond {:.1} deg",
@@ -498,7 +506,13 @@ impl Plc {
             if t - self.disconnect_since_s >= sf.pre_warning_s {
                 rates.x = -sf.retract_speed_m_s;
                 if !self.alarms.is_raised("retracting") {
-                    self.alarms.set("disconnect warning", bits::DISCONNECT_WARNING, t, "plc.safety", None);
+                    self.alarms.set(
+                        "disconnect warning",
+                        bits::DISCONNECT_WARNING,
+                        t,
+                        "plc.safety",
+                        None,
+                    );
                     self.alarms.set(
                         "retracting",
                         bits::RETRACTING,
@@ -667,7 +681,8 @@ impl Controller for Plc {
                         if self.mode == Mode::Disconnect
                             && f.encoders.telescope <= self.p.safety.retracted_m
                         {
-                            self.alarms.set("retracting", bits::RETRACTING, t, "plc.safety", None);
+                            self.alarms
+                                .set("retracting", bits::RETRACTING, t, "plc.safety", None);
                             self.alarms.event(
                                 t,
                                 Severity::Info,

@@ -52,7 +52,7 @@ impl Supervisor {
             return found;
         };
         // Link: the same sample again (or an older one).
-        if !(f.time_s > last.time_s) && !f.time_s.is_nan() {
+        if f.time_s <= last.time_s {
             let since = *self.stale_since_s.get_or_insert(t);
             found.stale_s = t - since;
             found.implausible = self.current(t);
@@ -128,7 +128,7 @@ impl Supervisor {
                 }
             }
         }
-        let low = !(f.supply_pressure_pa >= p.supply_low_bar * 1e5);
+        let low = f.supply_pressure_pa.is_nan() || f.supply_pressure_pa < p.supply_low_bar * 1e5;
         if low {
             let since = *self.supply_low_since_s.get_or_insert(t);
             found.supply_low = t - since >= p.supply_low_s;

@@ -285,14 +285,15 @@ pub fn from_tables(
     for (k, table) in tables.iter().enumerate() {
         let n = k + 1;
         let mut rest = table.clone();
-        let time = |rest: &mut toml::Table, key: &str| -> std::result::Result<Option<f64>, String> {
-            match rest.remove(key) {
-                None => Ok(None),
-                Some(toml::Value::Float(v)) => Ok(Some(v)),
-                Some(toml::Value::Integer(v)) => Ok(Some(v as f64)),
-                Some(v) => Err(format!("{key} = {v}: must be a number of seconds")),
-            }
-        };
+        let time =
+            |rest: &mut toml::Table, key: &str| -> std::result::Result<Option<f64>, String> {
+                match rest.remove(key) {
+                    None => Ok(None),
+                    Some(toml::Value::Float(v)) => Ok(Some(v)),
+                    Some(toml::Value::Integer(v)) => Ok(Some(v as f64)),
+                    Some(v) => Err(format!("{key} = {v}: must be a number of seconds")),
+                }
+            };
         let at_s = time(&mut rest, "at_s")
             .and_then(|t| t.ok_or_else(|| "missing field `at_s`".to_string()))
             .map_err(|m| (n, m))?;
@@ -318,9 +319,11 @@ pub fn from_tables(
             until_s,
             kind,
         };
-        if let Some((j, _)) = faults.iter().enumerate().find(|(_, f)| {
-            f.kind.component() == fault.kind.component() && f.overlaps(&fault)
-        }) {
+        if let Some((j, _)) = faults
+            .iter()
+            .enumerate()
+            .find(|(_, f)| f.kind.component() == fault.kind.component() && f.overlaps(&fault))
+        {
             return Err((
                 n,
                 format!(

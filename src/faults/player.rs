@@ -112,7 +112,11 @@ impl FaultPlayer {
                     discharge_coefficient,
                 } => {
                     let hole = active.then(|| {
-                        Orifice::hole(diameter_mm * 1e-3, *discharge_coefficient, OIL_DENSITY_KG_M3)
+                        Orifice::hole(
+                            diameter_mm * 1e-3,
+                            *discharge_coefficient,
+                            OIL_DENSITY_KG_M3,
+                        )
                     });
                     sim.circuit_mut((*circuit).into())
                         .set_leak(point(*line, *side), hole);

@@ -292,12 +292,18 @@ impl Params {
             ("slew_capacity_n_m", br.slew_capacity_n_m),
             ("slew_stiffness_n_m_per_rad", br.slew_stiffness_n_m_per_rad),
             ("telescope_capacity_n", br.telescope_capacity_n),
-            ("telescope_stiffness_n_per_m", br.telescope_stiffness_n_per_m),
+            (
+                "telescope_stiffness_n_per_m",
+                br.telescope_stiffness_n_per_m,
+            ),
         ] {
             b.positive(name, v)?;
         }
         b.non_negative("slew_damping_n_m_s_per_rad", br.slew_damping_n_m_s_per_rad)?;
-        b.non_negative("telescope_damping_n_s_per_m", br.telescope_damping_n_s_per_m)?;
+        b.non_negative(
+            "telescope_damping_n_s_per_m",
+            br.telescope_damping_n_s_per_m,
+        )?;
 
         let pa = c.table("plant_alarms");
         let al = &self.plant_alarms;
