@@ -222,6 +222,8 @@ pub struct Runner {
     watchdog_tripped: bool,
     /// The commands the plant is under this tick (after the watchdog).
     applied: CommandFrame,
+    /// A valve command was not finite (for its alarm at onset only).
+    nan_seen: PerAxis<bool>,
 }
 
 /// What the plant does when the commands stop: valves neutral, brakes applied (they are
@@ -256,6 +258,7 @@ impl Runner {
             watchdog_ticks: None,
             watchdog_tripped: false,
             applied: CommandFrame::default(),
+            nan_seen: PerAxis::default(),
         })
     }
 
@@ -459,5 +462,22 @@ impl Runner {
         } else {
             *self.link.commands()
         };
+        // A valve driver does not pass what is not a number: that valve is held neutral.
+        for (a, v) in self.applied.valves.iter_mut() {
+            if !v.is_finite() {
+                *v = 0.0;
+                if !self.nan_seen[a] {
+                    self.nan_seen[a] = true;
+                    self.alarms.push(Alarm::new(
+                        self.sim.time_s(),
+                        crate::control::Severity::Alarm,
+                        "plant.valve",
+                        format!("{} valve command not finite: held neutral", a.name()),
+                    ));
+                }
+            } else {
+                self.nan_seen[a] = false;
+            }
+        }
     }
 }

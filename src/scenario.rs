@@ -135,6 +135,10 @@ pub const EMBEDDED: &[(&str, &str)] = &[
         "imca-telescope-jam",
         include_str!("../model/scenarios/imca-telescope-jam.toml"),
     ),
+    (
+        "emergency-disconnect",
+        include_str!("../model/scenarios/emergency-disconnect.toml"),
+    ),
 ];
 
 /// The names of the shipped scenarios, in the order of [`EMBEDDED`].

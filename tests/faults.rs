@@ -9,7 +9,6 @@ use std::sync::atomic::AtomicBool;
 
 use gangway::axis::{Axis, PerAxis};
 use gangway::control::{Alarm, CommandFrame, Mode, ModeEvent};
-use gangway::recording::{self, Recorder};
 use gangway::run::{run, RunOptions};
 use gangway::runner::{Flow, Sink};
 use gangway::scenario::{Scenario, EMBEDDED};
@@ -180,6 +179,7 @@ const EXPECTED: &[Expect] = &[
     Expect {
         name: "fault-valve-stuck",
         alarms: &[
+            ("plc.safety", "stow advised: hover error", 17.0, 22.0),
             ("plc.following", "telescope not following", 17.0, 22.0),
             ("plc.safety", "safe state", 17.0, 22.0),
         ],
@@ -535,34 +535,101 @@ fn a_failed_brake_carries_nothing_where_a_working_one_takes_the_load() {
     );
 }
 
+/// The emergency disconnect: the warning at the press, no retraction during the 5 s
+/// warning, then the radius in at 0.3 m/s (2.35 m of telescope in 7.8 s) with the tip still
+/// compensated, and AMC hovering clear at the end.
+#[test]
+fn the_emergency_disconnect_warns_then_retracts_and_hovers_clear() {
+    let model = common::model();
+    let s = scenario("emergency-disconnect");
+    let sf = model.control.safety;
+    let t = trace(&s);
+    let all = lines(&t.alarms);
+    let press = 85.0;
+    let warn = find(&t.alarms, "plc.safety", "retraction in 5.0 s, stand clear").expect(&all);
+    common::assert_abs("warning at the press", warn.time_s, press, 1e-3, "s");
+    let retract = find(&t.alarms, "plc.safety", "retracting").expect(&all);
+    common::assert_abs(
+        "retraction after the warning",
+        retract.time_s,
+        press + sf.pre_warning_s,
+        2e-3,
+        "s",
+    );
+    let done = find(&t.alarms, "plc.safety", "retracted").expect(&all);
+    let at = |time: f64| {
+        *t.rows
+            .iter()
+            .min_by(|a, b| (a.t - time).abs().total_cmp(&(b.t - time).abs()))
+            .unwrap()
+    };
+    // The warning holds the tip where it is, landed: the contact holds throughout (the
+    // telescope moves only to compensate the vessel's surge); the retraction lifts it off.
+    let (before, started) = (at(press), at(retract.time_s));
+    let warning: Vec<&Row> = t
+        .rows
+        .iter()
+        .filter(|r| r.t >= press && r.t < retract.time_s)
+        .collect();
+    let least = warning
+        .iter()
+        .map(|r| r.contact_n.norm())
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        least > 0.0 && before.contact_n.norm() > 0.0,
+        "landed through the warning: {least} N"
+    );
+    let off = t
+        .rows
+        .iter()
+        .find(|r| r.t > retract.time_s && r.contact_n.norm() == 0.0)
+        .unwrap();
+    assert!(
+        off.t - retract.time_s < 1.0,
+        "off the tower {} s into the retraction",
+        off.t - retract.time_s
+    );
+    // The retraction: the telescope in to its end at about the retraction speed (the
+    // vessel's surge, 0.25 m at 20 s, rides on it).
+    let end = at(done.time_s);
+    assert!(
+        end.q[2] <= sf.retracted_m + 1e-3,
+        "telescope {} m at the end",
+        end.q[2]
+    );
+    let speed = (started.q[2] - end.q[2]) / (done.time_s - retract.time_s);
+    common::assert_rel("retraction speed", speed, sf.retract_speed_m_s, 0.25);
+    assert!(
+        find(&t.alarms, "plant.hover", "").is_none(),
+        "the tip stays compensated:\n{all}"
+    );
+    let last = t.rows.last().unwrap();
+    assert_eq!(last.mode, Some(Mode::Amc));
+    assert_eq!(last.contact_n.norm(), 0.0, "clear of the tower");
+}
+
+/// The stow advisory: a roll beyond 5° advises at once (in any mode), and the measured
+/// hover error beyond 70 mm for 1 s in AMC (the stuck valve's drift, above).
+#[test]
+fn a_sea_beyond_the_limits_advises_stowing() {
+    let model = common::model();
+    let text = "duration_s = 2.0\ndynamics = \"equivalent\"\ncontrol = \"plc\"\n[vessel]\nsea_state = \"calm\"\nheel_deg = 6.0\n";
+    let s = Scenario::parse(&model, "heeled", "heeled.toml", text, None).unwrap();
+    let t = trace(&s);
+    let a = find(&t.alarms, "plc.safety", "stow advised: roll 6.0 deg").expect(&lines(&t.alarms));
+    assert!(a.time_s < 0.01, "at {} s", a.time_s);
+    let level = text.replace("heel_deg = 6.0", "heel_deg = 4.0");
+    let s = Scenario::parse(&model, "level", "level.toml", &level, None).unwrap();
+    assert!(find(&trace(&s).alarms, "plc.safety", "stow").is_none());
+}
+
 /// The recording holds every alarm at its simulated time, in the text log at `alarms`.
 #[test]
 fn a_fault_scenarios_recording_reads_back_its_alarms() {
     let model = common::model();
     let s = scenario("fault-link-loss");
     let out = std::env::temp_dir().join("gangway-faults-link-loss.rrd");
-    let rec = recording::to_file("gangway-test", &out, &[""]).unwrap();
-    let mut r = Recorder::new(
-        rec,
-        &model,
-        "",
-        s.transforms_hz,
-        recording::FILE_SEND_PERIOD_S,
-    )
-    .unwrap()
-    .with_plots(s.plots.clone());
-    let stop = AtomicBool::new(false);
-    let summary = run(
-        &model,
-        &s,
-        RunOptions {
-            realtime: false,
-            sinks: vec![&mut r],
-            stop: &stop,
-            controller: None,
-        },
-    )
-    .unwrap();
+    let (r, summary) = readback::record(&model, &s, &out);
     drop(r);
     let logs = Readback::open(&out).texts("/alarms");
     assert_eq!(logs.len(), summary.alarms.len(), "{logs:?}");

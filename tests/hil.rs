@@ -581,3 +581,58 @@ fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line(
     drop(peer);
     let _ = std::fs::remove_file(&typo);
 }
+
+/// Faults play the same with a PLC over ADS: the PLC sees the supply pressure fall and the
+/// twin's alarm word (a saturated valve, its bit 6), and a lost link freezes its inputs
+/// while the twin's watchdog puts the valves to neutral.
+#[test]
+fn faults_reach_a_plc_over_ads_through_the_layout() {
+    let _one = serial();
+    let port = free_port();
+    let peer = Peer::start(port, "faults", &["--overdrive-after", "0.5"]);
+    let file = temp("faults.toml");
+    std::fs::write(
+        &file,
+        "duration_s = 4.0\ndynamics = \"equivalent\"\ncontrol = \"valves\"\n[vessel]\nsea_state = \"calm\"\n\
+         [[faults]]\nat_s = 1.0\nkind = \"supply_loss\"\ntime_constant_s = 0.2\n\
+         [[faults]]\nat_s = 2.5\nuntil_s = 2.8\nkind = \"link_loss\"\n",
+    )
+    .unwrap();
+    let (mut c, out, summary) =
+        hil_command(port, "faults", &["--scenario", file.to_str().unwrap()]);
+    let o = c.output().unwrap();
+    let s = finished(&o, &summary);
+    let p = peer.stop();
+    let supply = num(&p["min_supply_bar"]);
+    assert!(supply < 20.0, "the PLC saw the supply fall to {supply} bar");
+    let bits = num(&p["twin_alarm_bits"]) as u32;
+    assert!(
+        bits & 64 != 0,
+        "the PLC saw the saturated valve's bit: {bits:#b}"
+    );
+    let frozen = num(&p["longest_frozen_sim_time_s"]);
+    assert!(
+        (0.2..1.0).contains(&frozen),
+        "the PLC's inputs stood still for {frozen} s in a 0.3 s link loss"
+    );
+    let twin: Vec<String> = s["alarms"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|a| {
+            format!(
+                "{} {}",
+                a["source"].as_str().unwrap(),
+                a["message"].as_str().unwrap()
+            )
+        })
+        .collect();
+    let watchdog = twin
+        .iter()
+        .position(|a| a.starts_with("plant.watchdog no command frame"));
+    let cleared = twin.iter().position(|a| a == "plant.watchdog cleared");
+    assert!(watchdog.is_some() && watchdog < cleared, "{twin:?}");
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+    let _ = std::fs::remove_file(&file);
+}

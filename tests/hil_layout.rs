@@ -1,6 +1,8 @@
 //! The HIL layout file and the PLC address: what they accept, and the one line for what
 //! they refuse.
 
+use gangway::axis::Axis;
+use gangway::control::Channel;
 use gangway::hil::layout::{Direction, DEFAULT_LAYOUT};
 use gangway::hil::{Layout, PlcAddress, Signal};
 
@@ -37,13 +39,13 @@ fn the_shipped_layout_is_the_specs_arrays_and_the_motion_array() {
             .find(|(s, _)| *s == g)
             .map(|(_, k)| *k)
     };
-    assert_eq!(slot(0, Signal::SlewEffort), Some(6));
-    assert_eq!(slot(0, Signal::TelescopeEffort), Some(8));
+    assert_eq!(slot(0, Signal::Effort(Axis::Slew)), Some(6));
+    assert_eq!(slot(0, Signal::Effort(Axis::Telescope)), Some(8));
     assert_eq!(slot(0, Signal::TestBit), Some(15));
-    assert_eq!(slot(1, Signal::LuffAngleRad), Some(5));
-    assert_eq!(slot(1, Signal::BumperForceN), Some(13));
+    assert_eq!(slot(1, Signal::Measured(Channel::LuffAngleRad)), Some(5));
+    assert_eq!(slot(1, Signal::Measured(Channel::BumperForceN)), Some(13));
     assert_eq!(slot(1, Signal::TestEcho), Some(15));
-    assert_eq!(slot(2, Signal::HeaveM), Some(2));
+    assert_eq!(slot(2, Signal::Measured(Channel::HeaveM)), Some(2));
 }
 
 #[test]

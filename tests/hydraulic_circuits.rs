@@ -697,3 +697,38 @@ fn oil_is_conserved_across_cavitation_in_a_closed_chamber() {
     }
     assert!(c.cavities_m3().iter().all(|v| *v == 0.0));
 }
+
+/// A power unit that trips while the valve is open: its outlet check valve lets nothing
+/// back in, the counterbalance valve's check holds the raised load, and the chamber's
+/// pressure, now far above ten times the lost supply, is no runaway.
+#[test]
+fn a_lost_supply_takes_nothing_back_and_the_raised_load_is_held() {
+    let params = common::model().params;
+    let mut rig = LuffRig::new(&params);
+    for _ in 0..1000 {
+        rig.step(0.5, 1e-3);
+    }
+    let tank = rig.circuit.tank_pressure_pa();
+    rig.circuit.set_supply_pressure_pa(tank);
+    let mut x = Vec::new();
+    for _ in 0..5000 {
+        rig.step(0.5, 1e-3);
+        let supply = rig.circuit.flows().supply;
+        assert!(supply >= 0.0, "{supply} m³/s back into the pump");
+        x.push(rig.mass.position);
+    }
+    assert!(
+        rig.circuit.actuator_a_pressure_pa() > 10.0 * rig.circuit.supply_pressure_pa(),
+        "the held chamber is above ten times the lost supply"
+    );
+    // It coasts to a stop and rings on its column of oil; the ringing's mean does not sink
+    // (the counterbalance valve's seat leakage is zero in gangway.toml).
+    let mean = |r: std::ops::Range<usize>| x[r.clone()].iter().sum::<f64>() / r.len() as f64;
+    assert_abs(
+        "sinking from 2-3 s to 4-5 s",
+        mean(4000..5000) - mean(2000..3000),
+        0.0,
+        2e-4,
+        "m",
+    );
+}

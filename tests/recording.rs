@@ -29,26 +29,7 @@ fn instance(r: &Recorder, path: &str, series: &str) -> usize {
 }
 
 fn record(scenario: &Scenario, out: &Path) -> Recorder {
-    let model = common::model();
-    let rec = recording::to_file("gangway-test", out, &[""]).unwrap();
-    let mut r = Recorder::new(
-        rec,
-        &model,
-        "",
-        scenario.transforms_hz,
-        recording::FILE_SEND_PERIOD_S,
-    )
-    .unwrap()
-    .with_plots(scenario.plots.clone());
-    let stop = AtomicBool::new(false);
-    let options = RunOptions {
-        realtime: false,
-        sinks: vec![&mut r],
-        stop: &stop,
-        controller: None,
-    };
-    run(&model, scenario, options).unwrap();
-    r
+    readback::record(&common::model(), scenario, out).0
 }
 
 /// The value at the sample nearest `t`, and that sample's time.
@@ -573,8 +554,8 @@ fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
         .into_iter()
         .filter(|e| e.ends_with("/PlotLegend"))
         .collect();
-    // One per time-series view: the three pressures and sixteen tabs.
-    assert_eq!(legends.len(), 19, "{legends:?}");
+    // One per time-series view: the three pressures and eighteen tabs.
+    assert_eq!(legends.len(), 21, "{legends:?}");
     let names = bp.texts_of("ViewBlueprint:display_name");
     let luffing = names
         .iter()
@@ -590,7 +571,7 @@ fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
         .into_iter()
         .filter(|e| e.ends_with("/TimeAxis"))
         .count();
-    assert_eq!(axes, 19);
+    assert_eq!(axes, 21);
     let _ = std::fs::remove_file(&out);
     // For a live viewer too (a scrolling window of the last minute), with the legend on the
     // left, over the oldest data of the window.
@@ -605,7 +586,7 @@ fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
         .into_iter()
         .filter(|e| e.ends_with("/TimeAxis"))
         .count();
-    assert_eq!(windows, 19);
+    assert_eq!(windows, legends.len());
     assert_eq!(recording::LIVE_WINDOW_S, 60.0);
     let _ = std::fs::remove_file(&out);
 }

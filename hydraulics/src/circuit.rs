@@ -272,6 +272,9 @@ pub struct Circuit {
     name: String,
     fluid: Fluid,
     supply_pa: f64,
+    /// The supply pressure it was built with: a pressure ten times this is a runaway (a
+    /// supply that has been lost does not lower the bound).
+    rated_supply_pa: f64,
     tank_pa: f64,
     node_volume: Volume,
     compensator: PressureCompensator,
@@ -405,6 +408,7 @@ impl Circuit {
             name: p.name.clone(),
             fluid: p.fluid.fluid(),
             supply_pa: p.fluid.supply_pressure_pa,
+            rated_supply_pa: p.fluid.supply_pressure_pa,
             tank_pa: p.fluid.tank_pressure_pa,
             node_volume: Volume::new(node_volume_m3),
             compensator,
@@ -667,7 +671,13 @@ impl Circuit {
             LoadSense::B => (pvb, nd.valve_b),
             LoadSense::Tank => (self.tank_pa, FIXED),
         };
-        let supply = self.compensator.flow(self.supply_pa, pp, p_ls);
+        let mut supply = self.compensator.flow(self.supply_pa, pp, p_ls);
+        // A running power unit is an ideal source at the supply pressure: its line's
+        // accumulator and relief take what flows back. A tripped one (below its rated
+        // pressure) has stopped, and its outlet check valve lets nothing back in.
+        if self.supply_pa < self.rated_supply_pa && supply.flow_m3_s < 0.0 {
+            supply = PortFlow::default();
+        }
         bal.add(FIXED, nd.compensator_outlet, ls_node, &supply);
         let mut loss = supply.flow_m3_s * (self.supply_pa - pp);
 
@@ -1016,7 +1026,7 @@ impl Circuit {
             if !pi.is_finite() {
                 return Err(self.state_error(i, *pi, dt, "not finite"));
             }
-            if *pi > 10.0 * self.supply_pa {
+            if *pi > 10.0 * self.rated_supply_pa {
                 return Err(self.state_error(
                     i,
                     *pi,

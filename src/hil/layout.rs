@@ -12,7 +12,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use crate::axis::{Axis, PerAxis};
-use crate::control::{CommandFrame, SensorFrame};
+use crate::control::{Channel, CommandFrame, SensorFrame};
 use crate::error::{Error, Result};
 
 /// The layout the twin ships with (the spec's arrays and the motion array).
@@ -57,45 +57,19 @@ impl Element {
     }
 }
 
-/// Every signal that can cross the link, with its unit in its name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Deserialize)]
-#[serde(rename_all = "snake_case")]
+/// Every signal that can cross the link, with its unit in its name: the sensor frame's
+/// measured channels (by their [`Channel`] names: `luff_angle_rad`, `heave_m`, …), the
+/// operator's panel, the twin's own words, and what the PLC writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Signal {
     // twin → PLC
-    #[serde(rename = "joystick_1")]
-    Joystick1,
-    #[serde(rename = "joystick_2")]
-    Joystick2,
-    #[serde(rename = "joystick_3")]
-    Joystick3,
-    #[serde(rename = "joystick_4")]
-    Joystick4,
-    /// The mode buttons as a bit field (bit 0 AMC, bit 1 bumper).
+    /// A measured channel of the sensor frame, in the unit of its name.
+    Measured(Channel),
+    /// A joystick axis (0-based; named `joystick_1` … `joystick_4`).
+    Joystick(usize),
+    /// The mode buttons as a bit field (bit 0 AMC, bit 1 bumper, bit 2 disconnect, bit 3
+    /// reset).
     Buttons,
-    SlewAngleRad,
-    LuffAngleRad,
-    TelescopeExtensionM,
-    SlewAPressureBar,
-    SlewBPressureBar,
-    LuffAPressureBar,
-    LuffBPressureBar,
-    TelescopeAPressureBar,
-    TelescopeBPressureBar,
-    BumperForceN,
-    SurgeM,
-    SwayM,
-    HeaveM,
-    RollRad,
-    PitchRad,
-    YawRad,
-    SurgeRateMS,
-    SwayRateMS,
-    HeaveRateMS,
-    RollRateRadS,
-    PitchRateRadS,
-    YawRateRadS,
-    /// The power unit's supply pressure.
-    SupplyPressureBar,
     /// The twin's own alarm word (src/plant_alarms.rs: one bit per condition).
     TwinAlarmWord,
     /// The twin's simulated time, in s.
@@ -103,12 +77,10 @@ pub enum Signal {
     /// The latency test's bit, returned.
     TestEcho,
     // PLC → twin
-    SlewEffort,
-    LuffEffort,
-    TelescopeEffort,
-    SlewBrake,
-    LuffBrake,
-    TelescopeBrake,
+    /// An axis's valve effort (`slew_effort`, …).
+    Effort(Axis),
+    /// An axis's brake, 1 = applied (`slew_brake`, …).
+    Brake(Axis),
     /// The PLC's alarm word.
     AlarmWord,
     /// The latency test's bit, toggled by the PLC.
@@ -118,54 +90,79 @@ pub enum Signal {
 }
 
 impl Signal {
-    pub fn direction(self) -> Direction {
-        use Signal::*;
+    /// Every signal, in a fixed order.
+    pub fn all() -> Vec<Signal> {
+        let mut all: Vec<Signal> = Channel::ALL.iter().map(|c| Signal::Measured(*c)).collect();
+        all.extend((0..4).map(Signal::Joystick));
+        all.extend([
+            Signal::Buttons,
+            Signal::TwinAlarmWord,
+            Signal::SimTimeS,
+            Signal::TestEcho,
+        ]);
+        all.extend(Axis::ALL.map(Signal::Effort));
+        all.extend(Axis::ALL.map(Signal::Brake));
+        all.extend([Signal::AlarmWord, Signal::TestBit, Signal::Sequence]);
+        all
+    }
+
+    /// Its name in layout files.
+    pub fn name(self) -> String {
         match self {
-            SlewEffort | LuffEffort | TelescopeEffort | SlewBrake | LuffBrake | TelescopeBrake
-            | AlarmWord | TestBit | Sequence => Direction::FromPlc,
+            Signal::Measured(c) => c.name().to_string(),
+            Signal::Joystick(i) => format!("joystick_{}", i + 1),
+            Signal::Buttons => "buttons".into(),
+            Signal::TwinAlarmWord => "twin_alarm_word".into(),
+            Signal::SimTimeS => "sim_time_s".into(),
+            Signal::TestEcho => "test_echo".into(),
+            Signal::Effort(a) => format!("{}_effort", a.name()),
+            Signal::Brake(a) => format!("{}_brake", a.name()),
+            Signal::AlarmWord => "alarm_word".into(),
+            Signal::TestBit => "test_bit".into(),
+            Signal::Sequence => "sequence".into(),
+        }
+    }
+
+    /// The signal of a name.
+    pub fn from_name(name: &str) -> Option<Signal> {
+        Signal::all().into_iter().find(|s| s.name() == name)
+    }
+
+    pub fn direction(self) -> Direction {
+        match self {
+            Signal::Effort(_)
+            | Signal::Brake(_)
+            | Signal::AlarmWord
+            | Signal::TestBit
+            | Signal::Sequence => Direction::FromPlc,
             _ => Direction::ToPlc,
         }
     }
 
     /// A twin → PLC signal's value in the frame, in the signal's unit.
     fn sample(self, f: &SensorFrame, test_echo: f64) -> f64 {
-        use Signal::*;
-        let mru = &f.motion_reference;
-        let p = |a: Axis, side: usize| f.pressures_pa[a][side] / 1e5;
         match self {
-            Joystick1 => f.operator.joystick[0],
-            Joystick2 => f.operator.joystick[1],
-            Joystick3 => f.operator.joystick[2],
-            Joystick4 => f.operator.joystick[3],
-            Buttons => f64::from(f.operator.buttons),
-            SlewAngleRad => f.encoders.slew,
-            LuffAngleRad => f.encoders.luff,
-            TelescopeExtensionM => f.encoders.telescope,
-            SlewAPressureBar => p(Axis::Slew, 0),
-            SlewBPressureBar => p(Axis::Slew, 1),
-            LuffAPressureBar => p(Axis::Luff, 0),
-            LuffBPressureBar => p(Axis::Luff, 1),
-            TelescopeAPressureBar => p(Axis::Telescope, 0),
-            TelescopeBPressureBar => p(Axis::Telescope, 1),
-            BumperForceN => f.bumper_force_n,
-            SurgeM => mru.pose[0],
-            SwayM => mru.pose[1],
-            HeaveM => mru.pose[2],
-            RollRad => mru.pose[3],
-            PitchRad => mru.pose[4],
-            YawRad => mru.pose[5],
-            SurgeRateMS => mru.rates[0],
-            SwayRateMS => mru.rates[1],
-            HeaveRateMS => mru.rates[2],
-            RollRateRadS => mru.rates[3],
-            PitchRateRadS => mru.rates[4],
-            YawRateRadS => mru.rates[5],
-            SupplyPressureBar => f.supply_pressure_pa / 1e5,
-            TwinAlarmWord => f64::from(f.plant_alarms),
-            SimTimeS => f.time_s,
-            TestEcho => test_echo,
+            Signal::Measured(c) => c.get(f) / c.si_per_unit(),
+            Signal::Joystick(i) => f.operator.joystick[i],
+            Signal::Buttons => f64::from(f.operator.buttons),
+            Signal::TwinAlarmWord => f64::from(f.plant_alarms),
+            Signal::SimTimeS => f.time_s,
+            Signal::TestEcho => test_echo,
             _ => 0.0,
         }
+    }
+}
+
+impl<'de> Deserialize<'de> for Signal {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Signal, D::Error> {
+        let name = String::deserialize(d)?;
+        Signal::from_name(&name).ok_or_else(|| {
+            let names: Vec<String> = Signal::all().into_iter().map(Signal::name).collect();
+            serde::de::Error::custom(format!(
+                "unknown signal `{name}`, expected one of {}",
+                names.join(", ")
+            ))
+        })
     }
 }
 
@@ -256,17 +253,12 @@ pub struct PlcFrame {
 
 impl PlcFrame {
     fn set(&mut self, signal: Signal, v: f64) {
-        use Signal::*;
         match signal {
-            SlewEffort => self.efforts.slew = v,
-            LuffEffort => self.efforts.luff = v,
-            TelescopeEffort => self.efforts.telescope = v,
-            SlewBrake => self.brakes.slew = v,
-            LuffBrake => self.brakes.luff = v,
-            TelescopeBrake => self.brakes.telescope = v,
-            AlarmWord => self.alarm_word = v,
-            TestBit => self.test_bit = v,
-            Sequence => self.sequence = Some(v),
+            Signal::Effort(a) => self.efforts[a] = v,
+            Signal::Brake(a) => self.brakes[a] = v,
+            Signal::AlarmWord => self.alarm_word = v,
+            Signal::TestBit => self.test_bit = v,
+            Signal::Sequence => self.sequence = Some(v),
             _ => {}
         }
     }
@@ -381,11 +373,7 @@ impl Layout {
                 slots,
             });
         }
-        for signal in [
-            Signal::SlewEffort,
-            Signal::LuffEffort,
-            Signal::TelescopeEffort,
-        ] {
+        for signal in Axis::ALL.map(Signal::Effort) {
             if !seen.contains_key(&signal) {
                 return Err(invalid(
                     "symbol.slots".into(),
@@ -426,13 +414,5 @@ impl Layout {
 
 /// A signal's name as the layout file spells it.
 pub fn signal_name(signal: Signal) -> String {
-    let debug = format!("{signal:?}");
-    let mut out = String::new();
-    for (i, c) in debug.chars().enumerate() {
-        if i > 0 && (c.is_ascii_uppercase() || (c.is_ascii_digit() && !out.ends_with('_'))) {
-            out.push('_');
-        }
-        out.push(c.to_ascii_lowercase());
-    }
-    out
+    signal.name()
 }

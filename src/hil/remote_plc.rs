@@ -24,9 +24,9 @@ use crate::control::{Alarm, CommandFrame, Controller, SensorFrame, Severity};
 use crate::error::Result;
 
 const EFFORTS: [Signal; 3] = [
-    Signal::SlewEffort,
-    Signal::LuffEffort,
-    Signal::TelescopeEffort,
+    Signal::Effort(Axis::Slew),
+    Signal::Effort(Axis::Luff),
+    Signal::Effort(Axis::Telescope),
 ];
 
 /// What the simulation thread measured of its own pacing and of the PLC's commands.

@@ -94,6 +94,8 @@ fn layout(roots: &[&str]) -> Node {
         plot("control: hover error (mm)", &["control/tip_error"]),
         plot("control: bumper force (kN)", &["control/bumper"]),
         plot("control: mode", &["control/mode"]),
+        plot("safety: brakes (1 = holds)", &["brakes"]),
+        plot("control: alarm word", &["control/alarms"]),
         plot("control: commands", &["control/commands"]),
         plot(
             "control: command parts",

@@ -58,7 +58,8 @@ pub fn for_each(
     let q = &j.positions;
     let e = &s.efforts;
     let d = &s.vessel.dofs;
-    let fixed: [(&str, &str, f64); 16] = [
+    let bit = |b: bool| if b { 1.0 } else { 0.0 };
+    let fixed: [(&str, &str, f64); 19] = [
         (
             "joints/angles",
             "slew_angle_deg",
@@ -107,6 +108,13 @@ pub fn for_each(
         ("vessel/rotation", "roll_deg", d[3].to_degrees()),
         ("vessel/rotation", "pitch_deg", d[4].to_degrees()),
         ("vessel/rotation", "yaw_deg", d[5].to_degrees()),
+        ("brakes", "slew_engaged", bit(s.brakes_engaged.slew)),
+        (
+            "brakes",
+            "telescope_engaged",
+            bit(s.brakes_engaged.telescope),
+        ),
+        ("brakes", "telescope_jammed", bit(s.jammed.telescope)),
     ];
     for (group, series, v) in fixed {
         f(&|| group.to_string(), &|| series.to_string(), v);
@@ -130,8 +138,12 @@ fn control_signals(
     let force_setpoint_kn = status
         .and_then(|st| st.force_setpoint_n)
         .map_or(f64::NAN, |v| v / 1e3);
-    let fixed: [(&str, &str, f64); 4] = [
-        ("control/mode", "mode_manual0_amc1_bumper2", mode),
+    let fixed: [(&str, &str, f64); 5] = [
+        (
+            "control/mode",
+            "mode_manual0_amc1_bumper2_disconnect3_safe4",
+            mode,
+        ),
         ("control/tip_error", "tip_error_mm", error_mm),
         (
             "control/bumper",
@@ -139,6 +151,7 @@ fn control_signals(
             s.contact.force_n.norm() / 1e3,
         ),
         ("control/bumper", "force_setpoint_kn", force_setpoint_kn),
+        ("control/alarms", "alarm_word", f64::from(c.alarms)),
     ];
     for (group, series, v) in fixed {
         f(&|| group.to_string(), &|| series.to_string(), v);

@@ -56,7 +56,13 @@ state = {
     "toggles": 0,
     "latencies_ms": [],
     "froze": False,
+    # From adsMotion: the lowest supply pressure (slot 13), the twin's alarm bits seen
+    # (slot 14), and the longest wall time the twin's sim_time_s (slot 12) stood still.
+    "min_supply_bar": None,
+    "twin_alarm_bits": 0,
+    "longest_frozen_sim_time_s": 0.0,
 }
+sim_time_seen = None
 bit = 0.0
 toggled_at = None
 started = None
@@ -145,6 +151,7 @@ class Plc(AdvancedHandler):
         with lock:
             if var.name == MOTION:
                 state["last_motion"] = v
+                note_motion(v)
                 return
             if var.name != IN:
                 return
@@ -159,6 +166,19 @@ class Plc(AdvancedHandler):
         o = reals(out.value)
         o[6], o[7], o[8] = 0.0, effort, 0.0
         out.value = struct.pack("<16f", *o)
+
+
+def note_motion(v):
+    global sim_time_seen
+    now = time.monotonic()
+    low = state["min_supply_bar"]
+    state["min_supply_bar"] = v[13] if low is None else min(low, v[13])
+    state["twin_alarm_bits"] |= int(v[14])
+    if sim_time_seen is None or v[12] != sim_time_seen[0]:
+        sim_time_seen = (v[12], now)
+    else:
+        frozen = now - sim_time_seen[1]
+        state["longest_frozen_sim_time_s"] = max(state["longest_frozen_sim_time_s"], frozen)
 
 
 def toggler():

@@ -5,7 +5,34 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 
-use gangway::recording;
+use gangway::recording::{self, Recorder};
+use gangway::run::{run, RunOptions, Summary};
+use gangway::scenario::Scenario;
+use gangway::Model;
+
+/// Runs `scenario` with a recorder writing to `out` (the scenario's 3D rate and plots):
+/// the recorder, finished, and the run's summary.
+pub fn record(model: &Model, scenario: &Scenario, out: &Path) -> (Recorder, Summary) {
+    let rec = recording::to_file("gangway-test", out, &[""]).unwrap();
+    let mut r = Recorder::new(
+        rec,
+        model,
+        "",
+        scenario.transforms_hz,
+        recording::FILE_SEND_PERIOD_S,
+    )
+    .unwrap()
+    .with_plots(scenario.plots.clone());
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let options = RunOptions {
+        realtime: false,
+        sinks: vec![&mut r],
+        stop: &stop,
+        controller: None,
+    };
+    let summary = run(model, scenario, options).unwrap();
+    (r, summary)
+}
 
 /// A recording as rerun decodes it.
 pub struct Readback {
