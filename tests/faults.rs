@@ -616,7 +616,8 @@ fn a_sea_beyond_the_limits_advises_stowing() {
     let text = "duration_s = 2.0\ndynamics = \"equivalent\"\ncontrol = \"plc\"\n[vessel]\nsea_state = \"calm\"\nheel_deg = 6.0\n";
     let s = Scenario::parse(&model, "heeled", "heeled.toml", text, None).unwrap();
     let t = trace(&s);
-    let a = find(&t.alarms, "plc.safety", "stow advised: roll 6.0 deg").expect(&lines(&t.alarms));
+    let a = find(&t.alarms, "plc.safety", "stow advised: roll 6.0 deg")
+        .unwrap_or_else(|| panic!("{}", lines(&t.alarms)));
     assert!(a.time_s < 0.01, "at {} s", a.time_s);
     let level = text.replace("heel_deg = 6.0", "heel_deg = 4.0");
     let s = Scenario::parse(&model, "level", "level.toml", &level, None).unwrap();
