@@ -179,9 +179,10 @@ const EXPECTED: &[Expect] = &[
     Expect {
         name: "fault-valve-stuck",
         alarms: &[
-            ("plc.safety", "stow advised: hover error", 17.0, 22.0),
-            ("plc.following", "telescope not following", 17.0, 22.0),
-            ("plc.safety", "safe state", 17.0, 22.0),
+            // Stuck at the opening the operator drives out with: nothing to see until the
+            // command changes at 20 s.
+            ("plc.following", "telescope not following", 20.0, 21.0),
+            ("plc.safety", "safe state", 20.0, 21.0),
         ],
         end_mode: Mode::Safe,
         end_brakes: [true, false, true],
@@ -202,8 +203,8 @@ const EXPECTED: &[Expect] = &[
     Expect {
         name: "fault-telescope-jam",
         alarms: &[
-            ("plc.following", "telescope not following", 17.0, 20.0),
-            ("plc.safety", "safe state", 17.0, 20.0),
+            ("plc.following", "telescope not following", 17.0, 17.5),
+            ("plc.safety", "safe state", 17.0, 17.5),
         ],
         end_mode: Mode::Safe,
         end_brakes: [true, false, true],
@@ -238,7 +239,7 @@ const EXPECTED: &[Expect] = &[
         end_mode: Mode::Safe,
         end_brakes: [false, false, true],
     },
-    // The IMCA case: the jam at 80 s, the following alarm within 3 s.
+    // The IMCA case: the jam at 80 s, the motion check's alarm within 1 s.
     Expect {
         name: "imca-telescope-jam",
         alarms: &[
@@ -533,6 +534,28 @@ fn a_failed_brake_carries_nothing_where_a_working_one_takes_the_load() {
         "{}",
         lines(&working_alarms)
     );
+}
+
+/// The IMCA bound: wherever in the wave's 20 s period the telescope jams in bumper mode,
+/// the control system alarms within 3.5 s (measured over eight phases: 0.4-2.95 s, the
+/// slowest where the vessel's surge turns and the commands are small).
+#[test]
+fn the_imca_jam_alarms_within_its_bound_at_every_phase_of_the_wave() {
+    let model = common::model();
+    let (_, text) = EMBEDDED
+        .iter()
+        .find(|(n, _)| *n == "imca-telescope-jam")
+        .unwrap();
+    for at in [77.0, 82.5, 87.5, 92.0] {
+        let jammed = text.replace("at_s = 80.0", &format!("at_s = {at}"));
+        assert_ne!(&jammed, text);
+        let s = Scenario::parse(&model, "imca", "imca.toml", &jammed, None).unwrap();
+        let t = trace(&s);
+        let a = find(&t.alarms, "plc.following", "telescope not following in bumper mode")
+            .unwrap_or_else(|| panic!("jam at {at} s:\n{}", lines(&t.alarms)));
+        let delay = a.time_s - at;
+        assert!((0.0..=3.5).contains(&delay), "jam at {at} s: alarm after {delay} s");
+    }
 }
 
 /// The emergency disconnect: the warning at the press, no retraction during the 5 s

@@ -134,6 +134,12 @@ impl Channel {
         *self.get_mut(&mut copy)
     }
 
+    /// Every channel's value in the frame, SI, in the order of [`Channel::ALL`].
+    pub fn values(f: &SensorFrame) -> [f64; 23] {
+        let mut copy = *f;
+        Channel::ALL.map(|c| *c.get_mut(&mut copy))
+    }
+
     /// Its place in the frame, SI.
     pub fn get_mut(self, f: &mut SensorFrame) -> &mut f64 {
         use Channel::*;

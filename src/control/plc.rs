@@ -100,6 +100,11 @@ pub struct Plc {
     stow_clear_since_s: Option<f64>,
     /// The last hover cycle's joint errors q_sp − q (rad, rad, m).
     following_error: PerAxis<f64>,
+    /// Each channel's alarm key ("sensor heave_m"), in the order of `Channel::ALL`.
+    sensor_keys: Vec<String>,
+    /// Per axis, the motion check's window: (start s, position, the travel its commands
+    /// ask for).
+    motion_check: PerAxis<Option<(f64, f64, f64)>>,
 }
 
 impl Plc {
@@ -127,6 +132,11 @@ impl Plc {
             stow_since_s: None,
             stow_clear_since_s: None,
             following_error: PerAxis::default(),
+            sensor_keys: super::Channel::ALL
+                .iter()
+                .map(|c| format!("sensor {}", c.name()))
+                .collect(),
+            motion_check: PerAxis::default(),
         }
     }
 
@@ -170,11 +180,10 @@ impl Plc {
                 )
             }),
         );
-        for ch in super::Channel::ALL {
+        for (k, ch) in super::Channel::ALL.into_iter().enumerate() {
             let why = found.implausible.iter().find(|(c, _)| *c == ch);
-            let key = format!("sensor {}", ch.name());
             self.alarms.set(
-                &key,
+                &self.sensor_keys[k],
                 bits::SENSOR,
                 t,
                 "plc.sensor",
@@ -301,6 +310,59 @@ impl Plc {
 
     /// The following error of each axis in AMC: beyond its limit for the hold time, the
     /// axis is not following its command (a jam, a burst hose, a stuck valve).
+    /// Commanded but not moving, on the valve commands as sent (`u`, after the pressure
+    /// feedback and the clamp): over each window the joint must travel, in the commanded
+    /// direction, a share of what the commands would move it at the valves' no-load speed
+    /// (pressure-compensated: flow by opening). A jam stops it, a burst chamber moves it the
+    /// wrong way; commands too small to tell are not judged. The motor-driven axes only:
+    /// the luffing cylinder drives a boom that rings at 3 Hz against its oil (eq. 2.76), so
+    /// a window's travel lags its commands; it is judged by its following error alone.
+    fn check_motion(&mut self, t: f64, dt: f64, u: &PerAxis<f64>, q: &JointPositions) {
+        let sv = self.p.supervision;
+        let q = q.as_vector();
+        for a in [Axis::Slew, Axis::Telescope] {
+            let k = a.index();
+            let w = &mut self.motion_check[a];
+            let start = *w.get_or_insert((t, q[k], 0.0));
+            let speed = if u[a] >= 0.0 {
+                self.design.max_joint_speed[a]
+            } else {
+                self.design.max_joint_speed_negative[a]
+            };
+            let (t0, q0, expected) = (start.0, start.1, start.2 + u[a] * speed * dt);
+            *w = Some((t0, q0, expected));
+            if t - t0 + 1e-12 < sv.stall_window_s {
+                continue;
+            }
+            *w = None;
+            let moved = (q[k] - q0) * expected.signum();
+            // Judged when the net commanded travel is at least that of the smallest
+            // command held over the window (commands that cancel out ask for nothing).
+            let judged = expected.abs()
+                >= sv.stall_min_command * self.design.max_joint_speed[a] * sv.stall_window_s;
+            if judged && moved < sv.stall_ratio * expected.abs() {
+                let unit = if a == Axis::Telescope { "m" } else { "rad" };
+                let message = format!(
+                    "{} not following in {} mode: moved {:.4} {unit} of the {:.4} {unit} commanded in {:.2} s",
+                    a.name(),
+                    self.mode.name(),
+                    (q[k] - q0),
+                    expected,
+                    sv.stall_window_s
+                );
+                self.alarms.set(
+                    &format!("{} following", a.name()),
+                    bits::FOLLOWING,
+                    t,
+                    "plc.following",
+                    Some((Severity::Alarm, message)),
+                );
+                self.enter_safe(t, format!("{} not following", a.name()));
+                return;
+            }
+        }
+    }
+
     fn check_following(&mut self, t: f64, error: &PerAxis<f64>, u: &PerAxis<f64>) {
         let sv = self.p.supervision;
         for a in Axis::ALL {
@@ -747,6 +809,14 @@ impl Controller for Plc {
         self.saturated = Axis::ALL.iter().any(|&a| u[a].abs() >= 1.0);
         let u = u.map(|_, v| v.clamp(-1.0, 1.0));
         self.last_output = u;
+        if matches!(self.mode, Mode::Amc | Mode::Bumper | Mode::Disconnect) {
+            self.check_motion(t, dt, &u, &q);
+            if self.mode == Mode::Safe {
+                return Ok(self.safe_commands(&r_tip_w));
+            }
+        } else {
+            self.motion_check = PerAxis::default();
+        }
         let overlap = self.p.deadband.overlap;
         let valves = u.map(|a, v| {
             let out = deadband_compensation(v, overlap);

@@ -65,8 +65,9 @@ impl Supervisor {
             0.0
         };
         let p = &self.p;
-        for ch in Channel::ALL {
-            let (v, v0) = (ch.get(f), ch.get(&last));
+        let (now, before) = (Channel::values(f), Channel::values(&last));
+        for (k, ch) in Channel::ALL.into_iter().enumerate() {
+            let (v, v0) = (now[k], before[k]);
             let why = if !v.is_finite() {
                 Some(format!("{} reads {v}", ch.name()))
             } else if dt > 0.0 && v0.is_finite() {

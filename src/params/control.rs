@@ -102,6 +102,13 @@ pub struct SupervisionParams {
     pub following_error: [f64; 3],
     /// A following error must persist this long, in s.
     pub following_hold_s: f64,
+    /// The motion check's window: commanded but not moving, in s.
+    pub stall_window_s: f64,
+    /// A window whose commands ask for less travel than this command held would is not
+    /// judged.
+    pub stall_min_command: f64,
+    /// The share of the commanded travel (at the no-load speed) the joint must make.
+    pub stall_ratio: f64,
     /// Supply pressure below this is a lost supply, in bar.
     pub supply_low_bar: f64,
     /// For this long, in s.
@@ -180,6 +187,9 @@ impl ControlParams {
         v.positive("mru_consistency_rad", sv.mru_consistency_rad)?;
         v.within("mru_window_s", sv.mru_window_s, 0.01, 60.0)?;
         v.within("following_hold_s", sv.following_hold_s, 0.0, 10.0)?;
+        v.within("stall_window_s", sv.stall_window_s, 1e-3, 10.0)?;
+        v.within("stall_min_command", sv.stall_min_command, 0.0, 1.0)?;
+        v.within("stall_ratio", sv.stall_ratio, 0.0, 1.0)?;
         v.positive("supply_low_bar", sv.supply_low_bar)?;
         v.within("supply_low_s", sv.supply_low_s, 0.0, 10.0)?;
         let y = c.table("safety");
