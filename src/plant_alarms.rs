@@ -136,75 +136,95 @@ impl PlantAlarms {
             .fold(0, |w, c| w | c.bit())
     }
 
-    /// What holds now: each condition's message, or None.
-    fn conditions(&self, out: &Outputs, commands: &CommandFrame) -> [Option<String>; 9] {
+    /// What holds now: for each condition, its message (written only when `write`
+    /// asks for that condition: a held condition costs no formatting), or why not.
+    fn conditions(
+        &self,
+        out: &Outputs,
+        commands: &CommandFrame,
+        write: Option<Condition>,
+    ) -> ([bool; 9], Option<String>) {
         let p = &self.p;
-        let mut now: [Option<String>; 9] = Default::default();
+        let mut now = [false; 9];
+        let mut message = None;
+        let mut hold = |c: Condition, text: &dyn Fn() -> String| {
+            if !now[c as usize] && write == Some(c) {
+                message = Some(text());
+            }
+            now[c as usize] = true;
+        };
         let bar = |pa: f64| pa / 1e5;
         for (a, c) in out.circuits.iter() {
             if c.relief_open(p.relief_flow_l_min / 60_000.0) {
-                now[Condition::Relief as usize] = Some(format!("{} relief valve open", a.name()));
+                hold(Condition::Relief, &|| {
+                    format!("{} relief valve open", a.name())
+                });
             }
             let nodes = &c.node_pressures()[..c.node_count()];
             let low = nodes.iter().cloned().fold(f64::INFINITY, f64::min);
             let high = nodes.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
             if bar(low) <= p.cavitation_bar {
-                now[Condition::Cavitation as usize] = Some(format!(
-                    "{} circuit cavitates: {:.2} bar",
-                    a.circuit(),
-                    bar(low)
-                ));
+                hold(Condition::Cavitation, &|| {
+                    format!("{} circuit cavitates: {:.2} bar", a.circuit(), bar(low))
+                });
             }
             if bar(high) > p.over_pressure_bar {
-                now[Condition::OverPressure as usize] = Some(format!(
-                    "{} circuit over-pressure: {:.0} bar > {:.0} bar",
-                    a.circuit(),
-                    bar(high),
-                    p.over_pressure_bar
-                ));
+                hold(Condition::OverPressure, &|| {
+                    format!(
+                        "{} circuit over-pressure: {:.0} bar > {:.0} bar",
+                        a.circuit(),
+                        bar(high),
+                        p.over_pressure_bar
+                    )
+                });
             }
             if out.stop_loads[a] != 0.0 || c.end_stop_force(&out.motions[a]) != 0.0 {
-                now[Condition::EndStop as usize] = Some(format!("{} end stop hit", a.name()));
+                hold(Condition::EndStop, &|| format!("{} end stop hit", a.name()));
             }
             // The luffing has no brake: a command to it holds nothing.
             if a != crate::axis::Axis::Luff && commands.brakes[a] && !out.brakes_engaged[a] {
-                now[Condition::Brake as usize] =
-                    Some(format!("{} brake applied but not holding", a.name()));
+                hold(Condition::Brake, &|| {
+                    format!("{} brake applied but not holding", a.name())
+                });
             }
             if commands.valves[a].abs() >= 1.0 - 1e-9 {
-                now[Condition::ValveSaturation as usize] =
-                    Some(format!("{} valve saturated", a.name()));
+                hold(Condition::ValveSaturation, &|| {
+                    format!("{} valve saturated", a.name())
+                });
             }
         }
         let force = out.contact.force_n.norm();
         let [lo, hi] = p.contact_band_n;
         if force > p.contact_max_n {
-            now[Condition::Contact as usize] = Some(format!(
-                "bumper force {force:.0} N above {:.0} N",
-                p.contact_max_n
-            ));
+            hold(Condition::Contact, &|| {
+                format!("bumper force {force:.0} N above {:.0} N", p.contact_max_n)
+            });
         } else if self
             .bumper_since_s
             .is_some_and(|since| out.time_s - since >= p.contact_settle_s)
             && !(lo..=hi).contains(&force)
         {
-            now[Condition::Contact as usize] = Some(format!(
-                "bumper force {force:.0} N outside [{lo:.0}, {hi:.0}] N"
-            ));
+            hold(Condition::Contact, &|| {
+                format!("bumper force {force:.0} N outside [{lo:.0}, {hi:.0}] N")
+            });
         }
         if let Some(sp) = commands.status.and_then(|s| s.setpoint_w) {
             let (tip, _) = out.tip_in_world();
             let e = (tip - nalgebra::Vector3::from(sp)).norm();
             if e > p.hover_error_m {
-                now[Condition::Hover as usize] = Some(format!(
-                    "hover error {:.0} mm beyond {:.0} mm",
-                    e * 1e3,
-                    p.hover_error_m * 1e3
-                ));
+                hold(Condition::Hover, &|| {
+                    format!(
+                        "hover error {:.0} mm beyond {:.0} mm",
+                        e * 1e3,
+                        p.hover_error_m * 1e3
+                    )
+                });
             }
         }
-        now[Condition::Watchdog as usize] = self.watchdog.clone();
-        now
+        if let Some(w) = &self.watchdog {
+            hold(Condition::Watchdog, &|| w.clone());
+        }
+        (now, message)
     }
 
     /// After a plant step: the alarms raised and cleared.
@@ -215,11 +235,11 @@ impl PlantAlarms {
             (true, since) => since,
             (false, _) => None,
         };
-        let now = self.conditions(out, commands);
+        let (now, _) = self.conditions(out, commands, None);
         let t = out.time_s;
         for c in Condition::ALL {
             let latch = &mut self.latches[c as usize];
-            let holds = now[c as usize].is_some();
+            let holds = now[c as usize];
             if holds == latch.raised {
                 latch.since_s = None;
                 continue;
@@ -236,11 +256,12 @@ impl PlantAlarms {
             }
             latch.raised = holds;
             latch.since_s = None;
-            match &now[c as usize] {
-                Some(message) => {
-                    alarms.push(Alarm::new(t, c.severity(), c.source(), message.clone()))
-                }
-                None => alarms.push(Alarm::new(t, Severity::Info, c.source(), "cleared".into())),
+            if holds {
+                let (_, message) = self.conditions(out, commands, Some(c));
+                let message = message.unwrap_or_default();
+                alarms.push(Alarm::new(t, c.severity(), c.source(), message));
+            } else {
+                alarms.push(Alarm::new(t, Severity::Info, c.source(), "cleared".into()));
             }
         }
     }

@@ -23,6 +23,10 @@
 //! mechanics_step_s = 0.002
 //! hydraulic_substeps = 2
 //!
+//! [[faults]]                      # optional: what goes wrong, when (crate::faults)
+//! at_s = 20.0
+//! kind = "telescope_jam"
+//!
 //! [record]                        # optional
 //! transforms_hz = 50.0            # 3D frames
 //! plots_hz = 50.0                 # plot samples/s: min and max per 2/50 s (default: every step)

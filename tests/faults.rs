@@ -551,10 +551,17 @@ fn the_imca_jam_alarms_within_its_bound_at_every_phase_of_the_wave() {
         assert_ne!(&jammed, text);
         let s = Scenario::parse(&model, "imca", "imca.toml", &jammed, None).unwrap();
         let t = trace(&s);
-        let a = find(&t.alarms, "plc.following", "telescope not following in bumper mode")
-            .unwrap_or_else(|| panic!("jam at {at} s:\n{}", lines(&t.alarms)));
+        let a = find(
+            &t.alarms,
+            "plc.following",
+            "telescope not following in bumper mode",
+        )
+        .unwrap_or_else(|| panic!("jam at {at} s:\n{}", lines(&t.alarms)));
         let delay = a.time_s - at;
-        assert!((0.0..=3.5).contains(&delay), "jam at {at} s: alarm after {delay} s");
+        assert!(
+            (0.0..=3.5).contains(&delay),
+            "jam at {at} s: alarm after {delay} s"
+        );
     }
 }
 
@@ -647,24 +654,40 @@ fn a_sea_beyond_the_limits_advises_stowing() {
     assert!(find(&trace(&s).alarms, "plc.safety", "stow").is_none());
 }
 
-/// The recording holds every alarm at its simulated time, in the text log at `alarms`.
+/// The recordings of the fault scenarios read back complete: every alarm at its time in
+/// the text log at `alarms`, and the plots to the scenario's end.
 #[test]
-fn a_fault_scenarios_recording_reads_back_its_alarms() {
+fn the_fault_scenarios_recordings_read_back_complete() {
     let model = common::model();
-    let s = scenario("fault-link-loss");
-    let out = std::env::temp_dir().join("gangway-faults-link-loss.rrd");
-    let (r, summary) = readback::record(&model, &s, &out);
-    drop(r);
-    let logs = Readback::open(&out).texts("/alarms");
-    assert_eq!(logs.len(), summary.alarms.len(), "{logs:?}");
-    for a in &summary.alarms {
+    let names = EXPECTED
+        .iter()
+        .map(|e| e.name)
+        .chain(["emergency-disconnect"]);
+    for name in names {
+        let mut s = scenario(name);
+        s.plots.every_steps = 50;
+        let out = std::env::temp_dir().join(format!("gangway-faults-{name}.rrd"));
+        let (r, summary) = readback::record(&model, &s, &out);
+        drop(r);
+        let rec = Readback::open(&out);
+        let logs = rec.texts("/alarms");
+        assert_eq!(logs.len(), summary.alarms.len(), "{name}: {logs:?}");
+        for a in &summary.alarms {
+            assert!(
+                logs.iter().any(|l| l.contains(&a.message)),
+                "{name}: {} not recorded",
+                a.line()
+            );
+        }
+        let mode = rec.series("/control/mode", 0);
+        let last = mode.last().map_or(0.0, |(t, _)| *t);
         assert!(
-            logs.iter().any(|l| l.contains(&a.message)),
-            "{} not recorded",
-            a.line()
+            last >= s.duration_s - 0.1 - 1e-9,
+            "{name}: the plots end at {last} s of {} s",
+            s.duration_s
         );
+        let _ = std::fs::remove_file(&out);
     }
-    let _ = std::fs::remove_file(&out);
 }
 
 /// The same faults (noise included) give the same run, bit for bit.

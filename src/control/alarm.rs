@@ -78,6 +78,8 @@ pub mod bits {
 pub struct AlarmBoard {
     /// Raised conditions by key, with their word bit.
     raised: std::collections::BTreeMap<String, u32>,
+    /// Their bits, or'ed.
+    word: u32,
     out: Vec<Alarm>,
 }
 
@@ -94,10 +96,12 @@ impl AlarmBoard {
         match (raise, self.raised.contains_key(key)) {
             (Some((severity, message)), false) => {
                 self.raised.insert(key.to_string(), bit);
+                self.word |= bit;
                 self.out.push(Alarm::new(t, severity, source, message));
             }
             (None, true) => {
                 self.raised.remove(key);
+                self.word = self.raised.values().fold(0, |w, b| w | b);
                 self.out.push(Alarm::new(
                     t,
                     Severity::Info,
@@ -120,7 +124,7 @@ impl AlarmBoard {
 
     /// The raised conditions' bits.
     pub fn word(&self) -> u32 {
-        self.raised.values().fold(0, |w, b| w | b)
+        self.word
     }
 
     /// The alarms since the last call.

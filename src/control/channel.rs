@@ -130,14 +130,39 @@ impl Channel {
 
     /// Its value in the frame, SI.
     pub fn get(self, f: &SensorFrame) -> f64 {
-        let mut copy = *f;
-        *self.get_mut(&mut copy)
+        Channel::values(f)[self as usize]
     }
 
-    /// Every channel's value in the frame, SI, in the order of [`Channel::ALL`].
+    /// Every channel's value in the frame, SI, in the order of [`Channel::ALL`] (read
+    /// field by field: the supervisor reads them all every cycle).
     pub fn values(f: &SensorFrame) -> [f64; 23] {
-        let mut copy = *f;
-        Channel::ALL.map(|c| *c.get_mut(&mut copy))
+        let (e, p, m) = (&f.encoders, &f.pressures_pa, &f.motion_reference);
+        let (d, r) = (&m.pose, &m.rates);
+        [
+            e.slew,
+            e.luff,
+            e.telescope,
+            p.slew[0],
+            p.slew[1],
+            p.luff[0],
+            p.luff[1],
+            p.telescope[0],
+            p.telescope[1],
+            f.supply_pressure_pa,
+            f.bumper_force_n,
+            d[0],
+            d[1],
+            d[2],
+            d[3],
+            d[4],
+            d[5],
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4],
+            r[5],
+        ]
     }
 
     /// Its place in the frame, SI.

@@ -100,8 +100,10 @@ pub struct Plc {
     stow_clear_since_s: Option<f64>,
     /// The last hover cycle's joint errors q_sp − q (rad, rad, m).
     following_error: PerAxis<f64>,
-    /// Each channel's alarm key ("sensor heave_m"), in the order of `Channel::ALL`.
+    /// Each channel's alarm key ("sensor heave_m"), in the order of `Channel::ALL`, and
+    /// whether it is raised.
     sensor_keys: Vec<String>,
+    sensor_raised: [bool; 23],
     /// Per axis, the motion check's window: (start s, position, the travel its commands
     /// ask for).
     motion_check: PerAxis<Option<(f64, f64, f64)>>,
@@ -137,6 +139,7 @@ impl Plc {
                 .map(|c| format!("sensor {}", c.name()))
                 .collect(),
             motion_check: PerAxis::default(),
+            sensor_raised: [false; 23],
         }
     }
 
@@ -180,8 +183,16 @@ impl Plc {
                 )
             }),
         );
+        let any_raised = self.sensor_raised.iter().any(|r| *r);
         for (k, ch) in super::Channel::ALL.into_iter().enumerate() {
+            if found.implausible.is_empty() && !any_raised {
+                break;
+            }
             let why = found.implausible.iter().find(|(c, _)| *c == ch);
+            if why.is_some() == self.sensor_raised[k] {
+                continue;
+            }
+            self.sensor_raised[k] = why.is_some();
             self.alarms.set(
                 &self.sensor_keys[k],
                 bits::SENSOR,
@@ -254,57 +265,53 @@ impl Plc {
     fn stow_advisory(&mut self, t: f64, f: &SensorFrame, r_tip_w: &Vector3<f64>) {
         let s = self.p.safety;
         let d = f.motion_reference.pose;
-        let sea = if d[2].abs() > s.stow_heave_m {
-            Some(format!(
-                "heave {:.2} m beyond {:.2} m",
-                d[2], s.stow_heave_m
-            ))
-        } else if d[3].abs().max(d[4].abs()) > s.stow_angle_deg.to_radians() {
-            Some(format!(
-                "roll {:.1} deg / pitch {:.1} deg beyond {:.1} deg",
-                d[3].to_degrees(),
-                d[4].to_degrees(),
-                s.stow_angle_deg
-            ))
-        } else {
-            None
-        };
+        let heave = d[2].abs() > s.stow_heave_m;
+        let tilt = d[3].abs().max(d[4].abs()) > s.stow_angle_deg.to_radians();
         let hovering = matches!(self.mode, Mode::Amc | Mode::Bumper);
         let error = (self.setpoint_w - r_tip_w).norm();
-        let hover = (hovering && error > s.stow_hover_error_m).then(|| {
-            format!(
-                "hover error {:.0} mm beyond {:.0} mm",
-                error * 1e3,
-                s.stow_hover_error_m * 1e3
-            )
-        });
-        let cause = sea.or(hover.filter(|_| {
+        let hover_now = hovering && error > s.stow_hover_error_m;
+        let hover = hover_now && {
             let since = *self.stow_since_s.get_or_insert(t);
             t - since >= s.stow_hover_s
-        }));
-        if !(hovering && error > s.stow_hover_error_m) {
+        };
+        if !hover_now {
             self.stow_since_s = None;
         }
         let raised = self.alarms.is_raised("stow advisory");
-        match (cause, raised) {
-            (Some(c), _) => {
-                self.stow_clear_since_s = None;
+        if heave || tilt || hover {
+            self.stow_clear_since_s = None;
+            if !raised {
+                // The message is written once, when the advisory is raised.
+                let cause = if heave {
+                    format!("heave {:.2} m beyond {:.2} m", d[2], s.stow_heave_m)
+                } else if tilt {
+                    format!(
+                        "roll {:.1} deg / pitch {:.1} deg beyond {:.1} deg",
+                        d[3].to_degrees(),
+                        d[4].to_degrees(),
+                        s.stow_angle_deg
+                    )
+                } else {
+                    format!(
+                        "hover error {:.0} mm beyond {:.0} mm",
+                        error * 1e3,
+                        s.stow_hover_error_m * 1e3
+                    )
+                };
                 self.alarms.set(
                     "stow advisory",
                     bits::STOW_ADVISORY,
                     t,
                     "plc.safety",
-                    Some((Severity::Warning, format!("stow advised: {c}"))),
+                    Some((Severity::Warning, format!("stow advised: {cause}"))),
                 );
             }
-            (None, true) => {
-                let since = *self.stow_clear_since_s.get_or_insert(t);
-                if t - since >= s.stow_clear_s {
-                    self.alarms
-                        .set("stow advisory", bits::STOW_ADVISORY, t, "plc.safety", None);
-                }
+        } else if raised {
+            let since = *self.stow_clear_since_s.get_or_insert(t);
+            if t - since >= s.stow_clear_s {
+                self.alarms
+                    .set("stow advisory", bits::STOW_ADVISORY, t, "plc.safety", None);
             }
-            (None, false) => {}
         }
     }
 

@@ -10,8 +10,9 @@ use gangway::run::{run, RunOptions, Summary};
 use gangway::scenario::Scenario;
 use gangway::Model;
 
-/// Runs `scenario` with a recorder writing to `out` (the scenario's 3D rate and plots):
-/// the recorder, finished, and the run's summary.
+/// Runs `scenario` with a recorder writing to `out` (the scenario's 3D rate and plots, and
+/// the control system's signals for a PLC scenario, as `gangway run` records): the
+/// recorder, finished, and the run's summary.
 pub fn record(model: &Model, scenario: &Scenario, out: &Path) -> (Recorder, Summary) {
     let rec = recording::to_file("gangway-test", out, &[""]).unwrap();
     let mut r = Recorder::new(
@@ -23,6 +24,9 @@ pub fn record(model: &Model, scenario: &Scenario, out: &Path) -> (Recorder, Summ
     )
     .unwrap()
     .with_plots(scenario.plots.clone());
+    if scenario.control == gangway::scenario::Control::Plc {
+        r = r.with_control();
+    }
     let stop = std::sync::atomic::AtomicBool::new(false);
     let options = RunOptions {
         realtime: false,
