@@ -1,7 +1,7 @@
 //! The twin's own alarms: what happens physically, seen from the plant's side (the
-//! controller is not asked). Each condition is debounced (it must hold for `on_delay_s` to
-//! raise and be gone for `off_delay_s` to clear), raised once, and cleared with an info
-//! line. Their word (one bit each, [`PlantAlarms::word`]) goes to a PLC over ADS.
+//! controller is not asked). Each condition is sampled every 10 ms, debounced (it must
+//! hold for `on_delay_s` to raise and be gone for `off_delay_s` to clear), raised once, and
+//! cleared with an info line; the watchdog's is raised at once. Their word (one bit each, [`PlantAlarms::word`]) goes to a PLC over ADS.
 //!
 //! | bit | condition | source |
 //! | --- | --- | --- |
@@ -19,6 +19,9 @@ use serde::Deserialize;
 
 use crate::control::{Alarm, CommandFrame, Mode, Severity};
 use crate::simulation::Outputs;
+
+/// How often the conditions are looked at, in s: a tenth of the 0.1 s on-delay.
+pub const SAMPLE_PERIOD_S: f64 = 0.01;
 
 /// `[plant_alarms]` of `gangway.toml`.
 #[derive(Debug, Clone, Copy, Deserialize)]
@@ -112,8 +115,12 @@ struct Latch {
 pub struct PlantAlarms {
     p: PlantAlarmParams,
     latches: [Latch; 9],
-    /// The watchdog is the runner's: it sets this.
-    pub watchdog: Option<String>,
+    /// The watchdog is the runner's ([`PlantAlarms::set_watchdog`]).
+    watchdog: Option<String>,
+    /// The watchdog changed since the last look: look now.
+    watchdog_changed: bool,
+    /// When the conditions are looked at next, in s.
+    next_s: f64,
     /// Since when the controller has been in bumper mode, in s.
     bumper_since_s: Option<f64>,
 }
@@ -124,8 +131,16 @@ impl PlantAlarms {
             p,
             latches: [Latch::default(); 9],
             watchdog: None,
+            watchdog_changed: false,
+            next_s: 0.0,
             bumper_since_s: None,
         }
+    }
+
+    /// The runner's watchdog: tripped (with its message) or not.
+    pub fn set_watchdog(&mut self, tripped: Option<String>) {
+        self.watchdog = tripped;
+        self.watchdog_changed = true;
     }
 
     /// The raised conditions as bits.
@@ -227,8 +242,14 @@ impl PlantAlarms {
         (now, message)
     }
 
-    /// After a plant step: the alarms raised and cleared.
+    /// After a plant step: the alarms raised and cleared. The conditions are looked at
+    /// every [`SAMPLE_PERIOD_S`] (a tenth of the debounce), the watchdog at once.
     pub fn observe(&mut self, out: &Outputs, commands: &CommandFrame, alarms: &mut Vec<Alarm>) {
+        if out.time_s + 1e-12 < self.next_s && !self.watchdog_changed {
+            return;
+        }
+        self.next_s = out.time_s + SAMPLE_PERIOD_S;
+        self.watchdog_changed = false;
         let bumper = commands.status.is_some_and(|s| s.mode == Mode::Bumper);
         self.bumper_since_s = match (bumper, self.bumper_since_s) {
             (true, None) => Some(out.time_s),

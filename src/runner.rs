@@ -224,6 +224,8 @@ pub struct Runner {
     applied: CommandFrame,
     /// A valve command was not finite (for its alarm at onset only).
     nan_seen: PerAxis<bool>,
+    /// The send tick of the commands in `applied` (None: the watchdog's).
+    applied_sent: Option<u64>,
 }
 
 /// What the plant does when the commands stop: valves neutral, brakes applied (they are
@@ -259,6 +261,7 @@ impl Runner {
             watchdog_tripped: false,
             applied: CommandFrame::default(),
             nan_seen: PerAxis::default(),
+            applied_sent: None,
         })
     }
 
@@ -405,8 +408,13 @@ impl Runner {
                 }
             }
             self.link.receive_down(tick);
+            let brakes = self.applied.brakes;
             self.watch(tick);
-            self.sim.command_brakes(&self.applied.brakes);
+            // The brakes engage where the joints are when they are applied (and a fault may
+            // have failed or mended one).
+            if self.applied.brakes != brakes || !self.faults.is_empty() {
+                self.sim.command_brakes(&self.applied.brakes);
+            }
             self.sim.tick(&self.applied.valves)?;
             if self.sim.tick_count().is_multiple_of(plant_ticks) {
                 let out = self.sim.outputs();
@@ -446,15 +454,21 @@ impl Runner {
                 + 2 * self.link.jitter_ticks
         });
         let stale = allowed.is_some_and(|a| self.link.command_age(tick) > a);
+        // Nothing new: the same frame as last tick, the watchdog as it was.
+        let sent = self.link.latest_down.0;
+        if stale == self.watchdog_tripped && Some(sent) == self.applied_sent {
+            return;
+        }
+        self.applied_sent = (!stale).then_some(sent);
         if stale != self.watchdog_tripped {
             self.watchdog_tripped = stale;
             if let Some(p) = &mut self.plant_alarms {
-                p.watchdog = stale.then(|| {
+                p.set_watchdog(stale.then(|| {
                     format!(
                         "no command frame for {:.0} ms: valves neutral, brakes applied",
                         self.sim.stepping().time_s(self.link.command_age(tick)) * 1e3
                     )
-                });
+                }));
             }
         }
         self.applied = if stale {
