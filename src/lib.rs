@@ -45,6 +45,7 @@ pub mod static_report;
 pub mod units;
 pub mod validate;
 pub mod vessel_motion;
+pub mod waves;
 
 pub use axis::{Axis, PerAxis};
 pub use error::{Error, Result};

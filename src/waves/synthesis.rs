@@ -1,0 +1,98 @@
+//! A seeded random-phase record of the surface elevation from a spectrum:
+//! η(t) = Σ a_k cos(ω_k t + φ_k), a_k = √(2 S(ω_k) Δω_k).
+//!
+//! The band is cut into `n` bands of equal energy (each holds m0/n), and each component's
+//! frequency is drawn uniformly inside its band, so that the record does not repeat: a sum of
+//! equally spaced frequencies repeats after 2π/Δω (a few minutes at 200 components), a sum
+//! of randomised ones does not. Each band's amplitude is from its own energy,
+//! a_k = √(2 m0/n), so the record's variance is m0 exactly (for the record's mean over
+//! phases). The phases are uniform in [0, 2π). The same seed gives the same record, bit for
+//! bit.
+
+use rand::Rng;
+use rand_chacha::rand_core::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use super::spectrum::{Jonswap, Spectrum};
+
+/// One sinusoid of the record.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Component {
+    /// Amplitude, in m.
+    pub amplitude_m: f64,
+    /// Frequency, in rad/s.
+    pub omega_rad_s: f64,
+    /// Phase, in rad.
+    pub phase_rad: f64,
+}
+
+/// A seeded record of the surface elevation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WaveRecord {
+    pub components: Vec<Component>,
+}
+
+/// The default number of components.
+pub const DEFAULT_COMPONENTS: usize = 200;
+
+impl WaveRecord {
+    /// `n` components of equal energy from `spectrum`, seeded by `seed`.
+    pub fn new(spectrum: &Jonswap, n: usize, seed: u64) -> WaveRecord {
+        let n = n.max(1);
+        let (lo, hi) = spectrum.band_rad_s();
+        // The cumulative energy on a fine logarithmic grid, to cut the band into n bands
+        // of equal energy.
+        let grid = 40 * n.max(100);
+        let (a, b) = (lo.ln(), hi.ln());
+        let du = (b - a) / grid as f64;
+        let mut omega = Vec::with_capacity(grid + 1);
+        let mut cumulative = Vec::with_capacity(grid + 1);
+        let mut total = 0.0;
+        let f = |u: f64| {
+            let w = u.exp();
+            spectrum.density(w) * w
+        };
+        for k in 0..=grid {
+            let u = a + k as f64 * du;
+            if k > 0 {
+                total += 0.5 * (f(u - du) + f(u)) * du; // trapezoids in ln ω
+            }
+            omega.push(u.exp());
+            cumulative.push(total);
+        }
+        // ω where the cumulative energy reaches `e` (linear between grid points).
+        let at = |e: f64| {
+            let k = cumulative.partition_point(|c| *c < e).clamp(1, grid);
+            let (c0, c1) = (cumulative[k - 1], cumulative[k]);
+            let s = if c1 > c0 { (e - c0) / (c1 - c0) } else { 0.0 };
+            omega[k - 1] + s * (omega[k] - omega[k - 1])
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let m0 = spectrum.hs_m * spectrum.hs_m / 16.0;
+        let amplitude_m = (2.0 * m0 / n as f64).sqrt();
+        let components = (0..n)
+            .map(|k| {
+                let (w0, w1) = (
+                    at(total * k as f64 / n as f64),
+                    at(total * (k + 1) as f64 / n as f64),
+                );
+                let omega_rad_s = w0 + rng.random::<f64>() * (w1 - w0);
+                let phase_rad = rng.random::<f64>() * std::f64::consts::TAU;
+                Component {
+                    amplitude_m,
+                    omega_rad_s,
+                    phase_rad,
+                }
+            })
+            .collect();
+        WaveRecord { components }
+    }
+
+    /// The elevation at `t`, in m.
+    pub fn elevation_m(&self, t: f64) -> f64 {
+        self.components
+            .iter()
+            .map(|c| c.amplitude_m * (c.omega_rad_s * t + c.phase_rad).cos())
+            .sum()
+    }
+}
