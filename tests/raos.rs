@@ -1,0 +1,140 @@
+//! The RAO reader (WAMIT .4) and the built-in vessel's RAOs, against the physics of long
+//! waves and the hull's symmetry.
+
+use gangway::waves::rao::{Raos, BUILT_IN};
+
+const HEAVE: usize = 2;
+const SWAY: usize = 1;
+const SURGE: usize = 0;
+const ROLL: usize = 3;
+
+/// Long waves (42 s, 2.7 km long against an 85 m hull): the vessel follows the surface:
+/// heave 1 m/m at every heading, surge 1 m/m in head seas and sway 1 m/m in beam seas (the
+/// orbital motion's amplitude equals the wave's in deep water), each with the long wave's
+/// phase: heave in phase with the elevation, the horizontal motion a quarter period ahead
+/// or behind.
+#[test]
+fn in_long_waves_the_vessel_follows_the_surface() {
+    let r = Raos::built_in();
+    let (lo, _) = r.omega_range_rad_s();
+    for beta in [0.0, 45.0, 90.0, 135.0, 180.0] {
+        let x = r.at(lo, beta).unwrap();
+        assert!(
+            (x[HEAVE].norm() - 1.0).abs() < 0.05,
+            "heave {} at {beta}",
+            x[HEAVE]
+        );
+        assert!(
+            x[HEAVE].arg().abs() < 0.02,
+            "heave phase {} at {beta}",
+            x[HEAVE].arg()
+        );
+    }
+    let head = r.at(lo, 180.0).unwrap();
+    assert!(
+        (head[SURGE].norm() - 1.0).abs() < 0.05,
+        "surge {}",
+        head[SURGE]
+    );
+    // Waves travelling −x: η = A cos(ωt + kx), the particles' x = A sin(ωt + kx): +90°.
+    assert!((head[SURGE].arg() - std::f64::consts::FRAC_PI_2).abs() < 0.02);
+    let beam = r.at(lo, 90.0).unwrap();
+    assert!(
+        (beam[SWAY].norm() - 1.0).abs() < 0.05,
+        "sway {}",
+        beam[SWAY]
+    );
+}
+
+/// The hull is symmetric about its centre plane: sway and roll vanish in head and following
+/// seas, and roll at 90° is larger than at 180° at every frequency (the heading
+/// check).
+#[test]
+fn the_hulls_symmetry_shows_in_its_raos() {
+    let r = Raos::built_in();
+    for &w in &r.omega_rad_s {
+        let (head, beam) = (r.at(w, 180.0).unwrap(), r.at(w, 90.0).unwrap());
+        assert!(
+            head[SWAY].norm() < 1e-9,
+            "sway {} in head seas at {w}",
+            head[SWAY]
+        );
+        assert!(
+            head[ROLL].norm() < 1e-9,
+            "roll {} in head seas at {w}",
+            head[ROLL]
+        );
+        assert!(beam[ROLL].norm() > head[ROLL].norm());
+        // Mirrored headings: sway, roll and yaw change sign.
+        let (port, starboard) = (r.at(w, 60.0).unwrap(), r.at(w, 300.0).unwrap());
+        for m in 0..6 {
+            let sign = if matches!(m, 1 | 3 | 5) { -1.0 } else { 1.0 };
+            assert_eq!(starboard[m], port[m] * sign, "mode {m} at {w}");
+        }
+    }
+}
+
+/// Interpolation: exact at the file's points, linear in Re and Im between them.
+#[test]
+fn raos_interpolate_linearly_between_the_files_points() {
+    let r = Raos::built_in();
+    let (w0, w1) = (r.omega_rad_s[10], r.omega_rad_s[11]);
+    let (a, b) = (r.at(w0, 90.0).unwrap(), r.at(w1, 90.0).unwrap());
+    let mid = r.at(0.5 * (w0 + w1), 90.0).unwrap();
+    for m in 0..6 {
+        let expect = (a[m] + b[m]) * 0.5;
+        assert!(
+            (mid[m] - expect).norm() <= 1e-12 * (1.0 + expect.norm()),
+            "mode {m}"
+        );
+    }
+    let (h, h2) = (r.at(w0, 90.0).unwrap(), r.at(w0, 105.0).unwrap());
+    let between = r.at(w0, 97.5).unwrap();
+    for m in 0..6 {
+        assert!((between[m] - (h[m] + h2[m]) * 0.5).norm() <= 1e-12 * (1.0 + h[m].norm()));
+    }
+    let (lo, hi) = r.omega_range_rad_s();
+    let e = r.at(hi * 1.5, 90.0).unwrap_err();
+    assert!(
+        e.contains("outside its frequencies") && e.contains("sov85.4"),
+        "{e}"
+    );
+    assert!(r.at(lo * 0.5, 90.0).is_err());
+}
+
+/// A bad file: one line naming the file, the line and the field.
+#[test]
+fn a_bad_rao_file_names_the_file_line_and_field() {
+    let lines: Vec<&str> = BUILT_IN.lines().collect();
+    let first = lines.iter().position(|l| !l.starts_with('#')).unwrap();
+    let with = |k: usize, text: &str| {
+        let mut v = lines.clone();
+        v[k] = text;
+        v.join("\n")
+    };
+    let nan = lines[first].replacen("1.382316E-02", "NaN", 1);
+    assert_ne!(nan, lines[first]);
+    let e = Raos::parse("bad.4", &with(first, &nan)).unwrap_err();
+    assert!(
+        e.starts_with(&format!("bad.4:{}: Re(xi) = NaN", first + 1)),
+        "{e}"
+    );
+    let e = Raos::parse("bad.4", &with(first, "1.0 2.0 3.0")).unwrap_err();
+    assert!(e.contains("3 fields, expected 7"), "{e}");
+    // A missing heading for one mode: the grid is incomplete.
+    let e = Raos::parse("bad.4", &with(first, "")).unwrap_err();
+    assert!(
+        e.contains("no mode 1") && e.contains("every period needs every heading"),
+        "{e}"
+    );
+    let e = Raos::parse(
+        "bad.4",
+        &with(first, &lines[first].replacen("     1 ", "     7 ", 1)),
+    )
+    .unwrap_err();
+    assert!(e.contains("I = 7"), "{e}");
+    let wrong = lines[first].replacen("2.277508E-02", "3.277508E-02", 1);
+    let e = Raos::parse("bad.4", &with(first, &wrong)).unwrap_err();
+    assert!(e.contains("do not agree"), "{e}");
+    assert!(lines[first].contains("2.277508E-02"));
+}
