@@ -178,12 +178,119 @@ pub struct VesselSection {
     pub sea_state: Option<String>,
     /// A CSV time series, relative to the scenario file.
     pub csv: Option<String>,
+    /// An irregular sea through the vessel's RAOs.
+    pub sea: Option<SeaSpec>,
     #[serde(default)]
     pub heel_deg: f64,
     #[serde(default)]
     pub trim_deg: f64,
     /// Heel ramp (heel-sweep): the heel goes from `heel_deg` to this over the duration.
     pub heel_end_deg: Option<f64>,
+}
+
+/// Which spectrum an irregular sea has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SpectrumKind {
+    Jonswap,
+    PiersonMoskowitz,
+}
+
+/// `[vessel] sea = { spectrum = "jonswap", hs_m = 2.5, tp_s = 8.0, heading_deg = 150, seed = 1 }`:
+/// an irregular sea (crate::waves) through the vessel's RAOs (`raos`: "built-in", the
+/// 85 m vessel of `model/vessel/sov85.4`, or a WAMIT .4 file beside the scenario).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeaSpec {
+    pub spectrum: SpectrumKind,
+    pub hs_m: f64,
+    pub tp_s: f64,
+    /// The direction the waves travel, from the bow towards port (180: head seas), in degrees.
+    pub heading_deg: f64,
+    #[serde(default = "default_sea_seed")]
+    pub seed: u64,
+    /// JONSWAP's peak enhancement (default: DNV's from Tp/√Hs).
+    pub gamma: Option<f64>,
+    #[serde(default = "default_components")]
+    pub components: usize,
+    #[serde(default = "default_raos")]
+    pub raos: String,
+}
+
+fn default_sea_seed() -> u64 {
+    1
+}
+
+fn default_components() -> usize {
+    crate::waves::synthesis::DEFAULT_COMPONENTS
+}
+
+fn default_raos() -> String {
+    "built-in".into()
+}
+
+impl SeaSpec {
+    /// The vessel motion of this sea, or what is wrong: `field = value: why`.
+    pub fn motion(
+        &self,
+        dir: Option<&Path>,
+        heel_rad: f64,
+        trim_rad: f64,
+    ) -> std::result::Result<MotionSource, String> {
+        use crate::waves::{Jonswap, Raos, WaveRecord};
+        let gamma = match (self.spectrum, self.gamma) {
+            (SpectrumKind::PiersonMoskowitz, None) => 1.0,
+            (SpectrumKind::PiersonMoskowitz, Some(g)) => {
+                return Err(format!("gamma = {g}: Pierson-Moskowitz has none (it is 1)"))
+            }
+            (SpectrumKind::Jonswap, Some(g)) => g,
+            (SpectrumKind::Jonswap, None) => Jonswap::default_gamma(self.hs_m, self.tp_s),
+        };
+        let spectrum = Jonswap::new(self.hs_m, self.tp_s, gamma)?;
+        if !self.heading_deg.is_finite() {
+            return Err(format!(
+                "heading_deg = {}: must be finite",
+                self.heading_deg
+            ));
+        }
+        if !(1..=5000).contains(&self.components) {
+            return Err(format!(
+                "components = {}: must be within [1, 5000]",
+                self.components
+            ));
+        }
+        let raos = if self.raos == "built-in" {
+            Raos::built_in()
+        } else {
+            let path = dir.unwrap_or(Path::new(".")).join(&self.raos);
+            Raos::load(&path).map_err(|e| format!("raos = {:?}: {e}", self.raos))?
+        };
+        let record = WaveRecord::new(&spectrum, self.components, self.seed);
+        MotionSource::irregular(
+            &record,
+            &raos,
+            spectrum.peak_rad_s(),
+            self.heading_deg,
+            heel_rad,
+            trim_rad,
+        )
+        .map_err(|e| format!("tp_s = {}: {e}", self.tp_s))
+    }
+
+    /// A label for summaries.
+    pub fn label(&self) -> String {
+        format!(
+            "{} Hs {} m Tp {} s heading {} deg seed {}",
+            match self.spectrum {
+                SpectrumKind::Jonswap => "jonswap",
+                SpectrumKind::PiersonMoskowitz => "pierson-moskowitz",
+            },
+            self.hs_m,
+            self.tp_s,
+            self.heading_deg,
+            self.seed
+        )
+    }
 }
 
 #[derive(Debug, Clone, Copy, Default, Deserialize)]
@@ -439,15 +546,32 @@ impl Scenario {
             f.vessel.heel_deg.to_radians(),
             f.vessel.trim_deg.to_radians(),
         );
+        let given = [
+            f.vessel.sea_state.is_some(),
+            f.vessel.csv.is_some(),
+            f.vessel.sea.is_some(),
+        ];
+        if given.iter().filter(|g| **g).count() != 1 {
+            return Err(bad(
+                "vessel",
+                "sea_state",
+                &"(one of sea_state, csv, sea)",
+                "give exactly one of sea_state, csv and sea",
+            ));
+        }
         let (motion, label) = match (&f.vessel.sea_state, &f.vessel.csv) {
-            (Some(_), Some(_)) | (None, None) => {
-                return Err(bad(
-                    "vessel",
-                    "sea_state",
-                    &"(one of sea_state, csv)",
-                    "give exactly one of sea_state and csv",
-                ))
+            _ if f.vessel.sea.is_some() => {
+                let sea = f.vessel.sea.as_ref().expect("checked");
+                let motion =
+                    sea.motion(dir.as_deref(), heel, trim)
+                        .map_err(|why| Error::Syntax {
+                            file: file.to_string(),
+                            line: line_of(text, "vessel", "sea"),
+                            message: format!("vessel.sea.{why}"),
+                        })?;
+                (motion, sea.label())
             }
+            (Some(_), Some(_)) | (None, None) => unreachable!("checked above"),
             (Some(s), None) if s == "calm" => (MotionSource::fixed(heel, trim), "calm".to_string()),
             (Some(s), None) => match model.params.sea_states.get(s) {
                 Some(sea) => (MotionSource::sea_state(sea, heel, trim), s.clone()),
@@ -677,10 +801,17 @@ impl Scenario {
                 ));
             }
         }
+        // An irregular sea keeps its components under a new heel.
+        if let (MotionSource::Irregular { offset, .. }, None, Some(h)) =
+            (&mut self.motion, sea, heel_deg)
+        {
+            offset[crate::vessel_motion::ROLL] = h.to_radians();
+            return Ok(());
+        }
         let current = match &self.motion {
-            MotionSource::Sinusoids { offset, .. } | MotionSource::HeelRamp { offset, .. } => {
-                Some(*offset)
-            }
+            MotionSource::Sinusoids { offset, .. }
+            | MotionSource::HeelRamp { offset, .. }
+            | MotionSource::Irregular { offset, .. } => Some(*offset),
             MotionSource::TimeSeries(_) => None,
         };
         let mut offset = match (current, sea) {
@@ -717,7 +848,7 @@ impl Scenario {
                 MotionSource::Sinusoids { waves, .. } | MotionSource::HeelRamp { waves, .. } => {
                     waves.clone()
                 }
-                MotionSource::TimeSeries(_) => vec![],
+                MotionSource::TimeSeries(_) | MotionSource::Irregular { .. } => vec![],
             },
         };
         if let Some(name) = sea {

@@ -125,6 +125,21 @@ pub enum MotionSource {
         waves: Vec<Sinusoid>,
         heel_rate_rad_s: f64,
     },
+    /// An irregular sea through the vessel's RAOs: each wave component moves all six
+    /// degrees of freedom ([`MotionSource::irregular`]).
+    Irregular {
+        offset: [f64; 6],
+        components: Vec<Response>,
+    },
+}
+
+/// One wave component's motion of the six degrees of freedom:
+/// x_i(t) = Re(amplitude_i e^{i(ωt + φ)}) (m or rad).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Response {
+    pub omega_rad_s: f64,
+    pub phase_rad: f64,
+    pub amplitude: [nalgebra::Complex<f64>; 6],
 }
 
 /// Degree-of-freedom indices.
@@ -263,6 +278,25 @@ impl MotionSource {
                 m
             }
             MotionSource::TimeSeries(ts) => ts.sample(t_s),
+            MotionSource::Irregular { offset, components } => {
+                let mut m = Motion6 {
+                    value: *offset,
+                    ..Motion6::default()
+                };
+                // One sine and cosine per component for all six degrees of freedom:
+                // Re(A e^{iθ}) = A_re cos θ − A_im sin θ, its rate ω Re(i A e^{iθ}).
+                for r in components {
+                    let (s, c) = (r.omega_rad_s * t_s + r.phase_rad).sin_cos();
+                    let om = r.omega_rad_s;
+                    for (i, a) in r.amplitude.iter().enumerate() {
+                        let x = a.re * c - a.im * s;
+                        m.value[i] += x;
+                        m.rate[i] -= om * (a.re * s + a.im * c);
+                        m.acceleration[i] -= om * om * x;
+                    }
+                }
+                m
+            }
             MotionSource::HeelRamp {
                 offset,
                 waves,
@@ -282,6 +316,49 @@ impl MotionSource {
 
     pub fn state(&self, t_s: f64) -> VesselState {
         VesselState::from_motion(&self.sample(t_s))
+    }
+
+    /// An irregular sea: each component η_k = a_k cos(ω_k t + φ_k) of `record`, from
+    /// `heading_deg` (the direction the waves travel, from the bow towards port), moves
+    /// the vessel by its RAOs: x_i = Re(a_k RAO_i(ω_k, β) e^{i(ω_k t + φ_k)}), about a
+    /// static heel and trim. The RAOs' reference point is the vessel frame's origin.
+    ///
+    /// Components above the RAOs' highest frequency are dropped (waves too short to move
+    /// the hull); below its lowest they take its lowest frequency's RAOs (the long-wave
+    /// limit, where the vessel follows the surface). The peak must lie within the RAOs'
+    /// frequencies.
+    pub fn irregular(
+        record: &crate::waves::WaveRecord,
+        raos: &crate::waves::Raos,
+        peak_rad_s: f64,
+        heading_deg: f64,
+        heel_rad: f64,
+        trim_rad: f64,
+    ) -> std::result::Result<MotionSource, String> {
+        let (lo, hi) = raos.omega_range_rad_s();
+        if !(lo..=hi).contains(&peak_rad_s) {
+            return Err(format!(
+                "the peak {peak_rad_s:.3} rad/s (Tp {:.2} s) is outside the RAOs' frequencies [{lo:.3}, {hi:.3}] rad/s of {}",
+                std::f64::consts::TAU / peak_rad_s,
+                raos.file
+            ));
+        }
+        let mut components = Vec::with_capacity(record.components.len());
+        for c in &record.components {
+            if c.omega_rad_s > hi {
+                continue;
+            }
+            let rao = raos.at(c.omega_rad_s.max(lo), heading_deg)?;
+            components.push(Response {
+                omega_rad_s: c.omega_rad_s,
+                phase_rad: c.phase_rad,
+                amplitude: rao.map(|r| r * c.amplitude_m),
+            });
+        }
+        let MotionSource::Sinusoids { offset, .. } = Self::fixed(heel_rad, trim_rad) else {
+            unreachable!()
+        };
+        Ok(MotionSource::Irregular { offset, components })
     }
 }
 

@@ -138,3 +138,127 @@ fn a_bad_rao_file_names_the_file_line_and_field() {
     assert!(e.contains("do not agree"), "{e}");
     assert!(lines[first].contains("2.277508E-02"));
 }
+
+use gangway::vessel_motion::MotionSource;
+use gangway::waves::synthesis::{Component, WaveRecord};
+use gangway::waves::{Jonswap, Spectrum};
+
+/// A single-frequency sea moves each degree of freedom by its RAO: the amplitude and phase
+/// found by projecting the motion on cos and sin over whole periods are the RAO's, and the
+/// rate is the motion's derivative (by central differences).
+#[test]
+fn a_single_frequency_sea_reproduces_each_raos_amplitude_and_phase() {
+    let raos = Raos::built_in();
+    let (w, beta) = (0.7, 150.0);
+    let record = WaveRecord {
+        components: vec![Component {
+            amplitude_m: 1.0,
+            omega_rad_s: w,
+            phase_rad: 0.0,
+        }],
+    };
+    let motion = MotionSource::irregular(&record, &raos, w, beta, 0.0, 0.0).unwrap();
+    let expect = raos.at(w, beta).unwrap();
+    let period = std::f64::consts::TAU / w;
+    let n = 20_000;
+    let dt = 4.0 * period / n as f64;
+    for (dof, expect) in expect.iter().enumerate() {
+        let (mut c, mut s) = (0.0, 0.0);
+        for k in 0..n {
+            let t = (k as f64 + 0.5) * dt;
+            let x = motion.sample(t).value[dof];
+            c += x * (w * t).cos() * dt;
+            s += x * (w * t).sin() * dt;
+        }
+        let (c, s) = (2.0 * c / (4.0 * period), 2.0 * s / (4.0 * period));
+        // x = Re(A e^{iωt}) = A_re cos ωt − A_im sin ωt.
+        let scale = 1e-6 * (1.0 + expect.norm());
+        assert!(
+            (c - expect.re).abs() < scale,
+            "dof {dof}: {c} vs {}",
+            expect.re
+        );
+        assert!(
+            (-s - expect.im).abs() < scale,
+            "dof {dof}: {} vs {}",
+            -s,
+            expect.im
+        );
+        let h = 1e-4;
+        let fd =
+            (motion.sample(1.3 + h).value[dof] - motion.sample(1.3 - h).value[dof]) / (2.0 * h);
+        let rate = motion.sample(1.3).rate[dof];
+        assert!(
+            (fd - rate).abs() < 1e-6 * (1.0 + rate.abs()),
+            "dof {dof} rate {rate} vs {fd}"
+        );
+    }
+}
+
+/// A JONSWAP sea (Hs 2.5 m, Tp 8 s, from 150°) through the RAOs: each degree of freedom's
+/// variance is ∫ |RAO(ω)|² S(ω) dω, integrated here by quadrature of the spectrum and the
+/// RAOs (the long-wave limit below the RAOs' frequencies, nothing above them).
+///
+/// One record's variance is Σ |A_k|²/2 over its components, and three hours of it in time
+/// show that variance; over seeds (each band's frequency drawn anew) its mean is the
+/// integral. One record alone scatters about it: roll's sharp resonance at 15.7 s, far below
+/// the spectrum's peak, is met by one or two components, so a single record's roll variance
+/// can be off by a factor of two.
+#[test]
+fn the_response_variance_is_the_rao_weighted_spectrum() {
+    let raos = Raos::built_in();
+    let (hs, tp, beta) = (2.5, 8.0, 150.0);
+    let s = Jonswap::new(hs, tp, 3.3).unwrap();
+    let motion_of = |seed: u64| {
+        let record = WaveRecord::new(&s, 200, seed);
+        MotionSource::irregular(&record, &raos, s.peak_rad_s(), beta, 0.0, 0.0).unwrap()
+    };
+    let record_variance = |m: &MotionSource, dof: usize| match m {
+        MotionSource::Irregular { components, .. } => components
+            .iter()
+            .map(|c| 0.5 * c.amplitude[dof].norm_sqr())
+            .sum::<f64>(),
+        _ => unreachable!(),
+    };
+    // Three hours in time against the record's own variance.
+    let motion = motion_of(3);
+    let dt = 0.5;
+    let n = (3.0 * 3600.0 / dt) as usize;
+    let mut sums = [0.0; 6];
+    for k in 0..n {
+        let v = motion.sample(k as f64 * dt).value;
+        for d in 0..6 {
+            sums[d] += v[d] * v[d];
+        }
+    }
+    for (dof, sum) in sums.iter().enumerate() {
+        let exact = record_variance(&motion, dof);
+        let measured = sum / n as f64;
+        assert!(
+            (measured / exact - 1.0).abs() < 0.03 || exact < 1e-20,
+            "dof {dof}: 3 h variance {measured} vs the record's {exact}"
+        );
+    }
+    // Over 400 seeds, the mean record variance against the integral.
+    let (lo, hi) = raos.omega_range_rad_s();
+    let (a, b) = s.band_rad_s();
+    let steps = 40_000;
+    for dof in [0, 2, 3, 4] {
+        let mut integral = 0.0;
+        let du = (hi.min(b).ln() - a.ln()) / steps as f64;
+        for k in 0..steps {
+            let w = (a.ln() + (k as f64 + 0.5) * du).exp();
+            let r = raos.at(w.max(lo), beta).unwrap()[dof].norm();
+            integral += r * r * s.density(w) * w * du;
+        }
+        let seeds = 400;
+        let mean = (0..seeds)
+            .map(|k| record_variance(&motion_of(k), dof))
+            .sum::<f64>()
+            / seeds as f64;
+        assert!(
+            (mean / integral - 1.0).abs() < 0.03,
+            "dof {dof}: mean variance {mean} over {seeds} seeds vs {integral}"
+        );
+    }
+}

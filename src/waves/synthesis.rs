@@ -2,7 +2,9 @@
 //! η(t) = Σ a_k cos(ω_k t + φ_k), a_k = √(2 S(ω_k) Δω_k).
 //!
 //! The band is cut into `n` bands of equal energy (each holds m0/n), and each component's
-//! frequency is drawn uniformly inside its band, so that the record does not repeat: a sum of
+//! frequency is drawn at random inside its band, by energy (its energy quantile uniform), so
+//! that the record does not repeat and a response Σ a_k² |H(ω_k)|²/2 is an unbiased
+//! estimate of ∫ |H|² S dω whatever H is: a sum of
 //! equally spaced frequencies repeats after 2π/Δω (a few minutes at 200 components), a sum
 //! of randomised ones does not. Each band's amplitude is from its own energy,
 //! a_k = √(2 m0/n), so the record's variance is m0 exactly (for the record's mean over
@@ -72,11 +74,10 @@ impl WaveRecord {
         let amplitude_m = (2.0 * m0 / n as f64).sqrt();
         let components = (0..n)
             .map(|k| {
-                let (w0, w1) = (
-                    at(total * k as f64 / n as f64),
-                    at(total * (k + 1) as f64 / n as f64),
-                );
-                let omega_rad_s = w0 + rng.random::<f64>() * (w1 - w0);
+                // Drawn by energy within the band (its quantile uniform): each component
+                // is then an unbiased sample of its band, for any response weighting.
+                let u = rng.random::<f64>();
+                let omega_rad_s = at(total * (k as f64 + u) / n as f64);
                 let phase_rad = rng.random::<f64>() * std::f64::consts::TAU;
                 Component {
                     amplitude_m,
