@@ -357,17 +357,22 @@ impl Plc {
                     expected,
                     sv.stall_window_s
                 );
-                self.alarms.set(
-                    &format!("{} following", a.name()),
-                    bits::FOLLOWING,
-                    t,
-                    "plc.following",
-                    Some((Severity::Alarm, message)),
-                );
-                self.enter_safe(t, format!("{} not following", a.name()));
+                self.not_following(t, a, message);
                 return;
             }
         }
+    }
+
+    /// An axis does not follow: its alarm, and the safe state.
+    fn not_following(&mut self, t: f64, a: Axis, message: String) {
+        self.alarms.set(
+            &format!("{} following", a.name()),
+            bits::FOLLOWING,
+            t,
+            "plc.following",
+            Some((Severity::Alarm, message)),
+        );
+        self.enter_safe(t, format!("{} not following", a.name()));
     }
 
     fn check_following(&mut self, t: f64, error: &PerAxis<f64>, u: &PerAxis<f64>) {
@@ -389,14 +394,7 @@ impl Plc {
                     t - since,
                     u[a]
                 );
-                self.alarms.set(
-                    &format!("{} following", a.name()),
-                    bits::FOLLOWING,
-                    t,
-                    "plc.following",
-                    Some((Severity::Alarm, message)),
-                );
-                self.enter_safe(t, format!("{} not following", a.name()));
+                self.not_following(t, a, message);
                 return;
             }
         }
