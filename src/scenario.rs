@@ -213,6 +213,8 @@ pub struct SeaSpec {
     pub gamma: Option<f64>,
     #[serde(default = "default_components")]
     pub components: usize,
+    /// cos-2s directional spreading's s (DNV-RP-C205 3.5.8); default: long-crested.
+    pub spreading_s: Option<f64>,
     #[serde(default = "default_raos")]
     pub raos: String,
 }
@@ -265,7 +267,12 @@ impl SeaSpec {
             let path = dir.unwrap_or(Path::new(".")).join(&self.raos);
             Raos::load(&path).map_err(|e| format!("raos = {:?}: {e}", self.raos))?
         };
-        let record = WaveRecord::new(&spectrum, self.components, self.seed);
+        let spreading = self
+            .spreading_s
+            .map(crate::waves::Spreading::new)
+            .transpose()?;
+        let record =
+            WaveRecord::directional(&spectrum, self.components, self.seed, spreading.as_ref());
         MotionSource::irregular(
             &record,
             &raos,

@@ -319,7 +319,8 @@ impl MotionSource {
     }
 
     /// An irregular sea: each component η_k = a_k cos(ω_k t + φ_k) of `record`, from
-    /// `heading_deg` (the direction the waves travel, from the bow towards port), moves
+    /// `heading_deg` (the direction the waves travel, from the bow towards port) plus its
+    /// own direction's offset (a spread sea), moves
     /// the vessel by its RAOs: x_i = Re(a_k RAO_i(ω_k, β) e^{i(ω_k t + φ_k)}), about a
     /// static heel and trim. The RAOs' reference point is the vessel frame's origin.
     ///
@@ -348,7 +349,10 @@ impl MotionSource {
             if c.omega_rad_s > hi {
                 continue;
             }
-            let rao = raos.at(c.omega_rad_s.max(lo), heading_deg)?;
+            let rao = raos.at(
+                c.omega_rad_s.max(lo),
+                heading_deg + c.direction_rad.to_degrees(),
+            )?;
             components.push(Response {
                 omega_rad_s: c.omega_rad_s,
                 phase_rad: c.phase_rad,

@@ -155,6 +155,7 @@ fn a_single_frequency_sea_reproduces_each_raos_amplitude_and_phase() {
             amplitude_m: 1.0,
             omega_rad_s: w,
             phase_rad: 0.0,
+            direction_rad: 0.0,
         }],
     };
     let motion = MotionSource::irregular(&record, &raos, w, beta, 0.0, 0.0).unwrap();
@@ -261,4 +262,39 @@ fn the_response_variance_is_the_rao_weighted_spectrum() {
             "dof {dof}: mean variance {mean} over {seeds} seeds vs {integral}"
         );
     }
+}
+
+/// A spread sea from ahead moves the vessel sideways, where a long-crested one cannot (the
+/// hull's symmetry): the sway and roll variances grow from nothing, and heave's lies between
+/// the long-crested head sea's and beam sea's (the 85 m hull filters short waves from ahead,
+/// not from the side).
+#[test]
+fn a_spread_head_sea_sways_and_rolls_the_vessel() {
+    use gangway::waves::Spreading;
+    let raos = Raos::built_in();
+    let s = Jonswap::new(2.5, 8.0, 3.3).unwrap();
+    let variance_from = |spreading: Option<&Spreading>, dof: usize, heading: f64| {
+        let record = WaveRecord::directional(&s, 200, 4, spreading);
+        match MotionSource::irregular(&record, &raos, s.peak_rad_s(), heading, 0.0, 0.0).unwrap() {
+            MotionSource::Irregular { components, .. } => components
+                .iter()
+                .map(|c| 0.5 * c.amplitude[dof].norm_sqr())
+                .sum::<f64>(),
+            _ => unreachable!(),
+        }
+    };
+    let variance = |spreading: Option<&Spreading>, dof: usize| variance_from(spreading, dof, 180.0);
+    let spread = Spreading::new(2.0).unwrap();
+    assert!(variance(None, SWAY) < 1e-20 && variance(None, ROLL) < 1e-20);
+    assert!(variance(Some(&spread), SWAY) > 1e-3 * variance(None, HEAVE));
+    assert!(variance(Some(&spread), ROLL) > 0.0);
+    let (head, spread_heave, beam) = (
+        variance(None, HEAVE),
+        variance(Some(&spread), HEAVE),
+        variance_from(None, HEAVE, 90.0),
+    );
+    assert!(
+        head < spread_heave && spread_heave < beam,
+        "heave: head {head}, spread {spread_heave}, beam {beam}"
+    );
 }

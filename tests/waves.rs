@@ -157,3 +157,35 @@ fn the_same_seed_gives_the_same_record_and_another_seed_another() {
         .windows(2)
         .all(|w| w[0].omega_rad_s < w[1].omega_rad_s));
 }
+
+/// cos-2s spreading: it integrates to one, its peak is the closed form
+/// C(s) = Γ(s+1)/(2√π Γ(s+½)) (for whole s: s! 2^{2s} s! / (2π (2s)!)), and the directions it
+/// draws have the mean resultant length s/(s+1).
+#[test]
+fn cos_2s_spreading_is_normalised_peaks_at_its_closed_form_and_draws_its_mean_length() {
+    use gangway::waves::Spreading;
+    use rand_chacha::rand_core::SeedableRng;
+    for s in [1u32, 5, 15] {
+        let d = Spreading::new(f64::from(s)).unwrap();
+        let n = 20_000;
+        let h = std::f64::consts::TAU / n as f64;
+        let total: f64 = (0..n)
+            .map(|k| d.density(-std::f64::consts::PI + (k as f64 + 0.5) * h) * h)
+            .sum();
+        assert_rel(&format!("integral, s {s}"), total, 1.0, 1e-6);
+        let fact = |k: u32| (1..=k).map(f64::from).product::<f64>();
+        let c = fact(s) * 4f64.powi(s as i32) * fact(s) / (std::f64::consts::TAU * fact(2 * s));
+        assert_rel(&format!("C(s), s {s}"), d.density(0.0), c, 1e-5);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        let draws = 200_000;
+        let mean = (0..draws).map(|_| d.draw(&mut rng).cos()).sum::<f64>() / draws as f64;
+        let expect = f64::from(s) / (f64::from(s) + 1.0);
+        assert!(
+            (mean - expect).abs() < 0.005,
+            "s {s}: mean length {mean} vs {expect}"
+        );
+    }
+    assert!(Spreading::new(0.0)
+        .unwrap_err()
+        .starts_with("spreading_s = 0"));
+}

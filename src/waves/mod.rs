@@ -5,8 +5,10 @@
 
 pub mod rao;
 pub mod spectrum;
+pub mod spreading;
 pub mod synthesis;
 
 pub use rao::Raos;
 pub use spectrum::{Jonswap, Spectrum};
+pub use spreading::Spreading;
 pub use synthesis::{Component, WaveRecord};

@@ -26,6 +26,8 @@ pub struct Component {
     pub omega_rad_s: f64,
     /// Phase, in rad.
     pub phase_rad: f64,
+    /// Its direction's offset from the sea's mean heading, in rad (0: long-crested).
+    pub direction_rad: f64,
 }
 
 /// A seeded record of the surface elevation.
@@ -38,8 +40,19 @@ pub struct WaveRecord {
 pub const DEFAULT_COMPONENTS: usize = 200;
 
 impl WaveRecord {
-    /// `n` components of equal energy from `spectrum`, seeded by `seed`.
+    /// `n` components of equal energy from `spectrum`, seeded by `seed`, long-crested.
     pub fn new(spectrum: &Jonswap, n: usize, seed: u64) -> WaveRecord {
+        Self::directional(spectrum, n, seed, None)
+    }
+
+    /// The same, each component's direction drawn from `spreading` (after its frequency
+    /// and phase, so that the long-crested record's are unchanged).
+    pub fn directional(
+        spectrum: &Jonswap,
+        n: usize,
+        seed: u64,
+        spreading: Option<&super::Spreading>,
+    ) -> WaveRecord {
         let n = n.max(1);
         let (lo, hi) = spectrum.band_rad_s();
         // The cumulative energy on a fine logarithmic grid, to cut the band into n bands
@@ -79,10 +92,12 @@ impl WaveRecord {
                 let u = rng.random::<f64>();
                 let omega_rad_s = at(total * (k as f64 + u) / n as f64);
                 let phase_rad = rng.random::<f64>() * std::f64::consts::TAU;
+                let direction_rad = spreading.map_or(0.0, |d| d.draw(&mut rng));
                 Component {
                     amplitude_m,
                     omega_rad_s,
                     phase_rad,
+                    direction_rad,
                 }
             })
             .collect();
