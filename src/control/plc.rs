@@ -87,8 +87,6 @@ pub struct Plc {
     events: Vec<ModeEvent>,
     supervisor: Supervisor,
     alarms: AlarmBoard,
-    /// Why the safe state was entered (None: not in it).
-    safe_cause: Option<String>,
     /// When the emergency disconnect began, on the PLC's clock, in s.
     disconnect_since_s: f64,
     /// The last cycle's buttons, for presses.
@@ -127,7 +125,6 @@ impl Plc {
             events: Vec::new(),
             supervisor: Supervisor::new(p.supervision),
             alarms: AlarmBoard::default(),
-            safe_cause: None,
             disconnect_since_s: 0.0,
             last_buttons: 0,
             following_since_s: PerAxis::default(),
@@ -160,8 +157,7 @@ impl Plc {
         );
         self.mode = Mode::Safe;
         self.exit_from = None;
-        self.log(t, Mode::Safe, Some(cause.clone()));
-        self.safe_cause = Some(cause);
+        self.log(t, Mode::Safe, Some(cause));
     }
 
     /// The supervisor's findings as alarms, and the safe state where they call for it.
@@ -254,7 +250,6 @@ impl Plc {
             self.alarms
                 .set("safe state", bits::SAFE_STATE, t, "plc.safety", None);
             self.mode = Mode::Manual;
-            self.safe_cause = None;
             self.amc_latched = true;
             self.following_since_s = PerAxis::default();
             self.log(t, Mode::Manual, Some("reset".into()));

@@ -174,13 +174,4 @@ impl FaultPlayer {
             .iter()
             .any(|p| matches!(p.fault.kind, FaultKind::LinkLoss {}) && p.fault.active(t))
     }
-
-    /// The faults' windows of one kind, for HIL's link (at_s, until_s).
-    pub fn windows(&self, kind: &str) -> Vec<(f64, Option<f64>)> {
-        self.faults
-            .iter()
-            .filter(|p| p.fault.kind.name() == kind)
-            .map(|p| (p.fault.at_s, p.fault.until_s))
-            .collect()
-    }
 }

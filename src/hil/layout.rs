@@ -139,10 +139,11 @@ impl Signal {
         }
     }
 
-    /// A twin → PLC signal's value in the frame, in the signal's unit.
-    fn sample(self, f: &SensorFrame, test_echo: f64) -> f64 {
+    /// A twin → PLC signal's value in the frame (`values`: its channels, read once per
+    /// frame), in the signal's unit.
+    fn sample(self, f: &SensorFrame, values: &[f64; 23], test_echo: f64) -> f64 {
         match self {
-            Signal::Measured(c) => c.get(f) / c.si_per_unit(),
+            Signal::Measured(c) => values[c as usize] / c.si_per_unit(),
             Signal::Joystick(i) => f.operator.joystick[i],
             Signal::Buttons => f64::from(f.operator.buttons),
             Signal::TwinAlarmWord => f64::from(f.plant_alarms),
@@ -342,7 +343,7 @@ impl Layout {
                 }
             }
             for &(signal, k) in &slots {
-                let name = signal_name(signal);
+                let name = signal.name();
                 if k >= s.length {
                     return Err(invalid(
                         at(&format!("slots.{name}")),
@@ -377,7 +378,7 @@ impl Layout {
             if !seen.contains_key(&signal) {
                 return Err(invalid(
                     "symbol.slots".into(),
-                    signal_name(signal),
+                    signal.name(),
                     "is missing: every valve effort needs a slot",
                 ));
             }
@@ -397,8 +398,9 @@ impl Layout {
 
     /// The twin → PLC symbols' bytes for a sensor frame, one buffer per symbol.
     pub fn encode(&self, frame: &SensorFrame, test_echo: f64, out: &mut [Vec<u8>]) {
+        let values = Channel::values(frame);
         for (s, buf) in self.symbols(Direction::ToPlc).zip(out.iter_mut()) {
-            s.encode(|g| g.sample(frame, test_echo), buf);
+            s.encode(|g| g.sample(frame, &values, test_echo), buf);
         }
     }
 
@@ -410,9 +412,4 @@ impl Layout {
         }
         f
     }
-}
-
-/// A signal's name as the layout file spells it.
-pub fn signal_name(signal: Signal) -> String {
-    signal.name()
 }

@@ -18,7 +18,7 @@ use std::time::{Duration, Instant};
 use hdrhistogram::Histogram;
 
 use super::exchange::{histogram, Exchange, LinkEvent, LinkStats};
-use super::layout::{signal_name, Layout, Signal};
+use super::layout::{Layout, Signal};
 use crate::axis::{Axis, PerAxis};
 use crate::control::{Alarm, CommandFrame, Controller, SensorFrame, Severity};
 use crate::error::Result;
@@ -197,7 +197,7 @@ impl RemotePlc {
         for (k, a) in Axis::ALL.into_iter().enumerate() {
             let v = efforts[a];
             let (was_nan, was_clamped) = self.bad[a];
-            let name = signal_name(EFFORTS[k]);
+            let name = EFFORTS[k].name();
             let nan = !v.is_finite();
             let clamped = !nan && v.abs() > 1.0;
             if nan {
