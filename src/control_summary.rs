@@ -36,7 +36,7 @@ pub struct Stat {
 }
 
 impl Stat {
-    fn add(&mut self, v: f64) {
+    pub fn add(&mut self, v: f64) {
         if self.samples == 0 {
             self.min = v;
             self.max = v;

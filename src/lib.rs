@@ -28,6 +28,7 @@ pub mod kinematics;
 pub mod luff_geometry;
 pub mod mechanism;
 pub mod model;
+pub mod operability;
 pub mod params;
 pub mod plant;
 pub mod plant_alarms;

@@ -6,6 +6,7 @@ mod bench;
 mod crosscheck;
 mod hil;
 mod inertia;
+mod operability;
 mod pressure_feedback;
 mod progress;
 mod run;
@@ -49,6 +50,9 @@ enum Command {
     Crosscheck(crosscheck::CrosscheckArgs),
     /// Hardware in the loop: a PLC over ADS drives the twin in real time.
     Hil(hil::HilArgs),
+    /// Operability study: the limiting Hs per (Tp, heading) by bisection; `merge` joins
+    /// the shards of a cluster run.
+    Operability(operability::OperabilityArgs),
     /// Fig. 4.8: the slow luff down with and without pressure feedback, 5 and 15 Hz valves.
     PressureFeedback(pressure_feedback::PressureFeedbackArgs),
 }
@@ -103,6 +107,7 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::Crosscheck(a) => crosscheck::main(&model, a),
         Command::PressureFeedback(a) => pressure_feedback::main(&model, a),
         Command::Hil(a) => hil::main(&model, a),
+        Command::Operability(a) => operability::main(&model, a),
     }
 }
 

@@ -1,0 +1,47 @@
+#!/usr/bin/env python3
+"""scatter-north-atlantic.csv, written by make_scatter.py: a North Atlantic wave scatter
+diagram in (Hs, Tp).
+
+Source: the joint model of Hs and Tz that DNV-RP-C205 (section 3.6.3, app. C) gives for the
+North Atlantic: Hs a 3-parameter Weibull (scale 3.041 m, shape 1.484, location 0.661 m);
+ln Tz given Hs normal with mean a0 + a1 Hs^a2 (0.70, 1.27, 0.131) and standard deviation
+b0 + b1 exp(b2 Hs) (0.1334, 0.0264, -0.1906). Tp = Tz / (0.6673 + 0.05037 g - 0.006230 g^2
++ 0.0003341 g^3) with JONSWAP's g = 3.3 (DNV-RP-C205 3.5.5.4): Tp = 1.286 Tz.
+
+Cells: Hs bins 0.5 m wide up to 12 m, each row's hs_m its upper bound; Tp bins 1 s wide,
+tp_s their centre, 2-22 s. The probability is P(Hs in bin) x P(Tp in bin | Hs at the bin's
+centre). Run: python3 make_scatter.py > scatter-north-atlantic.csv (standard library only).
+"""
+import math
+
+ALPHA, BETA, GAMMA = 3.041, 1.484, 0.661
+A0, A1, A2 = 0.70, 1.27, 0.131
+B0, B1, B2 = 0.1334, 0.0264, -0.1906
+JONSWAP_GAMMA = 3.3
+TZ_OVER_TP = (0.6673 + 0.05037 * JONSWAP_GAMMA - 0.006230 * JONSWAP_GAMMA**2
+              + 0.0003341 * JONSWAP_GAMMA**3)
+
+
+def hs_cdf(h):
+    return 0.0 if h <= GAMMA else 1.0 - math.exp(-(((h - GAMMA) / ALPHA) ** BETA))
+
+
+def tp_cdf(tp, hs):
+    mu = A0 + A1 * hs**A2
+    sigma = B0 + B1 * math.exp(B2 * hs)
+    tz = tp * TZ_OVER_TP
+    return 0.5 * (1.0 + math.erf((math.log(tz) - mu) / (sigma * math.sqrt(2.0))))
+
+
+print(__doc__.strip().replace("\n", "\n# ").join(["# ", ""]))
+print("hs_m,tp_s,probability")
+for i in range(24):
+    lo, hi = 0.5 * i, 0.5 * (i + 1)
+    p_hs = hs_cdf(hi) - hs_cdf(lo)
+    if p_hs <= 0.0:
+        continue
+    mid = 0.5 * (lo + hi)
+    for tp in range(2, 23):
+        p = p_hs * (tp_cdf(tp + 0.5, mid) - tp_cdf(tp - 0.5, mid))
+        if p >= 1e-7:
+            print(f"{hi:.1f},{tp:.1f},{p:.7f}")

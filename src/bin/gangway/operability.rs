@@ -1,0 +1,265 @@
+//! `gangway operability`: the limiting Hs per (Tp, heading) by bisection, on one machine
+//! (rayon over lines) or as one shard of a cluster job; `gangway operability merge`.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use clap::{Args, Subcommand, ValueEnum};
+
+use gangway::operability::study::Progress;
+use gangway::operability::{
+    report, CaseMode, Criteria, GridAxis, Report, Scatter, Shard, ShardFile, Study,
+};
+use gangway::plant::Backend;
+use gangway::{Error, Model, Result};
+
+#[derive(Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct OperabilityArgs {
+    #[command(subcommand)]
+    merge: Option<Merge>,
+    #[command(flatten)]
+    study: StudyArgs,
+}
+
+#[derive(Subcommand)]
+enum Merge {
+    /// Merge the shards of one study (shard-*.json files, or folders holding them) into
+    /// the whole study's tables.
+    Merge(MergeArgs),
+}
+
+#[derive(Args)]
+struct MergeArgs {
+    /// Shard files, or folders holding shard-*.json.
+    #[arg(required = true, value_name = "SHARD")]
+    inputs: Vec<PathBuf>,
+    /// Folder for cases.json, cases.csv, limits.json, limits.md and operability.png.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// A scatter diagram CSV (hs_m,tp_s,probability) in place of the built-in one.
+    #[arg(long, value_name = "FILE")]
+    scatter: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum ModeArg {
+    Amc,
+    Bumper,
+    Both,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum DynamicsArg {
+    Multibody,
+    Equivalent,
+}
+
+#[derive(Args)]
+struct StudyArgs {
+    /// Significant wave heights, in m: start:stop:step or one value.
+    #[arg(long, default_value = "0.5:4.0:0.5", value_name = "RANGE")]
+    hs_m: String,
+    /// Peak periods, in s.
+    #[arg(long, default_value = "4:12:1", value_name = "RANGE")]
+    tp_s: String,
+    /// Wave headings (the direction the waves travel, from the bow towards port; 180 is
+    /// head seas), in degrees.
+    #[arg(long, default_value = "0:180:30", value_name = "RANGE")]
+    heading_deg: String,
+    /// Measured time per case, after its warm-up, in s.
+    #[arg(long, default_value_t = 1200.0)]
+    duration_s: f64,
+    /// Wave seeds per sea state (1…N); a cell's limit is the lowest over them.
+    #[arg(long, default_value_t = 1)]
+    seeds: u64,
+    /// The controller mode: AMC hold, bumper, or both in turn.
+    #[arg(long, value_enum, default_value = "amc")]
+    mode: ModeArg,
+    /// Criteria TOML (default: model/operability/criteria.toml).
+    #[arg(long, value_name = "FILE")]
+    criteria: Option<PathBuf>,
+    #[arg(long, value_enum, default_value = "multibody")]
+    dynamics: DynamicsArg,
+    /// Vessel RAOs, a WAMIT .4 file (default: the built-in 85 m vessel).
+    #[arg(long, value_name = "FILE")]
+    raos: Option<PathBuf>,
+    /// A scatter diagram CSV (hs_m,tp_s,probability) in place of the built-in one.
+    #[arg(long, value_name = "FILE")]
+    scatter: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, default_value = "operability", value_name = "DIR")]
+    out: PathBuf,
+    /// Run only shard K of N (1 ≤ K ≤ N): writes DIR/shard-K-of-N.json for `merge`.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    /// Worker threads (default: one per core). The results do not depend on it.
+    #[arg(long)]
+    jobs: Option<usize>,
+}
+
+pub fn main(model: &Model, a: OperabilityArgs) -> Result<()> {
+    match a.merge {
+        Some(Merge::Merge(m)) => merge(m),
+        None => study(model, a.study),
+    }
+}
+
+fn grid(flag: &str, text: &str) -> Result<Vec<f64>> {
+    GridAxis::parse(text)
+        .map(|g| g.values)
+        .map_err(|why| Error::argument(flag, text, why))
+}
+
+fn scatter(path: Option<&Path>) -> Result<Scatter> {
+    path.map_or_else(|| Ok(Scatter::embedded()), Scatter::load)
+}
+
+fn study(model: &Model, a: StudyArgs) -> Result<()> {
+    let shard = a
+        .shard
+        .as_deref()
+        .map(|s| Shard::parse(s).map_err(|why| Error::argument("--shard", s, why)))
+        .transpose()?;
+    if a.seeds == 0 {
+        return Err(Error::argument("--seeds", 0, "at least one seed"));
+    }
+    if a.jobs == Some(0) {
+        return Err(Error::argument("--jobs", 0, "at least one thread"));
+    }
+    let criteria = match &a.criteria {
+        Some(p) => Criteria::load(p)?,
+        None => Criteria::embedded(),
+    };
+    let scatter = scatter(a.scatter.as_deref())?;
+    let study = Study {
+        hs_m: grid("--hs-m", &a.hs_m)?,
+        tp_s: grid("--tp-s", &a.tp_s)?,
+        heading_deg: grid("--heading-deg", &a.heading_deg)?,
+        duration_s: a.duration_s,
+        seeds: (1..=a.seeds).collect(),
+        modes: match a.mode {
+            ModeArg::Amc => vec![CaseMode::Amc],
+            ModeArg::Bumper => vec![CaseMode::Bumper],
+            ModeArg::Both => vec![CaseMode::Amc, CaseMode::Bumper],
+        },
+        dynamics: match a.dynamics {
+            DynamicsArg::Multibody => Backend::Multibody,
+            DynamicsArg::Equivalent => Backend::Equivalent,
+        },
+        criteria,
+        raos: a
+            .raos
+            .as_ref()
+            .map_or_else(|| "built-in".into(), |p| p.display().to_string()),
+        gangway_version: env!("CARGO_PKG_VERSION").into(),
+    };
+    study.check()?;
+    report::create_dir(&a.out)?;
+    let shard = shard.unwrap_or(Shard::WHOLE);
+    let lines = study
+        .lines()
+        .iter()
+        .filter(|l| shard.holds(l.index))
+        .count();
+    let bar = indicatif::ProgressBar::new((lines * study.cases_per_line()) as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} [{bar:40}] {pos}/{len} cases (at most), {elapsed} elapsed, eta {eta}: {msg}",
+        )
+        .expect("a valid template")
+        .progress_chars("=> "),
+    );
+    let progress = |p: Progress| match p {
+        Progress::Case(r) => {
+            bar.inc(1);
+            bar.set_message(format!(
+                "{} Hs {} Tp {} heading {} seed {}: {}",
+                r.case.mode.name(),
+                r.case.hs_m,
+                r.case.tp_s,
+                r.case.heading_deg,
+                r.case.seed,
+                if r.pass { "pass" } else { "fail" }
+            ));
+        }
+        Progress::LineDone { unused_cases } => bar.inc(unused_cases as u64),
+    };
+    let stop = crate::run::stop_on_ctrl_c();
+    let start = Instant::now();
+    let threads = a.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    });
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Error::Domain(format!("--jobs: {e}")))?;
+    let result = pool.install(|| study.run(model, shard, &stop, &progress));
+    bar.finish_and_clear();
+    let file = result?;
+    let wall_s = start.elapsed().as_secs_f64();
+    let cases: usize = file.lines.iter().map(|l| l.cases.len()).sum();
+    let simulated_s: f64 = file
+        .lines
+        .iter()
+        .map(|l| l.cases.len() as f64 * (l.line.mode.warm_up_s() + study.duration_s))
+        .sum();
+    eprintln!(
+        "operability: {cases} cases on {lines} lines in {wall_s:.1} s wall on {threads} thread(s), {simulated_s:.0} s simulated ({:.1}x real time in all, {:.1} s wall per case)",
+        simulated_s / wall_s.max(1e-9),
+        wall_s / cases.max(1) as f64,
+    );
+    if shard != Shard::WHOLE {
+        let path = a.out.join(report::shard_file_name(shard));
+        report::write_file(&path, &report::to_json(&file))?;
+        eprintln!(
+            "shard {}/{}: written to {}; when all {} are done: gangway operability merge <their folders> --out DIR",
+            shard.k,
+            shard.n,
+            path.display(),
+            shard.n
+        );
+        return Ok(());
+    }
+    finish(&file, &scatter, &a.out)
+}
+
+fn merge(m: MergeArgs) -> Result<()> {
+    let scatter = scatter(m.scatter.as_deref())?;
+    let whole = report::merge(&m.inputs)?;
+    finish(&whole, &scatter, &m.out)
+}
+
+/// The tables of a whole study: written, and summed up on stderr.
+fn finish(whole: &ShardFile, scatter: &Scatter, out: &Path) -> Result<()> {
+    let report = Report::new(whole, scatter);
+    report.write(whole, out)?;
+    for t in &report.tables {
+        let best = t
+            .operability
+            .iter()
+            .zip(&t.heading_deg)
+            .max_by(|a, b| a.0.percent.total_cmp(&b.0.percent));
+        let lowest = t
+            .limit_hs_m
+            .iter()
+            .flatten()
+            .map(|l| l.unwrap_or(0.0))
+            .fold(f64::INFINITY, f64::min);
+        if let Some((o, h)) = best {
+            eprintln!(
+                "  {}: lowest limiting Hs {lowest} m; best heading {h} deg, {}{:.1} % operable ({}, Tp range covering {:.1} %)",
+                t.mode,
+                if o.lower_bound { ">= " } else { "" },
+                o.percent,
+                report.scatter,
+                o.covered_percent
+            );
+        }
+    }
+    eprintln!(
+        "tables in {}: cases.json, cases.csv, limits.json, limits.md, operability.png",
+        out.display()
+    );
+    Ok(())
+}
