@@ -25,6 +25,11 @@ impl Criteria {
         Criteria::parse(EMBEDDED_FILE, EMBEDDED).expect("the shipped criteria are valid")
     }
 
+    /// The shipped file's text, a starting point for one's own.
+    pub fn embedded_text() -> &'static str {
+        EMBEDDED
+    }
+
     /// Reads and checks a criteria file.
     pub fn load(path: &std::path::Path) -> Result<Criteria> {
         let file = path.display().to_string();
@@ -41,7 +46,12 @@ impl Criteria {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(Error::invalid(file, field, v, "must be finite and positive"))
+                Err(Error::invalid(
+                    file,
+                    field,
+                    v,
+                    "must be finite and positive",
+                ))
             }
         };
         positive("hover_error_max_mm", c.hover_error_max_mm)?;

@@ -16,10 +16,9 @@ impl GridAxis {
     pub fn parse(text: &str) -> std::result::Result<GridAxis, String> {
         let parts: Vec<&str> = text.split(':').collect();
         let number = |s: &str| -> std::result::Result<f64, String> {
-            let v: f64 = s
-                .trim()
-                .parse()
-                .map_err(|_| format!("{s:?} is not a number (write start:stop:step or one value)"))?;
+            let v: f64 = s.trim().parse().map_err(|_| {
+                format!("{s:?} is not a number (write start:stop:step or one value)")
+            })?;
             if v.is_finite() {
                 Ok(v)
             } else {
@@ -52,11 +51,7 @@ impl GridAxis {
     }
 
     /// Checks every value against `ok`, naming the first that fails.
-    pub fn check(
-        &self,
-        ok: impl Fn(f64) -> bool,
-        why: &str,
-    ) -> std::result::Result<(), String> {
+    pub fn check(&self, ok: impl Fn(f64) -> bool, why: &str) -> std::result::Result<(), String> {
         match self.values.iter().find(|v| !ok(**v)) {
             Some(v) => Err(format!("{v} {why}")),
             None => Ok(()),
@@ -77,7 +72,9 @@ mod tests {
         assert_eq!(GridAxis::parse("0:180:30").unwrap().values.len(), 7);
         assert_eq!(GridAxis::parse("8").unwrap().values, vec![8.0]);
         assert_eq!(GridAxis::parse("4:12:5").unwrap().values, vec![4.0, 9.0]);
-        for bad in ["4:1:1", "1:4:0", "1:4:-1", "a:4:1", "1:4", "", "nan", "1:inf:1"] {
+        for bad in [
+            "4:1:1", "1:4:0", "1:4:-1", "a:4:1", "1:4", "", "nan", "1:inf:1",
+        ] {
             assert!(GridAxis::parse(bad).is_err(), "{bad:?} accepted");
         }
         assert!(GridAxis::parse("4:1:1").unwrap_err().contains("inverted"));

@@ -107,7 +107,11 @@ pub fn draw(report: &Report, path: &Path) -> Result<()> {
                 ))
                 .map_err(|e| failed(&e))?;
                 root.draw(&Text::new(
-                    format!("{}{:.0} %", if o.lower_bound { ">=" } else { "" }, o.percent),
+                    format!(
+                        "{}{:.0} %",
+                        if o.lower_bound { ">=" } else { "" },
+                        o.percent
+                    ),
                     (px(j) + CELL_W as i32 / 2, py(nt) + 32),
                     text(12.0, centre),
                 ))

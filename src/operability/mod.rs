@@ -17,8 +17,8 @@
 
 pub mod case;
 pub mod criteria;
-pub mod heatmap;
 pub mod grid;
+pub mod heatmap;
 pub mod report;
 pub mod scatter;
 pub mod study;

@@ -158,7 +158,11 @@ fn table(study: &Study, lines: &[LineResult], modes: &[CaseMode], scatter: &Scat
     let mut limit = vec![vec![Some(f64::INFINITY); nh]; nt];
     let mut reached = vec![vec![false; nh]; nt];
     for l in lines.iter().filter(|l| modes.contains(&l.line.mode)) {
-        let i = study.tp_s.iter().position(|t| *t == l.line.tp_s).expect("a study Tp");
+        let i = study
+            .tp_s
+            .iter()
+            .position(|t| *t == l.line.tp_s)
+            .expect("a study Tp");
         let j = study
             .heading_deg
             .iter()
@@ -258,7 +262,11 @@ pub fn merge(inputs: &[std::path::PathBuf]) -> Result<ShardFile> {
         }
     }
     if files.is_empty() {
-        return Err(Error::argument("merge", "(none)", "give shard files or folders"));
+        return Err(Error::argument(
+            "merge",
+            "(none)",
+            "give shard files or folders",
+        ));
     }
     let mut shards: Vec<(String, ShardFile)> = Vec::new();
     for f in &files {
@@ -307,9 +315,7 @@ pub fn merge(inputs: &[std::path::PathBuf]) -> Result<ShardFile> {
     let mut lines: Vec<LineResult> = shards.into_iter().flat_map(|(_, s)| s.lines).collect();
     lines.sort_by_key(|l| l.line.index);
     let expected = study.lines();
-    if lines.len() != expected.len()
-        || lines.iter().zip(&expected).any(|(a, b)| a.line != *b)
-    {
+    if lines.len() != expected.len() || lines.iter().zip(&expected).any(|(a, b)| a.line != *b) {
         return Err(Error::Domain(format!(
             "the shards hold {} lines, the study has {}: a shard file was edited or truncated",
             lines.len(),
@@ -332,7 +338,10 @@ fn study_difference(a: &Study, b: &Study) -> String {
     if let (Some(ma), Some(mb)) = (va.as_object(), vb.as_object()) {
         for (k, x) in ma {
             if mb.get(k) != Some(x) {
-                return format!("{k}: {x} against {}", mb.get(k).unwrap_or(&serde_json::Value::Null));
+                return format!(
+                    "{k}: {x} against {}",
+                    mb.get(k).unwrap_or(&serde_json::Value::Null)
+                );
             }
         }
     }

@@ -94,9 +94,7 @@ impl Scatter {
             if v[0] <= 0.0 || v[1] <= 0.0 || v[2] < 0.0 {
                 return Err(bad(
                     i,
-                    format!(
-                        "{l:?}: hs_m and tp_s must be positive, probability non-negative"
-                    ),
+                    format!("{l:?}: hs_m and tp_s must be positive, probability non-negative"),
                 ));
             }
             cells.push(Cell {
@@ -122,7 +120,12 @@ impl Scatter {
     /// limiting Hs at `tp_s[i]`, None: not even the lowest passes; `reached[i]`: a failure
     /// was found). A cell between two study Tp takes the lower of their limits; a cell
     /// outside the study's Tp range counts as not workable.
-    pub fn operability(&self, tp_s: &[f64], limits: &[Option<f64>], reached: &[bool]) -> Operability {
+    pub fn operability(
+        &self,
+        tp_s: &[f64],
+        limits: &[Option<f64>],
+        reached: &[bool],
+    ) -> Operability {
         let (lo, hi) = (tp_s[0], tp_s[tp_s.len() - 1]);
         let limit_at = |tp: f64| -> (f64, bool) {
             let below = tp_s.iter().rposition(|t| *t <= tp).unwrap_or(0);
@@ -167,7 +170,11 @@ mod tests {
         assert!(!o.lower_bound);
         // Tp 7 between them takes the lower limit.
         let s = Scatter::parse("t", "t.csv", "hs_m,tp_s,probability\n1.5,7,1\n").unwrap();
-        assert_eq!(s.operability(&[6.0, 8.0], &[Some(2.0), Some(1.0)], &[true, true]).percent, 0.0);
+        assert_eq!(
+            s.operability(&[6.0, 8.0], &[Some(2.0), Some(1.0)], &[true, true])
+                .percent,
+            0.0
+        );
     }
 
     #[test]

@@ -173,11 +173,7 @@ impl Study {
                 "must be within [-360, 360] degrees",
             ));
         }
-        let longest = self
-            .modes
-            .iter()
-            .map(|m| m.warm_up_s())
-            .fold(0.0, f64::max);
+        let longest = self.modes.iter().map(|m| m.warm_up_s()).fold(0.0, f64::max);
         if !(self.duration_s.is_finite()
             && self.duration_s > 0.0
             && self.duration_s + longest <= 86_400.0)

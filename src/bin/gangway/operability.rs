@@ -58,17 +58,17 @@ enum DynamicsArg {
 #[derive(Args)]
 struct StudyArgs {
     /// Significant wave heights, in m: start:stop:step or one value.
-    #[arg(long, default_value = "0.5:4.0:0.5", value_name = "RANGE")]
+    #[arg(long, default_value = "0.5:4.0:0.5", value_name = "RANGE", allow_hyphen_values = true)]
     hs_m: String,
     /// Peak periods, in s.
-    #[arg(long, default_value = "4:12:1", value_name = "RANGE")]
+    #[arg(long, default_value = "4:12:1", value_name = "RANGE", allow_hyphen_values = true)]
     tp_s: String,
     /// Wave headings (the direction the waves travel, from the bow towards port; 180 is
     /// head seas), in degrees.
-    #[arg(long, default_value = "0:180:30", value_name = "RANGE")]
+    #[arg(long, default_value = "0:180:30", value_name = "RANGE", allow_hyphen_values = true)]
     heading_deg: String,
     /// Measured time per case, after its warm-up, in s.
-    #[arg(long, default_value_t = 1200.0)]
+    #[arg(long, default_value_t = 1200.0, allow_negative_numbers = true)]
     duration_s: f64,
     /// Wave seeds per sea state (1…N); a cell's limit is the lowest over them.
     #[arg(long, default_value_t = 1)]
@@ -187,9 +187,9 @@ fn study(model: &Model, a: StudyArgs) -> Result<()> {
     };
     let stop = crate::run::stop_on_ctrl_c();
     let start = Instant::now();
-    let threads = a.jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism().map_or(1, |n| n.get())
-    });
+    let threads = a
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -1,0 +1,422 @@
+//! The operability study: its bisection against a full sweep, its independence of threads
+//! and shards (bit for bit), the bumper case's force band about its setpoint, the shipped
+//! scatter diagram against the closed-form distribution it was made from, and bad input.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::atomic::AtomicBool;
+
+use gangway::operability::case::run_case;
+use gangway::operability::study::Progress;
+use gangway::operability::{Case, CaseMode, Criteria, Scatter, Shard, Study};
+use gangway::plant::Backend;
+
+fn gangway(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args(args)
+        .output()
+        .expect("gangway runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir =
+        std::env::temp_dir().join(format!("gangway-operability-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn study(hs_m: Vec<f64>, tp_s: Vec<f64>, heading_deg: Vec<f64>, duration_s: f64) -> Study {
+    Study {
+        hs_m,
+        tp_s,
+        heading_deg,
+        duration_s,
+        seeds: vec![1],
+        modes: vec![CaseMode::Amc],
+        dynamics: Backend::Multibody,
+        criteria: Criteria::embedded(),
+        raos: "built-in".into(),
+        gangway_version: "test".into(),
+    }
+}
+
+/// Bisection runs ⌈log2(n + 1)⌉ cases where a sweep runs n; it must find the limit the
+/// sweep finds: the highest Hs below the first failure (the sweep also checks the
+/// monotonicity the bisection assumes). A 40 mm hover criterion puts the limit inside the
+/// grid.
+#[test]
+fn bisection_finds_the_limit_a_full_sweep_finds() {
+    let model = common::model();
+    let mut s = study(
+        vec![0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5],
+        vec![8.0],
+        vec![180.0],
+        20.0,
+    );
+    s.criteria.hover_error_max_mm = 40.0;
+    let stop = AtomicBool::new(false);
+    let file = s
+        .run(&model, Shard::WHOLE, &stop, &|_: Progress| {})
+        .unwrap();
+    let line = &file.lines[0];
+    assert!(line.cases.len() <= 3, "{} cases", line.cases.len());
+    let sweep: Vec<bool> = s
+        .hs_m
+        .iter()
+        .map(|&hs_m| {
+            let case = Case {
+                mode: CaseMode::Amc,
+                hs_m,
+                tp_s: 8.0,
+                heading_deg: 180.0,
+                seed: 1,
+            };
+            run_case(
+                &model,
+                &case,
+                20.0,
+                Backend::Multibody,
+                &s.criteria,
+                "built-in",
+                &stop,
+            )
+            .unwrap()
+            .pass
+        })
+        .collect();
+    let first_fail = sweep.iter().position(|p| !p);
+    assert!(
+        sweep
+            .iter()
+            .skip(first_fail.unwrap_or(sweep.len()))
+            .all(|p| !p),
+        "failing is not monotonic in Hs here: {sweep:?}"
+    );
+    let (Some(i), true) = (first_fail, first_fail.is_some_and(|i| i > 0)) else {
+        panic!("the limit is not inside the grid: {sweep:?}");
+    };
+    assert_eq!(line.limit_hs_m, Some(s.hs_m[i - 1]), "sweep {sweep:?}");
+    assert_eq!(line.first_fail_hs_m, Some(s.hs_m[i]));
+    // The cases the bisection ran agree with the sweep's.
+    for c in &line.cases {
+        let k = s.hs_m.iter().position(|h| *h == c.case.hs_m).unwrap();
+        assert_eq!(c.pass, sweep[k], "Hs {}", c.case.hs_m);
+    }
+}
+
+fn read(dir: &Path, file: &str) -> Vec<u8> {
+    std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{}/{file}: {e}", dir.display()))
+}
+
+/// The files of `--out`, compared byte for byte.
+pub fn assert_same_tables(a: &Path, b: &Path) {
+    for f in [
+        "cases.json",
+        "cases.csv",
+        "limits.json",
+        "limits.md",
+        "operability.png",
+    ] {
+        assert!(
+            read(a, f) == read(b, f),
+            "{f} differs between {} and {}",
+            a.display(),
+            b.display()
+        );
+    }
+}
+
+const SMALL: [&str; 8] = [
+    "--hs-m",
+    "1:3:1",
+    "--tp-s",
+    "6:10:4",
+    "--heading-deg",
+    "90:180:90",
+    "--duration-s",
+    "10",
+];
+
+/// The same inputs give the same tables, bit for bit, on 1 or 2 threads, whole or as two
+/// shards merged.
+#[test]
+fn threads_and_shards_give_the_same_tables_bit_for_bit() {
+    let dir = scratch("shards");
+    let whole = dir.join("whole");
+    let run = |extra: &[&str]| {
+        let mut args = vec!["operability"];
+        args.extend_from_slice(&SMALL);
+        args.extend_from_slice(extra);
+        let o = gangway(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    let summary = run(&["--jobs", "2", "--out", whole.to_str().unwrap()]);
+    assert!(summary.contains("cases on 4 lines"), "{summary}");
+    for k in ["1/2", "2/2"] {
+        let out = dir.join(format!("shard{}", &k[..1]));
+        run(&["--jobs", "1", "--shard", k, "--out", out.to_str().unwrap()]);
+        assert!(
+            !out.join("limits.md").exists(),
+            "a shard wrote the whole study's table"
+        );
+    }
+    let merged = dir.join("merged");
+    let o = gangway(&[
+        "operability",
+        "merge",
+        dir.join("shard1").to_str().unwrap(),
+        dir.join("shard2/shard-2-of-2.json").to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_same_tables(&whole, &merged);
+    let limits: serde_json::Value = serde_json::from_slice(&read(&whole, "limits.json")).unwrap();
+    assert_eq!(
+        limits["tables"][0]["limit_hs_m"].as_array().unwrap().len(),
+        2
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// In a small sea the bumper presses at its setpoint (control.toml's 4000 N): the force
+/// band of a case holds it, within the criteria's 2-6 kN.
+#[test]
+fn a_bumper_case_holds_its_force_setpoint() {
+    let model = common::model();
+    let setpoint_n = model.control.bumper.force_setpoint_n;
+    let stop = AtomicBool::new(false);
+    let case = Case {
+        mode: CaseMode::Bumper,
+        hs_m: 0.5,
+        tp_s: 8.0,
+        heading_deg: 90.0,
+        seed: 1,
+    };
+    let r = run_case(
+        &model,
+        &case,
+        20.0,
+        Backend::Multibody,
+        &Criteria::embedded(),
+        "built-in",
+        &stop,
+    )
+    .unwrap();
+    assert!(r.pass, "{r:?}");
+    assert!(
+        r.bumper_force_min_n < setpoint_n && setpoint_n < r.bumper_force_max_n,
+        "{r:?}"
+    );
+    assert_eq!(r.off_mode_s, 0.0);
+    common::assert_rel("measured time", r.measured_s, 20.0, 1e-3);
+}
+
+/// The shipped diagram is the DNV-RP-C205 North Atlantic model it claims: its Hs marginal
+/// at each bin edge against the 3-parameter Weibull's closed form (the Tp bins and the
+/// 1e-7 floor lose a little of the mass).
+#[test]
+fn the_shipped_scatter_diagram_follows_its_weibull_marginal() {
+    let s = Scatter::embedded();
+    let total: f64 = s.cells.iter().map(|c| c.probability).sum();
+    common::assert_abs("normalised", total, 1.0, 1e-12, "");
+    let weibull = |h: f64| {
+        let (alpha, beta, gamma) = (3.041, 1.484, 0.661);
+        if h <= gamma {
+            0.0
+        } else {
+            1.0 - (-((h - gamma) / alpha).powf(beta)).exp()
+        }
+    };
+    for h in [1.0, 2.0, 2.5, 3.0, 4.0, 6.0] {
+        let p: f64 = s
+            .cells
+            .iter()
+            .filter(|c| c.hs_m <= h + 1e-9)
+            .map(|c| c.probability)
+            .sum();
+        common::assert_abs(&format!("P(Hs <= {h})"), p, weibull(h), 2e-3, "");
+    }
+}
+
+fn fails_with(args: &[&str], needles: &[&str]) {
+    let o = gangway(args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: {err:?} lacks {n:?}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+/// Each bad input gets one line naming the flag or file, exit code 2, and no table.
+#[test]
+fn bad_input_gets_one_line_and_no_table() {
+    let dir = scratch("bad");
+    let out = dir.join("out");
+    let o = out.to_str().unwrap();
+    for (flag, value, needle) in [
+        ("--hs-m", "4:1:1", "inverted"),
+        ("--hs-m", "0:2:1", "--hs-m = 0"),
+        ("--hs-m", "-1", "--hs-m"),
+        ("--tp-s", "1", "outside the RAOs' frequencies"),
+        ("--tp-s", "", "--tp-s"),
+        ("--heading-deg", "0:180:0", "step"),
+        ("--shard", "3/2", "outside 1...2"),
+        ("--shard", "0/2", "outside 1...2"),
+        ("--duration-s", "-5", "--duration-s"),
+        ("--seeds", "0", "--seeds"),
+    ] {
+        fails_with(
+            &["operability", flag, value, "--duration-s", "1", "--out", o],
+            &[flag, needle],
+        );
+    }
+    // An RAO file with a NaN, and one with a heading missing.
+    let built_in =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("model/vessel/sov85.4"))
+            .unwrap();
+    let data: Vec<&str> = built_in.lines().filter(|l| !l.starts_with('#')).collect();
+    let first = data[0];
+    let re = first.split_whitespace().nth(5).unwrap();
+    let nan = built_in.replacen(first, &first.replacen(re, "NaN", 1), 1);
+    let nan_file = dir.join("nan.4");
+    std::fs::write(&nan_file, nan).unwrap();
+    fails_with(
+        &[
+            "operability",
+            "--raos",
+            nan_file.to_str().unwrap(),
+            "--out",
+            o,
+        ],
+        &["--raos", "nan.4:", "NaN"],
+    );
+    // One period without mode 1 at 30 degrees.
+    let gap = data
+        .iter()
+        .find(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            f[1].parse::<f64>() == Ok(30.0) && f[2] == "1"
+        })
+        .unwrap();
+    let missing = built_in.replacen(&format!("{gap}\n"), "", 1);
+    assert_ne!(missing, built_in);
+    let missing_file = dir.join("missing.4");
+    std::fs::write(&missing_file, missing).unwrap();
+    fails_with(
+        &[
+            "operability",
+            "--raos",
+            missing_file.to_str().unwrap(),
+            "--out",
+            o,
+        ],
+        &["--raos", "missing.4", "every period needs every heading"],
+    );
+    let criteria = dir.join("criteria.toml");
+    std::fs::write(
+        &criteria,
+        Criteria::embedded_text().replace("hover_error_max_mm = 100.0", "hover_error_max_mm = nan"),
+    )
+    .unwrap();
+    fails_with(
+        &[
+            "operability",
+            "--criteria",
+            criteria.to_str().unwrap(),
+            "--out",
+            o,
+        ],
+        &["criteria.toml", "hover_error_max_mm = NaN"],
+    );
+    assert!(!out.join("limits.md").exists());
+
+    // Shards: one missing, two of different studies, one given twice.
+    let shard = |k: &str, duration: &str| {
+        let d = dir.join(format!("s{}-{duration}", &k[..1]));
+        let o = gangway(&[
+            "operability",
+            "--hs-m",
+            "1",
+            "--tp-s",
+            "8",
+            "--heading-deg",
+            "90:180:90",
+            "--duration-s",
+            duration,
+            "--shard",
+            k,
+            "--out",
+            d.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        d
+    };
+    let (a, b, c) = (shard("1/2", "2"), shard("2/2", "2"), shard("2/2", "3"));
+    let merged = dir.join("merged");
+    let m = merged.to_str().unwrap();
+    fails_with(
+        &["operability", "merge", a.to_str().unwrap(), "--out", m],
+        &["shard 2/2 is missing"],
+    );
+    fails_with(
+        &[
+            "operability",
+            "merge",
+            a.to_str().unwrap(),
+            c.to_str().unwrap(),
+            "--out",
+            m,
+        ],
+        &["different study", "duration_s"],
+    );
+    fails_with(
+        &[
+            "operability",
+            "merge",
+            a.to_str().unwrap(),
+            b.to_str().unwrap(),
+            b.to_str().unwrap(),
+            "--out",
+            m,
+        ],
+        &["shard 2/2 is also in"],
+    );
+    let not_json = dir.join("shard-9.json");
+    std::fs::write(&not_json, "{").unwrap();
+    fails_with(
+        &[
+            "operability",
+            "merge",
+            not_json.to_str().unwrap(),
+            "--out",
+            m,
+        ],
+        &["shard-9.json", "not a shard file"],
+    );
+    assert!(
+        !merged.join("limits.md").exists(),
+        "a failed merge wrote a table"
+    );
+    let ok = gangway(&[
+        "operability",
+        "merge",
+        a.to_str().unwrap(),
+        b.to_str().unwrap(),
+        "--out",
+        m,
+    ]);
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    assert!(merged.join("limits.md").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
