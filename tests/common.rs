@@ -69,3 +69,38 @@ pub fn hand_model_dropped_inertias_kgm2(q: &JointPositions) -> (f64, f64) {
     let luff = bodies.iter().map(|&(m, _, _, z)| m * z * z).sum();
     (slew, luff)
 }
+
+/// A file of a folder, or a panic naming it.
+pub fn read(dir: &std::path::Path, file: &str) -> Vec<u8> {
+    std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{}/{file}: {e}", dir.display()))
+}
+
+/// The files of `gangway operability --out`, compared byte for byte.
+pub fn assert_same_tables(a: &std::path::Path, b: &std::path::Path) {
+    for f in [
+        "cases.json",
+        "cases.csv",
+        "limits.json",
+        "limits.md",
+        "operability.png",
+    ] {
+        assert!(
+            read(a, f) == read(b, f),
+            "{f} differs between {} and {}",
+            a.display(),
+            b.display()
+        );
+    }
+}
+
+/// A small operability study: 4 lines of 10 s cases.
+pub const SMALL_STUDY: [&str; 8] = [
+    "--hs-m",
+    "1:3:1",
+    "--tp-s",
+    "6:10:4",
+    "--heading-deg",
+    "90:180:90",
+    "--duration-s",
+    "10",
+];

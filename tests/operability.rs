@@ -39,6 +39,7 @@ fn study(hs_m: Vec<f64>, tp_s: Vec<f64>, heading_deg: Vec<f64>, duration_s: f64)
         dynamics: Backend::Multibody,
         criteria: Criteria::embedded(),
         raos: "built-in".into(),
+        model: "test".into(),
         gangway_version: "test".into(),
     }
 }
@@ -181,6 +182,39 @@ fn threads_and_shards_give_the_same_tables_bit_for_bit() {
         2
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The case that stopped the first default study (AMC held where it engaged, Hs 2 m,
+/// Tp 9 s, heading 120 deg): the luffing circuit's Newton iteration cycled at the pressure
+/// compensator's corner in the finest split, 342.7 s in. The finest split's long iteration
+/// now converges there, and the run completes.
+#[test]
+fn the_case_that_stopped_a_study_completes() {
+    let model = common::model();
+    let text = r#"
+description = "the first default study's failing case"
+duration_s = 345.0
+dynamics = "multibody"
+control = "plc"
+[vessel]
+sea = { spectrum = "jonswap", hs_m = 2.0, tp_s = 9.0, heading_deg = 120.0 }
+[initial]
+telescope_m = 1.5
+[[operator]]
+time_s = 5.0
+buttons = ["amc"]
+"#;
+    let scenario =
+        gangway::scenario::Scenario::parse(&model, "stopped", "inline", text, None).unwrap();
+    let stop = AtomicBool::new(false);
+    let opts = gangway::run::RunOptions {
+        realtime: false,
+        sinks: Vec::new(),
+        stop: &stop,
+        controller: None,
+    };
+    let summary = gangway::run::run(&model, &scenario, opts).unwrap();
+    common::assert_rel("simulated", summary.sim_time_s, 345.0, 1e-9);
 }
 
 /// In a small sea the bumper presses at its setpoint (control.toml's 4000 N): the force

@@ -129,6 +129,8 @@ pub struct Work {
     pub iterations: u64,
     /// Sub-steps added by splitting.
     pub splits: u64,
+    /// Finest sub-steps that needed the long Newton iteration.
+    pub rescues: u64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -857,6 +859,14 @@ impl Circuit {
             return Ok(());
         }
         self.rate = [0.0; MAX_NODES];
+        // The finest split's last resort: Newton with eight times the iterations, which
+        // its halving of steps that do not contract turns into a damped iteration (a
+        // compensator at its spring's corner can keep the plain one cycling).
+        if splits == 0 && self.try_implicit(dt, 8 * iterations, tol)? {
+            self.work.rescues += 1;
+            self.time_s += dt;
+            return Ok(());
+        }
         if splits == 0 {
             let node = self.unsettled;
             return Err(self.state_error(

@@ -50,8 +50,8 @@ impl CaseMode {
         }
     }
 
-    /// The template's time before the case is measured, in s: AMC engages at 5 s and has
-    /// settled by 30 s; the bumper, driven on at 10 s from 1.5 m telescope, touches by
+    /// The template's time before the case is measured, in s: AMC engages at 5 s, the
+    /// tip is driven 0.7 m towards the turbine until 18 s and has settled by 30 s; the bumper, driven on at 10 s from 1.5 m telescope, touches by
     /// about 25 s and its force loop has settled by 60 s.
     pub fn warm_up_s(self) -> f64 {
         match self {
@@ -100,6 +100,9 @@ pub struct CaseResult {
     /// engaged), in s.
     pub off_mode_s: f64,
     pub measured_s: f64,
+    /// The twin stopped with an error (a solver that did not converge): the case fails,
+    /// with what was measured up to then, and the tables count it.
+    pub error: Option<String>,
 }
 
 /// Peak |valve command| per axis (1: the spool at its stop).
@@ -165,14 +168,23 @@ pub fn run_case(
         stop,
         controller: None,
     };
-    let summary = run(model, &scenario, opts)?;
-    if summary.interrupted {
-        return Err(crate::error::Error::Domain(format!(
-            "{}: interrupted",
-            scenario.name
-        )));
+    let error = match run(model, &scenario, opts) {
+        Ok(summary) if summary.interrupted => {
+            return Err(crate::error::Error::Domain(format!(
+                "{}: interrupted",
+                scenario.name
+            )))
+        }
+        Ok(_) => None,
+        Err(e) => Some(e.to_string()),
+    };
+    let mut r = metrics.judge(*case, criteria);
+    if let Some(e) = error {
+        r.pass = false;
+        r.failed.insert(0, format!("simulation error: {e}"));
+        r.error = Some(e);
     }
-    Ok(metrics.judge(*case, criteria))
+    Ok(r)
 }
 
 /// The sink that measures a case after its warm-up.
@@ -218,14 +230,16 @@ impl Metrics {
             ));
         }
         // In bumper mode the radius follows the force, so the hover error is not judged.
-        if self.mode == CaseMode::Amc && !(hover_max < c.hover_error_max_mm) {
+        let hover_ok = hover_max < c.hover_error_max_mm; // NaN fails
+        if self.mode == CaseMode::Amc && !hover_ok {
             failed.push(format!(
                 "hover_error_max_mm: {hover_max:.1} >= {}",
                 c.hover_error_max_mm
             ));
         }
         for (axis, u) in self.valves.iter() {
-            if !(*u < c.valve_utilisation_max) {
+            let ok = *u < c.valve_utilisation_max;
+            if !ok {
                 failed.push(format!(
                     "valve_utilisation_max: {} {u:.3} >= {}",
                     axis.name(),
@@ -238,13 +252,14 @@ impl Metrics {
             _ => (self.force_n.min, self.force_n.max),
         };
         if self.mode == CaseMode::Bumper {
-            if !(fmin >= c.bumper_force_min_n) {
+            let (low_ok, high_ok) = (fmin >= c.bumper_force_min_n, fmax <= c.bumper_force_max_n);
+            if !low_ok {
                 failed.push(format!(
                     "bumper_force_min_n: {fmin:.0} < {}",
                     c.bumper_force_min_n
                 ));
             }
-            if !(fmax <= c.bumper_force_max_n) {
+            if !high_ok {
                 failed.push(format!(
                     "bumper_force_max_n: {fmax:.0} > {}",
                     c.bumper_force_max_n
@@ -280,6 +295,7 @@ impl Metrics {
             end_stop_hits: self.end_stops,
             off_mode_s: self.off_mode_s,
             measured_s: self.measured_s,
+            error: None,
         }
     }
 }

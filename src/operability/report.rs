@@ -32,6 +32,8 @@ pub struct Table {
 pub struct Report {
     pub study: Study,
     pub cases_run: usize,
+    /// Cases the twin could not finish (they count as failures).
+    pub simulation_errors: usize,
     pub scatter: String,
     pub tables: Vec<Table>,
 }
@@ -51,18 +53,25 @@ impl Report {
         Report {
             study: study.clone(),
             cases_run: whole.lines.iter().map(|l| l.cases.len()).sum(),
+            simulation_errors: whole
+                .lines
+                .iter()
+                .flat_map(|l| &l.cases)
+                .filter(|c| c.error.is_some())
+                .count(),
             scatter: scatter.name.clone(),
             tables,
         }
     }
 
-    /// Writes cases.json, cases.csv, limits.json, limits.md and operability.png into
+    /// Writes cases.json, cases.csv, limits.json, limits.csv, limits.md and operability.png into
     /// `dir`, each through a temporary file, so that no file is ever half written.
     pub fn write(&self, whole: &ShardFile, dir: &Path) -> Result<()> {
         create_dir(dir)?;
         write_file(&dir.join("cases.json"), &to_json(whole))?;
         write_file(&dir.join("cases.csv"), &cases_csv(&whole.lines))?;
         write_file(&dir.join("limits.json"), &to_json(self))?;
+        write_file(&dir.join("limits.csv"), &self.limits_csv())?;
         write_file(&dir.join("limits.md"), &self.markdown())?;
         let png = dir.join("operability.png");
         let tmp = png.with_extension("png.part");
@@ -73,6 +82,28 @@ impl Report {
         })
     }
 
+    /// One row per (mode, Tp, heading): the limiting Hs (empty: the lowest fails) and
+    /// whether a failure was found on the grid.
+    pub fn limits_csv(&self) -> String {
+        let mut csv = String::from("mode,tp_s,heading_deg,limit_hs_m,reached\n");
+        for t in &self.tables {
+            for (i, tp) in t.tp_s.iter().enumerate() {
+                for (j, h) in t.heading_deg.iter().enumerate() {
+                    let _ = writeln!(
+                        csv,
+                        "{},{tp},{h},{},{}",
+                        t.mode,
+                        t.limit_hs_m[i][j]
+                            .map(|l| l.to_string())
+                            .unwrap_or_default(),
+                        t.reached[i][j]
+                    );
+                }
+            }
+        }
+        csv
+    }
+
     /// The Markdown summary: per mode, Tp as rows and heading as columns.
     pub fn markdown(&self) -> String {
         let s = &self.study;
@@ -80,15 +111,23 @@ impl Report {
         let _ = writeln!(md, "# Operability: limiting significant wave height\n");
         let _ = writeln!(
             md,
-            "JONSWAP seas through the RAOs `{}`, {} s measured per case after the warm-up, {} seed(s), {} dynamics, gangway {}. {} cases run by bisection on Hs over {:?} m.\n",
+            "JONSWAP seas through the RAOs `{}`, {} s measured per case after the warm-up, {} seed(s), {} dynamics, model {}, gangway {}. {} cases run by bisection on Hs over {:?} m.\n",
             s.raos,
             s.duration_s,
             s.seeds.len(),
             s.dynamics.name(),
+            s.model,
             s.gangway_version,
             self.cases_run,
             s.hs_m
         );
+        if self.simulation_errors > 0 {
+            let _ = writeln!(
+                md,
+                "**{} case(s) ended in a simulation error** (cases.csv, `failed`); they count as failures.\n",
+                self.simulation_errors
+            );
+        }
         let c = &s.criteria;
         let _ = writeln!(
             md,

@@ -104,7 +104,7 @@ impl Scatter {
             });
         }
         let total: f64 = cells.iter().map(|c| c.probability).sum();
-        if !(total > 0.0) {
+        if total.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return Err(bad(1, "probability: the cells sum to zero".into()));
         }
         for c in &mut cells {

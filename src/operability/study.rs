@@ -28,7 +28,24 @@ pub struct Study {
     pub criteria: Criteria,
     /// "built-in" or the RAO file.
     pub raos: String,
+    /// The model's fingerprint ([`model_fingerprint`]): `--model` changes the results.
+    pub model: String,
     pub gangway_version: String,
+}
+
+/// A fingerprint of what the model holds (mechanism, parameters, control system), not of
+/// where it was read from: SHA-256 of their debug print, its first 16 hex digits.
+pub fn model_fingerprint(model: &Model) -> String {
+    use sha2::{Digest, Sha256};
+    let text = format!(
+        "{:?}{:?}{:?}{:?}",
+        model.mechanism.links, model.mechanism.joints, model.params, model.control
+    );
+    Sha256::digest(text.as_bytes())
+        .iter()
+        .take(8)
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 /// One line: the cases along Hs for one (mode, Tp, heading, seed).
@@ -151,7 +168,7 @@ impl Study {
             ("--tp-s", &self.tp_s),
             ("--heading-deg", &self.heading_deg),
         ] {
-            if values.windows(2).any(|w| !(w[0] < w[1])) {
+            if values.windows(2).any(|w| w[0] >= w[1]) {
                 return Err(Error::argument(
                     flag,
                     format!("{values:?}"),

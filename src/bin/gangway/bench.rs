@@ -15,6 +15,54 @@ pub struct BenchArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Instead: the cost of one 20-minute operability case (JONSWAP Hs 2.5 m, Tp 8 s,
+    /// heading 150 deg; AMC and bumper) on each backend, on one thread.
+    #[arg(long)]
+    operability: bool,
+}
+
+/// `gangway bench --operability`.
+fn operability(model: &Model, json: bool) -> Result<()> {
+    use gangway::operability::case::run_case;
+    use gangway::operability::{Case, CaseMode, Criteria};
+    let stop = AtomicBool::new(false);
+    let mut results = serde_json::Map::new();
+    let duration_s = 1200.0;
+    for backend in [Backend::Multibody, Backend::Equivalent] {
+        for mode in [CaseMode::Amc, CaseMode::Bumper] {
+            let case = Case {
+                mode,
+                hs_m: 2.5,
+                tp_s: 8.0,
+                heading_deg: 150.0,
+                seed: 1,
+            };
+            let start = std::time::Instant::now();
+            run_case(
+                model,
+                &case,
+                duration_s,
+                backend,
+                &Criteria::embedded(),
+                "built-in",
+                &stop,
+            )?;
+            let wall_s = start.elapsed().as_secs_f64();
+            let simulated_s = mode.warm_up_s() + duration_s;
+            let key = format!("{}_{}_case_wall_s", backend.name(), mode.name());
+            if !json {
+                println!(
+                    "{key:32} {wall_s:8.2} s for {simulated_s} s simulated ({:.0}x real time)",
+                    simulated_s / wall_s
+                );
+            }
+            results.insert(key, wall_s.into());
+        }
+    }
+    if json {
+        println!("{}", crate::to_json(&results));
+    }
+    Ok(())
 }
 
 /// A recorder writing to `out`, as `gangway run` would.
@@ -44,6 +92,9 @@ fn file_recorder(_: &Model, _: &Scenario, _: &std::path::Path) -> Result<Box<dyn
 /// unrecorded and recorded to a temporary file.
 pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
     let json = a.json;
+    if a.operability {
+        return operability(model, json);
+    }
     let stop = AtomicBool::new(false);
     let mut results = serde_json::Map::new();
     let mut scenario = Scenario::load(model, "severe-waves")?;

@@ -34,7 +34,8 @@ struct MergeArgs {
     /// Shard files, or folders holding shard-*.json.
     #[arg(required = true, value_name = "SHARD")]
     inputs: Vec<PathBuf>,
-    /// Folder for cases.json, cases.csv, limits.json, limits.md and operability.png.
+    /// Folder for cases.json, cases.csv, limits.json, limits.csv, limits.md and
+    /// operability.png.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
     /// A scatter diagram CSV (hs_m,tp_s,probability) in place of the built-in one.
@@ -58,14 +59,29 @@ enum DynamicsArg {
 #[derive(Args)]
 struct StudyArgs {
     /// Significant wave heights, in m: start:stop:step or one value.
-    #[arg(long, default_value = "0.5:4.0:0.5", value_name = "RANGE", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        default_value = "0.5:4.0:0.5",
+        value_name = "RANGE",
+        allow_hyphen_values = true
+    )]
     hs_m: String,
     /// Peak periods, in s.
-    #[arg(long, default_value = "4:12:1", value_name = "RANGE", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        default_value = "4:12:1",
+        value_name = "RANGE",
+        allow_hyphen_values = true
+    )]
     tp_s: String,
     /// Wave headings (the direction the waves travel, from the bow towards port; 180 is
     /// head seas), in degrees.
-    #[arg(long, default_value = "0:180:30", value_name = "RANGE", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        default_value = "0:180:30",
+        value_name = "RANGE",
+        allow_hyphen_values = true
+    )]
     heading_deg: String,
     /// Measured time per case, after its warm-up, in s.
     #[arg(long, default_value_t = 1200.0, allow_negative_numbers = true)]
@@ -152,6 +168,7 @@ fn study(model: &Model, a: StudyArgs) -> Result<()> {
             .raos
             .as_ref()
             .map_or_else(|| "built-in".into(), |p| p.display().to_string()),
+        model: gangway::operability::study::model_fingerprint(model),
         gangway_version: env!("CARGO_PKG_VERSION").into(),
     };
     study.check()?;
@@ -234,6 +251,18 @@ fn merge(m: MergeArgs) -> Result<()> {
 fn finish(whole: &ShardFile, scatter: &Scatter, out: &Path) -> Result<()> {
     let report = Report::new(whole, scatter);
     report.write(whole, out)?;
+    for c in whole.lines.iter().flat_map(|l| &l.cases) {
+        if let Some(e) = &c.error {
+            eprintln!(
+                "  warning: {} Hs {} Tp {} heading {} seed {}: {e} (counted as a failure)",
+                c.case.mode.name(),
+                c.case.hs_m,
+                c.case.tp_s,
+                c.case.heading_deg,
+                c.case.seed
+            );
+        }
+    }
     for t in &report.tables {
         let best = t
             .operability
@@ -258,7 +287,7 @@ fn finish(whole: &ShardFile, scatter: &Scatter, out: &Path) -> Result<()> {
         }
     }
     eprintln!(
-        "tables in {}: cases.json, cases.csv, limits.json, limits.md, operability.png",
+        "tables in {}: cases.json, cases.csv, limits.json, limits.csv, limits.md, operability.png",
         out.display()
     );
     Ok(())
