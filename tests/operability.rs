@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::atomic::AtomicBool;
 
-use gangway::operability::case::run_case;
+use gangway::operability::case::{run_case, SeaSettings};
 use gangway::operability::study::Progress;
 use gangway::operability::{Case, CaseMode, Criteria, Scatter, Shard, Study};
 use gangway::plant::Backend;
@@ -39,6 +39,7 @@ fn study(hs_m: Vec<f64>, tp_s: Vec<f64>, heading_deg: Vec<f64>, duration_s: f64)
         dynamics: Backend::Multibody,
         criteria: Criteria::embedded(),
         raos: "built-in".into(),
+        spreading_s: None,
         model: "test".into(),
         gangway_version: "test".into(),
     }
@@ -81,7 +82,7 @@ fn bisection_finds_the_limit_a_full_sweep_finds() {
                 20.0,
                 Backend::Multibody,
                 &s.criteria,
-                "built-in",
+                &SeaSettings::built_in(),
                 &stop,
             )
             .unwrap()
@@ -237,7 +238,7 @@ fn a_bumper_case_holds_its_force_setpoint() {
         20.0,
         Backend::Multibody,
         &Criteria::embedded(),
-        "built-in",
+        &SeaSettings::built_in(),
         &stop,
     )
     .unwrap();
@@ -305,6 +306,7 @@ fn bad_input_gets_one_line_and_no_table() {
         ("--shard", "0/2", "outside 1...2"),
         ("--duration-s", "-5", "--duration-s"),
         ("--seeds", "0", "--seeds"),
+        ("--spreading-s", "0.1", "within [0.5, 100]"),
     ] {
         fails_with(
             &["operability", flag, value, "--duration-s", "1", "--out", o],

@@ -69,6 +69,24 @@ impl CaseMode {
     }
 }
 
+/// What every case's sea shares: the RAOs ("built-in" or a WAMIT .4 file) and the
+/// directional spreading (None: long-crested).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SeaSettings {
+    pub raos: String,
+    pub spreading_s: Option<f64>,
+}
+
+impl SeaSettings {
+    /// The built-in vessel in long-crested seas.
+    pub fn built_in() -> SeaSettings {
+        SeaSettings {
+            raos: "built-in".into(),
+            spreading_s: None,
+        }
+    }
+}
+
 /// One case's sea and controller.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Case {
@@ -120,20 +138,24 @@ pub fn scenario(
     case: &Case,
     duration_s: f64,
     dynamics: Backend,
-    raos: &str,
+    sea: &SeaSettings,
 ) -> Result<Scenario> {
     let (file, text) = case.mode.template();
     let mut t: toml::Table = toml::from_str(text).expect("the templates are TOML");
     let total_s = case.mode.warm_up_s() + duration_s;
     t.insert("duration_s".into(), total_s.into());
     t.insert("dynamics".into(), dynamics.name().into());
+    let settings = sea;
     let mut sea = toml::Table::new();
     sea.insert("spectrum".into(), "jonswap".into());
     sea.insert("hs_m".into(), case.hs_m.into());
     sea.insert("tp_s".into(), case.tp_s.into());
     sea.insert("heading_deg".into(), case.heading_deg.into());
     sea.insert("seed".into(), (case.seed as i64).into());
-    sea.insert("raos".into(), raos.into());
+    sea.insert("raos".into(), settings.raos.as_str().into());
+    if let Some(s) = settings.spreading_s {
+        sea.insert("spreading_s".into(), s.into());
+    }
     t.get_mut("vessel")
         .and_then(|v| v.as_table_mut())
         .expect("the templates have [vessel]")
@@ -157,10 +179,10 @@ pub fn run_case(
     duration_s: f64,
     dynamics: Backend,
     criteria: &Criteria,
-    raos: &str,
+    sea: &SeaSettings,
     stop: &AtomicBool,
 ) -> Result<CaseResult> {
-    let scenario = scenario(model, case, duration_s, dynamics, raos)?;
+    let scenario = scenario(model, case, duration_s, dynamics, sea)?;
     let mut metrics = Metrics::new(case.mode);
     let opts = RunOptions {
         realtime: false,

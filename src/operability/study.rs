@@ -5,7 +5,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::case::{run_case, Case, CaseMode, CaseResult};
+use super::case::{run_case, Case, CaseMode, CaseResult, SeaSettings};
 use super::criteria::Criteria;
 use crate::error::{Error, Result};
 use crate::model::Model;
@@ -28,6 +28,8 @@ pub struct Study {
     pub criteria: Criteria,
     /// "built-in" or the RAO file.
     pub raos: String,
+    /// cos-2s directional spreading's s (None: long-crested seas).
+    pub spreading_s: Option<f64>,
     /// The model's fingerprint ([`model_fingerprint`]): `--model` changes the results.
     pub model: String,
     pub gangway_version: String,
@@ -219,6 +221,7 @@ impl Study {
                                 Some("hs_m") => "--hs-m",
                                 Some("tp_s") => "--tp-s",
                                 Some("heading_deg") => "--heading-deg",
+                                Some("spreading_s") => "--spreading-s",
                                 _ => "--raos",
                             };
                             Error::Domain(format!("{flag}: {why}"))
@@ -239,7 +242,7 @@ impl Study {
             seed,
             gamma: None,
             components: crate::waves::synthesis::DEFAULT_COMPONENTS,
-            spreading_s: None,
+            spreading_s: self.spreading_s,
             raos: self.raos.clone(),
         }
     }
@@ -303,7 +306,10 @@ impl Study {
                 self.duration_s,
                 self.dynamics,
                 &self.criteria,
-                &self.raos,
+                &SeaSettings {
+                    raos: self.raos.clone(),
+                    spreading_s: self.spreading_s,
+                },
                 stop,
             )?;
             progress(Progress::Case(&r));

@@ -23,7 +23,7 @@ pub struct BenchArgs {
 
 /// `gangway bench --operability`.
 fn operability(model: &Model, json: bool) -> Result<()> {
-    use gangway::operability::case::run_case;
+    use gangway::operability::case::{run_case, SeaSettings};
     use gangway::operability::{Case, CaseMode, Criteria};
     let stop = AtomicBool::new(false);
     let mut results = serde_json::Map::new();
@@ -44,7 +44,7 @@ fn operability(model: &Model, json: bool) -> Result<()> {
                 duration_s,
                 backend,
                 &Criteria::embedded(),
-                "built-in",
+                &SeaSettings::built_in(),
                 &stop,
             )?;
             let wall_s = start.elapsed().as_secs_f64();

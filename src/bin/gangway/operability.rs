@@ -100,6 +100,9 @@ struct StudyArgs {
     /// Vessel RAOs, a WAMIT .4 file (default: the built-in 85 m vessel).
     #[arg(long, value_name = "FILE")]
     raos: Option<PathBuf>,
+    /// cos-2s directional spreading's s (DNV-RP-C205 3.5.8; default: long-crested seas).
+    #[arg(long)]
+    spreading_s: Option<f64>,
     /// A scatter diagram CSV (hs_m,tp_s,probability) in place of the built-in one.
     #[arg(long, value_name = "FILE")]
     scatter: Option<PathBuf>,
@@ -168,6 +171,7 @@ fn study(model: &Model, a: StudyArgs) -> Result<()> {
             .raos
             .as_ref()
             .map_or_else(|| "built-in".into(), |p| p.display().to_string()),
+        spreading_s: a.spreading_s,
         model: gangway::operability::study::model_fingerprint(model),
         gangway_version: env!("CARGO_PKG_VERSION").into(),
     };
