@@ -81,6 +81,7 @@ pub fn assert_same_tables(a: &std::path::Path, b: &std::path::Path) {
         "cases.json",
         "cases.csv",
         "limits.json",
+        "limits.csv",
         "limits.md",
         "operability.png",
     ] {

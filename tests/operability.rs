@@ -109,38 +109,7 @@ fn bisection_finds_the_limit_a_full_sweep_finds() {
     }
 }
 
-fn read(dir: &Path, file: &str) -> Vec<u8> {
-    std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{}/{file}: {e}", dir.display()))
-}
-
-/// The files of `--out`, compared byte for byte.
-pub fn assert_same_tables(a: &Path, b: &Path) {
-    for f in [
-        "cases.json",
-        "cases.csv",
-        "limits.json",
-        "limits.md",
-        "operability.png",
-    ] {
-        assert!(
-            read(a, f) == read(b, f),
-            "{f} differs between {} and {}",
-            a.display(),
-            b.display()
-        );
-    }
-}
-
-const SMALL: [&str; 8] = [
-    "--hs-m",
-    "1:3:1",
-    "--tp-s",
-    "6:10:4",
-    "--heading-deg",
-    "90:180:90",
-    "--duration-s",
-    "10",
-];
+use common::{assert_same_tables, read, SMALL_STUDY as SMALL};
 
 /// The same inputs give the same tables, bit for bit, on 1 or 2 threads, whole or as two
 /// shards merged.
