@@ -7,6 +7,9 @@ North Atlantic: Hs a 3-parameter Weibull (scale 3.041 m, shape 1.484, location 0
 ln Tz given Hs normal with mean a0 + a1 Hs^a2 (0.70, 1.27, 0.131) and standard deviation
 b0 + b1 exp(b2 Hs) (0.1334, 0.0264, -0.1906). Tp = Tz / (0.6673 + 0.05037 g - 0.006230 g^2
 + 0.0003341 g^3) with JONSWAP's g = 3.3 (DNV-RP-C205 3.5.5.4): Tp = 1.286 Tz.
+The parameters are as the literature quotes DNV-RP-C205's North Atlantic model; they were
+not checked against the standard itself here. For a site, use a measured diagram
+(gangway operability --scatter FILE).
 
 Cells: Hs bins 0.5 m wide up to 12 m, each row's hs_m its upper bound; Tp bins 1 s wide,
 tp_s their centre, 2-22 s. The probability is P(Hs in bin) x P(Tp in bin | Hs at the bin's
