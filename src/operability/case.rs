@@ -71,7 +71,7 @@ impl CaseMode {
 
 /// What every case's sea shares: the RAOs ("built-in" or a WAMIT .4 file) and the
 /// directional spreading (None: long-crested).
-#[derive(Debug, Clone, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SeaSettings {
     pub raos: String,
     pub spreading_s: Option<f64>,

@@ -49,14 +49,6 @@ impl GridAxis {
         };
         Ok(GridAxis { values })
     }
-
-    /// Checks every value against `ok`, naming the first that fails.
-    pub fn check(&self, ok: impl Fn(f64) -> bool, why: &str) -> std::result::Result<(), String> {
-        match self.values.iter().find(|v| !ok(**v)) {
-            Some(v) => Err(format!("{v} {why}")),
-            None => Ok(()),
-        }
-    }
 }
 
 #[cfg(test)]
