@@ -23,6 +23,7 @@ fn run(model: &Model, backend: Backend) -> f64 {
         sinks: Vec::new(),
         stop: &stop,
         controller: None,
+        link: None,
     };
     run_scenario(model, &scenario, opts).unwrap().sim_time_s
 }

@@ -53,6 +53,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             sinks: vec![&mut recorder],
             stop: &stop,
             controller: None,
+            link: None,
         },
     )?;
     println!(

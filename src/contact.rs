@@ -32,8 +32,15 @@ pub struct TurbineContact {
 /// The contact at one instant, in the world frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ContactState {
-    /// Force on the tip, in N.
+    /// Force on the tip, in N: the normal force and the friction.
     pub force_n: Vector3<f64>,
+    /// The friction's part of it, tangential to the turbine, in N.
+    pub friction_n: Vector3<f64>,
+    /// What the bumper's load cell reads: the force's component along the telescope's axis,
+    /// positive when it pushes the tip back along the boom, in N. The spec's PLC received
+    /// this (`adsOutput[13] = -contactForce.x` in the tip frame, appendix C.3); it is set
+    /// by whoever knows the tip's frame ([`ContactState::with_load_cell_axis`]).
+    pub load_cell_force_n: f64,
     /// Contact point on the turbine surface, in m.
     pub point_m: Vector3<f64>,
     /// Unit normal from the turbine toward the tip.
@@ -119,6 +126,16 @@ impl TurbineContact {
         };
         state.penetration_m = depth;
         state.force_n = fn_ * normal + friction;
+        state.friction_n = friction;
         state
+    }
+}
+
+impl ContactState {
+    /// With the load cell's reading along `axis`, the telescope's outward unit axis in the
+    /// world frame.
+    pub fn with_load_cell_axis(mut self, axis: &Vector3<f64>) -> ContactState {
+        self.load_cell_force_n = -self.force_n.dot(axis);
+        self
     }
 }

@@ -1,11 +1,12 @@
 //! What a controlled run achieved, per phase (section 4.4): the hover error (the norm of
-//! eq. 2.34, between the PLC's world setpoint and the plant's true tip), the contact force
-//! in bumper mode, each valve's peak utilisation, and the mode timeline.
+//! eq. 2.34, between the PLC's world setpoint and the plant's true tip), the bumper's force
+//! (its load cell: the contact force along the telescope, what the force loop holds), each
+//! valve's peak utilisation, and the mode timeline.
 //!
 //! Phases: "amc hold" is AMC with the setpoint at rest (the operator not driving, the
-//! spec's accuracy condition); "amc" all of AMC; "bumper" the force-controlled time;
-//! "bumper settled" the same from [`BUMPER_SETTLE_S`] after it engaged (at first contact,
-//! when the force starts from the engagement threshold).
+//! spec's accuracy condition) and the tip clear of the turbine; "amc" all of AMC; "bumper"
+//! the force-controlled time; "bumper settled" the same from [`BUMPER_SETTLE_S`] after it
+//! engaged (at first contact, when the force starts from the engagement threshold).
 
 use serde::Serialize;
 
@@ -76,8 +77,8 @@ pub struct PhaseStats {
     pub duration_s: f64,
     /// |r_sp,w − r_tip,w|, in mm.
     pub tip_error_mm: Stat,
-    /// The contact force, in N.
-    pub contact_force_n: Stat,
+    /// The bumper's load cell (the contact force along the telescope), in N.
+    pub bumper_force_n: Stat,
     /// Peak |valve command| per axis.
     pub peak_valve: PerAxis<f64>,
 }
@@ -108,7 +109,6 @@ pub struct ControlSummary {
 pub struct ControlStats {
     pub summary: ControlSummary,
     commands: CommandFrame,
-    last_setpoint: Option<[f64; 3]>,
     last_mode: Mode,
     /// When the bumper last engaged, in s.
     bumper_since_s: f64,
@@ -124,7 +124,7 @@ impl ControlStats {
 fn add_phase(p: &mut PhaseStats, dt: f64, error_mm: f64, force_n: f64, valves: &PerAxis<f64>) {
     p.duration_s += dt;
     p.tip_error_mm.add(error_mm);
-    p.contact_force_n.add(force_n);
+    p.bumper_force_n.add(force_n);
     for (a, v) in valves.iter() {
         p.peak_valve[a] = p.peak_valve[a].max(v.abs());
     }
@@ -156,14 +156,15 @@ impl Sink for ControlStats {
         let Some(status) = self.commands.status else {
             return Ok(Flow::Continue);
         };
-        let force = out.contact.force_n.norm();
+        let force = out.contact.load_cell_force_n;
+        let in_contact = out.contact.penetration_m > 0.0;
         if let Some(error_m) = hover_error_m(out, &self.commands) {
             let error_mm = error_m * 1e3;
             let s = &mut self.summary;
             match status.mode {
                 Mode::Amc => {
                     add_phase(&mut s.amc, dt, error_mm, force, &valves);
-                    if self.last_setpoint == status.setpoint_w {
+                    if !status.setpoint_moving && !in_contact {
                         add_phase(&mut s.amc_hold, dt, error_mm, force, &valves);
                     }
                 }
@@ -176,10 +177,9 @@ impl Sink for ControlStats {
                         add_phase(&mut s.bumper_settled, dt, error_mm, force, &valves);
                     }
                 }
-                Mode::Manual | Mode::Disconnect | Mode::Safe => {}
+                Mode::Manual | Mode::Disconnect | Mode::Safe | Mode::Park => {}
             }
         }
-        self.last_setpoint = status.setpoint_w;
         self.last_mode = status.mode;
         Ok(Flow::Continue)
     }

@@ -16,6 +16,7 @@ pub mod contact;
 pub mod control;
 pub mod control_summary;
 pub mod crosscheck;
+pub mod differentiation;
 pub mod equivalent_inertia;
 pub mod error;
 pub mod faults;

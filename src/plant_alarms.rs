@@ -1,7 +1,10 @@
 //! The twin's own alarms: what happens physically, seen from the plant's side (the
 //! controller is not asked). Each condition is sampled every 10 ms, debounced (it must
 //! hold for `on_delay_s` to raise and be gone for `off_delay_s` to clear), raised once, and
-//! cleared with an info line; the watchdog's is raised at once. Their word (one bit each, [`PlantAlarms::word`]) goes to a PLC over ADS.
+//! cleared with an info line; the watchdog's is raised at once. A circuit's own conditions
+//! (relief, cavitation, over-pressure, end stop, valve, brake) are raised and cleared per
+//! circuit, naming it; the contact, hover and watchdog once. Their word (one bit each, set
+//! while any circuit has it, [`PlantAlarms::word`]) goes to a PLC over ADS.
 //!
 //! | bit | condition | source |
 //! | --- | --- | --- |
@@ -9,7 +12,7 @@
 //! | 1 | a node at the cavitation threshold | `plant.cavitation` |
 //! | 2 | a node above the over-pressure limit | `plant.pressure` |
 //! | 3 | an end stop loaded (joint or cylinder) | `plant.end_stop` |
-//! | 4 | the bumper force outside its band once bumper mode has settled, or above its maximum | `plant.contact` |
+//! | 4 | the bumper's load cell outside its band once bumper mode has settled, or the contact force above its maximum | `plant.contact` |
 //! | 5 | the tip more than `hover_error_m` from the hover setpoint (AMC, bumper) | `plant.hover` |
 //! | 6 | a valve command saturated | `plant.valve` |
 //! | 7 | no command frame within the watchdog: valves neutral, brakes applied | `plant.watchdog` |
@@ -17,6 +20,7 @@
 
 use serde::Deserialize;
 
+use crate::axis::Axis;
 use crate::control::{Alarm, CommandFrame, Mode, Severity};
 use crate::simulation::Outputs;
 
@@ -110,11 +114,18 @@ struct Latch {
     since_s: Option<f64>,
 }
 
+/// Where a condition holds: one latch per circuit (axis) for the circuit's own conditions,
+/// one for the gangway's.
+const SCOPES: usize = 3;
+
+/// What holds now: per condition and scope.
+type Holding = [[bool; SCOPES]; 9];
+
 /// Watches the plant after each plant step.
 #[derive(Debug, Clone)]
 pub struct PlantAlarms {
     p: PlantAlarmParams,
-    latches: [Latch; 9],
+    latches: [[Latch; SCOPES]; 9],
     /// The watchdog is the runner's ([`PlantAlarms::set_watchdog`]).
     watchdog: Option<String>,
     /// The watchdog changed since the last look: look now.
@@ -125,11 +136,34 @@ pub struct PlantAlarms {
     bumper_since_s: Option<f64>,
 }
 
+impl Condition {
+    /// Raised and cleared per circuit (the axis's own hydraulics, stops, valve and brake),
+    /// or once for the gangway.
+    pub fn per_circuit(self) -> bool {
+        !matches!(
+            self,
+            Condition::Contact | Condition::Hover | Condition::Watchdog
+        )
+    }
+
+    /// What a per-circuit condition's messages name: "luffing circuit", "slew relief valve".
+    fn subject(self, a: Axis) -> String {
+        match self {
+            Condition::Relief => format!("{} relief valve", a.name()),
+            Condition::Cavitation | Condition::OverPressure => format!("{} circuit", a.circuit()),
+            Condition::EndStop => format!("{} end stop", a.name()),
+            Condition::ValveSaturation => format!("{} valve", a.name()),
+            Condition::Brake => format!("{} brake", a.name()),
+            Condition::Contact | Condition::Hover | Condition::Watchdog => String::new(),
+        }
+    }
+}
+
 impl PlantAlarms {
     pub fn new(p: PlantAlarmParams) -> PlantAlarms {
         PlantAlarms {
             p,
-            latches: [Latch::default(); 9],
+            latches: [[Latch::default(); SCOPES]; 9],
             watchdog: None,
             watchdog_changed: false,
             next_s: 0.0,
@@ -143,35 +177,36 @@ impl PlantAlarms {
         self.watchdog_changed = true;
     }
 
-    /// The raised conditions as bits.
+    /// The raised conditions as bits (a condition's bit is set while any circuit has it).
     pub fn word(&self) -> u32 {
         Condition::ALL
             .iter()
-            .filter(|c| self.latches[**c as usize].raised)
+            .filter(|c| self.latches[**c as usize].iter().any(|l| l.raised))
             .fold(0, |w, c| w | c.bit())
     }
 
-    /// What holds now: for each condition, its message (written only when `write`
-    /// asks for that condition: a held condition costs no formatting), or why not.
+    /// What holds now, per condition and scope; and the message of `write` (a condition
+    /// and scope), written only when asked: a held condition costs no formatting.
     fn conditions(
         &self,
         out: &Outputs,
         commands: &CommandFrame,
-        write: Option<Condition>,
-    ) -> ([bool; 9], Option<String>) {
+        write: Option<(Condition, usize)>,
+    ) -> (Holding, Option<String>) {
         let p = &self.p;
-        let mut now = [false; 9];
+        let mut now = [[false; SCOPES]; 9];
         let mut message = None;
-        let mut hold = |c: Condition, text: &dyn Fn() -> String| {
-            if !now[c as usize] && write == Some(c) {
+        let mut hold = |c: Condition, scope: usize, text: &dyn Fn() -> String| {
+            if !now[c as usize][scope] && write == Some((c, scope)) {
                 message = Some(text());
             }
-            now[c as usize] = true;
+            now[c as usize][scope] = true;
         };
         let bar = |pa: f64| pa / 1e5;
         for (a, c) in out.circuits.iter() {
+            let k = a.index();
             if c.relief_open(p.relief_flow_l_min / 60_000.0) {
-                hold(Condition::Relief, &|| {
+                hold(Condition::Relief, k, &|| {
                     format!("{} relief valve open", a.name())
                 });
             }
@@ -179,12 +214,17 @@ impl PlantAlarms {
             let low = nodes.iter().cloned().fold(f64::INFINITY, f64::min);
             let high = nodes.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
             if bar(low) <= p.cavitation_bar {
-                hold(Condition::Cavitation, &|| {
-                    format!("{} circuit cavitates: {:.2} bar", a.circuit(), bar(low))
+                hold(Condition::Cavitation, k, &|| {
+                    let void_ml = c.cavities_m3().iter().sum::<f64>() * 1e6;
+                    format!(
+                        "{} circuit cavitates: {:.2} bar, {void_ml:.1} ml of void",
+                        a.circuit(),
+                        bar(low)
+                    )
                 });
             }
             if bar(high) > p.over_pressure_bar {
-                hold(Condition::OverPressure, &|| {
+                hold(Condition::OverPressure, k, &|| {
                     format!(
                         "{} circuit over-pressure: {:.0} bar > {:.0} bar",
                         a.circuit(),
@@ -194,40 +234,45 @@ impl PlantAlarms {
                 });
             }
             if out.stop_loads[a] != 0.0 || c.end_stop_force(&out.motions[a]) != 0.0 {
-                hold(Condition::EndStop, &|| format!("{} end stop hit", a.name()));
+                hold(Condition::EndStop, k, &|| {
+                    format!("{} end stop hit", a.name())
+                });
             }
             // The luffing has no brake: a command to it holds nothing.
-            if a != crate::axis::Axis::Luff && commands.brakes[a] && !out.brakes_engaged[a] {
-                hold(Condition::Brake, &|| {
+            if a != Axis::Luff && commands.brakes[a] && !out.brakes_engaged[a] {
+                hold(Condition::Brake, k, &|| {
                     format!("{} brake applied but not holding", a.name())
                 });
             }
             if commands.valves[a].abs() >= 1.0 - 1e-9 {
-                hold(Condition::ValveSaturation, &|| {
+                hold(Condition::ValveSaturation, k, &|| {
                     format!("{} valve saturated", a.name())
                 });
             }
         }
+        // The force's size for the structure's limit; the load cell's reading (what the
+        // force loop holds) for the band.
         let force = out.contact.force_n.norm();
+        let load_cell = out.contact.load_cell_force_n;
         let [lo, hi] = p.contact_band_n;
         if force > p.contact_max_n {
-            hold(Condition::Contact, &|| {
+            hold(Condition::Contact, 0, &|| {
                 format!("bumper force {force:.0} N above {:.0} N", p.contact_max_n)
             });
         } else if self
             .bumper_since_s
             .is_some_and(|since| out.time_s - since >= p.contact_settle_s)
-            && !(lo..=hi).contains(&force)
+            && !(lo..=hi).contains(&load_cell)
         {
-            hold(Condition::Contact, &|| {
-                format!("bumper force {force:.0} N outside [{lo:.0}, {hi:.0}] N")
+            hold(Condition::Contact, 0, &|| {
+                format!("bumper force {load_cell:.0} N outside [{lo:.0}, {hi:.0}] N")
             });
         }
         if let Some(sp) = commands.status.and_then(|s| s.setpoint_w) {
             let (tip, _) = out.tip_in_world();
             let e = (tip - nalgebra::Vector3::from(sp)).norm();
             if e > p.hover_error_m {
-                hold(Condition::Hover, &|| {
+                hold(Condition::Hover, 0, &|| {
                     format!(
                         "hover error {:.0} mm beyond {:.0} mm",
                         e * 1e3,
@@ -237,7 +282,7 @@ impl PlantAlarms {
             }
         }
         if let Some(w) = &self.watchdog {
-            hold(Condition::Watchdog, &|| w.clone());
+            hold(Condition::Watchdog, 0, &|| w.clone());
         }
         (now, message)
     }
@@ -259,30 +304,37 @@ impl PlantAlarms {
         let (now, _) = self.conditions(out, commands, None);
         let t = out.time_s;
         for c in Condition::ALL {
-            let latch = &mut self.latches[c as usize];
-            let holds = now[c as usize];
-            if holds == latch.raised {
+            let scopes = if c.per_circuit() { SCOPES } else { 1 };
+            for (scope, &holds) in now[c as usize].iter().enumerate().take(scopes) {
+                let latch = &mut self.latches[c as usize][scope];
+                if holds == latch.raised {
+                    latch.since_s = None;
+                    continue;
+                }
+                let since = *latch.since_s.get_or_insert(t);
+                // The watchdog acts at once; the others are debounced.
+                let delay = match (c, holds) {
+                    (Condition::Watchdog, _) => 0.0,
+                    (_, true) => self.p.on_delay_s,
+                    (_, false) => self.p.off_delay_s,
+                };
+                if t - since + 1e-12 < delay {
+                    continue;
+                }
+                latch.raised = holds;
                 latch.since_s = None;
-                continue;
-            }
-            let since = *latch.since_s.get_or_insert(t);
-            // The watchdog acts at once; the others are debounced.
-            let delay = match (c, holds) {
-                (Condition::Watchdog, _) => 0.0,
-                (_, true) => self.p.on_delay_s,
-                (_, false) => self.p.off_delay_s,
-            };
-            if t - since + 1e-12 < delay {
-                continue;
-            }
-            latch.raised = holds;
-            latch.since_s = None;
-            if holds {
-                let (_, message) = self.conditions(out, commands, Some(c));
-                let message = message.unwrap_or_default();
-                alarms.push(Alarm::new(t, c.severity(), c.source(), message));
-            } else {
-                alarms.push(Alarm::new(t, Severity::Info, c.source(), "cleared".into()));
+                if holds {
+                    let (_, message) = self.conditions(out, commands, Some((c, scope)));
+                    let message = message.unwrap_or_default();
+                    alarms.push(Alarm::new(t, c.severity(), c.source(), message));
+                } else {
+                    let message = if c.per_circuit() {
+                        format!("{}: cleared", c.subject(Axis::ALL[scope]))
+                    } else {
+                        "cleared".into()
+                    };
+                    alarms.push(Alarm::new(t, Severity::Info, c.source(), message));
+                }
             }
         }
     }

@@ -86,6 +86,7 @@ pub fn case(
         sinks: vec![&mut sink],
         stop: &stop,
         controller: None,
+        link: None,
     };
     run(model, &scenario, opts)?;
     let x = &sink.samples;

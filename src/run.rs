@@ -88,6 +88,9 @@ pub struct RunOptions<'a> {
     /// In place of the scenario's controller: a controller and its cycle in ticks, over a
     /// direct link (a PLC over ADS, whose link is real).
     pub controller: Option<(Box<dyn Controller>, u64)>,
+    /// The link between plant and controller in place of the scenario's (None: the
+    /// scenario's, or a direct one for a `controller` given here).
+    pub link: Option<crate::runner::Link>,
 }
 
 fn range() -> Range {
@@ -181,6 +184,9 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
     let mut runner = scenario.runner(model, scenario.backend)?;
     if let Some((controller, cycle_ticks)) = opts.controller.take() {
         runner = runner.with_controller(controller, cycle_ticks)?;
+    }
+    if let Some(link) = opts.link.take() {
+        runner = runner.with_link(link);
     }
     let mut stats = Statistics {
         sums: PerAxis::default(),

@@ -169,6 +169,8 @@ pub struct PlcSection {
     pub sensor_delay_s: Option<f64>,
     pub command_delay_s: Option<f64>,
     pub jitter_s: Option<f64>,
+    /// The MRU's own rates, or its positions differentiated (section 2.3.2).
+    pub mru_rates: Option<crate::params::MruRates>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -767,6 +769,9 @@ impl Scenario {
         }
         if let Some(v) = o.jitter_s {
             control_params.link.jitter_s = v;
+        }
+        if let Some(v) = o.mru_rates {
+            control_params.position.mru_rates = v;
         }
         control_params.validate(file)?;
         Ok(Scenario {

@@ -1,6 +1,7 @@
 //! What the gangway's sensors report: the simulation's state as a [`SensorFrame`] —
-//! the joint encoders, the six actuator pressures, the bumper's force and the vessel's
-//! motion reference unit — with the operator's panel as it stands.
+//! the joint encoders, the six actuator pressures, the bumper's load cell (the contact
+//! force along the telescope, as appendix C.3 sends it) and the vessel's motion reference
+//! unit — with the operator's panel as it stands.
 
 use crate::axis::PerAxis;
 use crate::control::{MotionReference, Operator, SensorFrame};
@@ -49,7 +50,7 @@ impl Sensors {
                 .as_ref()
                 .map(|_, c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]),
             supply_pressure_pa: out.circuits.slew.supply_pressure_pa(),
-            bumper_force_n: out.contact.force_n.norm(),
+            bumper_force_n: out.contact.load_cell_force_n,
             motion_reference: MotionReference {
                 pose: d,
                 rates: [u.x, u.y, u.z, w.x, w.y, w.z],

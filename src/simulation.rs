@@ -125,9 +125,10 @@ pub struct Simulation {
     /// The joints' end stops (slew and luff in rad, telescope in m): the URDF limits.
     joint_stops: PerAxis<EndStops>,
     luff: LuffGeometry,
-    /// The vessel frame in the world at the start of the last plant step.
+    /// The vessel frame in the world now (at the end of the last plant step, where the
+    /// joints are): the next plant step starts from it.
     vessel: VesselState,
-    /// The contact at the last plant step.
+    /// The contact at the start of the last plant step.
     contact_state: ContactState,
     /// The actuator loads applied at the last plant step, the end stops' included (a luff
     /// stop's torque as the cylinder force that gives it).
@@ -145,6 +146,8 @@ pub struct Simulation {
     /// The joints after the last plant step (the plant's state until the next).
     joints: JointState,
     mechanism: Mechanism,
+    /// The tip link (the bumper and its load cell), by index in the mechanism.
+    tip_link: usize,
     dh: DhChain,
     /// Rotation of the gangway frame in the vessel frame.
     gangway_in_vessel: nalgebra::UnitQuaternion<f64>,
@@ -177,7 +180,7 @@ pub struct Outputs<'a> {
     pub jammed: PerAxis<bool>,
     /// The contact in the last plant step, in the world frame.
     pub contact: ContactState,
-    /// The vessel at the start of the last plant step.
+    /// The vessel now, at the end of the last plant step (where the joints are).
     pub vessel: VesselState,
     /// The three circuits, read-only.
     pub circuits: &'a Circuits,
@@ -258,6 +261,7 @@ impl Simulation {
             motions_after: motions,
             joints,
             mechanism: model.mechanism.clone(),
+            tip_link: model.mechanism.link_index(crate::model::TIP_LINK)?,
             dh: model.dh(),
             gangway_in_vessel: {
                 let poses = model.mechanism.link_poses(&JointPositions::default());
@@ -401,7 +405,7 @@ impl Simulation {
     /// The plant's part of a plant step: the loads at its start, the contact, the mechanics.
     fn step_plant(&mut self) {
         let dt = self.stepping.mechanics_step_s;
-        let vessel = self.motion.state(self.time_s());
+        let vessel = self.vessel;
         let q_now = self.joint_positions();
         let v_now = PerAxis::from_fn(|a| self.joints.velocities[a.index()]);
         let hold_loads = self.holds.loads(&q_now, &v_now);
@@ -424,17 +428,28 @@ impl Simulation {
             m.cholesky()
                 .map_or(f64::INFINITY, |c| 1.0 / jt.dot(&c.solve(&jt)))
         };
-        let contact = self
+        let mut contact = self
             .contact
             .as_ref()
             .map_or_else(ContactState::default, |c| {
                 c.evaluate(&tip, &tip_velocity, Some((&mass_along, dt)))
             });
+        if contact.penetration_m > 0.0 {
+            // The load cell's axis: the tip link's x, along the telescope.
+            let tip_rotation = self.mechanism.link_poses(&q)[self.tip_link].rotation;
+            let axis = vessel.attitude * (tip_rotation * Vector3::x());
+            contact = contact.with_load_cell_axis(&axis);
+        }
         let tip_force_vessel = vessel.attitude.inverse() * contact.force_n;
         self.plant.step(&efforts, &tip_force_vessel, &vessel, dt);
         self.motions_after = self.plant.actuator_motions();
         self.joints = self.plant.joints();
-        self.vessel = vessel;
+        // The vessel where the step ends: what the sensors read with these joints, and where
+        // the next step starts (one evaluation of the motion per plant step, as before).
+        let end = self
+            .stepping
+            .time_s(self.tick + self.stepping.ticks_per_plant_step());
+        self.vessel = self.motion.state(end);
         self.contact_state = contact;
         self.efforts = efforts;
         self.stop_loads = stop_loads;

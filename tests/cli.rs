@@ -247,12 +247,28 @@ fn static_is_the_gangway_alone_unless_the_turbine_is_asked_for() {
     // back, which the report says instead of answering for another pose.
     let with = json(&[&pose[..], &["--turbine"]].concat());
     assert_eq!(with["settled"], false, "{with}");
-    assert!(with["contact_force_n"].as_f64().unwrap() >= 0.0, "{with}");
     // Contact begins at 2.7 m (36 − 3 − 0.3 − 30): it was pushed back to there or beyond.
-    assert!(
-        with["settled_pose"]["telescope_m"].as_f64().unwrap() <= 2.7,
-        "{with}"
-    );
+    let d = with["settled_pose"]["telescope_m"].as_f64().unwrap();
+    assert!(d <= 2.7, "{with}");
+    // The force it reports is the contact law's at the pose it reports: the tip by hand
+    // from Table 2.1 (L2 + (L3 + d) cos θ − L4 sin θ out of the slew axis, 10 m forward on
+    // the vessel), the turbine's surface at 36 − 3 m, the bumper's ball 0.3 m: a spring
+    // k δ in contact, nothing clear of it.
+    let theta = with["settled_pose"]["luff_deg"]
+        .as_f64()
+        .unwrap()
+        .to_radians();
+    let tip_x = 10.0 + 0.040 + (19.960 + d) * theta.cos() - 0.290 * theta.sin();
+    let depth = tip_x + 0.3 - 33.0;
+    let f = with["contact_force_n"].as_f64().unwrap();
+    if depth < 0.0 {
+        assert_eq!(f, 0.0, "clear of the turbine by {} m: {with}", -depth);
+    } else {
+        assert!(
+            (f - 1e5 * depth).abs() <= 0.1 * 1e5 * depth,
+            "{f} N at {depth} m: {with}"
+        );
+    }
     let reason = with["reason"].as_str().unwrap();
     assert!(reason.contains("telescope drifted 5.000 →"), "{reason}");
 }

@@ -1,6 +1,6 @@
 //! The control system against independent values: the filters' analytic responses, the
-//! differentiator's truncation bound, the hover loop's analytic error bound, the bumper's
-//! setpoint, and the link's determinism.
+//! differentiator's truncation bound, the bumper's setpoint, and the link's determinism
+//! (the hover loop's feed-forward and the operational cycle: tests/operation.rs).
 
 mod common;
 
@@ -26,6 +26,7 @@ fn run_text(model: &Model, name: &str, text: &str) -> Summary {
             sinks: Vec::new(),
             stop: &stop,
             controller: None,
+            link: None,
         },
     )
     .unwrap()
@@ -150,36 +151,7 @@ buttons = ["amc"]
 }
 
 #[test]
-fn amc_under_pure_heave_stays_within_the_p_loops_analytic_bound() {
-    // Heave A sin(ωt) at the tip is a luff angle of amplitude A/R; with the P loop alone
-    // (crossover ω_c = K_p q̇_max) the error amplitude is ω (A/R)/ω_c in angle, ω A/ω_c at
-    // the tip. The feed-forward only removes error, so the tip error stays below it.
-    let mut model = common::model();
-    let (a, w) = (1.0, 0.3);
-    model.params.sea_states.insert(
-        "heave".into(),
-        toml::from_str(&format!(
-            "heave_m = [{{ amplitude = {a}, frequency_rad_s = {w} }}]"
-        ))
-        .unwrap(),
-    );
-    let s = run_text(&model, "heave", &hold("sea_state = \"heave\"", 40.0, ""));
-    let d = PlcDesign::from_model(&model).unwrap();
-    let omega_c = model.control.position.luff_gain_per_rad * d.max_joint_speed.luff;
-    let bound_mm = w * a / omega_c * 1e3;
-    let c = s.control.unwrap();
-    let max = c.amc.tip_error_mm.max;
-    assert!(c.amc.duration_s > 38.0, "AMC held {} s", c.amc.duration_s);
-    assert!(
-        max < bound_mm,
-        "tip error {max} mm, P-loop bound {bound_mm} mm"
-    );
-    // And the loop does work: the heave moved the vessel by A, the tip by far less.
-    assert!(max < 0.1 * a * 1e3);
-}
-
-#[test]
-fn bumper_on_a_calm_sea_holds_the_force_setpoint_within_5_percent() {
+fn bumper_on_a_calm_sea_holds_the_force_setpoint_within_1_percent_on_average() {
     let model = common::model();
     let text = hold(
         "sea_state = \"calm\"",
@@ -201,11 +173,15 @@ joystick = [0.0, 0.0, 0.0, 0.0]
         "bumper for {} s",
         c.bumper.duration_s
     );
-    // The phase mean includes the first second's rise from contact: a few per cent of it.
-    let mean = c.bumper.contact_force_n.mean();
-    assert!(
-        (mean - set).abs() < 0.05 * set,
-        "mean force {mean} N over the bumper phase, setpoint {set} N"
+    // From 2 s after contact the force loop holds the load cell on its setpoint: its mean
+    // within 1 % (3995 N), what is left of the landing's transient included (3627-4109 N).
+    let settled = &c.bumper_settled.bumper_force_n;
+    assert!(c.bumper_settled.duration_s > 25.0);
+    common::assert_rel(
+        "mean force from 2 s after contact",
+        settled.mean(),
+        set,
+        0.01,
     );
     assert!(c.modes.iter().any(|m| m.mode == "bumper"));
 }
@@ -215,21 +191,30 @@ fn the_same_seed_gives_the_same_run_with_jitter_and_delay() {
     let model = common::model();
     let text = hold("sea_state = \"normal\"", 8.0, "")
         + "[plc]\nsensor_delay_s = 0.005\ncommand_delay_s = 0.005\njitter_s = 0.003\n";
-    let a = run_text(&model, "jitter", &text).control.unwrap();
-    let b = run_text(&model, "jitter", &text).control.unwrap();
-    assert_eq!(
-        a.amc.tip_error_mm.max.to_bits(),
-        b.amc.tip_error_mm.max.to_bits()
+    // The whole summary, every number and the mode log, bit for bit (its wall-clock
+    // fields aside: they time the machine, not the run).
+    let whole = |s: &Summary| {
+        let mut v = serde_json::to_value(s).unwrap();
+        for wall in ["wall_time_s", "real_time_factor", "controller_wall_time_s"] {
+            v.as_object_mut().unwrap().remove(wall);
+        }
+        serde_json::to_string(&v).unwrap()
+    };
+    let (a, b) = (
+        run_text(&model, "jitter", &text),
+        run_text(&model, "jitter", &text),
     );
-    assert_eq!(
-        a.amc.tip_error_mm.rms().to_bits(),
-        b.amc.tip_error_mm.rms().to_bits()
-    );
-    let direct = run_text(&model, "direct", &hold("sea_state = \"normal\"", 8.0, ""));
+    assert_eq!(whole(&a), whole(&b));
+    let direct = run_text(&model, "jitter", &hold("sea_state = \"normal\"", 8.0, ""));
     assert_ne!(
-        a.amc.tip_error_mm.rms().to_bits(),
-        direct.control.unwrap().amc.tip_error_mm.rms().to_bits(),
+        whole(&a),
+        whole(&direct),
         "the link's delay must change the run"
+    );
+    assert_ne!(
+        a.control.unwrap().amc.tip_error_mm.rms().to_bits(),
+        direct.control.unwrap().amc.tip_error_mm.rms().to_bits(),
+        "the link's delay must change the hover"
     );
 }
 
@@ -335,7 +320,9 @@ fn the_slowly_lowered_boom_rings_at_the_mechanical_hydraulic_frequency_of_eq_2_7
         amplitude > 10.0,
         "no oscillation to speak of: {amplitude} bar"
     );
-    common::assert_rel("oscillation frequency, Hz", f, f_mh, 0.2);
+    // Measured 3.20 Hz against ω_mh's 2.89 Hz at the parked pose: 10.7 % apart (the
+    // lowering boom is below parked, and the lines add compliance); allowed 15 %.
+    common::assert_rel("oscillation frequency, Hz", f, f_mh, 0.15);
 }
 
 #[test]
@@ -364,18 +351,21 @@ fn pressure_feedback_removes_the_lowering_oscillation_with_the_15_hz_valve_and_h
 #[test]
 fn pressure_feedback_adds_damping_the_ring_down_decays_faster() {
     // Once the lowering stops, the boom rings down; the logarithmic decrement of the luff
-    // pressure's peaks is the damping. Pressure feedback must at least double it.
+    // pressure's peaks is the damping. Pressure feedback must triple it, near enough (2.5x).
     let model = common::model();
     let scenario = Scenario::load(&model, "pressure-feedback").unwrap();
     let case = |pf| gangway::pressure_feedback::case(&model, &scenario, 5.0, pf).unwrap();
     let off = case(false)
         .log_decrement
         .expect("without feedback it rings for several periods");
-    // With feedback it may ring down within a period: no second peak is infinite damping.
-    let on = case(true).log_decrement.unwrap_or(f64::INFINITY);
+    // With the spec's 5 Hz valve the feedback's ring-down still has peaks to measure: the
+    // README's 1.30 against 0.45, "triples" it.
+    let on = case(true)
+        .log_decrement
+        .expect("with the 5 Hz valve the feedback's ring-down has peaks to measure");
     assert!(off > 0.0, "a decaying ring-down: {off}");
     assert!(
-        on > 2.0 * off,
+        on > 2.5 * off,
         "log decrement {on} with feedback, {off} without"
     );
 }
@@ -425,6 +415,7 @@ fn amc_is_entered_without_a_jump_in_the_valve_command() {
         sinks: vec![&mut sink],
         stop: &stop,
         controller: None,
+        link: None,
     };
     run(&model, &scenario, opts).unwrap();
     let amc: Vec<_> = sink

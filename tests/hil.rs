@@ -1,7 +1,9 @@
 //! `gangway hil` against a real third-party ADS peer on loopback: pyads' test server
 //! (`tests/peers/ads_plc.py`) playing the PLC. Each test runs the twin paced to the wall
-//! clock for a few seconds, so control data really crosses ADS both ways.
+//! clock for a few seconds, so control data really crosses ADS both ways. The peer runs in
+//! the tests' own Python environment (`tests/python_peers`, pyads pinned), made on first use.
 
+mod python_peers;
 mod readback;
 
 use std::io::{BufRead, BufReader};
@@ -40,12 +42,17 @@ struct Peer {
     stats: PathBuf,
 }
 
+/// The peers' Python, or `None` (the test skipped, and said so) with `GANGWAY_SKIP_PEERS`.
+fn python(test: &str) -> Option<PathBuf> {
+    python_peers::python(&format!("hil::{test}"))
+}
+
 impl Peer {
-    fn start(port: u16, name: &str, extra: &[&str]) -> Peer {
+    fn start(python: &Path, port: u16, name: &str, extra: &[&str]) -> Peer {
         let stats = temp(&format!("{name}-peer.json"));
         let _ = std::fs::remove_file(&stats);
         let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/peers/ads_plc.py");
-        let mut child = Command::new("python3")
+        let mut child = Command::new(python)
             .arg(script)
             .args(["--port", &port.to_string(), "--stats"])
             .arg(&stats)
@@ -53,16 +60,12 @@ impl Peer {
             .stdout(Stdio::piped())
             .stderr(Stdio::inherit())
             .spawn()
-            .expect("python3 runs (the ADS peer needs pyads: pip install pyads==3.6)");
+            .expect("the peers' Python runs");
         let mut line = String::new();
         BufReader::new(child.stdout.take().unwrap())
             .read_line(&mut line)
             .unwrap();
-        assert_eq!(
-            line.trim(),
-            "ready",
-            "the ADS peer did not start (pyads missing?)"
-        );
+        assert_eq!(line.trim(), "ready", "the ADS peer did not start");
         Peer { child, stats }
     }
 
@@ -136,9 +139,15 @@ fn num(v: &Value) -> f64 {
 #[test]
 fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_runs() {
     let _one = serial();
+    let Some(py) =
+        python("every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_runs")
+    else {
+        return;
+    };
     let port = free_port();
     let target_rad = 0.2;
     let peer = Peer::start(
+        &py,
         port,
         "slots",
         &["--luff-target-rad", &target_rad.to_string()],
@@ -220,10 +229,11 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
     );
     let model = gangway::Model::embedded().unwrap();
     let sea = gangway::scenario::Scenario::load(&model, file.to_str().unwrap()).unwrap();
-    // The motion reference unit reads the vessel's state of the plant step the tick is in.
+    // The motion reference unit reads the vessel where the plant is: at the end of the
+    // plant step the tick is in (the plant steps at its first tick).
     let tick_s = sea.stepping.hydraulic_step_s();
     let per_step = sea.stepping.hydraulic_substeps as f64;
-    let plant_s = ((motion[12] / tick_s).round() / per_step).floor() * per_step * tick_s;
+    let plant_s = ((motion[12] / tick_s).round() / per_step).ceil() * per_step * tick_s;
     let pose = sea.motion.sample(plant_s).value;
     assert!(
         pose[2].abs() > 0.01,
@@ -272,6 +282,10 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
         h["exchanges"]
     );
     assert_eq!(num(&h["link_losses"]), 0.0);
+    assert_eq!(
+        h["sum_write"], true,
+        "both twin → PLC arrays in one sum write"
+    );
     assert!(alarms(&s).is_empty(), "{:?}", alarms(&s));
     // The recording holds the histogram and the latency table.
     let rec = Readback::open(&out);
@@ -287,11 +301,44 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
     let _ = std::fs::remove_file(&file);
 }
 
+/// The bound on going neutral after the last command, on a machine that paces the twin
+/// perfectly: the exchange cycle in which the next read is asked, the request timeout, the
+/// cycle that applies neutral, and the recording's plant step (2 ms) that shows it, in s.
+/// The twin's own pacing adds how late its cycles ran ([`neutral_bound_s`]).
+const NEUTRAL_BOUND_S: f64 = 0.001 + 0.050 + 0.001 + 0.002;
+
+/// [`NEUTRAL_BOUND_S`] plus the latest the twin's controller cycles started against the
+/// wall clock in this run (its summary's `step_lateness_us.max`, itself held under 10 ms):
+/// neutral cannot come before the cycle that applies it runs.
+fn neutral_bound_s(summary: &Value) -> f64 {
+    let late_s = num(&summary["hil"]["step_lateness_us"]["max"]) * 1e-6;
+    assert!(late_s < 0.01, "the twin's cycles ran {late_s} s late");
+    NEUTRAL_BOUND_S + late_s
+}
+
+/// The first recorded time after `after_s` at which every valve command the plant stepped
+/// under is zero, and the luff command just before it (what was applied till then).
+fn first_neutral_after(rec: &Readback, after_s: f64) -> Option<(f64, f64)> {
+    let series: Vec<Vec<(f64, f64)>> = ["slew", "luffing", "telescope"]
+        .iter()
+        .map(|c| rec.series(&format!("/valves/{c}"), 0))
+        .collect();
+    let luff = &series[1];
+    (1..luff.len()).find_map(|k| {
+        let t = luff[k].0;
+        let all_zero = series.iter().all(|s| s.get(k).is_some_and(|v| v.1 == 0.0));
+        (t > after_s && all_zero).then_some((t, luff[k - 1].1))
+    })
+}
+
 #[test]
 fn a_killed_plc_sends_the_valves_neutral_within_the_bound_and_a_restarted_one_resumes() {
     let _one = serial();
+    let Some(py) = python("a_killed_plc") else {
+        return;
+    };
     let port = free_port();
-    let mut peer = Peer::start(port, "killed", &["--luff-target-rad", "0.2"]);
+    let peer = Peer::start(&py, port, "killed", &["--luff-target-rad", "0.2"]);
     let (mut c, out, summary) = hil_command(
         port,
         "killed",
@@ -307,9 +354,11 @@ fn a_killed_plc_sends_the_valves_neutral_within_the_bound_and_a_restarted_one_re
     let child = c.stderr(Stdio::piped()).spawn().unwrap();
     let t0 = Instant::now();
     std::thread::sleep(Duration::from_millis(2000));
-    peer.kill();
+    // The PLC dies: it stops answering, writes down the last command it sent, and exits
+    // (its connection closes).
+    let p1 = peer.stop();
     std::thread::sleep(Duration::from_millis(1500));
-    let peer2 = Peer::start(port, "killed2", &["--luff-target-rad", "0.2"]);
+    let peer2 = Peer::start(&py, port, "killed2", &["--luff-target-rad", "0.2"]);
     let o = child.wait_with_output().unwrap();
     assert!(t0.elapsed() < Duration::from_secs(20));
     let s = finished(&o, &summary);
@@ -319,11 +368,23 @@ fn a_killed_plc_sends_the_valves_neutral_within_the_bound_and_a_restarted_one_re
     assert!((num(&s["sim_time_s"]) - 6.0).abs() < 1e-6);
     assert!(num(&h["link_losses"]) >= 1.0);
     assert!(num(&h["reconnects"]) >= 1.0);
-    // Neutral within one exchange cycle plus the timeout (and the cycle that applies it).
-    let delay = num(&h["max_neutral_delay_ms"]);
+    // Measured on the PLC's side: the simulated time of the last command it sent, against
+    // the first plant step the twin stepped under neutral valves after it (the recording).
+    let rec = Readback::open(&out);
+    let last = num(&p1["last_command_sim_s"]);
+    assert!((1.0..3.0).contains(&last), "last command at {last} s");
+    let (neutral_s, before) = first_neutral_after(&rec, last).expect("the valves went neutral");
     assert!(
-        delay > 0.0 && delay <= 1.0 + 50.0 + 1.0,
-        "neutral after {delay} ms"
+        before != 0.0,
+        "the PLC's luff command was applied till then"
+    );
+    let delay = neutral_s - last;
+    let bound = neutral_bound_s(&s);
+    assert!(
+        delay > 0.0 && delay <= bound,
+        "neutral {:.1} ms after the PLC's last command (bound {:.1} ms)",
+        delay * 1e3,
+        bound * 1e3
     );
     // ~1.5 s without a PLC: that many cycles neutral, at 1 ms.
     let neutral = num(&h["neutral_cycles"]);
@@ -345,27 +406,50 @@ fn a_killed_plc_sends_the_valves_neutral_within_the_bound_and_a_restarted_one_re
         "{} writes to the restarted PLC",
         p2["writes"]
     );
+    let luff = rec.series("/valves/luffing", 0);
+    assert!(
+        luff.iter().any(|(t, v)| *t > neutral_s + 1.5 && *v != 0.0),
+        "the restarted PLC's commands reach the plant"
+    );
     // The alarm is in the recording, at its simulated time.
-    let logs = Readback::open(&out).texts("/alarms");
+    let logs = rec.texts("/alarms");
     assert!(logs.iter().any(|l| l.contains("PLC link lost")), "{logs:?}");
     let _ = std::fs::remove_file(&out);
     let _ = std::fs::remove_file(&summary);
 }
 
-#[test]
-fn a_reply_after_the_timeout_drops_the_connection_and_no_frame_is_applied_out_of_order() {
-    let _one = serial();
-    let port = free_port();
-    let peer = Peer::start(
-        port,
-        "late",
-        &["--freeze-after", "1.0", "--freeze-s", "0.3", "--sequence"],
-    );
-    let layout = temp("late-layout.toml");
+/// The default layout with the PLC's cycle counter at adsOutput[14].
+fn layout_with_sequence(name: &str) -> PathBuf {
+    let layout = temp(&format!("{name}-layout.toml"));
     let text = gangway::hil::layout::DEFAULT_LAYOUT
         .replace("test_bit = 15 }", "test_bit = 15, sequence = 14 }");
     assert!(text.contains("sequence = 14"));
     std::fs::write(&layout, text).unwrap();
+    layout
+}
+
+#[test]
+fn a_silent_plc_sends_the_valves_neutral_within_the_bound_and_its_late_reply_is_dropped() {
+    let _one = serial();
+    let Some(py) = python("a_silent_plc") else {
+        return;
+    };
+    let port = free_port();
+    let peer = Peer::start(
+        &py,
+        port,
+        "late",
+        &[
+            "--freeze-after",
+            "1.0",
+            "--freeze-s",
+            "0.3",
+            "--sequence",
+            "--luff-target-rad",
+            "0.2",
+        ],
+    );
+    let layout = layout_with_sequence("late");
     let (mut c, out, summary) = hil_command(
         port,
         "late",
@@ -385,7 +469,6 @@ fn a_reply_after_the_timeout_drops_the_connection_and_no_frame_is_applied_out_of
     let h = &s["hil"];
     assert_eq!(num(&h["link_losses"]), 1.0, "{h}");
     assert_eq!(num(&h["reconnects"]), 1.0, "{h}");
-    assert_eq!(num(&h["frames_out_of_order"]), 0.0, "{h}");
     assert!(p["froze"].as_bool().unwrap());
     let a = alarms(&s);
     assert!(
@@ -393,8 +476,46 @@ fn a_reply_after_the_timeout_drops_the_connection_and_no_frame_is_applied_out_of
             .any(|m| m.contains("PLC link lost") && m.contains("read")),
         "{a:?}"
     );
-    // After the reconnection, frames flow again (at full speed about 2 s of 1 ms cycles;
-    // on two loaded cores the peer answers more slowly).
+    // Whether and when, on the PLC's side: the twin's request it left unanswered (at the
+    // simulated time of the twin's newest frame, plus the wall time since it came), against
+    // the first plant step under neutral valves after it. The request's timeout, the cycle
+    // that applies neutral, the recording's plant step, and the twin's own lateness.
+    let rec = Readback::open(&out);
+    let last = num(&p["last_command_before_freeze_sim_s"]);
+    let asked = num(&p["frozen_request_sim_s"]);
+    assert!(
+        asked > last && asked - last < 0.01,
+        "asked at {asked} s, last reply {last} s"
+    );
+    let (neutral_s, before) = first_neutral_after(&rec, last).expect("the valves went neutral");
+    assert!(
+        before != 0.0,
+        "the PLC's luff command was applied till then"
+    );
+    let late_s = num(&s["hil"]["step_lateness_us"]["max"]) * 1e-6;
+    assert!(late_s < 0.01, "the twin's cycles ran {late_s} s late");
+    let bound = 0.050 + 0.001 + 0.002 + late_s;
+    let delay = neutral_s - asked;
+    assert!(
+        delay > 0.0 && delay <= bound,
+        "neutral {:.1} ms after the request the PLC left unanswered (bound {:.1} ms; {:.1} ms after its last reply)",
+        delay * 1e3,
+        bound * 1e3,
+        (neutral_s - last) * 1e3
+    );
+    // Neutral until the link is back on a new connection (the first reconnection waits
+    // 20 ms); then the PLC's commands flow again.
+    let luff = rec.series("/valves/luffing", 0);
+    let resumed = luff
+        .iter()
+        .find(|(t, v)| *t > neutral_s && *v != 0.0)
+        .map(|(t, _)| *t)
+        .expect("commands resume after the reconnection");
+    assert!(
+        resumed - neutral_s >= 0.02 - 0.002,
+        "neutral for {} s",
+        resumed - neutral_s
+    );
     assert!(num(&h["frames_applied"]) > 1000.0, "{h}");
     assert!(num(&p["writes"]) > 1000.0, "{}", p["writes"]);
     let _ = std::fs::remove_file(&out);
@@ -403,10 +524,156 @@ fn a_reply_after_the_timeout_drops_the_connection_and_no_frame_is_applied_out_of
 }
 
 #[test]
-fn a_nan_effort_goes_neutral_and_an_overdriven_one_is_clamped_each_with_one_alarm() {
+fn an_old_plc_frame_is_refused_and_never_reaches_a_valve() {
     let _one = serial();
+    let Some(py) = python("an_old_plc_frame") else {
+        return;
+    };
     let port = free_port();
     let peer = Peer::start(
+        &py,
+        port,
+        "replay",
+        &["--sequence", "--replay-after", "0.5"],
+    );
+    let layout = layout_with_sequence("replay");
+    let (mut c, out, summary) = hil_command(
+        port,
+        "replay",
+        &[
+            "--scenario",
+            "luff-step",
+            "--duration",
+            "1.5",
+            "--layout",
+            layout.to_str().unwrap(),
+        ],
+    );
+    let s = finished(&c.output().unwrap(), &summary);
+    let p = peer.stop();
+    let h = &s["hil"];
+    assert!(
+        p["replayed_at_sim_s"].is_number(),
+        "the PLC sent its old frame: {p}"
+    );
+    assert_eq!(num(&h["frames_out_of_order"]), 1.0, "{h}");
+    let a = alarms(&s);
+    assert_eq!(
+        a.iter().filter(|m| m.contains("refused")).count(),
+        1,
+        "{a:?}"
+    );
+    // Its slew effort, 0.77, is in no other frame: had it been applied, the plant would
+    // have stepped under it.
+    let slew = Readback::open(&out).series("/valves/slew", 0);
+    assert!(
+        slew.iter().all(|(_, v)| *v == 0.0),
+        "the old frame reached the slew valve"
+    );
+    assert!(num(&h["frames_applied"]) > 500.0, "{h}");
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+    let _ = std::fs::remove_file(&layout);
+}
+
+#[test]
+fn a_plc_that_refuses_sum_writes_gets_one_write_per_symbol() {
+    let _one = serial();
+    let Some(py) = python("a_plc_that_refuses_sum_writes") else {
+        return;
+    };
+    let port = free_port();
+    let peer = Peer::start(
+        &py,
+        port,
+        "nosum",
+        &["--refuse-sum", "--luff-target-rad", "0.2"],
+    );
+    let (mut c, out, summary) = hil_command(
+        port,
+        "nosum",
+        &["--scenario", "luff-step", "--duration", "4"],
+    );
+    let s = finished(&c.output().unwrap(), &summary);
+    let p = peer.stop();
+    let h = &s["hil"];
+    assert_eq!(h["sum_write"], false, "{h}");
+    assert!(num(&p["sum_writes_refused"]) >= 1.0, "{p}");
+    assert_eq!(num(&p["sum_writes"]), 0.0, "{p}");
+    // Both twin → PLC arrays, one write each per exchange.
+    let exchanges = num(&h["exchanges"]);
+    assert!(exchanges > 1000.0, "{h}");
+    assert!(num(&p["single_writes"]) >= 2.0 * exchanges - 2.0, "{p} {h}");
+    assert!(alarms(&s).is_empty(), "{:?}", alarms(&s));
+    // The loop closed through them: the boom rose from parked more than halfway to the
+    // PLC's target.
+    let luff = num(&s["joint_ranges"]["luff_deg"]["max"]).to_radians();
+    assert!(luff > 0.1, "the luff rose to {luff} rad towards 0.2 rad");
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+}
+
+#[test]
+fn a_lost_plc_is_retried_with_a_doubling_backoff_up_to_a_second() {
+    let _one = serial();
+    let Some(py) = python("a_lost_plc_is_retried") else {
+        return;
+    };
+    let port = free_port();
+    let peer = Peer::start(&py, port, "backoff", &[]);
+    let (mut c, out, summary) = hil_command(
+        port,
+        "backoff",
+        &["--scenario", "luff-step", "--duration", "6"],
+    );
+    let child = c.stderr(Stdio::piped()).spawn().unwrap();
+    std::thread::sleep(Duration::from_millis(1000));
+    peer.stop();
+    // In the PLC's place, a listener that takes each connection and closes it at once: the
+    // twin's reconnection attempts, timed on this side.
+    let listener = std::net::TcpListener::bind(("127.0.0.1", port)).unwrap();
+    listener.set_nonblocking(true).unwrap();
+    let mut attempts = Vec::new();
+    let start = Instant::now();
+    while start.elapsed() < Duration::from_millis(3500) {
+        match listener.accept() {
+            Ok((stream, _)) => {
+                attempts.push(start.elapsed().as_secs_f64());
+                drop(stream);
+            }
+            Err(_) => std::thread::sleep(Duration::from_micros(500)),
+        }
+    }
+    drop(listener);
+    let s = finished(&child.wait_with_output().unwrap(), &summary);
+    assert!(num(&s["hil"]["link_losses"]) >= 1.0);
+    // 20, 40, 80, … ms up to 1 s between attempts (each adds the failed attempt's own few
+    // milliseconds); the first ones may have found no listener yet.
+    let gaps: Vec<f64> = attempts.windows(2).map(|w| w[1] - w[0]).collect();
+    assert!(gaps.len() >= 4, "attempts at {attempts:?}");
+    let first = (gaps[0] / 0.02).log2().round() as i32;
+    for (k, g) in gaps.iter().enumerate() {
+        let expected = (0.02 * 2f64.powi(first + k as i32)).min(1.0);
+        assert!(
+            (expected - 0.002..=expected + 0.03).contains(g),
+            "gap {k}: {g:.3} s, expected {expected:.3} s (attempts at {attempts:?})"
+        );
+    }
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+}
+
+#[test]
+fn a_nan_effort_goes_neutral_and_an_overdriven_one_is_clamped_each_with_one_alarm() {
+    let _one = serial();
+    let Some(py) =
+        python("a_nan_effort_goes_neutral_and_an_overdriven_one_is_clamped_each_with_one_alarm")
+    else {
+        return;
+    };
+    let port = free_port();
+    let peer = Peer::start(
+        &py,
         port,
         "nan",
         &["--nan-after", "0.5", "--overdrive-after", "1.0"],
@@ -456,8 +723,12 @@ fn a_nan_effort_goes_neutral_and_an_overdriven_one_is_clamped_each_with_one_alar
 #[test]
 fn ctrl_c_ends_a_hil_run_cleanly_with_its_summary_and_recording_complete() {
     let _one = serial();
+    let Some(py) = python("ctrl_c_ends_a_hil_run_cleanly_with_its_summary_and_recording_complete")
+    else {
+        return;
+    };
     let port = free_port();
-    let peer = Peer::start(port, "ctrlc", &[]);
+    let peer = Peer::start(&py, port, "ctrlc", &[]);
     let (mut c, out, summary) = hil_command(
         port,
         "ctrlc",
@@ -507,6 +778,11 @@ fn refused(port: u16, name: &str, args: &[&str]) -> String {
 #[test]
 fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line() {
     let _one = serial();
+    let Some(py) =
+        python("an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line")
+    else {
+        return;
+    };
     let port = free_port();
     let run = ["--scenario", "luff-step", "--duration", "1"];
     // Nobody listens.
@@ -562,7 +838,7 @@ fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line(
         "{e}"
     );
     // A PLC whose sensor array is 8 REAL, not 16; one without the motion array.
-    let peer = Peer::start(port, "short", &["--input-length", "8"]);
+    let peer = Peer::start(&py, port, "short", &["--input-length", "8"]);
     let e = refused(port, "short", &run);
     assert!(
         e.contains("model/hil_layout.toml")
@@ -572,7 +848,7 @@ fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line(
     );
     drop(peer);
     let port = free_port();
-    let peer = Peer::start(port, "nomotion", &["--no-motion"]);
+    let peer = Peer::start(&py, port, "nomotion", &["--no-motion"]);
     let e = refused(port, "nomotion", &run);
     assert!(
         e.contains("P_Unity.adsMotion") && e.contains("0x710"),
@@ -588,8 +864,11 @@ fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line(
 #[test]
 fn faults_reach_a_plc_over_ads_through_the_layout() {
     let _one = serial();
+    let Some(py) = python("faults_reach_a_plc_over_ads_through_the_layout") else {
+        return;
+    };
     let port = free_port();
-    let peer = Peer::start(port, "faults", &["--overdrive-after", "0.5"]);
+    let peer = Peer::start(&py, port, "faults", &["--overdrive-after", "0.5"]);
     let file = temp("faults.toml");
     std::fs::write(
         &file,

@@ -2,6 +2,7 @@
 //! directly; the TOML's schema and validation; URDF ↔ TOML consistency.
 
 mod common;
+mod python_peers;
 
 use std::path::Path;
 
@@ -276,12 +277,14 @@ fn malformed_urdf_and_missing_joints_are_one_line_errors() {
     assert_eq!(one_line(&e), "bad.urdf: has no joint named \"slew\"");
 }
 
-/// A second URDF reader: yourdfpy (PyPI) must load the file unchanged and agree on the
-/// parked tip position and the masses. `.ci/run` installs yourdfpy and sets CI, where it is
-/// required; elsewhere, without it, the test is skipped and says so on the terminal (past
-/// the test harness's capture), and its name says it can be.
+/// A second URDF reader: yourdfpy (PyPI, in the tests' own Python environment,
+/// `tests/python_peers`) must load the file unchanged and agree on the parked tip position
+/// and the masses.
 #[test]
-fn urdf_loads_unchanged_in_yourdfpy_or_is_skipped_without_it() {
+fn urdf_loads_unchanged_in_yourdfpy() {
+    let Some(python) = python_peers::python("urdf_loads_unchanged_in_yourdfpy") else {
+        return;
+    };
     let script = r#"
 import sys, yourdfpy
 r = yourdfpy.URDF.load(sys.argv[1], load_meshes=True, build_scene_graph=True)
@@ -289,27 +292,17 @@ T = r.get_transform("tip", "king")
 print(T[0, 3], T[1, 3], T[2, 3], sum(l.inertial.mass for l in r.robot.links if l.inertial))
 "#;
     let urdf = Path::new(env!("CARGO_MANIFEST_DIR")).join("model/gangway.urdf");
-    let out = std::process::Command::new("python3")
+    let out = std::process::Command::new(python)
         .arg("-c")
         .arg(script)
         .arg(&urdf)
-        .output();
-    let required = std::env::var_os("CI").is_some();
-    let out = match out {
-        Ok(o) if o.status.success() => o,
-        Ok(o) if !required => {
-            use std::io::Write;
-            let why = String::from_utf8_lossy(&o.stderr);
-            let _ = writeln!(
-                std::io::stderr(),
-                "SKIPPED urdf_loads_unchanged_in_yourdfpy: yourdfpy unavailable ({}); \
-                 pip install yourdfpy to run it",
-                why.lines().last().unwrap_or("")
-            );
-            return;
-        }
-        other => panic!("yourdfpy failed: {other:?}"),
-    };
+        .output()
+        .expect("the peers' Python runs");
+    assert!(
+        out.status.success(),
+        "yourdfpy failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: Vec<f64> = String::from_utf8(out.stdout)
         .unwrap()
         .split_whitespace()

@@ -182,6 +182,7 @@ buttons = ["amc"]
         sinks: Vec::new(),
         stop: &stop,
         controller: None,
+        link: None,
     };
     let summary = gangway::run::run(&model, &scenario, opts).unwrap();
     common::assert_rel("simulated", summary.sim_time_s, 345.0, 1e-9);

@@ -70,8 +70,9 @@ fn parked_luff_pressure_matches_hand_calculation_on_both_backends() {
         }
         let p = load_pressure_bar(&model.params, &s);
         // The hand value's arms a and b are given to six figures (2.12695, 3.65134 m): a
-        // relative error of 2e-6 in the lever; 1e-5 is what the README claims.
-        assert_rel(&format!("{backend:?} load pressure"), p, hand, 1e-5);
+        // relative error of 2e-6 in the lever, which is what both backends show (2.08e-6,
+        // the README's figure); allowed 5e-6.
+        assert_rel(&format!("{backend:?} load pressure"), p, hand, 5e-6);
         // The fig. 4.5 start is about 70 bar, as far as a plot can be read (±2 bar).
         assert!((p - 70.0).abs() < 2.0);
         // No friction holds it: the plant's gravity torque is the URDF's to well under 0.1 %.
@@ -108,8 +109,8 @@ fn heel_loads_the_slew_with_weight_times_lever() {
     let dp = (s.circuit(Axis::Slew).actuator_a_pressure_pa()
         - s.circuit(Axis::Slew).actuator_b_pressure_pa())
         / BAR;
-    // Measured 0.07 % (the motor's smoothing at its creeping standstill); allowed 0.3 %.
-    assert_rel("slew dp", dp, hand, 3e-3);
+    // Measured 0.069 % (the motor's smoothing at its creeping standstill); allowed 0.2 %.
+    assert_rel("slew dp", dp, hand, 2e-3);
 }
 
 #[test]
@@ -136,11 +137,14 @@ fn heave_acceleration_changes_the_luff_force_on_the_multibody_only() {
         let p = load_pressure_bar(&model.params, &s);
         match backend {
             // Quasi-static (0.05 Hz against the 3 Hz luff mode): weight scales by (g + a)/g,
-            // up to the dynamic amplification (ω/ω_n)² ≈ 3e-4 (measured 5e-5).
-            Backend::Multibody => assert_rel("heaving", p, hand * (9.81 - a * w * w) / 9.81, 1e-3),
+            // up to the dynamic amplification (ω/ω_n)² ≈ 3e-4; measured 4.7e-5 (the README's
+            // 5e-5), allowed 1.5e-4.
+            Backend::Multibody => {
+                assert_rel("heaving", p, hand * (9.81 - a * w * w) / 9.81, 1.5e-4)
+            }
             // The spec's model feels gravity's direction only: the heave does not reach it
-            // (the hand value's six-figure arms: 1e-5, as parked).
-            Backend::Equivalent => assert_rel("heaving, equivalent", p, hand, 1e-5),
+            // (the hand value's six-figure arms: 2e-6, as parked).
+            Backend::Equivalent => assert_rel("heaving, equivalent", p, hand, 5e-6),
         }
     }
 }
@@ -452,11 +456,15 @@ fn the_telescope_stops_at_its_end_stop_spring() {
         let net = s.outputs().efforts.telescope.pressure_effort;
         // The winch's ~2e4 N on the 1e6 N/m spring: about 2 cm in.
         assert!(d > 10.0 && d < 10.1, "{backend:?}: {d}");
-        // Within the Coulomb band, to the 1 % that rapier's one-iteration implicit friction
-        // leaves at its limit (measured: 4181 N against a 4140 N band).
+        // Within the Coulomb band.
+        // The band is the friction at the last plant step's start, the net effort the
+        // spring's at its end: measured 0.15 % beyond the band on the multibody at 1, 2, 4
+        // and 8 solver iterations alike (not the solver's doing), 4 % inside it on the
+        // equivalent backend; allowed 0.45 %.
+        let band = s.outputs().efforts.telescope.coulomb_friction;
         assert!(
-            net.abs() <= 1.01 * s.outputs().efforts.telescope.coulomb_friction,
-            "{backend:?}: net {net} N"
+            net.abs() <= 1.0045 * band,
+            "{backend:?}: net {net} N against a {band} N band"
         );
         let winch = net + stop.stiffness_n_per_m * (d - 10.0);
         assert!(winch > 10_000.0, "the winch pushes: {winch} N");

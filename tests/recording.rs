@@ -293,9 +293,21 @@ fn the_same_run_recorded_twice_logs_the_same_values_bit_for_bit() {
     let model = common::model();
     let mut scenario = Scenario::load(&model, "local-waves").unwrap();
     scenario.duration_s = 7.0; // through the first slew move
+                               // And the control system over a jittered link: its AMC from 1 s, every plotted series,
+                               // the control system's included.
+    let text = "duration_s = 4.0\ndynamics = \"multibody\"\ncontrol = \"plc\"\n[vessel]\nsea_state = \"normal\"\n[initial]\ntelescope_m = 1.5\n[[operator]]\ntime_s = 1.0\nbuttons = [\"amc\"]\n[plc]\nsensor_delay_s = 0.005\ncommand_delay_s = 0.005\njitter_s = 0.003\n";
+    let jittered = Scenario::parse(&model, "jitter", "jitter.toml", text, None).unwrap();
+    for (scenario, least) in [(&scenario, 3501 * 50), (&jittered, 2001 * 60)] {
+        same_twice(scenario, least);
+    }
+}
+
+/// Records `scenario` twice: every series of every plot group, equal bit for bit, and at
+/// least `least` values.
+fn same_twice(scenario: &Scenario, least: usize) {
     let logged = |name: &str| {
         let out = temp(name);
-        let recorder = record(&scenario, &out);
+        let recorder = record(scenario, &out);
         let r = Readback::open(&out);
         let mut all = vec![];
         for g in recorder.groups() {
@@ -312,11 +324,12 @@ fn the_same_run_recorded_twice_logs_the_same_values_bit_for_bit() {
     };
     let (a, b) = (logged("twice-a.rrd"), logged("twice-b.rrd"));
     assert!(
-        a.len() > 3501 * 50,
-        "every step of some 50 signals: {}",
+        a.len() > least,
+        "{}: every step of every signal: {}",
+        scenario.name,
         a.len()
     );
-    assert!(a == b, "the two recordings differ");
+    assert!(a == b, "{}: the two recordings differ", scenario.name);
 }
 
 #[test]
@@ -349,6 +362,7 @@ buttons = ["amc"]
         sinks: vec![&mut recorder],
         stop: &stop,
         controller: None,
+        link: None,
     };
     let summary = run(&model, &scenario, options).unwrap();
     let r = Readback::open(&out);
@@ -426,6 +440,7 @@ fn luff_step_at(plots_hz: Option<f64>, name: &str) -> (Vec<(f64, f64)>, u64, f64
         sinks: vec![],
         stop: &stop,
         controller: None,
+        link: None,
     };
     let summary = run(&model, &scenario, options).unwrap();
     (series, size, summary.luffing.port_a.peak_bar)
@@ -554,8 +569,8 @@ fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
         .into_iter()
         .filter(|e| e.ends_with("/PlotLegend"))
         .collect();
-    // One per time-series view: the three pressures and eighteen tabs.
-    assert_eq!(legends.len(), 21, "{legends:?}");
+    // One per time-series view: the three pressures and nineteen tabs.
+    assert_eq!(legends.len(), 22, "{legends:?}");
     let names = bp.texts_of("ViewBlueprint:display_name");
     let luffing = names
         .iter()
@@ -571,7 +586,7 @@ fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
         .into_iter()
         .filter(|e| e.ends_with("/TimeAxis"))
         .count();
-    assert_eq!(axes, 21);
+    assert_eq!(axes, 22);
     let _ = std::fs::remove_file(&out);
     // For a live viewer too (a scrolling window of the last minute), with the legend on the
     // left, over the oldest data of the window.
@@ -587,6 +602,18 @@ fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
         .filter(|e| e.ends_with("/TimeAxis"))
         .count();
     assert_eq!(windows, legends.len());
-    assert_eq!(recording::LIVE_WINDOW_S, 60.0);
+    // Each scrolls through the last 60 s of simulated time (the README's figure), up to
+    // the time cursor.
+    use rerun::external::re_sdk_types::datatypes::{TimeInt, TimeRangeBoundary};
+    let ranges: Vec<rerun::blueprint::components::TimeRange> =
+        bp.values_of("/TimeAxis", "view_range");
+    assert_eq!(ranges.len(), legends.len());
+    for r in &ranges {
+        assert_eq!(
+            r.0.start,
+            TimeRangeBoundary::CursorRelative(TimeInt(-60_000_000_000))
+        );
+        assert_eq!(r.0.end, TimeRangeBoundary::CursorRelative(TimeInt(0)));
+    }
     let _ = std::fs::remove_file(&out);
 }

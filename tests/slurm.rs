@@ -4,8 +4,12 @@
 //!
 //! The cluster is started only when none answers (`sinfo`), from a configuration of its
 //! own in a scratch folder (SLURM_CONF; /etc/slurm is not touched), and stopped again by
-//! pid, even when the test fails. Without Slurm the test is skipped, except under CI
-//! (CI set), where it fails.
+//! pid, even when the test fails.
+//!
+//! It needs what only root can install (Debian's slurm-wlm and munge) and runs the daemons
+//! as root, so it is a named group that the README's test command leaves out (`ignored`):
+//! `.ci/run` installs Slurm and runs it with `cargo test --release --test slurm --
+//! --ignored`. Without Slurm it fails with one line that says how to get it.
 
 mod common;
 
@@ -149,15 +153,16 @@ fn cluster(dir: &Path) -> Cluster {
 }
 
 #[test]
+#[ignore = "needs a real Slurm, installed as root: .ci/run runs it (cargo test --release --test slurm -- --ignored)"]
 fn a_slurm_job_array_gives_the_local_table_bit_for_bit() {
-    if !ok(&sh("sh", &["-c", "command -v sbatch"], None)) {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI: Slurm (sbatch) is not installed; .ci/run installs slurm-wlm"
-        );
-        eprintln!("skipped: no Slurm on this machine (apt-get install slurm-wlm munge)");
-        return;
-    }
+    assert!(
+        ok(&sh(
+            "sh",
+            &["-c", "command -v sbatch && command -v munged"],
+            None
+        )),
+        "Slurm is not installed: as root, apt-get install slurm-wlm munge (what .ci/run does)"
+    );
     let dir = std::env::temp_dir().join(format!("gangway-slurm-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();

@@ -151,9 +151,29 @@ fn with_the_turbine_in_a_long_telescope_is_pushed_back_and_the_report_says_so() 
     assert!(!r.settled);
     let reason = r.reason.as_deref().unwrap();
     assert!(reason.contains("telescope drifted 5.000 →"), "{reason}");
-    // Pushed back past the first touch, the tip may rest clear of the turbine at the end.
-    assert!(r.contact_force_n.is_some_and(|f| f >= 0.0), "{r:?}");
+    // Pushed back past the first touch, the tip may rest clear of the turbine at the end;
+    // the force reported is the contact law's at the pose reported (the tip from the
+    // mechanism's forward kinematics at that pose, the turbine's surface at 33 m, the
+    // bumper's ball 0.3 m): k δ in contact, nothing clear of it.
     assert!(r.settled_pose.telescope_m < 2.7, "{r:?}");
+    let sp = &r.settled_pose;
+    let settled = JointPositions::new(
+        sp.slew_deg.to_radians(),
+        sp.luff_deg.to_radians(),
+        sp.telescope_m,
+    );
+    let tip = model.mechanism.link_poses(&settled)[model.mechanism.link_index("tip").unwrap()];
+    let depth = tip.translation.x + model.params.contact.tip_radius_m - 33.0;
+    let f = r.contact_force_n.expect("a force with the turbine");
+    let k = model.params.contact.stiffness_n_per_m;
+    if depth < 0.0 {
+        assert_eq!(f, 0.0, "clear by {} m: {r:?}", -depth);
+    } else {
+        assert!(
+            (f - k * depth).abs() <= 0.1 * k * depth,
+            "{f} N at {depth} m"
+        );
+    }
     // Alone, the same pose has no contact force in its report.
     let alone = settle(&model, Backend::Multibody, &q, 0.0, 0.0, false).unwrap();
     assert!(alone.contact_force_n.is_none() && alone.settled);

@@ -1060,12 +1060,20 @@ impl Circuit {
             "actuator_a_pressure_pa",
             "actuator_b_pressure_pa",
         ];
+        const VOIDS: [&str; 5] = [
+            "compensator_outlet_void_m3",
+            "valve_a_void_m3",
+            "valve_b_void_m3",
+            "actuator_a_void_m3",
+            "actuator_b_void_m3",
+        ];
+        // A line without counterbalance valve has one node: report it once.
+        let duplicate = |r: usize, node: usize| {
+            (r == 3 && node == self.nodes.valve_a) || (r == 4 && node == self.nodes.valve_b)
+        };
         for (r, name) in PRESSURES.iter().enumerate() {
             let node = self.role_index(r);
-            // A line without counterbalance valve has one node: report it once.
-            let duplicate =
-                (r == 3 && node == self.nodes.valve_a) || (r == 4 && node == self.nodes.valve_b);
-            if !duplicate {
+            if !duplicate(r, node) {
                 f(name, self.pressure[node]);
             }
         }
@@ -1079,6 +1087,14 @@ impl Circuit {
         f("actuator_b_flow_m3_s", fl.actuator_b);
         if self.relief.is_some() {
             f("relief_a_to_b_flow_m3_s", fl.relief_a_to_b);
+        }
+        // The void a cavitating node holds (zero otherwise): what the 0.05 bar floor stands
+        // for, to be seen rather than inferred from a pressure plateau.
+        for (r, name) in VOIDS.iter().enumerate() {
+            let node = self.role_index(r);
+            if !duplicate(r, node) {
+                f(name, self.cavity_m3[node]);
+            }
         }
     }
 }

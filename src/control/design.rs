@@ -32,6 +32,9 @@ pub struct PlcDesign {
     /// Mechanical-hydraulic natural frequency of the luffing at the parked pose, ω_mh
     /// (eq. 2.76-2.77), in rad/s.
     pub luff_natural_frequency_rad_s: f64,
+    /// The heave the luffing can compensate: the tip's travel from level to the luff's
+    /// limit with the telescope in, L3 sin(θ_max) (Table 2.1, appendix B), in m.
+    pub heave_capacity_m: f64,
 }
 
 impl PlcDesign {
@@ -81,6 +84,12 @@ impl PlcDesign {
             }),
             luff_area_ratio: a_a / a_b,
             luff_natural_frequency_rad_s: (k_x / m_eq).sqrt(),
+            heave_capacity_m: p.kinematics.l3_m
+                * mech
+                    .actuated_joint(1)
+                    .upper
+                    .min(-mech.actuated_joint(1).lower)
+                    .sin(),
         })
     }
 }

@@ -99,3 +99,52 @@ impl Differentiator {
         self.derivative
     }
 }
+
+/// The vessel's rates from the motion reference unit's positions and angles alone, as the
+/// spec's PLC had to take them over ADS (section 2.3.2): each of the six differentiated by
+/// the [`Differentiator`], the Euler angles' rates (roll φ, pitch θ, yaw ψ, applied in that
+/// order) turned into the body rates the MRU itself would report,
+/// ω = (φ̇ − ψ̇ sin θ, θ̇ cos φ + ψ̇ cos θ sin φ, ψ̇ cos θ cos φ − θ̇ sin φ).
+/// Each derivative then passes a first-order low-pass (fig. 4.4 shows the spec's with
+/// 0.01 s), unless its time constant is zero.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MruDifferentiator {
+    d: [Differentiator; 6],
+    filter: Option<[LowPass; 6]>,
+    last_s: Option<f64>,
+}
+
+impl MruDifferentiator {
+    pub fn new(timeout_s: f64, filter_s: f64) -> MruDifferentiator {
+        MruDifferentiator {
+            d: [Differentiator::new(timeout_s); 6],
+            filter: (filter_s > 0.0).then(|| [LowPass::new(filter_s); 6]),
+            last_s: None,
+        }
+    }
+
+    /// The rates (surge, sway, heave in m/s; body rates about x, y, z in rad/s) after
+    /// reading `pose` (m, m, m, rad, rad, rad) at time `t_s`.
+    pub fn rates(&mut self, pose: &[f64; 6], t_s: f64) -> [f64; 6] {
+        let dt = t_s - self.last_s.unwrap_or(t_s);
+        self.last_s = Some(t_s);
+        let mut dot = [0.0; 6];
+        for (k, (d, x)) in self.d.iter_mut().zip(pose).enumerate() {
+            dot[k] = d.update(*x, t_s);
+            if let Some(f) = &mut self.filter {
+                dot[k] = f[k].step(dot[k], dt);
+            }
+        }
+        let (sf, cf) = pose[3].sin_cos();
+        let (st, ct) = pose[4].sin_cos();
+        let [phi, theta, psi] = [dot[3], dot[4], dot[5]];
+        [
+            dot[0],
+            dot[1],
+            dot[2],
+            phi - psi * st,
+            theta * cf + psi * ct * sf,
+            psi * ct * cf - theta * sf,
+        ]
+    }
+}

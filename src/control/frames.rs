@@ -37,7 +37,8 @@ pub struct SensorFrame {
     pub pressures_pa: PerAxis<[f64; 2]>,
     /// The power unit's supply pressure, in Pa.
     pub supply_pressure_pa: f64,
-    /// The bumper's contact force, in N.
+    /// The bumper's load cell: the contact force along the telescope's axis, positive
+    /// pushing the tip back (appendix C.3: `-contactForce.x` in the tip frame), in N.
     pub bumper_force_n: f64,
     pub motion_reference: MotionReference,
     pub operator: Operator,

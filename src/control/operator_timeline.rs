@@ -14,7 +14,7 @@
 
 use serde::Deserialize;
 
-use super::status::{BUTTON_AMC, BUTTON_BUMPER, BUTTON_DISCONNECT, BUTTON_RESET};
+use super::status::{BUTTON_AMC, BUTTON_BUMPER, BUTTON_DISCONNECT, BUTTON_PARK, BUTTON_RESET};
 use super::Operator;
 
 /// One entry as written.
@@ -40,6 +40,7 @@ pub fn button(name: &str) -> Option<u32> {
         "bumper" => Some(BUTTON_BUMPER),
         "disconnect" => Some(BUTTON_DISCONNECT),
         "reset" => Some(BUTTON_RESET),
+        "park" => Some(BUTTON_PARK),
         _ => None,
     }
 }

@@ -24,10 +24,10 @@ use nalgebra::{Isometry3, Rotation3, Vector3};
 use super::alarm::bits;
 use super::channel::Instrument;
 use super::design::PlcDesign;
-use super::filters::HighPass;
+use super::filters::{HighPass, MruDifferentiator};
 use super::status::{
     CommandParts, Mode, ModeEvent, Status, BUTTON_AMC, BUTTON_BUMPER, BUTTON_DISCONNECT,
-    BUTTON_RESET,
+    BUTTON_PARK, BUTTON_RESET,
 };
 use super::supervision::{Findings, Supervisor};
 use super::{Alarm, AlarmBoard, CommandFrame, Controller, SensorFrame, Severity};
@@ -35,7 +35,7 @@ use crate::axis::{Axis, PerAxis};
 use crate::error::Result;
 use crate::joints::JointPositions;
 use crate::kinematics::{cartesian_to_cylindrical, cylindrical_to_cartesian};
-use crate::params::ControlParams;
+use crate::params::{ControlParams, MruRates};
 
 /// The vessel's pose as the PLC reckons it, and the gangway's mounting on it.
 struct VesselFrame {
@@ -105,6 +105,16 @@ pub struct Plc {
     /// Per axis, the motion check's window: (start s, position, the travel its commands
     /// ask for).
     motion_check: PerAxis<Option<(f64, f64, f64)>>,
+    /// The parked pose: the encoders at the first cycle.
+    home: Option<JointPositions>,
+    /// Since when every joint has been within its parking tolerance, in s.
+    parked_since_s: Option<f64>,
+    /// Parking ended (parked, or stopped): it waits for the button's release.
+    park_latched: bool,
+    /// The vessel's rates from the MRU's positions (`mru_rates = "differentiated"`).
+    mru: MruDifferentiator,
+    /// The hover setpoint moved in the last cycle.
+    setpoint_moving: bool,
 }
 
 impl Plc {
@@ -137,6 +147,14 @@ impl Plc {
                 .collect(),
             motion_check: PerAxis::default(),
             sensor_raised: [false; 23],
+            home: None,
+            parked_since_s: None,
+            park_latched: false,
+            setpoint_moving: false,
+            mru: MruDifferentiator::new(
+                p.position.mru_differentiator_timeout_s,
+                p.position.mru_rate_filter_s,
+            ),
         }
     }
 
@@ -260,7 +278,8 @@ impl Plc {
     fn stow_advisory(&mut self, t: f64, f: &SensorFrame, r_tip_w: &Vector3<f64>) {
         let s = self.p.safety;
         let d = f.motion_reference.pose;
-        let heave = d[2].abs() > s.stow_heave_m;
+        let heave_limit_m = s.stow_heave_fraction * self.design.heave_capacity_m;
+        let heave = d[2].abs() > heave_limit_m;
         let tilt = d[3].abs().max(d[4].abs()) > s.stow_angle_deg.to_radians();
         let hovering = matches!(self.mode, Mode::Amc | Mode::Bumper);
         let error = (self.setpoint_w - r_tip_w).norm();
@@ -278,7 +297,12 @@ impl Plc {
             if !raised {
                 // The message is written once, when the advisory is raised.
                 let cause = if heave {
-                    format!("heave {:.2} m beyond {:.2} m", d[2], s.stow_heave_m)
+                    format!(
+                        "heave {:.2} m beyond {heave_limit_m:.2} m ({:.0} % of the {:.2} m the luffing can compensate)",
+                        d[2],
+                        s.stow_heave_fraction * 100.0,
+                        self.design.heave_capacity_m
+                    )
                 } else if tilt {
                     format!(
                         "roll {:.1} deg / pitch {:.1} deg beyond {:.1} deg",
@@ -449,6 +473,27 @@ impl Plc {
         let b = f.operator.buttons;
         let wants_amc = b & (BUTTON_AMC | BUTTON_BUMPER) != 0;
         let wants_bumper = b & BUTTON_BUMPER != 0;
+        // Parking, from manual while the button is held (and AMC is not asked for); it
+        // ends when parked, or when the button is let go.
+        let wants_park = b & BUTTON_PARK != 0;
+        if !wants_park {
+            self.park_latched = false;
+        }
+        match self.mode {
+            Mode::Manual if wants_park && !wants_amc && !self.park_latched => {
+                self.mode = Mode::Park;
+                self.parked_since_s = None;
+                self.exit_from = None;
+                self.log(t, Mode::Park, None);
+                return;
+            }
+            Mode::Park if !wants_park => {
+                self.leave_amc(t, Some("park released".into()));
+                return;
+            }
+            Mode::Park => return,
+            _ => {}
+        }
         // A refusal is logged once per press; a mode that ended on its own waits for the
         // button to be pressed again.
         let refuse = |plc: &mut Plc, reason: String| {
@@ -521,6 +566,32 @@ impl Plc {
         if !wants_bumper {
             self.bumper_refused = false;
         }
+    }
+
+    /// The way back to the parked pose: each joint on its position gain, the command
+    /// limited; parked once every joint has been within its tolerance for the settling
+    /// time.
+    fn park(&mut self, t: f64, q: &JointPositions) -> PerAxis<f64> {
+        let k = self.p.park;
+        let home = self.home.unwrap_or(*q).as_vector();
+        let q = q.as_vector();
+        let gains = PerAxis::new(
+            self.p.position.slew_gain_per_rad,
+            self.p.position.luff_gain_per_rad,
+            self.p.position.telescope_gain_per_m,
+        );
+        let error = PerAxis::from_fn(|a| home[a.index()] - q[a.index()]);
+        let close = Axis::ALL
+            .iter()
+            .all(|a| error[*a].abs() <= k.tolerance[a.index()]);
+        if !close {
+            self.parked_since_s = None;
+        } else if t - *self.parked_since_s.get_or_insert(t) >= k.settle_s {
+            self.park_latched = true;
+            self.leave_amc(t, Some("parked".into()));
+            return PerAxis::default();
+        }
+        error.map(|a, e| (gains[a] * e).clamp(-k.max_command, k.max_command))
     }
 
     fn leave_amc(&mut self, t: f64, reason: Option<String>) {
@@ -609,6 +680,7 @@ impl Plc {
         // instead of jumping to the whole compensation.
         let w = self.entry_weight(t);
         let mut sp_rate_g = Vector3::zeros();
+        self.setpoint_moving = w < 1.0 || (!self.saturated && rates.norm() > 0.0);
         if w < 1.0 {
             local_sp -= (1.0 - w) * world_fixed_g * dt;
             self.setpoint_w = frame.to_world(&local_sp);
@@ -675,6 +747,7 @@ impl Plc {
             status: Some(Status {
                 mode: Mode::Safe,
                 setpoint_w: None,
+                setpoint_moving: false,
                 tip_w: (*r_tip_w).into(),
                 force_setpoint_n: None,
                 parts: PerAxis::default(),
@@ -710,6 +783,17 @@ impl Controller for Plc {
         self.cycles += 1;
         let enc = f.encoders;
         let q = JointPositions::new(enc.slew, enc.luff, enc.telescope);
+        if self.home.is_none() && q.as_vector().iter().all(|v| v.is_finite()) {
+            self.home = Some(q);
+        }
+        // The vessel's rates as configured: the MRU's own, or its positions differentiated
+        // (every cycle, so that the differentiator sees each new sample when it arrives);
+        // the supervisor judges the frame as it came.
+        let differentiated = (self.p.position.mru_rates == MruRates::Differentiated).then(|| {
+            let mut g = *f;
+            g.motion_reference.rates = self.mru.rates(&f.motion_reference.pose, t);
+            g
+        });
         let r_tip_g = self.design.dh.tip_position(&q);
         let frame = self.vessel_frame(f);
         let r_tip_w = frame.to_world(&r_tip_g);
@@ -722,6 +806,7 @@ impl Controller for Plc {
             self.last_buttons = f.operator.buttons;
             return Ok(self.safe_commands(&r_tip_w));
         }
+        let f = differentiated.as_ref().unwrap_or(f);
         self.update_mode(t, f, &r_tip_w, &r_tip_g);
         self.last_buttons = f.operator.buttons;
         if r_tip_w.iter().all(|v| v.is_finite()) {
@@ -730,9 +815,11 @@ impl Controller for Plc {
 
         let j = f.operator.joystick;
         let manual = PerAxis::new(j[1], j[2], j[0]);
+        self.setpoint_moving = false;
         let mut parts = PerAxis::<CommandParts>::default();
         let mut u = match self.mode {
             Mode::Manual => manual,
+            Mode::Park => self.park(t, &q),
             Mode::Safe => PerAxis::default(),
             Mode::Amc | Mode::Bumper | Mode::Disconnect => {
                 match self.hover(t, f, &frame, dt, &q, &r_tip_g, &r_tip_w) {
@@ -827,6 +914,7 @@ impl Controller for Plc {
             mode: self.mode,
             setpoint_w: matches!(self.mode, Mode::Amc | Mode::Bumper | Mode::Disconnect)
                 .then(|| self.setpoint_w.into()),
+            setpoint_moving: self.setpoint_moving,
             tip_w: r_tip_w.into(),
             force_setpoint_n: (self.mode == Mode::Bumper).then_some(self.p.bumper.force_setpoint_n),
             parts,

@@ -10,6 +10,8 @@ pub const BUTTON_BUMPER: u32 = 2;
 pub const BUTTON_DISCONNECT: u32 = 4;
 /// Leaves the safe state once its cause has cleared.
 pub const BUTTON_RESET: u32 = 8;
+/// In manual, held: back to the parked pose (the one found at the first cycle).
+pub const BUTTON_PARK: u32 = 16;
 
 /// What the control system is doing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -26,6 +28,8 @@ pub enum Mode {
     Disconnect = 3,
     /// The safe state: valves neutral, brakes applied, until reset.
     Safe = 4,
+    /// Back to the parked pose, each joint on its position loop.
+    Park = 5,
 }
 
 impl Mode {
@@ -36,6 +40,7 @@ impl Mode {
             Mode::Bumper => "bumper",
             Mode::Disconnect => "disconnect",
             Mode::Safe => "safe",
+            Mode::Park => "park",
         }
     }
 }
@@ -59,6 +64,9 @@ pub struct Status {
     pub mode: Mode,
     /// The hover setpoint in the world frame, in m (AMC and bumper).
     pub setpoint_w: Option<[f64; 3]>,
+    /// The setpoint moved this cycle (the joystick, the force loop, the entry ramp, the
+    /// disconnect's retraction): the hover is not holding still.
+    pub setpoint_moving: bool,
     /// The tip in the world frame as the PLC reckons it, in m.
     pub tip_w: [f64; 3],
     /// The bumper's force setpoint, in N (bumper mode).

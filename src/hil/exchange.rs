@@ -88,6 +88,9 @@ pub struct LinkStats {
     pub reconnects: u64,
     /// Reads that ended after the cycle they were meant for had started.
     pub overruns: u64,
+    /// The last connection wrote the twin → PLC symbols in one ADS sum write (false: the
+    /// PLC refused sums, one write per symbol).
+    pub sum_write: bool,
 }
 
 pub(crate) fn histogram() -> Histogram<u64> {
@@ -365,6 +368,7 @@ impl Comm {
             link_losses: 0,
             reconnects: 0,
             overruns: 0,
+            sum_write: self.conn.as_ref().is_some_and(|c| c.sum_write),
         };
         let cycle = self.cfg.cycle;
         let mut read_buffers: Vec<Vec<u8>> = self
@@ -483,6 +487,7 @@ impl Comm {
             }
             attempts += 1;
             if let Ok(c) = Connection::open(&self.cfg, self.socket) {
+                stats.sum_write = c.sum_write;
                 self.conn = Some(c);
                 self.up.store(true, Ordering::Relaxed);
                 stats.reconnects += 1;

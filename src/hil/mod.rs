@@ -98,6 +98,9 @@ pub struct HilSummary {
     pub exchange_overruns: u64,
     pub link_losses: u64,
     pub reconnects: u64,
+    /// The twin → PLC symbols went in one ADS sum write (false: one write each, the PLC
+    /// refused sums).
+    pub sum_write: bool,
     pub frames_applied: u64,
     pub frames_out_of_order: u64,
     pub non_finite_commands: u64,
@@ -132,6 +135,7 @@ impl HilSummary {
             exchange_overruns: stats.map_or(0, |s| s.overruns),
             link_losses: stats.map_or(0, |s| s.link_losses),
             reconnects: stats.map_or(0, |s| s.reconnects),
+            sum_write: stats.is_some_and(|s| s.sum_write),
             frames_applied: pacing.map_or(0, |p| p.frames_applied),
             frames_out_of_order: pacing.map_or(0, |p| p.frames_out_of_order),
             non_finite_commands: pacing.map_or(0, |p| p.non_finite_commands),
@@ -188,6 +192,7 @@ pub fn run(model: &Model, scenario: &Scenario, opts: HilOptions) -> Result<Summa
             sinks: opts.sinks,
             stop: opts.stop,
             controller: Some((Box::new(plc), opts.cycle_ticks)),
+            link: None,
         },
     );
     let report = report.lock().ok().and_then(|mut r| r.take());

@@ -109,7 +109,8 @@ pub struct CaseResult {
     pub hover_error_rms_mm: f64,
     /// Peak |valve command| per axis.
     pub valve_utilisation: ValveUtilisation,
-    /// The contact force's band, in N (0 and 0 when never in contact).
+    /// The bumper force's band (its load cell: the contact force along the telescope, what
+    /// the force loop holds), in N (0 and 0 when never in contact).
     pub bumper_force_min_n: f64,
     pub bumper_force_max_n: f64,
     pub relief_openings: u32,
@@ -189,6 +190,7 @@ pub fn run_case(
         sinks: vec![&mut metrics],
         stop,
         controller: None,
+        link: None,
     };
     let error = match run(model, &scenario, opts) {
         Ok(summary) if summary.interrupted => {
@@ -358,7 +360,7 @@ impl Sink for Metrics {
         if let Some(e) = hover_error_m(out, &self.commands) {
             self.hover_error_mm.add(e * 1e3);
         }
-        self.force_n.add(out.contact.force_n.norm());
+        self.force_n.add(out.contact.load_cell_force_n);
         for (a, v) in self.commands.valves.iter() {
             self.valves[a] = self.valves[a].max(v.abs());
         }

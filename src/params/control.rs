@@ -40,6 +40,25 @@ pub struct PositionParams {
     pub compensate_rotations: bool,
     /// Feed the vessel's rates forward (beyond the spec).
     pub rate_feed_forward: bool,
+    /// Where the vessel's rates come from: the motion reference unit's own, or its
+    /// positions differentiated as the spec's PLC had to (section 2.3.2, fig. 4.4).
+    pub mru_rates: MruRates,
+    /// The differentiator's timeout: a position that has not changed for this long has a
+    /// rate of zero (the link has stopped), in s.
+    pub mru_differentiator_timeout_s: f64,
+    /// The first-order low-pass on the differentiated rates, in s (0: none; fig. 4.4: 0.01).
+    pub mru_rate_filter_s: f64,
+}
+
+/// Where the PLC takes the vessel's rates from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MruRates {
+    /// The motion reference unit's rates, as it reports them.
+    Measured,
+    /// Its positions and angles differentiated by the differentiator for uncertain sample
+    /// times (section 2.3.2), the Euler angles' rates turned into body rates.
+    Differentiated,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
@@ -129,12 +148,27 @@ pub struct SafetyParams {
     pub stow_hover_error_m: f64,
     /// ... for this long, in s.
     pub stow_hover_s: f64,
-    /// Stow advised when the heave exceeds this, in m.
-    pub stow_heave_m: f64,
+    /// Stow advised when the heave exceeds this share of the heave the luffing can
+    /// compensate: the tip's travel from level to the luff's limit with the telescope in,
+    /// L3 sin(θ_max) (the gangway's own capacity, [`crate::control::PlcDesign`]).
+    pub stow_heave_fraction: f64,
     /// Or the roll or pitch this, in degrees.
     pub stow_angle_deg: f64,
     /// The advisory clears after this long below its limits, in s.
     pub stow_clear_s: f64,
+}
+
+/// `[park]`: the return to the parked pose (the pose the control system found at its first
+/// cycle, the spec's "initial position" that its operational cycle ends in).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParkParams {
+    /// The largest valve command on the way, in [0, 1].
+    pub max_command: f64,
+    /// Parked when every joint is this close: slew, luff (rad), telescope (m) ...
+    pub tolerance: [f64; 3],
+    /// ... for this long, in s.
+    pub settle_s: f64,
 }
 
 /// The whole file.
@@ -152,6 +186,7 @@ pub struct ControlParams {
     pub deadband: DeadbandParams,
     pub supervision: SupervisionParams,
     pub safety: SafetyParams,
+    pub park: ParkParams,
 }
 
 impl ControlParams {
@@ -199,7 +234,7 @@ impl ControlParams {
         y.non_negative("retracted_m", sf.retracted_m)?;
         y.positive("stow_hover_error_m", sf.stow_hover_error_m)?;
         y.within("stow_hover_s", sf.stow_hover_s, 0.0, 60.0)?;
-        y.positive("stow_heave_m", sf.stow_heave_m)?;
+        y.within("stow_heave_fraction", sf.stow_heave_fraction, 0.01, 10.0)?;
         y.within("stow_angle_deg", sf.stow_angle_deg, 0.0, 45.0)?;
         y.within("stow_clear_s", sf.stow_clear_s, 0.0, 600.0)?;
         let e = c.table("encoders");
@@ -228,6 +263,24 @@ impl ControlParams {
             0.0,
             1e4,
         )?;
+        p.within(
+            "mru_differentiator_timeout_s",
+            self.position.mru_differentiator_timeout_s,
+            1e-3,
+            10.0,
+        )?;
+        p.within(
+            "mru_rate_filter_s",
+            self.position.mru_rate_filter_s,
+            0.0,
+            10.0,
+        )?;
+        let k = c.table("park");
+        k.within("max_command", self.park.max_command, 0.0, 1.0)?;
+        for (i, v) in self.park.tolerance.iter().enumerate() {
+            k.positive(&format!("tolerance[{i}]"), *v)?;
+        }
+        k.within("settle_s", self.park.settle_s, 0.0, 60.0)?;
         let s = c.table("setpoint");
         s.non_negative("radial_speed_m_s", self.setpoint.radial_speed_m_s)?;
         s.non_negative("slew_speed_rad_s", self.setpoint.slew_speed_rad_s)?;

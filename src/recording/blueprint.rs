@@ -106,6 +106,7 @@ fn layout(roots: &[&str]) -> Node {
             ],
         ),
         plot("flows (l/min)", &["flows/**"]),
+        plot("cavitation: void per node (l)", &["voids/**"]),
         plot("vessel (m)", &["vessel/translation"]),
         plot("vessel (deg)", &["vessel/rotation"]),
         Node::View {

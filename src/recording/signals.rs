@@ -43,6 +43,12 @@ pub fn for_each(
                     &|| format!("{base}_bar"),
                     v / 1e5,
                 );
+            } else if let Some(base) = name.strip_suffix("_void_m3") {
+                f(
+                    &|| format!("voids/{circuit}"),
+                    &|| format!("{base}_void_l"),
+                    v * 1e3,
+                );
             } else if let Some(base) = name.strip_suffix("_m3_s") {
                 f(
                     &|| format!("flows/{circuit}"),
@@ -59,7 +65,7 @@ pub fn for_each(
     let e = &s.efforts;
     let d = &s.vessel.dofs;
     let bit = |b: bool| if b { 1.0 } else { 0.0 };
-    let fixed: [(&str, &str, f64); 19] = [
+    let fixed: [(&str, &str, f64); 21] = [
         (
             "joints/angles",
             "slew_angle_deg",
@@ -102,6 +108,16 @@ pub fn for_each(
             "contact_force_kn",
             s.contact.force_n.norm() / 1e3,
         ),
+        (
+            "forces/contact",
+            "load_cell_kn",
+            s.contact.load_cell_force_n / 1e3,
+        ),
+        (
+            "forces/contact",
+            "friction_kn",
+            s.contact.friction_n.norm() / 1e3,
+        ),
         ("vessel/translation", "surge_m", d[0]),
         ("vessel/translation", "sway_m", d[1]),
         ("vessel/translation", "heave_m", d[2]),
@@ -141,14 +157,14 @@ fn control_signals(
     let fixed: [(&str, &str, f64); 5] = [
         (
             "control/mode",
-            "mode_manual0_amc1_bumper2_disconnect3_safe4",
+            "mode_manual0_amc1_bumper2_disconnect3_safe4_park5",
             mode,
         ),
         ("control/tip_error", "tip_error_mm", error_mm),
         (
             "control/bumper",
-            "contact_force_kn",
-            s.contact.force_n.norm() / 1e3,
+            "load_cell_kn",
+            s.contact.load_cell_force_n / 1e3,
         ),
         ("control/bumper", "force_setpoint_kn", force_setpoint_kn),
         ("control/alarms", "alarm_word", f64::from(c.alarms)),

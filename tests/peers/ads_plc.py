@@ -10,8 +10,14 @@ with a handler that plays the PLC's part.
 - Its latency test toggles the test bit every 100 ms and times how long the twin takes to
   return it (the spec's section 4.1.1, measured on the PLC's side).
 - Faults on request: --freeze-after S answers one read late (after --freeze-s), --nan-after
-  S sends a NaN slew effort from then on, --overdrive-after S a luff effort of 1.7, and
-  --sequence writes a cycle counter.
+  S sends a NaN slew effort from then on, --overdrive-after S a luff effort of 1.7,
+  --sequence writes a cycle counter, --replay-after S sends one old frame then (its
+  sequence 10 behind, a slew effort of 0.77 found in no other frame), and --refuse-sum
+  answers ADS sum writes with ADS error 0x701 (service not supported).
+- It notes, on its own side, the simulated time (the twin's adsMotion slot 12) of the
+  newest frame it had when it answered its last read: the last command it sent. On
+  SIGTERM it stops answering first, then writes what it saw, so that nothing it sent is
+  missing from the file.
 - It writes what it saw as JSON to --stats every 100 ms and when it ends (SIGTERM).
 """
 
@@ -45,6 +51,8 @@ ap.add_argument("--freeze-s", type=float, default=0.3)
 ap.add_argument("--nan-after", type=float, default=None)
 ap.add_argument("--overdrive-after", type=float, default=None, help="luff effort 1.7 from then")
 ap.add_argument("--sequence", action="store_true", help="a cycle counter in adsOutput[14]")
+ap.add_argument("--replay-after", type=float, default=None, help="one old frame then")
+ap.add_argument("--refuse-sum", action="store_true", help="refuse ADS sum writes (0x701)")
 args = ap.parse_args()
 
 lock = threading.Lock()
@@ -61,7 +69,19 @@ state = {
     "min_supply_bar": None,
     "twin_alarm_bits": 0,
     "longest_frozen_sim_time_s": 0.0,
+    # The PLC's side of its commands: reads answered, and the twin's simulated time of the
+    # newest frame in hand when it answered the last one (before a freeze: the last one
+    # answered in time).
+    "commands": 0,
+    "last_command_sim_s": None,
+    "last_command_before_freeze_sim_s": None,
+    "frozen_request_sim_s": None,
+    "replayed_at_sim_s": None,
+    "sum_writes": 0,
+    "single_writes": 0,
+    "sum_writes_refused": 0,
 }
+dying = threading.Event()
 sim_time_seen = None
 bit = 0.0
 toggled_at = None
@@ -78,6 +98,8 @@ class Plc(AdvancedHandler):
         global started, sequence
         command_id = struct.unpack("<H", request.ams_header.command_id)[0]
         data = request.ams_header.data
+        if dying.is_set():
+            time.sleep(3600)  # ending: nothing more is answered
         group = struct.unpack("<I", data[:4])[0] if len(data) >= 4 else None
         if command_id == constants.ADSCOMMAND_READWRITE:
             if group in (constants.ADSIGRP_SYM_HNDBYNAME, constants.ADSIGRP_SYM_INFOBYNAMEEX):
@@ -93,23 +115,49 @@ class Plc(AdvancedHandler):
                         struct.pack("<I", 0x710),
                     )
         if command_id == constants.ADSCOMMAND_READWRITE and group == constants.ADSIGRP_SUMUP_WRITE:
+            if args.refuse_sum:
+                with lock:
+                    state["sum_writes_refused"] += 1
+                flags = struct.unpack("<H", request.ams_header.state_flags)[0] | 1
+                return AmsResponseData(
+                    struct.pack("<H", flags),
+                    request.ams_header.error_code,
+                    struct.pack("<I", 0x701),
+                )
+            with lock:
+                state["sum_writes"] += 1
             return self.sum_write(request, data)
+        if command_id == constants.ADSCOMMAND_WRITE:
+            with lock:
+                state["single_writes"] += 1
         if command_id == constants.ADSCOMMAND_READ:
             now = time.monotonic()
             if started is None:
                 started = now
             with lock:
                 state["reads"] += 1
-            if (
+            late = (
                 args.freeze_after is not None
                 and not state["froze"]
                 and now - started > args.freeze_after
-            ):
-                state["froze"] = True
+            )
+            if late:
+                with lock:
+                    state["froze"] = True
+                    state["last_command_before_freeze_sim_s"] = state["last_command_sim_s"]
+                    # The twin's simulated time when the unanswered request came: its
+                    # newest frame's, plus the wall time since that frame arrived.
+                    state["frozen_request_sim_s"] = sim_time_seen[0] + (now - sim_time_seen[1])
                 time.sleep(args.freeze_s)  # a reply after the client's timeout
             out = self.get_variable_by_name(OUT)
             v = reals(out.value)
             v[15] = bit
+            replay = (
+                args.replay_after is not None
+                and state["replayed_at_sim_s"] is None
+                and now - started > args.replay_after
+                and sequence > 20
+            )
             if args.sequence:
                 sequence += 1
                 v[14] = float(sequence)
@@ -117,7 +165,19 @@ class Plc(AdvancedHandler):
                 v[6] = float("nan")
             if args.overdrive_after is not None and now - started > args.overdrive_after:
                 v[7] = 1.7
+            sent = list(v)
+            if replay:
+                sent[6], sent[14] = 0.77, float(sequence - 10)
+            out.value = struct.pack("<16f", *sent)
+            response = super().handle_request(request)
             out.value = struct.pack("<16f", *v)
+            with lock:
+                if not late:
+                    state["commands"] += 1
+                    state["last_command_sim_s"] = sim_time_seen[0] if sim_time_seen else None
+                if replay:
+                    state["replayed_at_sim_s"] = state["last_command_sim_s"]
+            return response
         response = super().handle_request(request)
         if command_id == constants.ADSCOMMAND_WRITE:
             self.after_write(data)
@@ -227,6 +287,8 @@ server = AdsTestServer(handler=handler, ip_address="127.0.0.1", port=args.port, 
 
 
 def stop(*_):
+    dying.set()
+    time.sleep(0.02)  # a read being answered notes itself before its reply goes out
     dump()
     os._exit(0)
 

@@ -33,6 +33,7 @@ pub fn record(model: &Model, scenario: &Scenario, out: &Path) -> (Recorder, Summ
         sinks: vec![&mut r],
         stop: &stop,
         controller: None,
+        link: None,
     };
     let summary = run(model, scenario, options).unwrap();
     (r, summary)
@@ -101,6 +102,32 @@ impl Readback {
             }
         }
         out.sort_by(|a, b| a.0.total_cmp(&b.0));
+        out
+    }
+
+    /// Every value of the component `component` (its identifier's end) at the entities whose
+    /// path ends in `entity_suffix`, on any timeline or static.
+    pub fn values_of<C: rerun::Component + Clone>(
+        &self,
+        entity_suffix: &str,
+        component: &str,
+    ) -> Vec<C> {
+        let mut out = vec![];
+        for chunk in self.store.physical_chunks() {
+            if !chunk.entity_path().to_string().ends_with(entity_suffix) {
+                continue;
+            }
+            let Some(id) = chunk
+                .component_descriptors()
+                .find(|d| d.component.as_str().ends_with(component))
+                .map(|d| d.component)
+            else {
+                continue;
+            };
+            for v in chunk.iter_component::<C>(id) {
+                out.extend(v.iter().cloned());
+            }
+        }
         out
     }
 

@@ -26,6 +26,15 @@ impl From<Dynamics> for Backend {
     }
 }
 
+/// Where the PLC's vessel rates come from, on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MruRatesArg {
+    /// The motion reference unit's rates, as it reports them.
+    Measured,
+    /// Its positions differentiated by the spec's differentiator for uncertain sample times.
+    Differentiated,
+}
+
 /// A pose and the vessel's static attitude.
 #[derive(Args)]
 pub struct PoseArgs {
@@ -96,6 +105,13 @@ pub struct ScenarioOverrides {
     /// Transport delay of the link each way (plant → PLC and PLC → plant), in ms.
     #[arg(long)]
     pub delay_ms: Option<f64>,
+    /// Jitter of the link: each frame is late by a further uniform [0, J] ms.
+    #[arg(long)]
+    pub jitter_ms: Option<f64>,
+    /// Where the PLC takes the vessel's rates from: the motion reference unit's own, or its
+    /// positions differentiated (section 2.3.2).
+    #[arg(long, value_enum)]
+    pub mru_rates: Option<MruRatesArg>,
     /// Record the plots at this rate, keeping each interval's minimum and maximum, in Hz
     /// (default: the scenario's `[record] plots_hz`, or every plant step).
     #[arg(long)]
@@ -144,6 +160,22 @@ impl ScenarioOverrides {
             }
             scenario.control_params.link.sensor_delay_s = ms * 1e-3;
             scenario.control_params.link.command_delay_s = ms * 1e-3;
+        }
+        if let Some(ms) = self.jitter_ms {
+            if !(ms.is_finite() && (0.0..=1000.0).contains(&ms)) {
+                return Err(Error::argument(
+                    "--jitter-ms",
+                    ms,
+                    "must be within [0, 1000] ms",
+                ));
+            }
+            scenario.control_params.link.jitter_s = ms * 1e-3;
+        }
+        if let Some(r) = self.mru_rates {
+            scenario.control_params.position.mru_rates = match r {
+                MruRatesArg::Measured => gangway::params::MruRates::Measured,
+                MruRatesArg::Differentiated => gangway::params::MruRates::Differentiated,
+            };
         }
         if let Some(hz) = self.plots_hz {
             scenario.plots.every_steps =

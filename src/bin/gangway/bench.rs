@@ -125,6 +125,7 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
                     sinks,
                     stop: &stop,
                     controller: None,
+                    link: None,
                 };
                 let summary = run(model, &scenario, opts)?;
                 drop(recorder);
@@ -175,6 +176,7 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
             sinks: Vec::new(),
             stop: &stop,
             controller: None,
+            link: None,
         };
         let summary = run(model, &plc, opts)?;
         if best

@@ -63,10 +63,12 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
     // do not apply.
     for (flag, given) in [
         ("--delay-ms", a.run.overrides.delay_ms.is_some()),
+        ("--jitter-ms", a.run.overrides.jitter_ms.is_some()),
         (
             "--pressure-feedback",
             a.run.overrides.pressure_feedback.is_some(),
         ),
+        ("--mru-rates", a.run.overrides.mru_rates.is_some()),
     ] {
         if given {
             return Err(Error::argument(

@@ -4,6 +4,7 @@
 mod args;
 mod bench;
 mod crosscheck;
+mod differentiation;
 mod hil;
 mod inertia;
 mod operability;
@@ -55,6 +56,8 @@ enum Command {
     Operability(operability::OperabilityArgs),
     /// Fig. 4.8: the slow luff down with and without pressure feedback, 5 and 15 Hz valves.
     PressureFeedback(pressure_feedback::PressureFeedbackArgs),
+    /// Fig. 4.4: a position through the link differentiated the naive way and the spec's.
+    Differentiation(differentiation::DifferentiationArgs),
 }
 
 /// The command line, with the shipped scenarios listed from the embedded table, so that
@@ -108,6 +111,7 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::PressureFeedback(a) => pressure_feedback::main(&model, a),
         Command::Hil(a) => hil::main(&model, a),
         Command::Operability(a) => operability::main(&model, a),
+        Command::Differentiation(a) => differentiation::main(&model, a),
     }
 }
 

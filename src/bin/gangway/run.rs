@@ -52,6 +52,7 @@ pub fn main(model: &Model, a: RunArgs) -> Result<()> {
         sinks,
         stop: &stop,
         controller: None,
+        link: None,
     };
     let summary = run(model, &scenario, opts)?;
     write_summary(summary_file, a.run.summary.as_deref(), &summary)?;
@@ -121,20 +122,28 @@ pub fn print_summary(summary: &gangway::run::Summary, out: Option<&Path>) {
         out.map(|out| format!(", recorded to {}", out.display())).unwrap_or_default(),
     );
     if let Some(c) = &summary.control {
-        for (name, p) in [
-            ("amc hold", &c.amc_hold),
-            ("amc", &c.amc),
-            ("bumper", &c.bumper),
+        for (name, p, force) in [
+            ("amc hold", &c.amc_hold, false),
+            ("amc", &c.amc, false),
+            ("bumper", &c.bumper, true),
+            ("bumper settled", &c.bumper_settled, true),
         ] {
             if p.duration_s > 0.0 {
+                let force = if force {
+                    format!(
+                        "; bumper force {:.0} / {:.0} / {:.0} N (min / mean / max)",
+                        p.bumper_force_n.min,
+                        p.bumper_force_n.mean(),
+                        p.bumper_force_n.max,
+                    )
+                } else {
+                    String::new()
+                };
                 eprintln!(
-                    "  {name:9} {:6.1} s: tip error max {:6.1} mm rms {:5.1} mm; contact force {:5.0} / {:5.0} / {:5.0} N (min / mean / max); peak valve slew {:.2} luff {:.2} telescope {:.2}",
+                    "  {name:14} {:6.1} s: tip error max {:6.1} mm rms {:5.1} mm{force}; peak valve slew {:.2} luff {:.2} telescope {:.2}",
                     p.duration_s,
                     p.tip_error_mm.max,
                     p.tip_error_mm.rms(),
-                    p.contact_force_n.min,
-                    p.contact_force_n.mean(),
-                    p.contact_force_n.max,
                     p.peak_valve.slew,
                     p.peak_valve.luff,
                     p.peak_valve.telescope,
