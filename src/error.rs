@@ -48,6 +48,45 @@ pub enum Error {
     /// A computation has no answer at this input (a singular Jacobian, an unreachable point).
     #[error("{0}")]
     Domain(String),
+    /// A running simulation stopped: what did not converge or left the physical range,
+    /// where and when.
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
+}
+
+/// Why a running simulation stopped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimulationError {
+    /// A circuit's pressure update did not converge, or a pressure left the physical range:
+    /// the circuit, node, pressure and time.
+    #[error(transparent)]
+    Hydraulics(#[from] hydraulics::StateError),
+    /// The plant's joints are not finite numbers.
+    #[error("{backend} plant state is not finite at t = {time_s:.6} s: q = {q:?}")]
+    NotFinite {
+        backend: &'static str,
+        time_s: f64,
+        q: [f64; 3],
+    },
+    /// A simulated second took the hydraulics far more work than any shipped scenario's:
+    /// the run stops rather than crawl on (each step is bounded; this bounds their sum).
+    #[error(
+        "{circuit} circuit: {iterations} Newton iterations in the simulated second to t = {time_s:.3} s, beyond the bound of {bound} (the shipped scenarios need at most {usual})"
+    )]
+    Overworked {
+        circuit: &'static str,
+        iterations: u64,
+        bound: u64,
+        usual: u64,
+        time_s: f64,
+    },
+    /// A valve effort given to the simulation is not a number in [−1, 1].
+    #[error("{axis} valve effort = {value} at t = {time_s:.6} s: must be a number within [-1, 1]")]
+    BadEffort {
+        axis: &'static str,
+        value: f64,
+        time_s: f64,
+    },
 }
 
 pub type Result<T> = std::result::Result<T, Error>;

@@ -8,6 +8,7 @@ use nalgebra::{Isometry3, Matrix3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use crate::error::{one_line, Error, Result};
 use crate::joints::{JointPositions, ACTUATED_JOINTS};
+use hydraulics::shown;
 
 /// What a joint allows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -64,6 +65,171 @@ pub struct Mechanism {
     pub file: String,
 }
 
+/// What the URDF's numbers may be: beyond these a value is a typo, not a gangway. They keep
+/// every later computation finite (and every iteration converging).
+pub mod bounds {
+    /// A link's mass, in kg.
+    pub const MAX_MASS_KG: f64 = 1e9;
+    /// Any inertia tensor entry, in kg·m².
+    pub const MAX_INERTIA_KGM2: f64 = 1e12;
+    /// Any origin coordinate or prismatic limit, in m.
+    pub const MAX_COORDINATE_M: f64 = 1e3;
+    /// Any origin angle (roll, pitch, yaw) or revolute limit: one turn, in rad. An angle
+    /// beyond it is refused rather than reduced: it is a typo, and the sine of a huge angle
+    /// has lost all its digits.
+    pub const MAX_ANGLE_RAD: f64 = std::f64::consts::TAU;
+    /// The triangle inequalities' slack for rounding, relative to the largest moment.
+    pub const TRIANGLE_SLACK: f64 = 1e-9;
+}
+
+/// Checks an origin's numbers: `what` names it (`joint "luff" origin`).
+fn check_pose(file: &str, what: &str, p: &urdf_rs::Pose) -> Result<()> {
+    for (k, v) in p.xyz.0.iter().enumerate() {
+        if !(v.is_finite() && v.abs() <= bounds::MAX_COORDINATE_M) {
+            return Err(Error::invalid(
+                file,
+                format!("{what} xyz[{k}]"),
+                shown(*v),
+                format!("must be finite and within ±{} m", bounds::MAX_COORDINATE_M),
+            ));
+        }
+    }
+    for (k, v) in p.rpy.0.iter().enumerate() {
+        if !(v.is_finite() && v.abs() <= bounds::MAX_ANGLE_RAD) {
+            return Err(Error::invalid(
+                file,
+                format!("{what} rpy[{k}]"),
+                shown(*v),
+                "must be finite and within one turn, ±2π rad",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The principal moments (eigenvalues, ascending) of a symmetric 3×3 matrix, in closed form
+/// (the trigonometric solution of its characteristic cubic): no iteration to run away on.
+pub fn principal_moments(m: &Matrix3<f64>) -> [f64; 3] {
+    let p1 = m[(0, 1)].powi(2) + m[(0, 2)].powi(2) + m[(1, 2)].powi(2);
+    let mut e = if p1 == 0.0 {
+        [m[(0, 0)], m[(1, 1)], m[(2, 2)]]
+    } else {
+        let q = m.trace() / 3.0;
+        let p2 =
+            (m[(0, 0)] - q).powi(2) + (m[(1, 1)] - q).powi(2) + (m[(2, 2)] - q).powi(2) + 2.0 * p1;
+        let p = (p2 / 6.0).sqrt();
+        let b = (m - Matrix3::identity() * q) / p;
+        let r = (b.determinant() / 2.0).clamp(-1.0, 1.0);
+        let phi = r.acos() / 3.0;
+        let largest = q + 2.0 * p * phi.cos();
+        let smallest = q + 2.0 * p * (phi + 2.0 * std::f64::consts::FRAC_PI_3).cos();
+        [smallest, 3.0 * q - largest - smallest, largest]
+    };
+    e.sort_by(f64::total_cmp);
+    e
+}
+
+/// Checks a link's inertial: mass and tensor finite and within bounds; a massive link's
+/// tensor positive definite with principal moments that satisfy the triangle inequalities
+/// (I₁ + I₂ ≥ I₃ and its permutations, as every real body's do); a massless link without
+/// inertia.
+fn check_inertial(file: &str, link: &str, inertial: &urdf_rs::Inertial) -> Result<()> {
+    let what = format!("link {link:?} inertial");
+    check_pose(file, &format!("{what} origin"), &inertial.origin)?;
+    let mass = inertial.mass.value;
+    if !(mass.is_finite() && (0.0..=bounds::MAX_MASS_KG).contains(&mass)) {
+        return Err(Error::invalid(
+            file,
+            format!("{what} mass"),
+            shown(mass),
+            format!(
+                "must be a finite mass within [0, {}] kg",
+                shown(bounds::MAX_MASS_KG)
+            ),
+        ));
+    }
+    let i = &inertial.inertia;
+    let entries = [
+        ("ixx", i.ixx),
+        ("ixy", i.ixy),
+        ("ixz", i.ixz),
+        ("iyy", i.iyy),
+        ("iyz", i.iyz),
+        ("izz", i.izz),
+    ];
+    for (field, v) in entries {
+        if !(v.is_finite() && v.abs() <= bounds::MAX_INERTIA_KGM2) {
+            return Err(Error::invalid(
+                file,
+                format!("link {link:?} inertia {field}"),
+                shown(v),
+                format!(
+                    "must be finite and within ±{} kg·m²",
+                    shown(bounds::MAX_INERTIA_KGM2)
+                ),
+            ));
+        }
+    }
+    let tensor = Matrix3::new(
+        i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
+    );
+    if mass == 0.0 {
+        if let Some((field, v)) = entries.iter().find(|(_, v)| *v != 0.0) {
+            return Err(Error::invalid(
+                file,
+                format!("link {link:?} inertia {field}"),
+                shown(*v),
+                "a massless link has no inertia",
+            ));
+        }
+        return Ok(());
+    }
+    let [a, b, c] = principal_moments(&tensor);
+    let moments = format!("principal moments {a:.5e}, {b:.5e}, {c:.5e} kg·m²");
+    // The entry to blame: the largest off-diagonal if any, else the smallest diagonal.
+    let blame = entries
+        .iter()
+        .filter(|(f, _)| matches!(*f, "ixy" | "ixz" | "iyz"))
+        .max_by(|x, y| x.1.abs().total_cmp(&y.1.abs()))
+        .filter(|(_, v)| *v != 0.0)
+        .or_else(|| {
+            entries
+                .iter()
+                .filter(|(f, _)| matches!(*f, "ixx" | "iyy" | "izz"))
+                .min_by(|x, y| x.1.total_cmp(&y.1))
+        })
+        .copied()
+        .expect("six entries");
+    if a <= 0.0 {
+        return Err(Error::invalid(
+            file,
+            format!("link {link:?} inertia {}", blame.0),
+            shown(blame.1),
+            format!(
+                "makes the tensor {} ({moments})",
+                if a < 0.0 { "indefinite" } else { "singular" }
+            ),
+        ));
+    }
+    if a + b < c * (1.0 - bounds::TRIANGLE_SLACK) {
+        let largest = entries
+            .iter()
+            .filter(|(f, _)| matches!(*f, "ixx" | "iyy" | "izz"))
+            .max_by(|x, y| x.1.total_cmp(&y.1))
+            .copied()
+            .expect("three diagonals");
+        return Err(Error::invalid(
+            file,
+            format!("link {link:?} inertia {}", largest.0),
+            shown(largest.1),
+            format!(
+                "breaks the triangle inequality I1 + I2 >= I3 that every body's principal moments meet ({moments})"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 fn pose_to_isometry(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let [x, y, z] = p.xyz.0;
     let [r, pi, yw] = p.rpy.0;
@@ -90,6 +256,7 @@ impl Mechanism {
                 return Err(urdf_error(format!("link {:?} is defined twice", l.name)));
             }
             let inertial = &l.inertial;
+            check_inertial(file, &l.name, inertial)?;
             let i = &inertial.inertia;
             let tensor = Matrix3::new(
                 i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
@@ -97,20 +264,8 @@ impl Mechanism {
             let frame = pose_to_isometry(&inertial.origin);
             let rot = frame.rotation.to_rotation_matrix();
             let mass = inertial.mass.value;
-            for (field, v) in [
-                ("mass", mass),
-                ("ixx", i.ixx),
-                ("iyy", i.iyy),
-                ("izz", i.izz),
-            ] {
-                if !v.is_finite() || v < 0.0 {
-                    return Err(Error::invalid(
-                        file,
-                        format!("link {} inertial {field}", l.name),
-                        v,
-                        "must be a finite, non-negative number",
-                    ));
-                }
+            for v in &l.visual {
+                check_pose(file, &format!("link {:?} visual origin", l.name), &v.origin)?;
             }
             let meshes = l
                 .visual
@@ -152,18 +307,35 @@ impl Mechanism {
                     )))
                 }
             };
+            check_pose(file, &format!("joint {:?} origin", j.name), &j.origin)?;
             let axis = Vector3::from(j.axis.xyz.0);
+            if axis.iter().any(|v| !v.is_finite()) {
+                return Err(Error::invalid(
+                    file,
+                    format!("joint {:?} axis", j.name),
+                    format!("{:?}", j.axis.xyz.0),
+                    "must be finite",
+                ));
+            }
             let axis = Unit::try_new(axis, 1e-12)
                 .ok_or_else(|| urdf_error(format!("joint {:?} has a zero axis", j.name)))?;
             let (lower, upper) = (j.limit.lower, j.limit.upper);
+            let reach = match kind {
+                JointKind::Prismatic => bounds::MAX_COORDINATE_M,
+                _ => bounds::MAX_ANGLE_RAD,
+            };
             if kind != JointKind::Fixed
-                && !(lower.is_finite() && upper.is_finite() && lower < upper)
+                && !(lower.is_finite()
+                    && upper.is_finite()
+                    && lower < upper
+                    && lower.abs() <= reach
+                    && upper.abs() <= reach)
             {
                 return Err(Error::invalid(
                     file,
                     format!("joint {} limit", j.name),
                     format!("[{lower}, {upper}]"),
-                    "lower must be below upper",
+                    format!("lower must be below upper, both finite and within ±{reach}"),
                 ));
             }
             if links[child].parent_joint.is_some() {
@@ -233,6 +405,31 @@ impl Mechanism {
                 return Err(urdf_error(format!("joint {name:?} must be {kind:?}")));
             }
             *slot = j;
+        }
+        // The chain the gangway is: slew, then luff on what the slew turns, then the
+        // telescope on the boom; each carries a body with mass.
+        for pair in actuated.windows(2) {
+            let (outer, inner) = (&joints[pair[0]], &joints[pair[1]]);
+            if inner.parent != outer.child {
+                return Err(urdf_error(format!(
+                    "joint {:?} must hang on {:?}, the link joint {:?} moves (it hangs on {:?})",
+                    inner.name, links[outer.child].name, outer.name, links[inner.parent].name
+                )));
+            }
+        }
+        for &j in &actuated {
+            let body = &links[joints[j].child];
+            if body.mass_kg <= 0.0 {
+                return Err(Error::invalid(
+                    file,
+                    format!("link {:?} inertial mass", body.name),
+                    body.mass_kg,
+                    format!(
+                        "joint {:?} moves it: it needs a positive mass",
+                        joints[j].name
+                    ),
+                ));
+            }
         }
 
         Ok(Mechanism {

@@ -189,6 +189,32 @@ impl Model {
     /// The URDF must place the tip and the luff cylinder anchors where the TOML's
     /// Table 2.1 and 2.3 lengths say.
     fn check_consistency(&self, params_file: &str) -> Result<()> {
+        // Each point rides on the body the model takes it for: the tip on the telescope, the
+        // luff cylinder's anchors on the king and on the boom.
+        let m = &self.mechanism;
+        let [slew, luff, telescope] = m.actuated;
+        for (link, on, not_on) in [
+            (TIP_LINK, telescope, None),
+            (KING_ANCHOR_LINK, slew, Some(luff)),
+            (BOOM_ANCHOR_LINK, luff, Some(telescope)),
+        ] {
+            let l = m.link_index(link)?;
+            let moved =
+                m.joint_moves_link(on, l) && not_on.is_none_or(|j| !m.joint_moves_link(j, l));
+            if !moved {
+                return Err(Error::Urdf {
+                    file: m.file.clone(),
+                    message: format!(
+                        "link {link:?} must move with joint {:?}{}",
+                        m.joints[on].name,
+                        not_on.map_or(String::new(), |j| format!(
+                            " and not with joint {:?}",
+                            m.joints[j].name
+                        ))
+                    ),
+                });
+            }
+        }
         let dh = self.dh();
         let g = &self.params.luff_cylinder_geometry;
         let home = JointPositions::default();

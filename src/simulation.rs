@@ -16,7 +16,7 @@ use nalgebra::Vector3;
 use crate::axis::{Axis, PerAxis};
 use crate::brakes::Holds;
 use crate::contact::{ContactState, TurbineContact};
-use crate::error::{Error, Result};
+use crate::error::{Result, SimulationError};
 use crate::hydraulic_circuits::Circuits;
 use crate::joint_space_dynamics::{
     gravity_load, mass_matrix, vessel_gravity, STANDARD_GRAVITY_M_S2,
@@ -151,7 +151,20 @@ pub struct Simulation {
     dh: DhChain,
     /// Rotation of the gangway frame in the vessel frame.
     gangway_in_vessel: nalgebra::UnitQuaternion<f64>,
+    /// Each circuit's Newton iterations at the last simulated second's end.
+    work_mark: [u64; 3],
 }
+
+/// The most Newton iterations a circuit's hydraulics takes in any one simulated second of
+/// the shipped scenarios, on either backend, rounded up: 2595 measured (the luffing in
+/// `pressure-feedback`), against 1050-1060 for a circuit at rest (one or two per 1 ms tick).
+/// `tests/hydraulic_circuits.rs` keeps it true.
+pub const USUAL_ITERATIONS_PER_S: u64 = 2600;
+
+/// The work guard's bound: twenty times the usual, 52 000 a simulated second. One tick at
+/// the hydraulics' worst (split 2⁸ times, each split's Newton iteration at its longest:
+/// 256 × (6 + 48) = 13 824) fits within it; every tick split like that does not.
+pub const WORK_BOUND_ITERATIONS_PER_S: u64 = 20 * USUAL_ITERATIONS_PER_S;
 
 /// The simulation's state after a tick, for sinks and sensors: plain values and read-only
 /// views.
@@ -263,6 +276,7 @@ impl Simulation {
             mechanism: model.mechanism.clone(),
             tip_link: model.mechanism.link_index(crate::model::TIP_LINK)?,
             dh: model.dh(),
+            work_mark: [0; 3],
             gangway_in_vessel: {
                 let poses = model.mechanism.link_poses(&JointPositions::default());
                 model
@@ -368,9 +382,19 @@ impl Simulation {
         )
     }
 
-    /// Advances one tick under the valve efforts (each in [−1, 1]); at the first tick of a
-    /// plant step, steps the plant.
+    /// Advances one tick under the valve efforts (each in [−1, 1]: anything else is an
+    /// error, and the state is left as it was); at the first tick of a plant step, steps
+    /// the plant.
     pub fn tick(&mut self, valves: &PerAxis<f64>) -> Result<()> {
+        let within = |v: f64| v.abs() <= 1.0 + 1e-9; // false for NaN
+        if let Some((axis, v)) = valves.iter().find(|(_, v)| !within(**v)) {
+            return Err(SimulationError::BadEffort {
+                axis: axis.name(),
+                value: *v,
+                time_s: self.time_s(),
+            }
+            .into());
+        }
         let n = self.stepping.ticks_per_plant_step();
         let k = self.tick % n;
         if k == 0 {
@@ -384,14 +408,15 @@ impl Simulation {
                 position: a.position + s * (b.position - a.position),
                 velocity: b.velocity,
             };
-            c.step(valves[axis], motion, h)?;
+            c.step(valves[axis], motion, h)
+                .map_err(SimulationError::Hydraulics)?;
         }
         self.tick += 1;
         if self.tick.is_multiple_of(n) {
             self.motions = self.motions_after;
             self.check_finite()?;
         }
-        Ok(())
+        self.check_work()
     }
 
     /// Advances one plant step (its ticks) under the valve efforts.
@@ -466,11 +491,45 @@ impl Simulation {
         {
             return Ok(());
         }
-        Err(Error::Domain(format!(
-            "{} plant state is not finite at t = {:.6} s: q = {values:?}",
-            self.plant.backend().name(),
-            self.time_s()
-        )))
+        Err(SimulationError::NotFinite {
+            backend: self.plant.backend().name(),
+            time_s: self.time_s(),
+            q: [values[0], values[1], values[2]],
+        }
+        .into())
+    }
+
+    /// The last guard on the hydraulics' work: at each simulated second's end, a circuit
+    /// that took more than [`WORK_BOUND_ITERATIONS_PER_S`] Newton iterations in it stops the
+    /// run (each step's iteration is bounded; this bounds their sum, so that no input makes
+    /// a run crawl on for hours).
+    fn check_work(&mut self) -> Result<()> {
+        let per_second = self.stepping.ticks(1.0).max(1);
+        if !self.tick.is_multiple_of(per_second) {
+            return Ok(());
+        }
+        for (axis, c) in self.circuits.iter() {
+            let done = c.work().iterations;
+            let k = axis.index();
+            let iterations = done - self.work_mark[k];
+            self.work_mark[k] = done;
+            if iterations > WORK_BOUND_ITERATIONS_PER_S {
+                return Err(SimulationError::Overworked {
+                    circuit: axis.circuit(),
+                    iterations,
+                    bound: WORK_BOUND_ITERATIONS_PER_S,
+                    usual: USUAL_ITERATIONS_PER_S,
+                    time_s: self.time_s(),
+                }
+                .into());
+            }
+        }
+        Ok(())
+    }
+
+    /// The Newton iterations of each circuit's hydraulics so far (slew, luff, telescope).
+    pub fn hydraulic_iterations(&self) -> [u64; 3] {
+        PerAxis::from_fn(|a| self.circuits[a].work().iterations).into_array()
     }
 
     /// The state now, for sinks and sensors.
@@ -530,8 +589,8 @@ impl Simulation {
     }
 }
 
-impl From<hydraulics::StateError> for Error {
+impl From<hydraulics::StateError> for crate::error::Error {
     fn from(e: hydraulics::StateError) -> Self {
-        Error::Domain(e.to_string())
+        SimulationError::Hydraulics(e).into()
     }
 }

@@ -1,7 +1,12 @@
 //! Range checks for parameters read from a file: each failure names the file, the
-//! field and the value.
+//! field and the value. Every check has bounds: a number larger than [`MAX_MAGNITUDE`] in
+//! the file's unit is a typo, not a gangway, and would take the simulation out of the
+//! numbers it can represent.
 
 use crate::error::{Error, Result};
+
+/// The largest magnitude any parameter may have, in its file's unit.
+pub const MAX_MAGNITUDE: f64 = 1e12;
 
 /// Checks the fields of one file; `prefix` is the dotted path of the table being checked.
 pub struct Checker<'a> {
@@ -39,32 +44,50 @@ impl<'a> Checker<'a> {
     }
 
     pub fn fail(&self, field: &str, value: f64, reason: impl Into<String>) -> Error {
-        Error::invalid(self.file, self.path(field), value, reason)
+        Error::invalid(
+            self.file,
+            self.path(field),
+            hydraulics::shown(value),
+            reason,
+        )
     }
 
+    /// A finite number within ±[`MAX_MAGNITUDE`].
     pub fn finite(&self, field: &str, value: f64) -> Result<()> {
-        if value.is_finite() {
+        if value.is_finite() && value.abs() <= MAX_MAGNITUDE {
             Ok(())
         } else {
-            Err(self.fail(field, value, "must be a finite number"))
+            Err(self.fail(
+                field,
+                value,
+                format!("must be a finite number within ±{MAX_MAGNITUDE:e}"),
+            ))
         }
     }
 
+    /// A positive number, normal (not a subnormal), up to [`MAX_MAGNITUDE`].
     pub fn positive(&self, field: &str, value: f64) -> Result<()> {
-        self.finite(field, value)?;
-        if value > 0.0 {
+        if value.is_normal() && value > 0.0 && value <= MAX_MAGNITUDE {
             Ok(())
         } else {
-            Err(self.fail(field, value, "must be positive"))
+            Err(self.fail(
+                field,
+                value,
+                format!("must be a positive number up to {MAX_MAGNITUDE:e}"),
+            ))
         }
     }
 
+    /// Zero, or a positive normal number up to [`MAX_MAGNITUDE`].
     pub fn non_negative(&self, field: &str, value: f64) -> Result<()> {
-        self.finite(field, value)?;
-        if value >= 0.0 {
+        if value == 0.0 || value.is_normal() && value > 0.0 && value <= MAX_MAGNITUDE {
             Ok(())
         } else {
-            Err(self.fail(field, value, "must not be negative"))
+            Err(self.fail(
+                field,
+                value,
+                format!("must be zero or a positive number up to {MAX_MAGNITUDE:e}"),
+            ))
         }
     }
 

@@ -236,8 +236,23 @@ impl MotionSource {
                 let v: f64 = cell.parse().map_err(|_| {
                     syntax(i + 1, format!("{} = {cell:?} is not a number", HEADER[k]))
                 })?;
-                if !v.is_finite() {
-                    return Err(syntax(i + 1, format!("{} = {v} is not finite", HEADER[k])));
+                // A vessel's motion: within 100 m of its mean position and 45° of level
+                // (the yaw 180°), over at most a day; beyond, a typo.
+                let limit = match k {
+                    0 => 86_400.0,
+                    1..=3 => 100.0,
+                    6 => 180.0,
+                    _ => 45.0,
+                };
+                if !(v.is_finite() && v.abs() <= limit) {
+                    return Err(syntax(
+                        i + 1,
+                        format!(
+                            "{} = {}: must be a finite number within ±{limit}",
+                            HEADER[k],
+                            hydraulics::shown(v)
+                        ),
+                    ));
                 }
                 row[k] = if k >= 4 { v.to_radians() } else { v };
             }

@@ -192,7 +192,7 @@ fn bad_model_files_are_refused_with_file_field_and_value() {
     });
     let e = refused(&["--model", dir.to_str().unwrap(), "sizing"]);
     assert!(
-        e.contains("gangway.urdf: link boom inertial mass = -4114"),
+        e.contains("gangway.urdf: link \"boom\" inertial mass = -4114"),
         "{e}"
     );
 

@@ -915,3 +915,82 @@ fn faults_reach_a_plc_over_ads_through_the_layout() {
     let _ = std::fs::remove_file(&summary);
     let _ = std::fs::remove_file(&file);
 }
+
+/// A hostile PLC: every command slot random REALs each exchange (NaN, infinities,
+/// subnormals, ±3e38, ordinary values), the sequence jumping back one time in ten. The
+/// twin holds: every valve the plant steps under is neutral or clamped into [−1, 1], each
+/// bad value is alarmed at its onset (never more often than the PLC starts sending one),
+/// old frames are refused, nothing in the plant goes non-finite, and the run ends cleanly.
+#[test]
+fn a_hostile_plc_cannot_put_a_nan_into_the_plant_or_crash_the_twin() {
+    let _one = serial();
+    let Some(py) = python("a_hostile_plc") else {
+        return;
+    };
+    let port = free_port();
+    let peer = Peer::start(&py, port, "hostile", &["--hostile", "7", "--sequence"]);
+    let layout = layout_with_sequence("hostile");
+    let (mut c, out, summary) = hil_command(
+        port,
+        "hostile",
+        &[
+            "--scenario",
+            "luff-step",
+            "--duration",
+            "3",
+            "--layout",
+            layout.to_str().unwrap(),
+        ],
+    );
+    let s = finished(&c.output().unwrap(), &summary);
+    let p = peer.stop();
+    let h = &s["hil"];
+    let rec = Readback::open(&out);
+    for circuit in ["slew", "luffing", "telescope"] {
+        let v = rec.series(&format!("/valves/{circuit}"), 0);
+        assert!(v.len() > 1000, "{circuit}: {} steps", v.len());
+        assert!(
+            v.iter().all(|(_, u)| u.is_finite() && u.abs() <= 1.0),
+            "{circuit}: a command outside [-1, 1] reached the plant"
+        );
+        let pressures = rec.series(&format!("/pressures/{circuit}"), 0);
+        assert!(pressures.iter().all(|(_, x)| x.is_finite()), "{circuit}");
+        for port in ["port_a", "port_b"] {
+            assert!(num(&s[circuit][port]["peak_bar"]).is_finite());
+        }
+    }
+    for joint in ["slew_deg", "luff_deg", "telescope_m"] {
+        let r = &s["joint_ranges"][joint];
+        assert!(num(&r["min"]).is_finite() && num(&r["max"]).is_finite());
+    }
+    let a = alarms(&s);
+    for (k, name) in ["slew_effort", "luff_effort", "telescope_effort"]
+        .iter()
+        .enumerate()
+    {
+        let sent = num(&p["nonfinite_onsets"][k]);
+        let over = num(&p["overrange_onsets"][k]);
+        let nan_alarms = a
+            .iter()
+            .filter(|m| m.starts_with(&format!("{name} = ")) && m.contains("neutral"))
+            .count() as f64;
+        let clamp_alarms = a
+            .iter()
+            .filter(|m| m.starts_with(&format!("{name} = ")) && m.contains("clamped"))
+            .count() as f64;
+        assert!(
+            (1.0..=sent).contains(&nan_alarms),
+            "{name}: {nan_alarms} non-finite alarms for {sent} onsets sent"
+        );
+        assert!(
+            (1.0..=over).contains(&clamp_alarms),
+            "{name}: {clamp_alarms} clamp alarms for {over} onsets sent"
+        );
+    }
+    assert!(num(&p["sequence_jumps_back"]) > 10.0, "{p}");
+    assert!(num(&h["frames_out_of_order"]) > 10.0, "{h}");
+    assert!(num(&h["frames_applied"]) > 500.0, "{h}");
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+    let _ = std::fs::remove_file(&layout);
+}

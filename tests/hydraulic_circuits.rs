@@ -613,7 +613,7 @@ fn a_bad_circuit_parameter_names_its_component() {
         .to_string();
     assert_eq!(
         e,
-        "gangway.toml: slew.node_volume_l = 0: must be a positive, finite number"
+        "gangway.toml: slew.node_volume_l = 0: must be within [0.001, 10000]"
     );
 }
 
@@ -731,4 +731,122 @@ fn a_lost_supply_takes_nothing_back_and_the_raised_load_is_held() {
         2e-4,
         "m",
     );
+}
+
+/// The work guard's "usual": no shipped scenario takes any circuit more Newton iterations
+/// in a simulated second than `USUAL_ITERATIONS_PER_S` (measured 2595 at most, on both
+/// backends; here on the multibody).
+#[test]
+fn no_shipped_scenario_takes_the_hydraulics_more_than_the_usual_work_a_second() {
+    use gangway::runner::{Flow, Sink};
+    use gangway::simulation::{Outputs, USUAL_ITERATIONS_PER_S};
+    #[derive(Default)]
+    struct Work {
+        last: [u64; 3],
+        second: u64,
+        most: [u64; 3],
+    }
+    impl Sink for Work {
+        fn observe(&mut self, out: &Outputs) -> gangway::Result<Flow> {
+            let second = (out.time_s + 1e-9).floor() as u64;
+            if second != self.second {
+                for (k, (_, c)) in out.circuits.iter().enumerate() {
+                    let done = c.work().iterations;
+                    self.most[k] = self.most[k].max(done - self.last[k]);
+                    self.last[k] = done;
+                }
+                self.second = second;
+            }
+            Ok(Flow::Continue)
+        }
+    }
+    let model = common::model();
+    let mut most = [0u64; 3];
+    for (name, _) in gangway::scenario::EMBEDDED {
+        let s = gangway::scenario::Scenario::load(&model, name).unwrap();
+        let mut w = Work::default();
+        let stop = std::sync::atomic::AtomicBool::new(false);
+        gangway::run::run(
+            &model,
+            &s,
+            gangway::run::RunOptions {
+                realtime: false,
+                sinks: vec![&mut w],
+                stop: &stop,
+                controller: None,
+                link: None,
+            },
+        )
+        .unwrap();
+        for (m, w) in most.iter_mut().zip(w.most) {
+            *m = (*m).max(w);
+        }
+    }
+    assert!(
+        most.iter().all(|m| *m <= USUAL_ITERATIONS_PER_S),
+        "{most:?} against {USUAL_ITERATIONS_PER_S}"
+    );
+    // And it is the shipped scenarios' own figure, not a loose one: the busiest second
+    // comes within 5 % of it.
+    assert!(
+        most.iter()
+            .any(|m| *m as f64 >= 0.95 * USUAL_ITERATIONS_PER_S as f64),
+        "{most:?}"
+    );
+}
+
+/// The last guard trips: a luffing circuit whose Newton iteration may take only one step
+/// (so that every moving step splits down to its finest, 2⁸ sub-steps) works far beyond the
+/// bound within the first simulated second, and the run ends with the error naming the
+/// circuit, its count, the bound and the time, instead of crawling on.
+#[test]
+fn hydraulics_working_far_beyond_the_usual_stop_the_run_with_the_work_guard() {
+    use gangway::axis::{Axis, PerAxis};
+    use gangway::error::{Error, SimulationError};
+    use gangway::simulation::{Simulation, Stepping, WORK_BOUND_ITERATIONS_PER_S};
+    let model = common::model();
+    let mut s = Simulation::new(
+        &model,
+        gangway::plant::Backend::Equivalent,
+        &gangway::JointPositions::default(),
+        gangway::vessel_motion::MotionSource::fixed(0.0, 0.0),
+        Stepping::from_model(&model),
+    )
+    .unwrap();
+    s.circuit_mut(Axis::Luff)
+        .set_integrator(Integrator::Implicit {
+            max_iterations: 1,
+            tolerance_pa: 1e-3,
+            max_splits: 8,
+        });
+    let started = std::time::Instant::now();
+    let err = loop {
+        if let Err(e) = s.tick(&PerAxis::new(0.0, 0.5, 0.0)) {
+            break e;
+        }
+        assert!(s.time_s() < 1.5, "no guard by {} s", s.time_s());
+    };
+    match &err {
+        Error::Simulation(SimulationError::Overworked {
+            circuit,
+            iterations,
+            bound,
+            time_s,
+            ..
+        }) => {
+            assert_eq!(*circuit, "luffing");
+            assert_eq!(*bound, WORK_BOUND_ITERATIONS_PER_S);
+            assert!(iterations > bound, "{iterations}");
+            assert_abs("stopped at the first second's end", *time_s, 1.0, 1e-9, "s");
+        }
+        other => panic!("not the work guard: {other}"),
+    }
+    let line = err.to_string();
+    eprintln!("{line}");
+    assert!(
+        line.starts_with("luffing circuit: ") && line.contains("beyond the bound of 52000"),
+        "{line}"
+    );
+    // Bounded in wall time too: the guarded second, not hours.
+    assert!(started.elapsed().as_secs_f64() < 60.0);
 }

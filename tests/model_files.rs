@@ -321,3 +321,150 @@ print(T[0, 3], T[1, 3], T[2, 3], sum(l.inertial.mass for l in r.robot.links if l
         .sum();
     assert!((v[3] - total).abs() < 1e-6, "{v:?}");
 }
+
+/// `m` applied to the shipped URDF, loaded: the one-line error.
+fn urdf_error(from: &str, to: &str) -> String {
+    assert!(URDF.contains(from), "fixture {from}");
+    let urdf = URDF.replacen(from, to, 1);
+    match Model::from_sources("bad.urdf", &urdf, "gangway.toml", TOML, None) {
+        Err(e) => one_line(&e),
+        Ok(_) => panic!("{to} was accepted"),
+    }
+}
+
+/// The model's physics, checked where it is read, in the URDF's own terms: an inertia
+/// tensor that no body has (indefinite, or breaking the triangle inequalities of its
+/// principal moments), numbers beyond physical bounds, origins with absurd angles, axes that
+/// are not numbers, and a chain that is not the gangway's.
+#[test]
+fn a_urdf_that_no_gangway_could_have_is_refused_naming_link_field_and_value() {
+    let boom = r#"<inertia ixx="2365" ixy="0" ixz="0" iyy="156321" iyz="0" izz="157457"/>"#;
+    let e = urdf_error(
+        boom,
+        r#"<inertia ixx="2365" ixy="200000" ixz="0" iyy="156321" iyz="0" izz="157457"/>"#,
+    );
+    // ixy² > ixx iyy: the principal moments are (ixx + iyy)/2 ± √(((ixx − iyy)/2)² + ixy²)
+    // and izz: (2365 + 156321)/2 − √(76978² + 200000²) = −134 960.
+    assert_eq!(
+        e,
+        "bad.urdf: link \"boom\" inertia ixy = 200000: makes the tensor indefinite (principal moments -1.34960e5, 1.57457e5, 2.93646e5 kg·m²)"
+    );
+    let e = urdf_error(
+        boom,
+        r#"<inertia ixx="400000" ixy="0" ixz="0" iyy="156321" iyz="0" izz="157457"/>"#,
+    );
+    assert!(
+        e.contains("link \"boom\" inertia ixx = 400000: breaks the triangle inequality"),
+        "{e}"
+    );
+    for (to, says) in [
+        (
+            r#"ixx="2365" ixy="1e20""#,
+            "link \"boom\" inertia ixy = 1e20: must be finite and within",
+        ),
+        (r#"ixx="2365" ixy="nan""#, "link \"boom\" inertia ixy = NaN"),
+    ] {
+        let e = urdf_error(r#"ixx="2365" ixy="0""#, to);
+        assert!(e.starts_with("bad.urdf: ") && e.contains(says), "{e}");
+    }
+    let e = urdf_error(r#"<mass value="4114"/>"#, r#"<mass value="-1"/>"#);
+    assert!(e.contains("link \"boom\" inertial mass = -1"), "{e}");
+    let e = urdf_error(
+        r#"<origin xyz="9.953 0.048 0.089" rpy="0 0 0"/>"#,
+        r#"<origin xyz="9.953 0.048 0.089" rpy="0 -1e308 0"/>"#,
+    );
+    assert_eq!(
+        e,
+        "bad.urdf: link \"boom\" inertial origin rpy[1] = -1e308: must be finite and within one turn, ±2π rad"
+    );
+    let e = urdf_error(
+        r#"<origin xyz="0.040 0 2.187" rpy="0 0 0"/>"#,
+        r#"<origin xyz="0.040 inf 2.187" rpy="0 0 0"/>"#,
+    );
+    assert!(e.contains("joint \"luff\" origin xyz[1] = inf"), "{e}");
+    let e = urdf_error(r#"<axis xyz="0 -1 0"/>"#, r#"<axis xyz="0 nan 0"/>"#);
+    assert!(e.contains("joint \"luff\" axis"), "{e}");
+    // The chain: the telescope must hang on the boom, the tip on the telescope.
+    let e = urdf_error(
+        r#"<parent link="boom"/>
+    <child link="telescope"/>"#,
+        r#"<parent link="king"/>
+    <child link="telescope"/>"#,
+    );
+    assert!(
+        e.contains("joint \"telescope\" must hang on \"boom\""),
+        "{e}"
+    );
+}
+
+/// The two mutations that hung the twin (a huge inertial angle, a tensor that is not
+/// positive definite): one clear line each, exit 2, well under a second, from every command
+/// that reads the model.
+#[test]
+fn the_mutations_that_hung_the_twin_are_one_line_in_well_under_a_second() {
+    let dir = std::env::temp_dir().join(format!("gangway-hung-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("model");
+    for f in ["gangway.toml", "control.toml"] {
+        std::fs::copy(root.join(f), dir.join(f)).unwrap();
+    }
+    for (from, to, says) in [
+        (
+            r#"<origin xyz="9.953 0.048 0.089" rpy="0 0 0"/>"#,
+            r#"<origin xyz="9.953 0.048 0.089" rpy="0 -1e308 0"/>"#,
+            "rpy[1] = -1e308",
+        ),
+        (
+            r#"ixx="2365" ixy="0""#,
+            r#"ixx="2365" ixy="99999999999999999999""#,
+            "ixy = 1e20",
+        ),
+        (
+            r#"ixx="2365" ixy="0""#,
+            r#"ixx="2365" ixy="99999""#,
+            "makes the tensor indefinite",
+        ),
+    ] {
+        std::fs::write(dir.join("gangway.urdf"), URDF.replacen(from, to, 1)).unwrap();
+        for cmd in [
+            &[
+                "run",
+                "--scenario",
+                "luff-step",
+                "--no-record",
+                "--duration",
+                "2",
+            ][..],
+            &[
+                "inertia",
+                "--slew-deg",
+                "0",
+                "--luff-deg",
+                "0",
+                "--tele-m",
+                "0",
+            ],
+            &["static"],
+            &["sizing"],
+            &["crosscheck", "--scenario", "luff-step"],
+        ] {
+            let t = std::time::Instant::now();
+            let o = std::process::Command::new(env!("CARGO_BIN_EXE_gangway"))
+                .arg("--model")
+                .arg(&dir)
+                .args(cmd)
+                .output()
+                .unwrap();
+            let elapsed = t.elapsed().as_secs_f64();
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{cmd:?}: {err}");
+            assert_eq!(err.trim().lines().count(), 1, "{err}");
+            assert!(
+                err.contains("gangway.urdf: link \"boom\"") && err.contains(says),
+                "{err}"
+            );
+            assert!(elapsed < 1.0, "{cmd:?} took {elapsed} s");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -189,3 +189,106 @@ fn the_sensor_frame_reports_the_joints_pressures_and_vessel_and_maps_onto_the_ad
     assert_eq!(f.efforts, PerAxis::new(0.25, -0.5, 1.0));
     assert_eq!(f.test_bit, 1.0);
 }
+
+fn calm_simulation() -> Simulation {
+    let model = common::model();
+    Simulation::new(
+        &model,
+        gangway::plant::Backend::Equivalent,
+        &JointPositions::default(),
+        MotionSource::fixed(0.0, 0.0),
+        Stepping::from_model(&model),
+    )
+    .unwrap()
+}
+
+/// Bad numbers through the library: a valve effort that is not a number in [−1, 1] is one
+/// typed error naming the axis, the value and the time, and the simulation is left as it
+/// was (the next good tick goes on from there, with nothing non-finite in it).
+#[test]
+fn a_bad_effort_given_to_the_simulation_is_a_typed_error_and_changes_nothing() {
+    use gangway::error::{Error, SimulationError};
+    let mut s = calm_simulation();
+    for _ in 0..10 {
+        s.tick(&PerAxis::new(0.2, 0.0, 0.0)).unwrap();
+    }
+    let state = |s: &Simulation| {
+        (
+            s.tick_count(),
+            s.joints(),
+            PerAxis::from_fn(|a| s.circuit(a).node_pressures()),
+        )
+    };
+    let before = state(&s);
+    for bad in [f64::NAN, f64::INFINITY, -f64::INFINITY, 1.5, -3e38] {
+        let e = s.tick(&PerAxis::new(0.0, bad, 0.0)).unwrap_err();
+        match &e {
+            Error::Simulation(SimulationError::BadEffort {
+                axis,
+                value,
+                time_s,
+            }) => {
+                assert_eq!(*axis, "luff");
+                assert!(value.to_bits() == bad.to_bits() || (value.is_nan() && bad.is_nan()));
+                common::assert_abs("its time", *time_s, 0.010, 1e-12, "s");
+            }
+            other => panic!("{bad}: {other}"),
+        }
+        assert!(e.to_string().contains("luff valve effort"), "{e}");
+        assert!(state(&s) == before, "{bad} changed the state");
+    }
+    for _ in 0..100 {
+        s.tick(&PerAxis::new(0.2, 0.0, 0.0)).unwrap();
+    }
+    let j = s.joints();
+    assert!(j.positions.as_vector().iter().all(|v| v.is_finite()));
+}
+
+/// A controller that answers NaN: the plant's valve guard holds that valve neutral, with
+/// one alarm at the onset, and the run goes on.
+#[test]
+fn a_controller_that_writes_nan_gets_the_valve_held_neutral_with_one_alarm() {
+    struct Nan;
+    impl Controller for Nan {
+        fn name(&self) -> &str {
+            "nan"
+        }
+        fn cycle(&mut self, _: &SensorFrame) -> Result<CommandFrame> {
+            Ok(CommandFrame::valves(PerAxis::new(f64::NAN, 0.4, 0.0)))
+        }
+    }
+    #[derive(Default)]
+    struct Applied {
+        alarms: Vec<gangway::control::Alarm>,
+        valves: Vec<PerAxis<f64>>,
+    }
+    impl Sink for Applied {
+        fn observe_control(
+            &mut self,
+            c: &CommandFrame,
+            _: &[gangway::control::ModeEvent],
+        ) -> Result<()> {
+            self.valves.push(c.valves);
+            Ok(())
+        }
+        fn observe_alarms(&mut self, a: &[gangway::control::Alarm]) -> Result<()> {
+            self.alarms.extend_from_slice(a);
+            Ok(())
+        }
+        fn observe(&mut self, _: &Outputs) -> Result<Flow> {
+            Ok(Flow::Continue)
+        }
+    }
+    let mut r = Runner::per_plant_step(calm_simulation(), Box::new(Nan)).unwrap();
+    let mut sink = Applied::default();
+    let stop = AtomicBool::new(false);
+    let end = r.run(2000, &mut [&mut sink], &stop).unwrap();
+    assert_eq!(end.ticks, 2000);
+    assert!(sink.valves.iter().all(|v| v.slew == 0.0 && v.luff == 0.4));
+    let nan: Vec<_> = sink
+        .alarms
+        .iter()
+        .filter(|a| a.message.contains("slew valve command not finite"))
+        .collect();
+    assert_eq!(nan.len(), 1, "{:?}", sink.alarms);
+}

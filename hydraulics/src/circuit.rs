@@ -33,11 +33,11 @@ crate::parameters! {
     /// both lines, cross-port reliefs. `[slew]`, `[telescope]`.
     pub struct MotorCircuitParams {
         /// Motor speed over output speed.
-        gear_ratio = "gear_ratio" in Si, Positive;
+        gear_ratio = "gear_ratio" in Si, Within(0.001, 100000.0);
         /// Winch drum radius for a linear output (the telescope), in m.
-        drum_radius_m ?= "drum_radius_m" in Si, Positive;
+        drum_radius_m ?= "drum_radius_m" in Si, Within(0.001, 10.0);
         /// Volume of every small node (section 3.2.2), in m³.
-        node_volume_m3 = "node_volume_l" in Litre, Positive;
+        node_volume_m3 = "node_volume_l" in Litre, Within(0.001, 10000.0);
         directional_valve: NominalFlow = "directional_valve";
         pressure_compensator: CompensatorParams = "pressure_compensator";
         /// The same valve on both lines.
@@ -65,7 +65,7 @@ crate::parameters! {
     /// piston (A) side, optionally one on the rod side. `[luffing]`.
     pub struct CylinderCircuitParams {
         /// Volume of every small node (section 3.2.2), in m³.
-        node_volume_m3 = "node_volume_l" in Litre, Positive;
+        node_volume_m3 = "node_volume_l" in Litre, Within(0.001, 10000.0);
         directional_valve: NominalFlow = "directional_valve";
         pressure_compensator: CompensatorParams = "pressure_compensator";
         /// On the piston (A) side.

@@ -22,22 +22,22 @@ use crate::orifice::Orifice;
 crate::parameters! {
     /// `[<circuit>.counterbalance]`: the valve and its free-flow check.
     pub struct CounterbalanceParams {
-        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Positive;
-        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Positive;
+        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Within(0.001, 100000.0);
+        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Within(0.001, 1000.0);
         /// Opening pressure p_cr, in Pa.
-        cracking_pressure_pa = "cracking_pressure_bar" in Bar, Positive;
+        cracking_pressure_pa = "cracking_pressure_bar" in Bar, Within(0.001, 1000.0);
         /// Pilot area ratio ψ.
-        pilot_area_ratio = "pilot_area_ratio" in Si, Positive;
+        pilot_area_ratio = "pilot_area_ratio" in Si, Within(0.01, 100.0);
         /// Limit on the pilot pressure, p_LS,max, in Pa.
-        pilot_limit_pa = "pilot_pressure_limit_bar" in Bar, NonNegative;
+        pilot_limit_pa = "pilot_pressure_limit_bar" in Bar, Within(0.0, 1000.0);
         /// Spring band k_s, in Pa.
-        spring_band_pa = "spring_band_bar" in Bar, Positive;
+        spring_band_pa = "spring_band_bar" in Bar, Within(0.001, 1000.0);
         /// Opening pressure of the free-flow check, p* (eq. 2.58), in Pa.
-        check_cracking_pressure_pa = "check_cracking_pressure_bar" in Bar, NonNegative;
+        check_cracking_pressure_pa = "check_cracking_pressure_bar" in Bar, Within(0.0, 1000.0);
         /// Spring band of the check, in Pa.
-        check_spring_band_pa = "check_spring_band_bar" in Bar, Positive;
+        check_spring_band_pa = "check_spring_band_bar" in Bar, Within(0.001, 1000.0);
         /// Laminar seat leakage, in m³/s per Pa (0: none, as the spec).
-        leakage_m3_s_pa = "leakage_l_min_per_bar" in LitrePerMinutePerBar, NonNegative;
+        leakage_m3_s_pa = "leakage_l_min_per_bar" in LitrePerMinutePerBar, Within(0.0, 100.0);
     }
 }
 

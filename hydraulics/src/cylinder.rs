@@ -33,24 +33,24 @@ pub struct Cylinder {
 crate::parameters! {
     /// `[<circuit>.cylinder]`, eq. 2.67-2.75.
     pub struct CylinderParams where rod_thinner_than_bore {
-        bore_diameter_m = "bore_diameter_m" in Si, Positive;
+        bore_diameter_m = "bore_diameter_m" in Si, Within(0.001, 10.0);
         /// Smaller than the bore.
-        rod_diameter_m = "rod_diameter_m" in Si, Positive;
-        stroke_m = "stroke_m" in Si, Positive;
+        rod_diameter_m = "rod_diameter_m" in Si, Within(0.001, 10.0);
+        stroke_m = "stroke_m" in Si, Within(0.001, 100.0);
         /// Anchor-to-anchor length at zero stroke (for the mechanism), in m.
-        retracted_length_m = "retracted_length_m" in Si, Positive;
+        retracted_length_m = "retracted_length_m" in Si, Within(0.001, 100.0);
         /// Dead (line and end) volume of each chamber, in m³.
-        dead_volume_m3 = "dead_volume_l" in Litre, Positive;
+        dead_volume_m3 = "dead_volume_l" in Litre, Within(0.001, 10000.0);
         /// k_pf of eq. 2.73: friction as a fraction of the pressure force.
         pressure_friction_fraction = "pressure_friction_fraction" in Si, Below(0.5);
         /// k_sf of eq. 2.74, in Pa.
-        static_friction_pressure_pa = "static_friction_pressure_bar" in Bar, NonNegative;
+        static_friction_pressure_pa = "static_friction_pressure_bar" in Bar, Within(0.0, 100.0);
         /// Velocity scale of the tanh in eq. 2.75, in m/s.
-        friction_velocity_m_s = "friction_velocity_m_s" in Si, Positive;
+        friction_velocity_m_s = "friction_velocity_m_s" in Si, Within(1e-6, 10.0);
         /// End-of-stroke stiffness, in N/m.
-        end_stop_stiffness_n_per_m = "end_stop_stiffness_n_per_m" in Si, Positive;
+        end_stop_stiffness_n_per_m = "end_stop_stiffness_n_per_m" in Si, Within(1.0, 1e12);
         /// End-of-stroke damping, in N·s/m.
-        end_stop_damping_n_s_per_m = "end_stop_damping_n_s_per_m" in Si, NonNegative;
+        end_stop_damping_n_s_per_m = "end_stop_damping_n_s_per_m" in Si, Within(0.0, 1e10);
     }
 }
 

@@ -5,9 +5,9 @@ crate::parameters! {
     /// End stops of an actuator's output (the telescope's, appendix C.7): `[<circuit>.end_stop]`.
     pub struct EndStopParams {
         /// Stiffness beyond a limit, in N/m.
-        stiffness_n_per_m = "stiffness_n_per_m" in Si, Positive;
+        stiffness_n_per_m = "stiffness_n_per_m" in Si, Within(1.0, 1e12);
         /// Damping beyond a limit, in N·s/m.
-        damping_n_s_per_m = "damping_n_s_per_m" in Si, NonNegative;
+        damping_n_s_per_m = "damping_n_s_per_m" in Si, Within(0.0, 1e10);
     }
 }
 

@@ -1,8 +1,18 @@
 //! Errors: a bad parameter at construction, or a state that stopped being finite.
 
+/// A number as an error message shows it: plain, or in exponent form when very large or
+/// very small (1e308, not three hundred digits).
+pub fn shown(v: f64) -> String {
+    if v.is_finite() && v != 0.0 && !(1e-4..1e7).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// A parameter out of range, named with its component and value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{component}.{parameter} = {value}: {reason}")]
+#[error("{component}.{parameter} = {}: {reason}", shown(*value))]
 pub struct ParamError {
     pub component: String,
     pub parameter: &'static str,

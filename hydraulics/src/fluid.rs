@@ -23,11 +23,11 @@ crate::parameters! {
     /// `[fluid]`: the oil and the power unit (section 2.2.1, appendix C.4).
     pub struct FluidParams where tank_below_supply {
         /// Bulk modulus of the pure oil β (eq. 2.51), in Pa.
-        bulk_modulus_pa = "bulk_modulus_pa" in Si, Positive;
+        bulk_modulus_pa = "bulk_modulus_pa" in Si, Within(1e7, 1e10);
         /// Supply (HPU) pressure, absolute, in Pa.
-        supply_pressure_pa = "supply_pressure_bar" in Bar, Positive;
+        supply_pressure_pa = "supply_pressure_bar" in Bar, Within(1.0, 1000.0);
         /// Tank pressure, absolute, in Pa.
-        tank_pressure_pa = "tank_pressure_bar" in Bar, NonNegative;
+        tank_pressure_pa = "tank_pressure_bar" in Bar, Within(0.0, 100.0);
         /// Volume fraction of free air at atmospheric pressure; 0 is the spec's constant β.
         entrained_air_fraction = "entrained_air_fraction" in Si, Below(0.5);
     }

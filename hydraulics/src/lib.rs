@@ -49,7 +49,7 @@ pub use circuit::{
 pub use counterbalance_valve::CounterbalanceParams;
 pub use cylinder::CylinderParams;
 pub use end_stop::EndStopParams;
-pub use error::{ParamError, StateError};
+pub use error::{shown, ParamError, StateError};
 pub use fluid::{Fluid, FluidParams};
 pub use motor::MotorParams;
 pub use orifice::NominalFlow;

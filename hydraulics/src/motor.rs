@@ -67,17 +67,17 @@ crate::parameters! {
     /// `[<circuit>.motor]`, eq. 2.62-2.66.
     pub struct MotorParams where drops_ordered {
         /// Displacement per radian D (so that T = Δp·D), in m³/rad.
-        displacement_m3_rad = "displacement_cm3_per_rev" in Cm3PerRev, Positive;
+        displacement_m3_rad = "displacement_cm3_per_rev" in Cm3PerRev, Within(0.01, 100000.0);
         /// Volumetric efficiency η_v.
         volumetric_efficiency = "volumetric_efficiency" in Si, Fraction;
         /// Hydraulic-mechanical efficiency η_mh.
         mechanical_efficiency = "mechanical_efficiency" in Si, Fraction;
         /// Δp at creep speed (eq. 2.64), in Pa.
-        creep_pressure_drop_pa = "creep_pressure_drop_bar" in Bar, NonNegative;
+        creep_pressure_drop_pa = "creep_pressure_drop_bar" in Bar, Within(0.0, 1000.0);
         /// Δp at maximum speed (eq. 2.65), in Pa; not below the creep Δp.
-        max_speed_pressure_drop_pa = "max_speed_pressure_drop_bar" in Bar, NonNegative;
+        max_speed_pressure_drop_pa = "max_speed_pressure_drop_bar" in Bar, Within(0.0, 1000.0);
         /// Maximum motor speed (eq. 2.65), in rad/s.
-        max_speed_rad_s = "max_speed_rad_s" in Si, Positive;
+        max_speed_rad_s = "max_speed_rad_s" in Si, Within(0.01, 10000.0);
     }
 }
 

@@ -20,9 +20,9 @@ crate::parameters! {
     /// A flow path's nominal point (eq. 2.50): `[<circuit>.directional_valve]`.
     pub struct NominalFlow {
         /// Flow at the nominal pressure drop, fully open, in m³/s.
-        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Positive;
+        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Within(0.001, 100000.0);
         /// Pressure drop at the nominal flow, in Pa.
-        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Positive;
+        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Within(0.001, 1000.0);
     }
 }
 

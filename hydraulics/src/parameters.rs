@@ -2,7 +2,7 @@
 //! name that carries the file's unit, and checked against one range.
 //!
 //! [`parameters!`](crate::parameters) declares a struct from lines like
-//! `setting_pa = "setting_bar" in Bar, NonNegative;`. It gives the struct, its
+//! `setting_pa = "setting_bar" in Bar, Within(0.0, 1000.0);`. It gives the struct, its
 //! `Deserialize` (the file names, the file's units converted to SI, unknown fields
 //! refused) and `check(table)`, which tests every field's range and reports the first
 //! failure by its file name and file-unit value. The components check their parameter
@@ -56,34 +56,35 @@ impl Unit {
     }
 }
 
-/// The values a parameter may take. Every range refuses NaN and infinities.
+/// The values a parameter may take. Every range refuses NaN and infinities, and every one
+/// has physical bounds: beyond them a value is a typo, not a machine, and would take the
+/// simulation out of the numbers it can represent.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Range {
-    Positive,
-    NonNegative,
-    /// (0, 1]: an efficiency.
+    /// [0.01, 1]: an efficiency (one of a hundredth is no machine, and a divisor).
     Fraction,
-    /// [0, upper).
+    /// [0, upper), in the file's unit.
     Below(f64),
+    /// [lo, hi], in the file's unit.
+    Within(f64, f64),
 }
 
 impl Range {
-    pub fn contains(self, v: f64) -> bool {
-        v.is_finite()
+    /// Whether the SI value `si` of a parameter in `unit` in its file is in range.
+    pub fn contains(self, unit: Unit, si: f64) -> bool {
+        si.is_finite()
             && match self {
-                Range::Positive => v > 0.0,
-                Range::NonNegative => v >= 0.0,
-                Range::Fraction => v > 0.0 && v <= 1.0,
-                Range::Below(upper) => (0.0..upper).contains(&v),
+                Range::Fraction => (0.01..=1.0).contains(&si),
+                Range::Below(upper) => (0.0..unit.to_si(upper)).contains(&si),
+                Range::Within(lo, hi) => (unit.to_si(lo)..=unit.to_si(hi)).contains(&si),
             }
     }
 
     pub fn describe(self) -> String {
         match self {
-            Range::Positive => "must be a positive, finite number".into(),
-            Range::NonNegative => "must be a non-negative, finite number".into(),
-            Range::Fraction => "must be within (0, 1]".into(),
+            Range::Fraction => "must be within [0.01, 1]".into(),
             Range::Below(upper) => format!("must be within [0, {upper})"),
+            Range::Within(lo, hi) => format!("must be within [{lo}, {hi}]"),
         }
     }
 
@@ -95,7 +96,7 @@ impl Range {
         unit: Unit,
         si: f64,
     ) -> Result<(), ParamError> {
-        if self.contains(si) {
+        if self.contains(unit, si) {
             Ok(())
         } else {
             Err(ParamError::new(
@@ -144,23 +145,23 @@ macro_rules! parameters {
 macro_rules! __parameters_munch {
     // Scalar.
     ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*] [$($entries:tt)*]
-     $(#[$fm:meta])* $field:ident = $fname:literal in $unit:ident, $range:ident $(($arg:expr))? ;
+     $(#[$fm:meta])* $field:ident = $fname:literal in $unit:ident, $range:ident $(($($arg:expr),+))? ;
      $($tail:tt)*) => {
         $crate::__parameters_munch! {
             [$($m)*] $name [$($rule)?]
             [$($fields)* $(#[$fm])* pub $field: f64,]
-            [$($entries)* (scalar $field $fname f64 ; , $unit, $crate::parameters::Range::$range $(($arg))?)]
+            [$($entries)* (scalar $field $fname f64 ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
             $($tail)*
         }
     };
     // Optional scalar.
     ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*] [$($entries:tt)*]
-     $(#[$fm:meta])* $field:ident ?= $fname:literal in $unit:ident, $range:ident $(($arg:expr))? ;
+     $(#[$fm:meta])* $field:ident ?= $fname:literal in $unit:ident, $range:ident $(($($arg:expr),+))? ;
      $($tail:tt)*) => {
         $crate::__parameters_munch! {
             [$($m)*] $name [$($rule)?]
             [$($fields)* $(#[$fm])* pub $field: Option<f64>,]
-            [$($entries)* (optional $field $fname Option<f64> ; , $unit, $crate::parameters::Range::$range $(($arg))?)]
+            [$($entries)* (optional $field $fname Option<f64> ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
             $($tail)*
         }
     };

@@ -11,12 +11,12 @@ use crate::orifice::Orifice;
 crate::parameters! {
     /// `[<circuit>.pressure_compensator]`.
     pub struct CompensatorParams {
-        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Positive;
-        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Positive;
+        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Within(0.001, 100000.0);
+        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Within(0.001, 1000.0);
         /// The directional valve Δp it holds, p*, in Pa.
-        setting_pa = "setting_bar" in Bar, NonNegative;
+        setting_pa = "setting_bar" in Bar, Within(0.0, 1000.0);
         /// Spring band k_s: from open to closed, in Pa.
-        spring_band_pa = "spring_band_bar" in Bar, Positive;
+        spring_band_pa = "spring_band_bar" in Bar, Within(0.001, 1000.0);
     }
 }
 

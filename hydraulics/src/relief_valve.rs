@@ -7,12 +7,12 @@ use crate::orifice::Orifice;
 crate::parameters! {
     /// `[<circuit>.relief]`.
     pub struct ReliefParams {
-        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Positive;
-        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Positive;
+        nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Within(0.001, 100000.0);
+        nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Within(0.001, 1000.0);
         /// Opening pressure p*, in Pa.
-        cracking_pressure_pa = "cracking_pressure_bar" in Bar, Positive;
+        cracking_pressure_pa = "cracking_pressure_bar" in Bar, Within(0.001, 1000.0);
         /// Spring band k_s, in Pa.
-        spring_band_pa = "spring_band_bar" in Bar, Positive;
+        spring_band_pa = "spring_band_bar" in Bar, Within(0.001, 1000.0);
     }
 }
 

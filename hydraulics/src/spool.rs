@@ -9,9 +9,9 @@ crate::parameters! {
     /// `[directional_valve]`.
     pub struct ValveDynamics {
         /// Bandwidth ω_bw / 2π, in Hz.
-        bandwidth_hz = "bandwidth_hz" in Si, Positive;
+        bandwidth_hz = "bandwidth_hz" in Si, Within(0.1, 1000.0);
         /// Damping ratio ξ.
-        damping_ratio = "damping_ratio" in Si, Positive;
+        damping_ratio = "damping_ratio" in Si, Within(0.05, 10.0);
         /// Overlap of P-A, P-B and underlap of A-T, B-T, as a fraction of the stroke;
         /// at 0.5 a centred spool would open nothing and a full stroke half.
         lap = "lap" in Si, Below(0.5);

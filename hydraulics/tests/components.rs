@@ -428,12 +428,12 @@ fn bad_parameters_are_refused_naming_the_parameter_and_value() {
         Orifice::from_nominal("luffing.directional_valve", &nominal(f64::NAN, 5.0)).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "luffing.directional_valve.nominal_flow_l_min = NaN: must be a positive, finite number"
+        "luffing.directional_valve.nominal_flow_l_min = NaN: must be within [0.001, 100000]"
     );
     let e = Orifice::from_nominal("x", &nominal(-0.01, 5.0)).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "x.nominal_flow_l_min = -0.01: must be a positive, finite number"
+        "x.nominal_flow_l_min = -0.01: must be within [0.001, 100000]"
     );
     let mut p = CylinderParams {
         bore_diameter_m: 0.2,
@@ -457,7 +457,14 @@ fn bad_parameters_are_refused_naming_the_parameter_and_value() {
     p.dead_volume_m3 = -1e-3;
     assert_eq!(
         Cylinder::new("c", &p).unwrap_err().to_string(),
-        "c.dead_volume_l = -1: must be a positive, finite number"
+        "c.dead_volume_l = -1: must be within [0.001, 10000]"
+    );
+    // A bound above too: 1e308 l is no line volume (and would take the oil's balance out of
+    // the representable numbers).
+    p.dead_volume_m3 = 1e305;
+    assert_eq!(
+        Cylinder::new("c", &p).unwrap_err().to_string(),
+        "c.dead_volume_l = 1e308: must be within [0.001, 10000]"
     );
     p.dead_volume_m3 = 1e-3;
     p.pressure_friction_fraction = 0.5;
@@ -516,7 +523,7 @@ fn a_table_read_from_a_file_is_converted_to_si_and_checked_in_the_files_units() 
         thin.check("telescope.counterbalance")
             .unwrap_err()
             .to_string(),
-        "telescope.counterbalance.nominal_flow_l_min = 0: must be a positive, finite number"
+        "telescope.counterbalance.nominal_flow_l_min = 0: must be within [0.001, 100000]"
     );
     // Unknown and missing fields are refused by name.
     let e = toml::from_str::<NominalFlow>("nominal_flow_l_min = 1.0\nnominal_pressure_drop = 5.0")

@@ -28,7 +28,7 @@ use rapier3d_f64::prelude::*;
 
 use super::convert::{pose_to_glam, pose_to_na, to_glam};
 use super::{ActuatorEfforts, ActuatorMotions, Backend, JointState, Plant, TipState};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::joint_space_dynamics::STANDARD_GRAVITY_M_S2;
 use crate::joints::JointPositions;
 use crate::luff_geometry::LuffGeometry;
@@ -113,6 +113,22 @@ fn owner(mech: &Mechanism, mut link: usize) -> (usize, Isometry3<f64>) {
     (link, pose)
 }
 
+/// The principal moments and axes of a (checked: finite, positive definite) inertia
+/// tensor, with a bounded number of Jacobi sweeps, the axes made a right-handed rotation
+/// (an eigenvector basis may be a reflection) without an iterative projection.
+fn principal_frame(tensor: &Matrix3<f64>) -> Option<(Vector3<f64>, UnitQuaternion<f64>)> {
+    let eig = tensor.try_symmetric_eigen(f64::EPSILON, 1000)?;
+    let mut axes = eig.eigenvectors;
+    if axes.determinant() < 0.0 {
+        axes.set_column(2, &(-axes.column(2)));
+    }
+    let rotation = nalgebra::Rotation3::from_matrix_unchecked(axes);
+    Some((
+        eig.eigenvalues,
+        UnitQuaternion::from_rotation_matrix(&rotation),
+    ))
+}
+
 /// A rotation taking x to `axis`: rapier's unit joints move along or about their frame's x.
 fn x_to(axis: &Vector3<f64>) -> UnitQuaternion<f64> {
     UnitQuaternion::rotation_between(&Vector3::x(), axis).unwrap_or_else(|| {
@@ -136,12 +152,16 @@ impl MultibodyPlant {
         for &j in &mech.actuated {
             let child = mech.joints[j].child;
             let link = &mech.links[child];
-            let eig = link.inertia_kgm2.symmetric_eigen();
-            let frame = UnitQuaternion::from_matrix(&eig.eigenvectors);
+            let (moments, frame) = principal_frame(&link.inertia_kgm2).ok_or_else(|| {
+                Error::Domain(format!(
+                    "{}: link {:?}: its inertia tensor has no principal frame",
+                    mech.file, link.name
+                ))
+            })?;
             let mprops = MassProperties::with_principal_inertia_frame(
                 to_glam(&link.com_m),
                 link.mass_kg,
-                to_glam(&eig.eigenvalues),
+                to_glam(&moments),
                 super::convert::rot_to_glam(&frame),
             );
             let builder = RigidBodyBuilder::dynamic()

@@ -25,6 +25,7 @@ import argparse
 import json
 import math
 import os
+import random
 import signal
 import struct
 import sys
@@ -53,6 +54,13 @@ ap.add_argument("--overdrive-after", type=float, default=None, help="luff effort
 ap.add_argument("--sequence", action="store_true", help="a cycle counter in adsOutput[14]")
 ap.add_argument("--replay-after", type=float, default=None, help="one old frame then")
 ap.add_argument("--refuse-sum", action="store_true", help="refuse ADS sum writes (0x701)")
+ap.add_argument(
+    "--hostile",
+    type=int,
+    default=None,
+    help="seed: every read fills the command slots 6-12 with random REALs (NaN, infinities, "
+    "subnormals, huge values, ordinary ones) and the sequence slot 14 jumps back at times",
+)
 args = ap.parse_args()
 
 lock = threading.Lock()
@@ -80,7 +88,29 @@ state = {
     "sum_writes": 0,
     "single_writes": 0,
     "sum_writes_refused": 0,
+    # --hostile: per effort slot (6, 7, 8), how many times it turned non-finite and how
+    # many times it went beyond [-1, 1] while finite (onsets, frame to frame); sequence
+    # slots sent lower than one sent before.
+    "nonfinite_onsets": [0, 0, 0],
+    "overrange_onsets": [0, 0, 0],
+    "sequence_jumps_back": 0,
 }
+hostile = random.Random(args.hostile) if args.hostile is not None else None
+last_sent = None
+HOSTILE = [float("nan"), float("inf"), float("-inf"), 1.0e-45, -1.0e-45, 3.0e38, -3.0e38, 0.0, 1.0, -1.0]
+
+
+def hostile_frame(v):
+    """Random REALs in every command slot, and a sequence that sometimes jumps back."""
+    global sequence
+    for k in range(6, 13):
+        v[k] = hostile.choice(HOSTILE) if hostile.random() < 0.5 else hostile.uniform(-5.0, 5.0)
+    if args.sequence:
+        if hostile.random() < 0.1:
+            v[14] = float(sequence - hostile.randint(1, 50))
+            state["sequence_jumps_back"] += 1
+        else:
+            v[14] = float(sequence)
 dying = threading.Event()
 sim_time_seen = None
 bit = 0.0
@@ -95,7 +125,7 @@ def reals(b):
 
 class Plc(AdvancedHandler):
     def handle_request(self, request):
-        global started, sequence
+        global started, sequence, last_sent
         command_id = struct.unpack("<H", request.ams_header.command_id)[0]
         data = request.ams_header.data
         if dying.is_set():
@@ -168,6 +198,20 @@ class Plc(AdvancedHandler):
             sent = list(v)
             if replay:
                 sent[6], sent[14] = 0.77, float(sequence - 10)
+            if hostile is not None:
+                with lock:
+                    hostile_frame(sent)
+                    # Round to REAL first: that is what crosses the wire.
+                    sent = list(struct.unpack("<16f", struct.pack("<16f", *sent)))
+                    for i in range(3):
+                        x, before = sent[6 + i], last_sent[6 + i] if last_sent else 0.0
+                        if not math.isfinite(x) and math.isfinite(before):
+                            state["nonfinite_onsets"][i] += 1
+                        over = math.isfinite(x) and abs(x) > 1.0
+                        was_over = math.isfinite(before) and abs(before) > 1.0
+                        if over and not was_over:
+                            state["overrange_onsets"][i] += 1
+                    last_sent = sent
             out.value = struct.pack("<16f", *sent)
             response = super().handle_request(request)
             out.value = struct.pack("<16f", *v)
