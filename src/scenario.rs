@@ -658,15 +658,18 @@ impl Scenario {
             } else {
                 i.luff_deg
             };
-            return Err(bad(
-                "initial",
-                key,
-                &shown,
-                &format!(
-                    "the pose (slew {} deg, luff {} deg, telescope {} m) starts the tip {penetration_m:.3} m inside the turbine",
-                    i.slew_deg, i.luff_deg, i.telescope_m
-                ),
-            ));
+            return Err(bad("initial", key, &shown, &{
+                let d = motion.sample(0.0).value;
+                format!(
+                        "the pose (slew {} deg, luff {} deg, telescope {} m) starts the tip {penetration_m:.3} m inside the turbine, with the vessel where {label} starts it (surge {:.2} m, sway {:.2} m, yaw {:.2} deg)",
+                        i.slew_deg,
+                        i.luff_deg,
+                        i.telescope_m,
+                        d[0],
+                        d[1],
+                        d[5].to_degrees()
+                    )
+            }));
         }
         let c = &f.commands;
         for (key, points) in [
