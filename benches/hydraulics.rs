@@ -3,8 +3,8 @@
 //! moving steadily at half command, and the luffing step cycle of fig. 4.5.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use gangway::hydraulic_circuits::Circuits;
-use gangway::joint_space_dynamics::{gravity_load, mass_matrix, vessel_gravity};
+use gangway::model::joint_space_dynamics::{gravity_load, mass_matrix, vessel_gravity};
+use gangway::sim::hydraulic_circuits::Circuits;
 use gangway::{JointPositions, Model};
 use hydraulics::mass_load::MassLoad;
 use hydraulics::{ActuatorMotion, Circuit};
@@ -63,7 +63,7 @@ fn rigs(model: &Model) -> [Rig; 3] {
 
 fn bench(c: &mut Criterion) {
     let model = Model::embedded().unwrap();
-    let dt = gangway::simulation::Stepping::from_model(&model).hydraulic_step_s();
+    let dt = gangway::sim::simulation::Stepping::from_params(&model.params).hydraulic_step_s();
     let names = ["slew", "luffing", "telescope"];
     for (state, command) in [("hold", 0.0), ("moving", 0.5)] {
         let mut all = rigs(&model);

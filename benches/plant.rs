@@ -5,9 +5,9 @@
 use std::sync::atomic::AtomicBool;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use gangway::plant::Backend;
-use gangway::run::{run as run_scenario, RunOptions};
 use gangway::scenario::Scenario;
+use gangway::sim::plant::Backend;
+use gangway::studies::run::{run as run_scenario, RunOptions};
 use gangway::Model;
 
 const DURATION_S: f64 = 60.0;

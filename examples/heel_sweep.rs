@@ -3,8 +3,8 @@
 //!
 //! `cargo run --release --example heel_sweep [-- --quick]`
 
-use gangway::plant::Backend;
-use gangway::static_report::settle;
+use gangway::sim::plant::Backend;
+use gangway::studies::static_report::settle;
 use gangway::{JointPositions, Model};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -6,11 +6,11 @@
 
 use std::sync::atomic::AtomicBool;
 
-use gangway::plant::Backend;
 use gangway::recording::{to_file, Recorder, FILE_SEND_PERIOD_S};
-use gangway::run::{run, RunOptions};
 use gangway::scenario::Scenario;
-use gangway::vessel_motion::{MotionSource, Sinusoid, HEAVE, PITCH, ROLL, YAW};
+use gangway::sim::plant::Backend;
+use gangway::sim::vessel_motion::{MotionSource, Sinusoid, HEAVE, PITCH, ROLL, YAW};
+use gangway::studies::run::{run, RunOptions};
 use gangway::{JointPositions, Model};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -3,53 +3,40 @@
 //! The spec is the master's thesis in `../shared/seeds/000_fc3de8abb60f742c.txt`; doc
 //! comments cite its equations (eq. 2.x), tables and appendices.
 //!
-//! - [`model`]: the mechanism (`model/gangway.urdf`) and parameters (`model/gangway.toml`).
-//! - [`kinematics`], [`luff_geometry`]: chapter 2.1.1.
-//! - [`joint_space_dynamics`]: mass matrix and gravity load from the URDF, independent of
-//!   any physics engine.
-//! - [`equivalent_inertia`]: the spec's hand model (appendix C.4).
-//! - [`sizing`]: Table 3.4 (appendix D).
+//! The code lives in rooms, from the ground up; **a room imports only from rooms below it**,
+//! and there are no import cycles (`tests/rooms.rs` checks both, in the test command):
+//!
+//! 1. [`base`]: errors, the axes ([`Axis`], [`PerAxis`]), units.
+//! 2. [`params`]: every parameter table and its checks (`gangway.toml`, `control.toml`, the
+//!    stepping, brakes and plant alarms).
+//! 3. [`model`]: the mechanism read from the URDF, kinematics, the luff geometry, joint-space
+//!    dynamics, the spec's equivalent inertias; [`Model`] holds them with the parameters.
+//! 4. [`control`]: the controller boundary (sensor and command frames, [`control::Controller`]),
+//!    the valve timeline and the gangway's control system. It knows frames, kinematics and
+//!    the model's geometry, never the simulation.
+//! 5. [`sim`]: the simulation (one tick: vessel → loads → contact → plant → hydraulics), the
+//!    plant backends, contact, brakes, circuits, vessel motion and waves.
+//! 6. [`runtime`]: the runner on integer ticks, the link, the sensors, the twin's alarms,
+//!    the faults.
+//! 7. [`scenario`]: scenario files and what a run is made of.
+//! 8. [`hil`]: the ADS link, a controller whose decisions come from a PLC.
+//! 9. [`recording`]: the rerun sink (cargo feature `recording`).
+//! 10. [`studies`]: a run and its summary, the cross-check, static, pressure feedback, fig.
+//!     4.4, sizing, the inertia report, operability.
 
-pub mod axis;
-pub mod brakes;
-pub mod contact;
+pub mod base;
 pub mod control;
-pub mod control_summary;
-pub mod crosscheck;
-pub mod differentiation;
-pub mod equivalent_inertia;
-pub mod error;
-pub mod faults;
 pub mod hil;
-pub mod hydraulic_circuits;
-pub mod inertia_report;
-pub mod joint_space_dynamics;
-pub mod joints;
-pub mod kinematics;
-pub mod luff_geometry;
-pub mod mechanism;
 pub mod model;
-pub mod operability;
 pub mod params;
-pub mod plant;
-pub mod plant_alarms;
-pub mod plot_groups;
-pub mod pressure_feedback;
 #[cfg(feature = "recording")]
 pub mod recording;
-pub mod run;
-pub mod runner;
+pub mod runtime;
 pub mod scenario;
-pub mod sensors;
-pub mod simulation;
-pub mod sizing;
-pub mod static_report;
-pub mod units;
-pub mod validate;
-pub mod vessel_motion;
-pub mod waves;
+pub mod sim;
+pub mod studies;
 
-pub use axis::{Axis, PerAxis};
-pub use error::{Error, Result};
-pub use joints::JointPositions;
+pub use base::axis::{Axis, PerAxis};
+pub use base::error::{Error, Result};
+pub use model::joints::JointPositions;
 pub use model::Model;

@@ -3,8 +3,8 @@
 mod common;
 
 use common::{assert_abs, assert_rel};
-use gangway::axis::Axis;
-use gangway::plant::Backend;
+use gangway::base::axis::Axis;
+use gangway::sim::plant::Backend;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 

@@ -8,8 +8,8 @@ use gangway::control::filters::{Differentiator, HighPass, LowPass};
 use gangway::control::plc::{deadband_compensation, load_pressure_pa};
 use gangway::control::PlcDesign;
 use gangway::params::ControlParams;
-use gangway::run::{run, RunOptions, Summary};
 use gangway::scenario::Scenario;
+use gangway::studies::run::{run, RunOptions, Summary};
 use gangway::Model;
 use rand::Rng;
 use rand_chacha::rand_core::SeedableRng;
@@ -303,7 +303,8 @@ fn bad_control_input_is_one_line_naming_file_field_and_value() {
 fn lowering_oscillation(model: &Model, pressure_feedback: bool, valve_hz: f64) -> (f64, f64) {
     let scenario = Scenario::load(model, "pressure-feedback").unwrap();
     let c =
-        gangway::pressure_feedback::case(model, &scenario, valve_hz, pressure_feedback).unwrap();
+        gangway::studies::pressure_feedback::case(model, &scenario, valve_hz, pressure_feedback)
+            .unwrap();
     (c.frequency_hz, c.amplitude_bar)
 }
 
@@ -354,7 +355,7 @@ fn pressure_feedback_adds_damping_the_ring_down_decays_faster() {
     // pressure's peaks is the damping. Pressure feedback must triple it, near enough (2.5x).
     let model = common::model();
     let scenario = Scenario::load(&model, "pressure-feedback").unwrap();
-    let case = |pf| gangway::pressure_feedback::case(&model, &scenario, 5.0, pf).unwrap();
+    let case = |pf| gangway::studies::pressure_feedback::case(&model, &scenario, 5.0, pf).unwrap();
     let off = case(false)
         .log_decrement
         .expect("without feedback it rings for several periods");
@@ -377,7 +378,7 @@ struct LuffCommand {
     rows: Vec<(f64, gangway::control::Mode, f64)>,
 }
 
-impl gangway::runner::Sink for LuffCommand {
+impl gangway::runtime::runner::Sink for LuffCommand {
     fn observe_control(
         &mut self,
         c: &gangway::control::CommandFrame,
@@ -389,14 +390,14 @@ impl gangway::runner::Sink for LuffCommand {
 
     fn observe(
         &mut self,
-        out: &gangway::simulation::Outputs,
-    ) -> gangway::Result<gangway::runner::Flow> {
+        out: &gangway::sim::simulation::Outputs,
+    ) -> gangway::Result<gangway::runtime::runner::Flow> {
         if let Some(st) = self.commands.status {
             let p = st.parts.luff;
             self.rows
                 .push((out.time_s, st.mode, p.proportional + p.feed_forward));
         }
-        Ok(gangway::runner::Flow::Continue)
+        Ok(gangway::runtime::runner::Flow::Continue)
     }
 }
 

@@ -6,13 +6,13 @@ mod common;
 
 use gangway::control::filters::MruDifferentiator;
 use gangway::control::Channel;
-use gangway::differentiation::compare;
 use gangway::params::MruRates;
 use gangway::scenario::Scenario;
-use gangway::vessel_motion::VesselState;
+use gangway::sim::vessel_motion::VesselState;
+use gangway::studies::differentiation::compare;
 
 /// The spec's normal sea's heave through a link with delay `delay_s` and jitter `jitter_s`.
-fn heave(delay_s: f64, jitter_s: f64) -> gangway::differentiation::Report {
+fn heave(delay_s: f64, jitter_s: f64) -> gangway::studies::differentiation::Report {
     let model = common::model();
     let mut s = Scenario::load(&model, "normal-waves").unwrap();
     s.duration_s = 30.0;
@@ -45,7 +45,8 @@ fn the_specs_differentiator_on_a_delayed_link_is_within_its_analytic_bound() {
             "{delay_s} s: the spec's error {} m/s, its bound {bound}",
             r.spec.max
         );
-        let filtered = a * om * om * (lag + gangway::differentiation::FIG_4_4_LOW_PASS_S) + bound;
+        let filtered =
+            a * om * om * (lag + gangway::studies::differentiation::FIG_4_4_LOW_PASS_S) + bound;
         assert!(
             r.spec_filtered.max <= filtered,
             "{delay_s} s: low-passed {}, bound {filtered}",
@@ -139,10 +140,10 @@ fn the_plc_on_differentiated_rates_hovers_as_on_measured_ones_over_a_delayed_lin
         s.control_params.link.command_delay_s = 0.005;
         s.control_params.link.jitter_s = jitter_s;
         let stop = std::sync::atomic::AtomicBool::new(false);
-        let summary = gangway::run::run(
+        let summary = gangway::studies::run::run(
             &model,
             &s,
-            gangway::run::RunOptions {
+            gangway::studies::run::RunOptions {
                 realtime: false,
                 sinks: vec![],
                 stop: &stop,

@@ -7,12 +7,12 @@ mod readback;
 
 use std::sync::atomic::AtomicBool;
 
-use gangway::axis::{Axis, PerAxis};
+use gangway::base::axis::{Axis, PerAxis};
 use gangway::control::{Alarm, CommandFrame, Mode, ModeEvent};
-use gangway::run::{run, RunOptions};
-use gangway::runner::{Flow, Sink};
+use gangway::runtime::runner::{Flow, Sink};
 use gangway::scenario::{Scenario, EMBEDDED};
-use gangway::simulation::Outputs;
+use gangway::sim::simulation::Outputs;
+use gangway::studies::run::{run, RunOptions};
 use gangway::Error;
 use hydraulics::LinePoint;
 use nalgebra::Vector3;
@@ -100,7 +100,7 @@ impl Sink for Trace {
             slew_hold_n_m: out.hold_loads.slew,
             slew_effort_n_m: out.efforts.slew.pressure_effort,
             slew_friction_n_m: out.efforts.slew.coulomb_friction,
-            hover_error_m: gangway::control_summary::hover_error_m(out, c),
+            hover_error_m: gangway::runtime::hover::hover_error_m(out, c),
             finite: q.iter().all(|x| x.is_finite())
                 && Axis::ALL.iter().all(|a| c.valves[*a].is_finite()),
         });

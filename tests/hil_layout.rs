@@ -1,7 +1,7 @@
 //! The HIL layout file and the PLC address: what they accept, and the one line for what
 //! they refuse.
 
-use gangway::axis::Axis;
+use gangway::base::axis::Axis;
 use gangway::control::Channel;
 use gangway::hil::layout::{Direction, DEFAULT_LAYOUT};
 use gangway::hil::{Layout, PlcAddress, Signal};

@@ -4,8 +4,8 @@
 mod common;
 
 use common::{assert_abs, assert_rel};
-use gangway::hydraulic_circuits::Circuits;
 use gangway::params::Params;
+use gangway::sim::hydraulic_circuits::Circuits;
 use hydraulics::mass_load::MassLoad;
 use hydraulics::{ActuatorMotion, Circuit, CircuitLayout, Integrator};
 
@@ -28,9 +28,10 @@ impl LuffRig {
         let model = common::model();
         let luff = model.luff_geometry();
         let q = gangway::JointPositions::default();
-        let mm = gangway::joint_space_dynamics::mass_matrix(&model.mechanism, &q);
-        let g = gangway::joint_space_dynamics::vessel_gravity(0.0, 0.0, 9.81);
-        let torque = gangway::joint_space_dynamics::gravity_load(&model.mechanism, &q, &g)[1];
+        let mm = gangway::model::joint_space_dynamics::mass_matrix(&model.mechanism, &q);
+        let g = gangway::model::joint_space_dynamics::vessel_gravity(0.0, 0.0, 9.81);
+        let torque =
+            gangway::model::joint_space_dynamics::gravity_load(&model.mechanism, &q, &g)[1];
         let gravity_force_n = luff.force_from_torque(torque, 0.0);
         let stroke = luff.length(0.0) - params.luffing.cylinder.retracted_length_m;
         let mut circuit = circuits(params).luff;
@@ -231,7 +232,8 @@ fn luffing_natural_frequency_matches_eq_2_76() {
 fn steady_slew(params: &Params) -> (Circuit, f64) {
     let model = common::model();
     let inertia =
-        gangway::joint_space_dynamics::mass_matrix(&model.mechanism, &Default::default())[(0, 0)];
+        gangway::model::joint_space_dynamics::mass_matrix(&model.mechanism, &Default::default())
+            [(0, 0)];
     let mut c = circuits(params).slew;
     let mut m = MassLoad::new(inertia, 0.0);
     for _ in 0..15_000 {
@@ -532,7 +534,8 @@ fn assembled_circuit_jacobian_equals_the_finite_difference_of_its_balance() {
 fn no_circuit_goes_unstable_anywhere_in_the_operating_range() {
     let params = common::model().params;
     let model = common::model();
-    let mm = gangway::joint_space_dynamics::mass_matrix(&model.mechanism, &Default::default());
+    let mm =
+        gangway::model::joint_space_dynamics::mass_matrix(&model.mechanism, &Default::default());
     let supply = params.fluid.supply_pressure_pa;
     for dt in [2.5e-4, 1e-3, 2e-3] {
         for u in [-1.0, -0.5, -0.05, 0.0, 0.02, 0.5, 1.0] {
@@ -644,7 +647,7 @@ fn oil_is_conserved_across_cavitation_in_a_closed_chamber() {
     // pushing it back must give the pressure it started with. A floor that made oil would
     // leave A higher by β·(what it made)/V_A, tens of bar here.
     let params = common::model().params;
-    let mut luff = gangway::hydraulic_circuits::circuit_params(&params).luff;
+    let mut luff = gangway::sim::hydraulic_circuits::circuit_params(&params).luff;
     match &mut luff.layout {
         CircuitLayout::Cylinder(c) => c.counterbalance_b = Some(c.counterbalance),
         CircuitLayout::Motor(_) => unreachable!("the luffing circuit drives a cylinder"),
@@ -738,8 +741,8 @@ fn a_lost_supply_takes_nothing_back_and_the_raised_load_is_held() {
 /// backends; here on the multibody).
 #[test]
 fn no_shipped_scenario_takes_the_hydraulics_more_than_the_usual_work_a_second() {
-    use gangway::runner::{Flow, Sink};
-    use gangway::simulation::{Outputs, USUAL_ITERATIONS_PER_S};
+    use gangway::runtime::runner::{Flow, Sink};
+    use gangway::sim::simulation::{Outputs, USUAL_ITERATIONS_PER_S};
     #[derive(Default)]
     struct Work {
         last: [u64; 3],
@@ -766,10 +769,10 @@ fn no_shipped_scenario_takes_the_hydraulics_more_than_the_usual_work_a_second() 
         let s = gangway::scenario::Scenario::load(&model, name).unwrap();
         let mut w = Work::default();
         let stop = std::sync::atomic::AtomicBool::new(false);
-        gangway::run::run(
+        gangway::studies::run::run(
             &model,
             &s,
-            gangway::run::RunOptions {
+            gangway::studies::run::RunOptions {
                 realtime: false,
                 sinks: vec![&mut w],
                 stop: &stop,
@@ -801,16 +804,16 @@ fn no_shipped_scenario_takes_the_hydraulics_more_than_the_usual_work_a_second() 
 /// circuit, its count, the bound and the time, instead of crawling on.
 #[test]
 fn hydraulics_working_far_beyond_the_usual_stop_the_run_with_the_work_guard() {
-    use gangway::axis::{Axis, PerAxis};
-    use gangway::error::{Error, SimulationError};
-    use gangway::simulation::{Simulation, Stepping, WORK_BOUND_ITERATIONS_PER_S};
+    use gangway::base::axis::{Axis, PerAxis};
+    use gangway::base::error::{Error, SimulationError};
+    use gangway::sim::simulation::{Simulation, Stepping, WORK_BOUND_ITERATIONS_PER_S};
     let model = common::model();
     let mut s = Simulation::new(
         &model,
-        gangway::plant::Backend::Equivalent,
+        gangway::sim::plant::Backend::Equivalent,
         &gangway::JointPositions::default(),
-        gangway::vessel_motion::MotionSource::fixed(0.0, 0.0),
-        Stepping::from_model(&model),
+        gangway::sim::vessel_motion::MotionSource::fixed(0.0, 0.0),
+        Stepping::from_params(&model.params),
     )
     .unwrap();
     s.circuit_mut(Axis::Luff)

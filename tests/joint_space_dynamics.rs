@@ -5,8 +5,8 @@
 mod common;
 
 use common::{assert_rel, joint_grid};
-use gangway::inertia_report::inertia_report;
-use gangway::joint_space_dynamics::{gravity_load, mass_matrix, vessel_gravity};
+use gangway::model::joint_space_dynamics::{gravity_load, mass_matrix, vessel_gravity};
+use gangway::studies::inertia_report::inertia_report;
 use gangway::{JointPositions, Model};
 use nalgebra::{Point3, Vector3};
 

@@ -4,7 +4,7 @@
 mod common;
 
 use common::{assert_rel, joint_grid};
-use gangway::kinematics::{cartesian_to_cylindrical, cylindrical_to_cartesian};
+use gangway::model::kinematics::{cartesian_to_cylindrical, cylindrical_to_cartesian};
 use gangway::JointPositions;
 use nalgebra::{Point3, Vector3};
 

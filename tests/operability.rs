@@ -8,10 +8,10 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::atomic::AtomicBool;
 
-use gangway::operability::case::{run_case, SeaSettings};
-use gangway::operability::study::Progress;
-use gangway::operability::{Case, CaseMode, Criteria, Scatter, Shard, Study};
-use gangway::plant::Backend;
+use gangway::sim::plant::Backend;
+use gangway::studies::operability::case::{run_case, SeaSettings};
+use gangway::studies::operability::study::Progress;
+use gangway::studies::operability::{Case, CaseMode, Criteria, Scatter, Shard, Study};
 
 fn gangway(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_gangway"))
@@ -177,14 +177,14 @@ buttons = ["amc"]
     let scenario =
         gangway::scenario::Scenario::parse(&model, "stopped", "inline", text, None).unwrap();
     let stop = AtomicBool::new(false);
-    let opts = gangway::run::RunOptions {
+    let opts = gangway::studies::run::RunOptions {
         realtime: false,
         sinks: Vec::new(),
         stop: &stop,
         controller: None,
         link: None,
     };
-    let summary = gangway::run::run(&model, &scenario, opts).unwrap();
+    let summary = gangway::studies::run::run(&model, &scenario, opts).unwrap();
     common::assert_rel("simulated", summary.sim_time_s, 345.0, 1e-9);
 }
 

@@ -19,10 +19,10 @@ mod common;
 use std::sync::atomic::AtomicBool;
 
 use gangway::control::{CommandFrame, Mode, ModeEvent};
-use gangway::run::{run, RunOptions, Summary};
-use gangway::runner::{Flow, Sink};
+use gangway::runtime::runner::{Flow, Sink};
 use gangway::scenario::{Scenario, EMBEDDED};
-use gangway::simulation::Outputs;
+use gangway::sim::simulation::Outputs;
+use gangway::studies::run::{run, RunOptions, Summary};
 use gangway::{JointPositions, Model};
 use nalgebra::{UnitQuaternion, Vector3};
 

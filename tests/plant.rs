@@ -5,14 +5,14 @@
 mod common;
 
 use common::{assert_abs, assert_rel};
-use gangway::axis::{Axis, PerAxis};
-use gangway::contact::TurbineContact;
-use gangway::joint_space_dynamics::mass_matrix;
+use gangway::base::axis::{Axis, PerAxis};
+use gangway::model::joint_space_dynamics::mass_matrix;
 use gangway::params::Params;
-use gangway::plant::multibody::MultibodyPlant;
-use gangway::plant::{ActuatorEfforts, Backend, Plant};
-use gangway::simulation::{Simulation, Stepping};
-use gangway::vessel_motion::{MotionSource, Sinusoid, HEAVE};
+use gangway::sim::contact::TurbineContact;
+use gangway::sim::plant::multibody::MultibodyPlant;
+use gangway::sim::plant::{ActuatorEfforts, Backend, Plant};
+use gangway::sim::simulation::{Simulation, Stepping};
+use gangway::sim::vessel_motion::{MotionSource, Sinusoid, HEAVE};
 use gangway::{JointPositions, Model};
 use hydraulics::ActuatorLoad;
 use nalgebra::Vector3;
@@ -26,7 +26,14 @@ fn no_friction(model: &mut Model) {
 }
 
 fn sim(model: &Model, backend: Backend, q: JointPositions, motion: MotionSource) -> Simulation {
-    Simulation::new(model, backend, &q, motion, Stepping::from_model(model)).unwrap()
+    Simulation::new(
+        model,
+        backend,
+        &q,
+        motion,
+        Stepping::from_params(&model.params),
+    )
+    .unwrap()
 }
 
 /// Load pressure p_A − p_B/μ_c (eq. 2.78), in bar.
@@ -295,7 +302,7 @@ fn a_static_push_against_the_turbine_settles_at_winch_force_over_stiffness() {
         let winch = s.outputs().efforts.telescope.pressure_effort;
         let friction = s.outputs().efforts.telescope.coulomb_friction;
         let q = s.joints().positions;
-        let boom = gangway::kinematics::DhChain::from(model.params.kinematics)
+        let boom = gangway::model::kinematics::DhChain::from(model.params.kinematics)
             .jacobian(&q)
             .column(2)
             .into_owned();
@@ -359,7 +366,7 @@ fn multi_rate_coupling_has_converged() {
         }
         (peak, s.joints().positions)
     };
-    let stepping = Stepping::from_model(&model);
+    let stepping = Stepping::from_params(&model.params);
     let (p1, q1) = run(stepping.mechanics_step_s, stepping.hydraulic_substeps);
     let (p2, q2) = run(stepping.mechanics_step_s / 2.0, stepping.hydraulic_substeps);
     // Measured: peak 0.026 %, slew 0.0004 deg, luff 0.00003 deg, telescope 5e-7 m (the
@@ -620,7 +627,7 @@ fn equivalent_response(
     efforts: &ActuatorEfforts,
 ) -> Vector3<f64> {
     let vessel = MotionSource::fixed(0.0, 0.0).state(0.0);
-    let mut p = gangway::plant::equivalent::EquivalentPlant::new(model, q).unwrap();
+    let mut p = gangway::sim::plant::equivalent::EquivalentPlant::new(model, q).unwrap();
     let zero = ActuatorEfforts {
         slew: free(0.0),
         luff: free(0.0),
@@ -697,7 +704,7 @@ fn the_equivalent_backend_feels_heel_and_the_telescope_weight_as_its_hand_model_
     };
     let step = |q: &JointPositions, heel: f64| {
         let vessel = MotionSource::fixed(heel, 0.0).state(0.0);
-        let mut p = gangway::plant::equivalent::EquivalentPlant::new(&model, q).unwrap();
+        let mut p = gangway::sim::plant::equivalent::EquivalentPlant::new(&model, q).unwrap();
         let dt = 1e-4;
         p.step(&none, &Vector3::zeros(), &vessel, dt);
         Vector3::from(p.joints().velocities) / dt

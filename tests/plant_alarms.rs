@@ -4,7 +4,7 @@
 //!
 //! The test reads the plant's physical state after every plant step (relief flow, node
 //! pressures, stop loads, the load cell, the commands the plant stepped under) and applies
-//! the documented rule itself (`src/plant_alarms.rs`: looked at every 10 ms, raised once a
+//! the documented rule itself (`src/runtime/plant_alarms.rs`: looked at every 10 ms, raised once a
 //! condition has held for 0.1 s, cleared once it has been gone for 1 s, per circuit): the
 //! alarms must be exactly those, at those times, naming the circuit.
 
@@ -12,12 +12,12 @@ mod common;
 
 use std::sync::atomic::AtomicBool;
 
-use gangway::axis::Axis;
+use gangway::base::axis::Axis;
 use gangway::control::{Alarm, CommandFrame, Mode, ModeEvent, Severity};
-use gangway::run::{run, RunOptions};
-use gangway::runner::{Flow, Sink};
+use gangway::runtime::runner::{Flow, Sink};
 use gangway::scenario::{Scenario, EMBEDDED};
-use gangway::simulation::Outputs;
+use gangway::sim::simulation::Outputs;
+use gangway::studies::run::{run, RunOptions};
 use gangway::Model;
 
 /// What a condition is, from the plant's state and the commands it stepped under.

@@ -1,7 +1,7 @@
 //! The RAO reader (WAMIT .4) and the built-in vessel's RAOs, against the physics of long
 //! waves and the hull's symmetry.
 
-use gangway::waves::rao::{Raos, BUILT_IN};
+use gangway::sim::waves::rao::{Raos, BUILT_IN};
 
 const HEAVE: usize = 2;
 const SWAY: usize = 1;
@@ -139,9 +139,9 @@ fn a_bad_rao_file_names_the_file_line_and_field() {
     assert!(lines[first].contains("2.277508E-02"));
 }
 
-use gangway::vessel_motion::MotionSource;
-use gangway::waves::synthesis::{Component, WaveRecord};
-use gangway::waves::{Jonswap, Spectrum};
+use gangway::sim::vessel_motion::MotionSource;
+use gangway::sim::waves::synthesis::{Component, WaveRecord};
+use gangway::sim::waves::{Jonswap, Spectrum};
 
 /// A single-frequency sea moves each degree of freedom by its RAO: the amplitude and phase
 /// found by projecting the motion on cos and sin over whole periods are the RAO's, and the
@@ -270,7 +270,7 @@ fn the_response_variance_is_the_rao_weighted_spectrum() {
 /// not from the side).
 #[test]
 fn a_spread_head_sea_sways_and_rolls_the_vessel() {
-    use gangway::waves::Spreading;
+    use gangway::sim::waves::Spreading;
     let raos = Raos::built_in();
     let s = Jonswap::new(2.5, 8.0, 3.3).unwrap();
     let variance_from = |spreading: Option<&Spreading>, dof: usize, heading: f64| {

@@ -10,12 +10,12 @@ use std::process::{Command, Stdio};
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
-use gangway::axis::Axis;
-use gangway::luff_geometry::LuffGeometry;
+use gangway::base::axis::Axis;
+use gangway::model::luff_geometry::LuffGeometry;
 use gangway::recording::{self, Recorder};
-use gangway::run::{run, RunOptions};
 use gangway::scenario::Scenario;
-use gangway::simulation::Simulation;
+use gangway::sim::simulation::Simulation;
+use gangway::studies::run::{run, RunOptions};
 use readback::Readback;
 
 fn temp(name: &str) -> PathBuf {
@@ -237,7 +237,7 @@ fn a_crosscheck_recording_overlays_both_backends() {
     let scenario = Scenario::load(&model, "luff-step").unwrap();
     let mut eq = Simulation::new(
         &model,
-        gangway::plant::Backend::Equivalent,
+        gangway::sim::plant::Backend::Equivalent,
         &scenario.initial,
         scenario.motion.clone(),
         scenario.stepping,
@@ -555,13 +555,14 @@ fn the_group_list_that_scenarios_are_checked_against_is_what_the_recorder_plots(
         .into_iter()
         .map(|g| g.path)
         .collect();
-    assert_eq!(paths, gangway::plot_groups::GROUP_PATHS);
+    assert_eq!(paths, gangway::scenario::plot_groups::GROUP_PATHS);
 }
 
 #[test]
 fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
     let out = temp("blueprint.rrd");
-    let rec = recording::to_file("gangway-test", &out, &gangway::crosscheck::ROOTS).unwrap();
+    let rec =
+        recording::to_file("gangway-test", &out, &gangway::studies::crosscheck::ROOTS).unwrap();
     drop(rec);
     let bp = Readback::open_blueprint(&out);
     let legends: Vec<String> = bp

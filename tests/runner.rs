@@ -9,9 +9,9 @@ use std::sync::{Arc, Mutex};
 
 use gangway::control::{CommandFrame, Controller, SensorFrame};
 use gangway::hil::Layout;
-use gangway::runner::{Flow, Runner, Sink};
-use gangway::simulation::{Outputs, Simulation, Stepping};
-use gangway::vessel_motion::MotionSource;
+use gangway::runtime::runner::{Flow, Runner, Sink};
+use gangway::sim::simulation::{Outputs, Simulation, Stepping};
+use gangway::sim::vessel_motion::MotionSource;
 use gangway::{Axis, JointPositions, PerAxis, Result};
 
 /// Remembers every frame it was given; commands a constant slew effort.
@@ -73,10 +73,10 @@ fn simulation() -> Simulation {
     let motion = MotionSource::sea_state(&model.params.sea_states["local"], 0.0, 0.0);
     Simulation::new(
         &model,
-        gangway::plant::Backend::Multibody,
+        gangway::sim::plant::Backend::Multibody,
         &q,
         motion,
-        Stepping::from_model(&model),
+        Stepping::from_params(&model.params),
     )
     .unwrap()
 }
@@ -194,10 +194,10 @@ fn calm_simulation() -> Simulation {
     let model = common::model();
     Simulation::new(
         &model,
-        gangway::plant::Backend::Equivalent,
+        gangway::sim::plant::Backend::Equivalent,
         &JointPositions::default(),
         MotionSource::fixed(0.0, 0.0),
-        Stepping::from_model(&model),
+        Stepping::from_params(&model.params),
     )
     .unwrap()
 }
@@ -207,7 +207,7 @@ fn calm_simulation() -> Simulation {
 /// was (the next good tick goes on from there, with nothing non-finite in it).
 #[test]
 fn a_bad_effort_given_to_the_simulation_is_a_typed_error_and_changes_nothing() {
-    use gangway::error::{Error, SimulationError};
+    use gangway::base::error::{Error, SimulationError};
     let mut s = calm_simulation();
     for _ in 0..10 {
         s.tick(&PerAxis::new(0.2, 0.0, 0.0)).unwrap();

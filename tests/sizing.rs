@@ -3,7 +3,7 @@
 mod common;
 
 use common::assert_rel;
-use gangway::sizing::size;
+use gangway::studies::sizing::size;
 
 #[test]
 fn sizing_reproduces_table_3_4_within_one_percent() {

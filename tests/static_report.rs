@@ -5,9 +5,9 @@
 
 mod common;
 
-use gangway::joint_space_dynamics::{gravity_load, vessel_gravity, STANDARD_GRAVITY_M_S2};
-use gangway::plant::Backend;
-use gangway::static_report::{
+use gangway::model::joint_space_dynamics::{gravity_load, vessel_gravity, STANDARD_GRAVITY_M_S2};
+use gangway::sim::plant::Backend;
+use gangway::studies::static_report::{
     settle, StaticReport, POSE_TOLERANCE_DEG, POSE_TOLERANCE_M, STOP_LOAD_FLOOR,
 };
 use gangway::{JointPositions, Model};

@@ -5,10 +5,10 @@
 
 mod common;
 
-use gangway::joint_space_dynamics::mass_matrix;
-use gangway::plant::multibody::MultibodyPlant;
-use gangway::plant::{ActuatorEfforts, Plant};
-use gangway::vessel_motion::VesselState;
+use gangway::model::joint_space_dynamics::mass_matrix;
+use gangway::sim::plant::multibody::MultibodyPlant;
+use gangway::sim::plant::{ActuatorEfforts, Plant};
+use gangway::sim::vessel_motion::VesselState;
 use gangway::{JointPositions, Model};
 use hydraulics::ActuatorLoad;
 use nalgebra::{Matrix3, Point3, UnitQuaternion, Vector3};
@@ -101,7 +101,7 @@ fn rapier_acceleration(
     telescope_speed_m_s: f64,
     w: Vector3<f64>,
     alpha: Vector3<f64>,
-) -> (Vector3<f64>, gangway::plant::JointState) {
+) -> (Vector3<f64>, gangway::sim::plant::JointState) {
     let still = vessel(Vector3::zeros(), Vector3::zeros());
     let run = |turning: &VesselState| {
         let mut p = MultibodyPlant::new(model, q, 1).unwrap();

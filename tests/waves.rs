@@ -3,8 +3,8 @@
 mod common;
 
 use common::assert_rel;
-use gangway::waves::spectrum::Jonswap;
-use gangway::waves::synthesis::{WaveRecord, DEFAULT_COMPONENTS};
+use gangway::sim::waves::spectrum::Jonswap;
+use gangway::sim::waves::synthesis::{WaveRecord, DEFAULT_COMPONENTS};
 
 /// Γ(3/4), to 16 figures (Abramowitz & Stegun table 6.1).
 const GAMMA_3_4: f64 = 1.225_416_702_465_177_6;
@@ -163,7 +163,7 @@ fn the_same_seed_gives_the_same_record_and_another_seed_another() {
 /// draws have the mean resultant length s/(s+1).
 #[test]
 fn cos_2s_spreading_is_normalised_peaks_at_its_closed_form_and_draws_its_mean_length() {
-    use gangway::waves::Spreading;
+    use gangway::sim::waves::Spreading;
     use rand_chacha::rand_core::SeedableRng;
     for s in [1u32, 5, 15] {
         let d = Spreading::new(f64::from(s)).unwrap();

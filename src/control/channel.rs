@@ -5,7 +5,7 @@
 use serde::Deserialize;
 
 use super::SensorFrame;
-use crate::axis::Axis;
+use crate::base::axis::Axis;
 
 /// One measured channel of a [`SensorFrame`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Deserialize)]

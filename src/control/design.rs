@@ -4,11 +4,11 @@
 
 use nalgebra::Isometry3;
 
-use crate::axis::PerAxis;
-use crate::equivalent_inertia::HandModel;
-use crate::error::Result;
-use crate::joints::JointPositions;
-use crate::kinematics::DhChain;
+use crate::base::axis::PerAxis;
+use crate::base::error::Result;
+use crate::model::equivalent_inertia::HandModel;
+use crate::model::joints::JointPositions;
+use crate::model::kinematics::DhChain;
 use crate::model::Model;
 
 /// The PLC's fixed configuration.

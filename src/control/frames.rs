@@ -5,7 +5,7 @@
 //! [`crate::hil::layout`] and `model/hil_layout.toml`, the spec's appendix C.1/C.3.
 
 use super::status::Status;
-use crate::axis::PerAxis;
+use crate::base::axis::PerAxis;
 
 /// The operator's panel: the four joystick axes and the mode buttons.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -42,7 +42,7 @@ pub struct SensorFrame {
     pub bumper_force_n: f64,
     pub motion_reference: MotionReference,
     pub operator: Operator,
-    /// The twin's own alarm word ([`crate::plant_alarms`]): for a PLC over ADS, which
+    /// The twin's own alarm word ([`crate::runtime::plant_alarms`]): for a PLC over ADS, which
     /// shows it beside its own; the in-process control system does not read it (it finds
     /// faults out from the measurements, as a real one must).
     pub plant_alarms: u32,

@@ -23,7 +23,7 @@ pub use plc::Plc;
 pub use status::{Mode, ModeEvent, Status};
 pub use valve_timeline::ValveTimeline;
 
-use crate::error::Result;
+use crate::base::error::Result;
 
 /// Whoever sets the valves.
 pub trait Controller: Send {

@@ -31,10 +31,10 @@ use super::status::{
 };
 use super::supervision::{Findings, Supervisor};
 use super::{Alarm, AlarmBoard, CommandFrame, Controller, SensorFrame, Severity};
-use crate::axis::{Axis, PerAxis};
-use crate::error::Result;
-use crate::joints::JointPositions;
-use crate::kinematics::{cartesian_to_cylindrical, cylindrical_to_cartesian};
+use crate::base::axis::{Axis, PerAxis};
+use crate::base::error::Result;
+use crate::model::joints::JointPositions;
+use crate::model::kinematics::{cartesian_to_cylindrical, cylindrical_to_cartesian};
 use crate::params::{ControlParams, MruRates};
 
 /// The vessel's pose as the PLC reckons it, and the gangway's mounting on it.

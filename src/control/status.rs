@@ -1,7 +1,7 @@
 //! What a control system publishes beside its commands: its mode, its setpoint and the
 //! parts of its commands (to an HMI, a logger, the recording), and its mode log.
 
-use crate::axis::PerAxis;
+use crate::base::axis::PerAxis;
 
 /// Mode buttons (bits of [`super::Operator::buttons`]).
 pub const BUTTON_AMC: u32 = 1;

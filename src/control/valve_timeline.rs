@@ -2,8 +2,8 @@
 //! `[commands]` gives them (`control = "valves"`). It reads only the frame's time.
 
 use super::{CommandFrame, Controller, SensorFrame};
-use crate::axis::PerAxis;
-use crate::error::Result;
+use crate::base::axis::PerAxis;
+use crate::base::error::Result;
 
 /// Per axis, (time s, effort) points, piecewise linear and held at the ends.
 #[derive(Debug, Clone, Default, PartialEq)]

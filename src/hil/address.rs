@@ -4,7 +4,7 @@
 
 use std::net::{SocketAddr, ToSocketAddrs};
 
-use crate::error::{Error, Result};
+use crate::base::error::{Error, Result};
 
 /// ADS's TCP port.
 pub const ADS_TCP_PORT: u16 = 48898;

@@ -27,7 +27,7 @@ use hdrhistogram::Histogram;
 
 use super::address::PlcAddress;
 use super::layout::{Direction, Layout, PlcFrame};
-use crate::error::{Error, Result};
+use crate::base::error::{Error, Result};
 
 /// How long before the next cycle the commands are read (fraction of the cycle): room for
 /// a request that takes a third of a millisecond (pyads' server on this machine, paced).

@@ -11,9 +11,9 @@ use std::collections::BTreeMap;
 
 use serde::Deserialize;
 
-use crate::axis::{Axis, PerAxis};
+use crate::base::axis::{Axis, PerAxis};
+use crate::base::error::{Error, Result};
 use crate::control::{Channel, CommandFrame, SensorFrame};
-use crate::error::{Error, Result};
 
 /// The layout the twin ships with (the spec's arrays and the motion array).
 pub const DEFAULT_LAYOUT: &str = include_str!("../../model/hil_layout.toml");
@@ -70,7 +70,7 @@ pub enum Signal {
     /// The mode buttons as a bit field (bit 0 AMC, bit 1 bumper, bit 2 disconnect, bit 3
     /// reset).
     Buttons,
-    /// The twin's own alarm word (src/plant_alarms.rs: one bit per condition).
+    /// The twin's own alarm word (src/runtime/plant_alarms.rs: one bit per condition).
     TwinAlarmWord,
     /// The twin's simulated time, in s.
     SimTimeS,

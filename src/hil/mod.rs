@@ -22,15 +22,10 @@ pub use exchange::{LinkConfig, LinkStats};
 pub use layout::{Layout, Signal};
 pub use remote_plc::{HilReport, PacingStats, RemotePlc};
 
-use std::sync::atomic::AtomicBool;
-
 use hdrhistogram::Histogram;
 use serde::Serialize;
 
-use crate::error::{Error, Result};
-use crate::model::Model;
-use crate::run::{RunOptions, Summary};
-use crate::runner::Sink;
+use crate::base::error::{Error, Result};
 use crate::scenario::Scenario;
 
 /// Width of the round-trip histogram's bins in the summary and the recording, in µs.
@@ -112,7 +107,8 @@ pub struct HilSummary {
 }
 
 impl HilSummary {
-    fn new(link: &LinkConfig, report: Option<HilReport>) -> HilSummary {
+    /// The summary of a run's link, from both threads' measurements.
+    pub fn new(link: &LinkConfig, report: Option<HilReport>) -> HilSummary {
         let empty = exchange::histogram();
         let (pacing, stats) = match &report {
             Some(r) => (Some(&r.pacing), r.link.as_ref()),
@@ -146,19 +142,6 @@ impl HilSummary {
     }
 }
 
-/// How to run against a PLC.
-pub struct HilOptions<'a> {
-    pub link: LinkConfig,
-    /// The connection made by [`connect`].
-    pub exchange: exchange::Exchange,
-    /// The exchange cycle in ticks, from [`cycle_ticks`].
-    pub cycle_ticks: u64,
-    /// More sinks: a recorder, a progress bar.
-    pub sinks: Vec<&'a mut dyn Sink>,
-    /// Set to stop early (Ctrl-C).
-    pub stop: &'a AtomicBool,
-}
-
 /// The exchange cycle of `link` in the scenario's ticks (it must be a whole number).
 pub fn cycle_ticks(scenario: &Scenario, link: &LinkConfig) -> Result<u64> {
     let cycle_s = link.cycle.as_secs_f64();
@@ -171,32 +154,4 @@ pub fn cycle_ticks(scenario: &Scenario, link: &LinkConfig) -> Result<u64> {
 /// whose symbols do not match the layout, is an error here, before anything runs.
 pub fn connect(link: &LinkConfig) -> Result<exchange::Exchange> {
     exchange::Exchange::start(link.clone())
-}
-
-/// Runs `scenario` with the PLC of `opts.exchange` in the controller's place, paced to the
-/// wall clock.
-pub fn run(model: &Model, scenario: &Scenario, opts: HilOptions) -> Result<Summary> {
-    let link = opts.link;
-    let (plc, report) = RemotePlc::new(
-        opts.exchange,
-        link.layout.clone(),
-        link.cycle,
-        link.timeout,
-        format!("ads {}", link.address.net_id_text()),
-    );
-    let result = crate::run::run(
-        model,
-        scenario,
-        RunOptions {
-            realtime: false,
-            sinks: opts.sinks,
-            stop: opts.stop,
-            controller: Some((Box::new(plc), opts.cycle_ticks)),
-            link: None,
-        },
-    );
-    let report = report.lock().ok().and_then(|mut r| r.take());
-    let mut summary = result?;
-    summary.hil = Some(HilSummary::new(&link, report));
-    Ok(summary)
 }

@@ -19,9 +19,9 @@ use hdrhistogram::Histogram;
 
 use super::exchange::{histogram, Exchange, LinkEvent, LinkStats};
 use super::layout::{Layout, Signal};
-use crate::axis::{Axis, PerAxis};
+use crate::base::axis::{Axis, PerAxis};
+use crate::base::error::Result;
 use crate::control::{Alarm, CommandFrame, Controller, SensorFrame, Severity};
-use crate::error::Result;
 
 const EFFORTS: [Signal; 3] = [
     Signal::Effort(Axis::Slew),

@@ -3,8 +3,8 @@
 
 use serde::Deserialize;
 
-use crate::error::{Error, Result};
-use crate::validate::Checker;
+use crate::base::error::{Error, Result};
+use crate::params::validate::Checker;
 
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -6,16 +6,23 @@
 //! rejected, and [`Params::validate`] checks ranges with errors that name file, field and
 //! value in the file's unit.
 
+mod brakes;
 mod control;
 mod hydraulic;
+mod plant_alarms;
+mod stepping;
+pub mod validate;
 
+pub use brakes::BrakeParams;
 pub use control::*;
 pub use hydraulic::*;
+pub use plant_alarms::PlantAlarmParams;
+pub use stepping::{Stepping, SteppingError};
 
 use serde::Deserialize;
 
-use crate::error::{Error, Result};
-use crate::validate::Checker;
+use crate::base::error::{Error, Result};
+use crate::params::validate::Checker;
 
 /// The whole parameter file.
 #[derive(Debug, Clone, Deserialize)]
@@ -29,8 +36,8 @@ pub struct Params {
     pub luffing: LuffingCircuit,
     pub telescope: TelescopeCircuit,
     pub joint_stops: JointStops,
-    pub brakes: crate::brakes::BrakeParams,
-    pub plant_alarms: crate::plant_alarms::PlantAlarmParams,
+    pub brakes: BrakeParams,
+    pub plant_alarms: PlantAlarmParams,
     pub turbine: Turbine,
     pub contact: Contact,
     pub simulation: Simulation,
@@ -342,7 +349,7 @@ impl Params {
             sea.validate(&c.table(&format!("sea_states.{name}")))?;
         }
         let sim = &self.simulation;
-        let stepping = crate::simulation::Stepping {
+        let stepping = Stepping {
             mechanics_step_s: sim.mechanics_step_s,
             hydraulic_substeps: sim.hydraulic_substeps,
             solver_iterations: sim.solver_iterations,

@@ -11,7 +11,7 @@
 //!
 //! In a cross-check (two roots) each plot's title gives the colour key: the multibody's
 //! series are drawn in blues, the equivalent backend's in oranges
-//! ([`crate::crosscheck::PALETTES`]).
+//! ([`crate::studies::crosscheck::PALETTES`]).
 //!
 //! The ids are fixed (not random), so the same run gives the same blueprint.
 
@@ -29,7 +29,7 @@ use rerun::external::re_sdk_types::datatypes::{TimeInt, TimeRange, TimeRangeBoun
 use rerun::RecordingStream;
 
 use super::{rerun_error, TIMELINE};
-use crate::error::Result;
+use crate::base::error::Result;
 
 /// The window of a live viewer's time-series views, in s of simulated time.
 pub const LIVE_WINDOW_S: f64 = 60.0;

@@ -5,7 +5,7 @@
 
 use rerun::RecordingStream;
 
-use crate::error::Result;
+use crate::base::error::Result;
 use crate::hil::{HilSummary, Percentiles};
 
 use super::rerun_error;

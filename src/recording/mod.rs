@@ -31,11 +31,11 @@ pub use sink::{open, to_file, Live};
 
 pub use rerun::RecordingStream;
 
+use crate::base::error::{Error, Result};
 use crate::control::{Alarm, CommandFrame, ModeEvent};
-use crate::error::{Error, Result};
 use crate::model::Model;
-use crate::runner::{Flow, Sink};
-use crate::simulation::Outputs;
+use crate::runtime::runner::{Flow, Sink};
+use crate::sim::simulation::Outputs;
 
 /// Name of the simulation-time timeline.
 pub const TIMELINE: &str = "sim_time";

@@ -7,9 +7,9 @@ use std::collections::VecDeque;
 use nalgebra::{Isometry3, Point3, Vector3};
 use rerun::{RecordingStream, TimeColumn};
 
-use crate::error::Result;
+use crate::base::error::Result;
 use crate::model::{Model, BOOM_ANCHOR_LINK, KING_ANCHOR_LINK};
-use crate::simulation::Outputs;
+use crate::sim::simulation::Outputs;
 
 use super::{rerun_error, TIMELINE};
 

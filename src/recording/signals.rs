@@ -8,13 +8,13 @@ use std::sync::Arc;
 use rerun::external::arrow::array::{ArrayRef, Float64Array};
 use rerun::{RecordingStream, TimeColumn};
 
-use crate::axis::Axis;
+use crate::base::axis::Axis;
+use crate::base::error::Result;
 use crate::control::CommandFrame;
-use crate::error::Result;
-use crate::simulation::Outputs;
+use crate::sim::simulation::Outputs;
 
 use super::{rerun_error, TIMELINE};
-pub use crate::plot_groups::PlotOptions;
+pub use crate::scenario::plot_groups::PlotOptions;
 
 /// One plot group: an entity whose series are instances of one `Scalars` row.
 #[derive(Debug, Clone, PartialEq)]
@@ -150,7 +150,7 @@ fn control_signals(
 ) {
     let status = c.status;
     let mode = status.map_or(f64::NAN, |st| st.mode as u8 as f64);
-    let error_mm = crate::control_summary::hover_error_m(s, c).map_or(f64::NAN, |e| e * 1e3);
+    let error_mm = crate::runtime::hover::hover_error_m(s, c).map_or(f64::NAN, |e| e * 1e3);
     let force_setpoint_kn = status
         .and_then(|st| st.force_setpoint_n)
         .map_or(f64::NAN, |v| v / 1e3);

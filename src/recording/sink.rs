@@ -5,7 +5,7 @@ use std::path::Path;
 use rerun::external::re_uri::ProxyUri;
 use rerun::RecordingStream;
 
-use crate::error::{Error, Result};
+use crate::base::error::{Error, Result};
 
 use super::blueprint;
 

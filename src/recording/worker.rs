@@ -7,7 +7,7 @@ use std::thread::JoinHandle;
 
 use rerun::RecordingStream;
 
-use crate::error::{Error, Result};
+use crate::base::error::{Error, Result};
 
 use crate::control::Alarm;
 

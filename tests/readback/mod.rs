@@ -6,8 +6,8 @@ use std::collections::BTreeSet;
 use std::path::Path;
 
 use gangway::recording::{self, Recorder};
-use gangway::run::{run, RunOptions, Summary};
 use gangway::scenario::Scenario;
+use gangway::studies::run::{run, RunOptions, Summary};
 use gangway::Model;
 
 /// Runs `scenario` with a recorder writing to `out` (the scenario's 3D rate and plots, and

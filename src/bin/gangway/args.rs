@@ -4,8 +4,8 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use gangway::plant::Backend;
 use gangway::scenario::Scenario;
+use gangway::sim::plant::Backend;
 use gangway::{Error, JointPositions, Model, Result};
 
 /// Which mechanics, on the command line.

@@ -4,10 +4,10 @@ use std::sync::atomic::AtomicBool;
 
 use clap::Args;
 
-use gangway::plant::Backend;
-use gangway::run::{run, RunOptions, Summary};
-use gangway::runner::Sink;
+use gangway::runtime::runner::Sink;
 use gangway::scenario::Scenario;
+use gangway::sim::plant::Backend;
+use gangway::studies::run::{run, RunOptions, Summary};
 use gangway::{Model, Result};
 
 #[derive(Args)]
@@ -23,8 +23,8 @@ pub struct BenchArgs {
 
 /// `gangway bench --operability`.
 fn operability(model: &Model, json: bool) -> Result<()> {
-    use gangway::operability::case::{run_case, SeaSettings};
-    use gangway::operability::{Case, CaseMode, Criteria};
+    use gangway::studies::operability::case::{run_case, SeaSettings};
+    use gangway::studies::operability::{Case, CaseMode, Criteria};
     let stop = AtomicBool::new(false);
     let mut results = serde_json::Map::new();
     let duration_s = 1200.0;

@@ -4,8 +4,8 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use gangway::crosscheck::{cross_check, CrossCheck};
 use gangway::scenario::Scenario;
+use gangway::studies::crosscheck::{cross_check, CrossCheck};
 use gangway::{Model, Result};
 
 #[derive(Args)]
@@ -35,7 +35,7 @@ pub fn main(model: &Model, a: CrosscheckArgs) -> Result<()> {
 #[cfg(feature = "recording")]
 fn recorded(model: &Model, scenario: &Scenario, path: &std::path::Path) -> Result<CrossCheck> {
     use gangway::recording::{self, Recorder};
-    let roots = gangway::crosscheck::ROOTS;
+    let roots = gangway::studies::crosscheck::ROOTS;
     let rec = recording::to_file("gangway-crosscheck", path, &roots)?;
     let recorder = |k: usize| {
         let r = Recorder::new(
@@ -46,7 +46,7 @@ fn recorded(model: &Model, scenario: &Scenario, path: &std::path::Path) -> Resul
             recording::FILE_SEND_PERIOD_S,
         )?
         .with_plots(scenario.plots.clone())
-        .with_palette(gangway::crosscheck::PALETTES[k]);
+        .with_palette(gangway::studies::crosscheck::PALETTES[k]);
         Ok::<_, gangway::Error>(if scenario.control == gangway::scenario::Control::Plc {
             r.with_control()
         } else {

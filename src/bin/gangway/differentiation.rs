@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 
 use gangway::control::Channel;
-use gangway::differentiation::{compare, Report, Row, CHANNELS};
+use gangway::studies::differentiation::{compare, Report, Row, CHANNELS};
 use gangway::{Error, Model, Result};
 
 use crate::args::ScenarioOverrides;

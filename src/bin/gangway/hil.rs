@@ -5,9 +5,10 @@ use std::time::Duration;
 
 use clap::Args;
 
-use gangway::hil::{self, HilOptions, Layout, LinkConfig, PlcAddress};
-use gangway::runner::Sink;
+use gangway::hil::{self, Layout, LinkConfig, PlcAddress};
+use gangway::runtime::runner::Sink;
 use gangway::scenario::Control;
+use gangway::studies::hil::HilOptions;
 use gangway::{Error, Model, Result};
 
 use crate::args::ScenarioRunArgs;
@@ -92,7 +93,7 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
     if let Some(r) = recording.sink.as_deref_mut() {
         sinks.push(r);
     }
-    let summary = hil::run(
+    let summary = gangway::studies::hil::run(
         model,
         &scenario,
         HilOptions {
@@ -104,12 +105,13 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
         },
     )?;
     #[cfg(feature = "recording")]
-    if let (Some(rec), Some(h)) = (&recording.stream, &summary.hil) {
-        gangway::recording::log_hil(rec, h)?;
+    if let Some(rec) = &recording.stream {
+        gangway::recording::log_hil(rec, &summary.hil)?;
     }
     write_summary(summary_file, a.run.summary.as_deref(), &summary)?;
-    print_summary(&summary, recording.out.as_deref());
-    if let Some(h) = &summary.hil {
+    print_summary(&summary.run, recording.out.as_deref());
+    {
+        let h = &summary.hil;
         let p = |q: &hil::Percentiles| {
             format!("p50 {} p95 {} p99 {} max {} µs", q.p50, q.p95, q.p99, q.max)
         };

@@ -2,7 +2,7 @@
 
 use clap::Args;
 
-use gangway::inertia_report::{inertia_report, InertiaReport};
+use gangway::studies::inertia_report::{inertia_report, InertiaReport};
 use gangway::{Model, Result};
 
 use crate::args::PoseArgs;

@@ -6,11 +6,11 @@ use std::time::Instant;
 
 use clap::{Args, Subcommand, ValueEnum};
 
-use gangway::operability::study::Progress;
-use gangway::operability::{
+use gangway::sim::plant::Backend;
+use gangway::studies::operability::study::Progress;
+use gangway::studies::operability::{
     report, CaseMode, Criteria, GridAxis, Report, Scatter, Shard, ShardFile, Study,
 };
-use gangway::plant::Backend;
 use gangway::{Error, Model, Result};
 
 #[derive(Args)]
@@ -172,7 +172,7 @@ fn study(model: &Model, a: StudyArgs) -> Result<()> {
             .as_ref()
             .map_or_else(|| "built-in".into(), |p| p.display().to_string()),
         spreading_s: a.spreading_s,
-        model: gangway::operability::study::model_fingerprint(model),
+        model: gangway::studies::operability::study::model_fingerprint(model),
         gangway_version: env!("CARGO_PKG_VERSION").into(),
     };
     study.check()?;

@@ -2,8 +2,8 @@
 
 use clap::Args;
 
-use gangway::pressure_feedback::{study, Case, WINDOW_S};
 use gangway::scenario::Scenario;
+use gangway::studies::pressure_feedback::{study, Case, WINDOW_S};
 use gangway::{Model, Result};
 
 #[derive(Args)]

@@ -1,8 +1,8 @@
 //! A progress bar on stderr, in simulated seconds, as a sink (hidden when stderr is not a
 //! terminal).
 
-use gangway::runner::{Flow, Sink};
-use gangway::simulation::Outputs;
+use gangway::runtime::runner::{Flow, Sink};
+use gangway::sim::simulation::Outputs;
 use gangway::Result;
 
 pub struct Progress {

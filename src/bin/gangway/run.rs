@@ -6,9 +6,9 @@ use std::sync::Arc;
 
 use clap::Args;
 
-use gangway::run::{run, RunOptions};
-use gangway::runner::Sink;
+use gangway::runtime::runner::Sink;
 use gangway::scenario::Scenario;
+use gangway::studies::run::{run, RunOptions};
 use gangway::{Error, Model, Result};
 
 use crate::args::{RecordArgs, ScenarioRunArgs};
@@ -106,7 +106,7 @@ pub fn stop_on_ctrl_c() -> Arc<AtomicBool> {
 }
 
 /// The summary's lines on stderr.
-pub fn print_summary(summary: &gangway::run::Summary, out: Option<&Path>) {
+pub fn print_summary(summary: &gangway::studies::run::Summary, out: Option<&Path>) {
     let l = &summary.luffing;
     eprintln!(
         "{}: {:.1} s simulated in {:.2} s ({:.0}x real time, {}), luff A peak {:.1} bar mean {:.1} bar, peak contact {:.0} N{}{}",

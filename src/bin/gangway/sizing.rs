@@ -2,7 +2,7 @@
 
 use clap::Args;
 
-use gangway::sizing::{size, Sizing};
+use gangway::studies::sizing::{size, Sizing};
 use gangway::{Model, Result};
 
 #[derive(Args)]

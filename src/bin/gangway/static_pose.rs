@@ -2,7 +2,7 @@
 
 use clap::Args;
 
-use gangway::static_report::{settle, StaticReport};
+use gangway::studies::static_report::{settle, StaticReport};
 use gangway::{Model, Result};
 
 use crate::args::{Dynamics, PoseArgs};

@@ -1,0 +1,517 @@
+//! One simulation: vessel motion, the three hydraulic circuits, the plant (multibody or
+//! equivalent), the joints' end stops and the turbine contact, advanced one tick at a time.
+//!
+//! Time counts in ticks of the hydraulic step; the plant steps every `hydraulic_substeps`
+//! ticks. A plant step reads top to bottom: vessel pose → the hydraulics' and stops' loads →
+//! contact → plant; each tick then steps the hydraulics under the valve efforts it is given,
+//! seeing the actuator positions interpolated across the plant step and its new velocities.
+//!
+//! What happened leaves through [`Outputs`]; nothing here knows who sets the valves (the
+//! runner ties a controller to it) or who watches (the sinks).
+
+use hydraulics::end_stop::EndStops;
+use hydraulics::{ActuatorMotion, Circuit};
+use nalgebra::Vector3;
+
+use crate::base::axis::{Axis, PerAxis};
+use crate::base::error::{Result, SimulationError};
+use crate::model::joint_space_dynamics::{
+    gravity_load, mass_matrix, vessel_gravity, STANDARD_GRAVITY_M_S2,
+};
+use crate::model::joints::JointPositions;
+use crate::model::kinematics::DhChain;
+use crate::model::luff_geometry::LuffGeometry;
+use crate::model::mechanism::Mechanism;
+use crate::model::Model;
+use crate::sim::brakes::Holds;
+use crate::sim::contact::{ContactState, TurbineContact};
+use crate::sim::hydraulic_circuits::Circuits;
+use crate::sim::plant::equivalent::EquivalentPlant;
+use crate::sim::plant::multibody::MultibodyPlant;
+use crate::sim::plant::{ActuatorEfforts, ActuatorMotions, Backend, JointState, Plant};
+use crate::sim::vessel_motion::{MotionSource, VesselState};
+
+pub use crate::params::Stepping;
+
+/// A running simulation.
+pub struct Simulation {
+    /// Ticks done.
+    tick: u64,
+    stepping: Stepping,
+    circuits: Circuits,
+    plant: Box<dyn Plant>,
+    motion: MotionSource,
+    /// The turbine and the contact law; `None` for the gangway alone.
+    contact: Option<TurbineContact>,
+    /// The joints' end stops (slew and luff in rad, telescope in m): the URDF limits.
+    joint_stops: PerAxis<EndStops>,
+    luff: LuffGeometry,
+    /// The vessel frame in the world now (at the end of the last plant step, where the
+    /// joints are): the next plant step starts from it.
+    vessel: VesselState,
+    /// The contact at the start of the last plant step.
+    contact_state: ContactState,
+    /// The actuator loads applied at the last plant step, the end stops' included (a luff
+    /// stop's torque as the cylinder force that gives it).
+    efforts: ActuatorEfforts,
+    /// The end stops' loads at the last plant step, in joint space: slew and luff torques
+    /// (N·m), telescope force (N); positive pushes toward the upper limit.
+    stop_loads: PerAxis<f64>,
+    /// Brakes and jams.
+    holds: Holds,
+    /// Their loads at the last plant step, in joint space (N·m, N·m, N).
+    hold_loads: PerAxis<f64>,
+    /// Actuator motions at the start and the end of the current plant step.
+    motions: ActuatorMotions,
+    motions_after: ActuatorMotions,
+    /// The joints after the last plant step (the plant's state until the next).
+    joints: JointState,
+    mechanism: Mechanism,
+    /// The tip link (the bumper and its load cell), by index in the mechanism.
+    tip_link: usize,
+    dh: DhChain,
+    /// Rotation of the gangway frame in the vessel frame.
+    gangway_in_vessel: nalgebra::UnitQuaternion<f64>,
+    /// Each circuit's Newton iterations at the last simulated second's end.
+    work_mark: [u64; 3],
+}
+
+/// The most Newton iterations a circuit's hydraulics takes in any one simulated second of
+/// the shipped scenarios, on either backend, rounded up: 2595 measured (the luffing in
+/// `pressure-feedback`), against 1050-1060 for a circuit at rest (one or two per 1 ms tick).
+/// `tests/hydraulic_circuits.rs` keeps it true.
+pub const USUAL_ITERATIONS_PER_S: u64 = 2600;
+
+/// The work guard's bound: twenty times the usual, 52 000 a simulated second. One tick at
+/// the hydraulics' worst (split 2⁸ times, each split's Newton iteration at its longest:
+/// 256 × (6 + 48) = 13 824) fits within it; every tick split like that does not.
+pub const WORK_BOUND_ITERATIONS_PER_S: u64 = 20 * USUAL_ITERATIONS_PER_S;
+
+/// The simulation's state after a tick, for sinks and sensors: plain values and read-only
+/// views.
+#[derive(Clone, Copy)]
+pub struct Outputs<'a> {
+    /// Ticks done.
+    pub tick: u64,
+    /// Simulated time, in s.
+    pub time_s: f64,
+    /// The tick's length (the hydraulic step), in s: to turn rates into whole ticks.
+    pub tick_s: f64,
+    pub backend: Backend,
+    /// Joint positions and velocities now.
+    pub joints: JointState,
+    /// Actuator positions and velocities now, as the hydraulics see them.
+    pub motions: ActuatorMotions,
+    /// The loads applied in the last plant step (end stops included).
+    pub efforts: ActuatorEfforts,
+    /// The end stops' share of them, in joint space (N·m, N·m, N).
+    pub stop_loads: PerAxis<f64>,
+    /// The brakes' and jams' share, in joint space (N·m, N·m, N).
+    pub hold_loads: PerAxis<f64>,
+    /// The brakes that hold now.
+    pub brakes_engaged: PerAxis<bool>,
+    /// The axes that are jammed.
+    pub jammed: PerAxis<bool>,
+    /// The contact in the last plant step, in the world frame.
+    pub contact: ContactState,
+    /// The vessel now, at the end of the last plant step (where the joints are).
+    pub vessel: VesselState,
+    /// The three circuits, read-only.
+    pub circuits: &'a Circuits,
+    /// The mechanism the plant was built from.
+    pub mechanism: &'a Mechanism,
+    sim: &'a Simulation,
+}
+
+impl Outputs<'_> {
+    /// A period as a whole number of ticks (at least one): "is it time" is then an integer
+    /// comparison.
+    pub fn ticks(&self, period_s: f64) -> u64 {
+        ((period_s / self.tick_s).round() as u64).max(1)
+    }
+
+    /// The tip in the world frame, position and velocity, with the vessel of `vessel`.
+    pub fn tip_in_world(&self) -> (Vector3<f64>, Vector3<f64>) {
+        self.sim.tip_in_world(&self.vessel)
+    }
+}
+
+impl Simulation {
+    /// A simulation from pose `q`, the circuits preloaded to hold it against gravity at
+    /// the vessel's initial attitude (from the URDF's mass data, independent of the plant).
+    pub fn new(
+        model: &Model,
+        backend: Backend,
+        q: &JointPositions,
+        motion: MotionSource,
+        stepping: Stepping,
+    ) -> Result<Simulation> {
+        let p = &model.params;
+        let mut circuits = Circuits::from_params(p, &model.params_file)?;
+        for (_, c) in circuits.iter_mut() {
+            c.set_integrator(hydraulics::Integrator::default());
+        }
+        let vessel = motion.state(0.0);
+        let [phi, theta, _] = [vessel.dofs[3], vessel.dofs[4], vessel.dofs[5]];
+        let hold = gravity_load(
+            &model.mechanism,
+            q,
+            &vessel_gravity(phi, theta, STANDARD_GRAVITY_M_S2),
+        );
+        let luff = model.luff_geometry();
+        circuits.slew.preload(hold[0]);
+        circuits
+            .luff
+            .preload(luff.force_from_torque(hold[1], q.luff_angle_rad));
+        circuits.telescope.preload(hold[2]);
+        let plant: Box<dyn Plant> = match backend {
+            Backend::Multibody => {
+                Box::new(MultibodyPlant::new(model, q, stepping.solver_iterations)?)
+            }
+            Backend::Equivalent => Box::new(EquivalentPlant::new(model, q)?),
+        };
+        let joint_stops = Self::joint_stops(model)?;
+        let motions = plant.actuator_motions();
+        let joints = plant.joints();
+        let no_holds = PerAxis::default();
+        let (efforts, stop_loads) =
+            Self::loads(&circuits, &joint_stops, &luff, &joints, &motions, &no_holds);
+        Ok(Simulation {
+            tick: 0,
+            stepping,
+            circuits,
+            plant,
+            motion,
+            contact: Some(TurbineContact::new(&p.turbine, &p.contact)),
+            joint_stops,
+            luff,
+            vessel,
+            contact_state: ContactState::default(),
+            efforts,
+            stop_loads,
+            holds: Holds::from_params(&p.brakes),
+            hold_loads: no_holds,
+            motions,
+            motions_after: motions,
+            joints,
+            mechanism: model.mechanism.clone(),
+            tip_link: model.mechanism.link_index(crate::model::TIP_LINK)?,
+            dh: model.dh(),
+            work_mark: [0; 3],
+            gangway_in_vessel: {
+                let poses = model.mechanism.link_poses(&JointPositions::default());
+                model
+                    .mechanism
+                    .joint_frame(model.mechanism.actuated[0], &poses)
+                    .rotation
+            },
+        })
+    }
+
+    /// The gangway alone: no turbine, no contact.
+    pub fn without_turbine(mut self) -> Simulation {
+        self.contact = None;
+        self
+    }
+
+    /// The end stops at the URDF's joint limits: the slew's and luff's of `[joint_stops]`,
+    /// the telescope's of `[telescope.end_stop]` (appendix C.7).
+    fn joint_stops(model: &Model) -> Result<PerAxis<EndStops>> {
+        let p = &model.params;
+        let tel = p.telescope.end_stop.expect("checked at load");
+        let js = &p.joint_stops;
+        let spec = PerAxis::new(
+            (
+                "joint_stops.slew",
+                js.slew_stiffness_n_m_per_rad,
+                js.slew_damping_n_m_s_per_rad,
+            ),
+            (
+                "joint_stops.luff",
+                js.luff_stiffness_n_m_per_rad,
+                js.luff_damping_n_m_s_per_rad,
+            ),
+            (
+                "telescope.end_stop",
+                tel.stiffness_n_per_m,
+                tel.damping_n_s_per_m,
+            ),
+        );
+        // The URDF's limits are finite and ordered (checked when the mechanism loads).
+        Ok(spec.map(|axis, (_, stiffness, damping)| {
+            let j = model.mechanism.actuated_joint(axis.index());
+            EndStops::new(j.lower, j.upper, stiffness, damping)
+        }))
+    }
+
+    /// The actuators' loads with the end stops and `holds` (joint space) added, and the
+    /// stops' loads alone.
+    fn loads(
+        c: &Circuits,
+        stops: &PerAxis<EndStops>,
+        luff: &LuffGeometry,
+        joints: &JointState,
+        m: &ActuatorMotions,
+        holds: &PerAxis<f64>,
+    ) -> (ActuatorEfforts, PerAxis<f64>) {
+        let q = joints.positions.as_vector();
+        let stop_loads =
+            PerAxis::from_fn(|a| stops[a].force(q[a.index()], joints.velocities[a.index()]));
+        let joint = PerAxis::from_fn(|a| stop_loads[a] + holds[a]);
+        let mut efforts = PerAxis::from_fn(|a| c[a].actuator_load(&m[a]));
+        efforts.slew.pressure_effort += joint.slew;
+        // A torque about the luff pivot is, for the one luff coordinate, the cylinder force
+        // T / (dl/dθ) (eq. 2.32); the stops are rarely touched, so this costs nothing off them.
+        if joint.luff != 0.0 {
+            efforts.luff.pressure_effort +=
+                joint.luff / luff.length_rate_per_angle(joints.positions.luff_angle_rad);
+        }
+        efforts.telescope.pressure_effort += joint.telescope;
+        (efforts, stop_loads)
+    }
+
+    fn joint_positions(&self) -> PerAxis<f64> {
+        let q = self.joints.positions.as_vector();
+        PerAxis::from_fn(|a| q[a.index()])
+    }
+
+    /// Applies or releases the brakes (the command frame's), at the joints' positions.
+    pub fn command_brakes(&mut self, applied: &PerAxis<bool>) {
+        let q = self.joint_positions();
+        self.holds.command(applied, &q);
+    }
+
+    /// A brake fails or is mended (a fault).
+    pub fn set_brake_failed(&mut self, axis: Axis, failed: bool) {
+        self.holds.set_failed(axis, failed);
+    }
+
+    /// Jams an axis where it stands, or frees it (a fault).
+    pub fn set_jammed(&mut self, axis: Axis, jammed: bool) {
+        let q = self.joint_positions();
+        self.holds.set_jammed(axis, jammed, q[axis]);
+    }
+
+    /// The tip in the world frame: position and velocity, with the vessel at `vessel`.
+    pub fn tip_in_world(&self, vessel: &VesselState) -> (Vector3<f64>, Vector3<f64>) {
+        let tip = self.plant.tip();
+        let r = vessel.attitude * tip.position_m;
+        let w = vessel.attitude * vessel.angular_velocity_rad_s;
+        (
+            vessel.position_m + r,
+            vessel.velocity_m_s + w.cross(&r) + vessel.attitude * tip.velocity_m_s,
+        )
+    }
+
+    /// Advances one tick under the valve efforts (each in [−1, 1]: anything else is an
+    /// error, and the state is left as it was); at the first tick of a plant step, steps
+    /// the plant.
+    pub fn tick(&mut self, valves: &PerAxis<f64>) -> Result<()> {
+        let within = |v: f64| v.abs() <= 1.0 + 1e-9; // false for NaN
+        if let Some((axis, v)) = valves.iter().find(|(_, v)| !within(**v)) {
+            return Err(SimulationError::BadEffort {
+                axis: axis.name(),
+                value: *v,
+                time_s: self.time_s(),
+            }
+            .into());
+        }
+        let n = self.stepping.ticks_per_plant_step();
+        let k = self.tick % n;
+        if k == 0 {
+            self.step_plant();
+        }
+        let s = (k + 1) as f64 / n as f64;
+        let h = self.stepping.hydraulic_step_s();
+        for (axis, c) in self.circuits.iter_mut() {
+            let (a, b) = (self.motions[axis], self.motions_after[axis]);
+            let motion = ActuatorMotion {
+                position: a.position + s * (b.position - a.position),
+                velocity: b.velocity,
+            };
+            c.step(valves[axis], motion, h)
+                .map_err(SimulationError::Hydraulics)?;
+        }
+        self.tick += 1;
+        if self.tick.is_multiple_of(n) {
+            self.motions = self.motions_after;
+            self.check_finite()?;
+        }
+        self.check_work()
+    }
+
+    /// Advances one plant step (its ticks) under the valve efforts.
+    pub fn step(&mut self, valves: &PerAxis<f64>) -> Result<()> {
+        for _ in 0..self.stepping.ticks_per_plant_step() {
+            self.tick(valves)?;
+        }
+        Ok(())
+    }
+
+    /// The plant's part of a plant step: the loads at its start, the contact, the mechanics.
+    fn step_plant(&mut self) {
+        let dt = self.stepping.mechanics_step_s;
+        let vessel = self.vessel;
+        let q_now = self.joint_positions();
+        let v_now = PerAxis::from_fn(|a| self.joints.velocities[a.index()]);
+        let hold_loads = self.holds.loads(&q_now, &v_now);
+        let (efforts, stop_loads) = Self::loads(
+            &self.circuits,
+            &self.joint_stops,
+            &self.luff,
+            &self.joints,
+            &self.motions,
+            &hold_loads,
+        );
+        let (tip, tip_velocity) = self.tip_in_world(&vessel);
+        let q = self.joints.positions;
+        let (mech, dh, gangway) = (&self.mechanism, &self.dh, self.gangway_in_vessel);
+        // The tip's effective mass along a world direction: 1/(tᵀ J M⁻¹ Jᵀ t).
+        let mass_along = |t: &Vector3<f64>| {
+            let m = mass_matrix(mech, &q);
+            let j = (vessel.attitude * gangway).to_rotation_matrix().matrix() * dh.jacobian(&q);
+            let jt = j.transpose() * t;
+            m.cholesky()
+                .map_or(f64::INFINITY, |c| 1.0 / jt.dot(&c.solve(&jt)))
+        };
+        let mut contact = self
+            .contact
+            .as_ref()
+            .map_or_else(ContactState::default, |c| {
+                c.evaluate(&tip, &tip_velocity, Some((&mass_along, dt)))
+            });
+        if contact.penetration_m > 0.0 {
+            // The load cell's axis: the tip link's x, along the telescope.
+            let tip_rotation = self.mechanism.link_poses(&q)[self.tip_link].rotation;
+            let axis = vessel.attitude * (tip_rotation * Vector3::x());
+            contact = contact.with_load_cell_axis(&axis);
+        }
+        let tip_force_vessel = vessel.attitude.inverse() * contact.force_n;
+        self.plant.step(&efforts, &tip_force_vessel, &vessel, dt);
+        self.motions_after = self.plant.actuator_motions();
+        self.joints = self.plant.joints();
+        // The vessel where the step ends: what the sensors read with these joints, and where
+        // the next step starts (one evaluation of the motion per plant step, as before).
+        let end = self
+            .stepping
+            .time_s(self.tick + self.stepping.ticks_per_plant_step());
+        self.vessel = self.motion.state(end);
+        self.contact_state = contact;
+        self.efforts = efforts;
+        self.stop_loads = stop_loads;
+        self.hold_loads = hold_loads;
+    }
+
+    fn check_finite(&self) -> Result<()> {
+        let j = self.joints;
+        let values = j.positions.as_vector();
+        if values
+            .iter()
+            .chain(j.velocities.iter())
+            .all(|v| v.is_finite())
+        {
+            return Ok(());
+        }
+        Err(SimulationError::NotFinite {
+            backend: self.plant.backend().name(),
+            time_s: self.time_s(),
+            q: [values[0], values[1], values[2]],
+        }
+        .into())
+    }
+
+    /// The last guard on the hydraulics' work: at each simulated second's end, a circuit
+    /// that took more than [`WORK_BOUND_ITERATIONS_PER_S`] Newton iterations in it stops the
+    /// run (each step's iteration is bounded; this bounds their sum, so that no input makes
+    /// a run crawl on for hours).
+    fn check_work(&mut self) -> Result<()> {
+        let per_second = self.stepping.ticks(1.0).max(1);
+        if !self.tick.is_multiple_of(per_second) {
+            return Ok(());
+        }
+        for (axis, c) in self.circuits.iter() {
+            let done = c.work().iterations;
+            let k = axis.index();
+            let iterations = done - self.work_mark[k];
+            self.work_mark[k] = done;
+            if iterations > WORK_BOUND_ITERATIONS_PER_S {
+                return Err(SimulationError::Overworked {
+                    circuit: axis.circuit(),
+                    iterations,
+                    bound: WORK_BOUND_ITERATIONS_PER_S,
+                    usual: USUAL_ITERATIONS_PER_S,
+                    time_s: self.time_s(),
+                }
+                .into());
+            }
+        }
+        Ok(())
+    }
+
+    /// The Newton iterations of each circuit's hydraulics so far (slew, luff, telescope).
+    pub fn hydraulic_iterations(&self) -> [u64; 3] {
+        PerAxis::from_fn(|a| self.circuits[a].work().iterations).into_array()
+    }
+
+    /// The state now, for sinks and sensors.
+    pub fn outputs(&self) -> Outputs<'_> {
+        Outputs {
+            tick: self.tick,
+            time_s: self.time_s(),
+            tick_s: self.stepping.hydraulic_step_s(),
+            backend: self.plant.backend(),
+            joints: self.joints,
+            motions: self.motions_after,
+            efforts: self.efforts,
+            stop_loads: self.stop_loads,
+            hold_loads: self.hold_loads,
+            brakes_engaged: self.holds.engaged(),
+            jammed: self.holds.jammed(),
+            contact: self.contact_state,
+            vessel: self.vessel,
+            circuits: &self.circuits,
+            mechanism: &self.mechanism,
+            sim: self,
+        }
+    }
+
+    /// Ticks done.
+    pub fn tick_count(&self) -> u64 {
+        self.tick
+    }
+
+    /// Simulated time, in s (ticks × the hydraulic step).
+    pub fn time_s(&self) -> f64 {
+        self.stepping.time_s(self.tick)
+    }
+
+    pub fn stepping(&self) -> &Stepping {
+        &self.stepping
+    }
+
+    /// Joint positions and velocities now.
+    pub fn joints(&self) -> JointState {
+        self.joints
+    }
+
+    /// One axis's circuit, read-only.
+    pub fn circuit(&self, axis: Axis) -> &Circuit {
+        &self.circuits[axis]
+    }
+
+    /// One axis's circuit, to set its state (a test's starting pressures, a fault).
+    pub fn circuit_mut(&mut self, axis: Axis) -> &mut Circuit {
+        &mut self.circuits[axis]
+    }
+
+    /// The mechanism (our reading of the URDF) the simulation was built from.
+    pub fn mechanism(&self) -> &Mechanism {
+        &self.mechanism
+    }
+}
+
+impl From<hydraulics::StateError> for crate::base::error::Error {
+    fn from(e: hydraulics::StateError) -> Self {
+        SimulationError::Hydraulics(e).into()
+    }
+}

@@ -1,0 +1,369 @@
+//! One operability case: a sea state, a seed and a controller mode, run on the twin with
+//! the built-in control system from a template scenario (`model/operability/*.toml`), and
+//! judged against the criteria over its measured time.
+
+use std::sync::atomic::AtomicBool;
+
+use serde::{Deserialize, Serialize};
+
+use super::criteria::Criteria;
+use crate::base::axis::PerAxis;
+use crate::base::error::Result;
+use crate::control::{Alarm, CommandFrame, Mode, ModeEvent};
+use crate::model::Model;
+use crate::runtime::runner::{Flow, Sink};
+use crate::scenario::Scenario;
+use crate::sim::plant::Backend;
+use crate::sim::simulation::Outputs;
+use crate::studies::control_summary::{hover_error_m, Stat};
+use crate::studies::run::{run, RunOptions};
+
+/// What the control system does during a case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CaseMode {
+    /// AMC, the tip held at rest beside the turbine.
+    Amc,
+    /// The bumper pressed on the turbine under force control.
+    Bumper,
+}
+
+impl CaseMode {
+    pub fn name(self) -> &'static str {
+        match self {
+            CaseMode::Amc => "amc",
+            CaseMode::Bumper => "bumper",
+        }
+    }
+
+    /// The template scenario.
+    fn template(self) -> (&'static str, &'static str) {
+        match self {
+            CaseMode::Amc => (
+                "model/operability/amc.toml (embedded)",
+                include_str!("../../../model/operability/amc.toml"),
+            ),
+            CaseMode::Bumper => (
+                "model/operability/bumper.toml (embedded)",
+                include_str!("../../../model/operability/bumper.toml"),
+            ),
+        }
+    }
+
+    /// The template's time before the case is measured, in s: AMC engages at 5 s, the
+    /// tip is driven 0.7 m towards the turbine until 18 s and has settled by 30 s; the bumper, driven on at 10 s from 1.5 m telescope, touches by
+    /// about 25 s and its force loop has settled by 60 s.
+    pub fn warm_up_s(self) -> f64 {
+        match self {
+            CaseMode::Amc => 30.0,
+            CaseMode::Bumper => 60.0,
+        }
+    }
+
+    /// The control system's mode the case is measured in.
+    fn control_mode(self) -> Mode {
+        match self {
+            CaseMode::Amc => Mode::Amc,
+            CaseMode::Bumper => Mode::Bumper,
+        }
+    }
+}
+
+/// What every case's sea shares: the RAOs ("built-in" or a WAMIT .4 file) and the
+/// directional spreading (None: long-crested).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeaSettings {
+    pub raos: String,
+    pub spreading_s: Option<f64>,
+}
+
+impl SeaSettings {
+    /// The built-in vessel in long-crested seas.
+    pub fn built_in() -> SeaSettings {
+        SeaSettings {
+            raos: "built-in".into(),
+            spreading_s: None,
+        }
+    }
+}
+
+/// One case's sea and controller.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Case {
+    pub mode: CaseMode,
+    pub hs_m: f64,
+    pub tp_s: f64,
+    pub heading_deg: f64,
+    pub seed: u64,
+}
+
+/// What a case did over its measured time, and the verdict.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CaseResult {
+    #[serde(flatten)]
+    pub case: Case,
+    pub pass: bool,
+    /// The criteria that failed, in the order of the criteria file (empty: pass).
+    pub failed: Vec<String>,
+    pub hover_error_max_mm: f64,
+    pub hover_error_rms_mm: f64,
+    /// Peak |valve command| per axis.
+    pub valve_utilisation: ValveUtilisation,
+    /// The bumper force's band (its load cell: the contact force along the telescope, what
+    /// the force loop holds), in N (0 and 0 when never in contact).
+    pub bumper_force_min_n: f64,
+    pub bumper_force_max_n: f64,
+    pub relief_openings: u32,
+    pub end_stop_hits: u32,
+    /// Time outside the case's control mode (safe state, a refused mode, the bumper not
+    /// engaged), in s.
+    pub off_mode_s: f64,
+    pub measured_s: f64,
+    /// The twin stopped with an error (a solver that did not converge): the case fails,
+    /// with what was measured up to then, and the tables count it.
+    pub error: Option<String>,
+}
+
+/// Peak |valve command| per axis (1: the spool at its stop).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ValveUtilisation {
+    pub slew: f64,
+    pub luff: f64,
+    pub telescope: f64,
+}
+
+/// The scenario of `case`: its mode's template with the sea, the dynamics and the length
+/// replaced.
+pub fn scenario(
+    model: &Model,
+    case: &Case,
+    duration_s: f64,
+    dynamics: Backend,
+    sea: &SeaSettings,
+) -> Result<Scenario> {
+    let (file, text) = case.mode.template();
+    let mut t: toml::Table = toml::from_str(text).expect("the templates are TOML");
+    let total_s = case.mode.warm_up_s() + duration_s;
+    t.insert("duration_s".into(), total_s.into());
+    t.insert("dynamics".into(), dynamics.name().into());
+    let settings = sea;
+    let mut sea = toml::Table::new();
+    sea.insert("spectrum".into(), "jonswap".into());
+    sea.insert("hs_m".into(), case.hs_m.into());
+    sea.insert("tp_s".into(), case.tp_s.into());
+    sea.insert("heading_deg".into(), case.heading_deg.into());
+    sea.insert("seed".into(), (case.seed as i64).into());
+    sea.insert("raos".into(), settings.raos.as_str().into());
+    if let Some(s) = settings.spreading_s {
+        sea.insert("spreading_s".into(), s.into());
+    }
+    t.get_mut("vessel")
+        .and_then(|v| v.as_table_mut())
+        .expect("the templates have [vessel]")
+        .insert("sea".into(), sea.into());
+    let name = format!(
+        "{}-hs{}-tp{}-heading{}-seed{}",
+        case.mode.name(),
+        case.hs_m,
+        case.tp_s,
+        case.heading_deg,
+        case.seed
+    );
+    let text = toml::to_string(&t).expect("a table serializes");
+    Scenario::parse(model, &name, file, &text, None)
+}
+
+/// Runs `case` for `duration_s` of measured time and judges it.
+pub fn run_case(
+    model: &Model,
+    case: &Case,
+    duration_s: f64,
+    dynamics: Backend,
+    criteria: &Criteria,
+    sea: &SeaSettings,
+    stop: &AtomicBool,
+) -> Result<CaseResult> {
+    let scenario = scenario(model, case, duration_s, dynamics, sea)?;
+    let mut metrics = Metrics::new(case.mode);
+    let opts = RunOptions {
+        realtime: false,
+        sinks: vec![&mut metrics],
+        stop,
+        controller: None,
+        link: None,
+    };
+    let error = match run(model, &scenario, opts) {
+        Ok(summary) if summary.interrupted => {
+            return Err(crate::base::error::Error::Domain(format!(
+                "{}: interrupted",
+                scenario.name
+            )))
+        }
+        Ok(_) => None,
+        Err(e) => Some(e.to_string()),
+    };
+    let mut r = metrics.judge(*case, criteria);
+    if let Some(e) = error {
+        r.pass = false;
+        r.failed.insert(0, format!("simulation error: {e}"));
+        r.error = Some(e);
+    }
+    Ok(r)
+}
+
+/// The sink that measures a case after its warm-up.
+struct Metrics {
+    mode: CaseMode,
+    from_s: f64,
+    commands: CommandFrame,
+    hover_error_mm: Stat,
+    force_n: Stat,
+    valves: PerAxis<f64>,
+    relief: u32,
+    end_stops: u32,
+    off_mode_s: f64,
+    measured_s: f64,
+    last_s: Option<f64>,
+}
+
+impl Metrics {
+    fn new(mode: CaseMode) -> Metrics {
+        Metrics {
+            mode,
+            from_s: mode.warm_up_s(),
+            commands: CommandFrame::default(),
+            hover_error_mm: Stat::default(),
+            force_n: Stat::default(),
+            valves: PerAxis::default(),
+            relief: 0,
+            end_stops: 0,
+            off_mode_s: 0.0,
+            measured_s: 0.0,
+            last_s: None,
+        }
+    }
+
+    fn judge(self, case: Case, c: &Criteria) -> CaseResult {
+        let mut failed = Vec::new();
+        let hover_max = self.hover_error_mm.max;
+        if self.off_mode_s > 0.0 {
+            failed.push(format!(
+                "mode: {:.2} s outside {}",
+                self.off_mode_s,
+                self.mode.name()
+            ));
+        }
+        // In bumper mode the radius follows the force, so the hover error is not judged.
+        let hover_ok = hover_max < c.hover_error_max_mm; // NaN fails
+        if self.mode == CaseMode::Amc && !hover_ok {
+            failed.push(format!(
+                "hover_error_max_mm: {hover_max:.1} >= {}",
+                c.hover_error_max_mm
+            ));
+        }
+        for (axis, u) in self.valves.iter() {
+            let ok = *u < c.valve_utilisation_max;
+            if !ok {
+                failed.push(format!(
+                    "valve_utilisation_max: {} {u:.3} >= {}",
+                    axis.name(),
+                    c.valve_utilisation_max
+                ));
+            }
+        }
+        let (fmin, fmax) = match self.force_n.samples {
+            0 => (0.0, 0.0),
+            _ => (self.force_n.min, self.force_n.max),
+        };
+        if self.mode == CaseMode::Bumper {
+            let (low_ok, high_ok) = (fmin >= c.bumper_force_min_n, fmax <= c.bumper_force_max_n);
+            if !low_ok {
+                failed.push(format!(
+                    "bumper_force_min_n: {fmin:.0} < {}",
+                    c.bumper_force_min_n
+                ));
+            }
+            if !high_ok {
+                failed.push(format!(
+                    "bumper_force_max_n: {fmax:.0} > {}",
+                    c.bumper_force_max_n
+                ));
+            }
+        }
+        if self.end_stops > c.end_stop_hits_max {
+            failed.push(format!(
+                "end_stop_hits_max: {} > {}",
+                self.end_stops, c.end_stop_hits_max
+            ));
+        }
+        if self.relief > c.relief_openings_max {
+            failed.push(format!(
+                "relief_openings_max: {} > {}",
+                self.relief, c.relief_openings_max
+            ));
+        }
+        CaseResult {
+            case,
+            pass: failed.is_empty(),
+            failed,
+            hover_error_max_mm: hover_max,
+            hover_error_rms_mm: self.hover_error_mm.rms(),
+            valve_utilisation: ValveUtilisation {
+                slew: self.valves.slew,
+                luff: self.valves.luff,
+                telescope: self.valves.telescope,
+            },
+            bumper_force_min_n: fmin,
+            bumper_force_max_n: fmax,
+            relief_openings: self.relief,
+            end_stop_hits: self.end_stops,
+            off_mode_s: self.off_mode_s,
+            measured_s: self.measured_s,
+            error: None,
+        }
+    }
+}
+
+impl Sink for Metrics {
+    fn observe_control(&mut self, commands: &CommandFrame, _events: &[ModeEvent]) -> Result<()> {
+        self.commands = *commands;
+        Ok(())
+    }
+
+    fn observe_alarms(&mut self, alarms: &[Alarm]) -> Result<()> {
+        use crate::control::Severity;
+        use crate::runtime::plant_alarms::Condition;
+        for a in alarms
+            .iter()
+            .filter(|a| a.time_s >= self.from_s && a.severity != Severity::Info)
+        {
+            if a.source == Condition::Relief.source() {
+                self.relief += 1;
+            } else if a.source == Condition::EndStop.source() {
+                self.end_stops += 1;
+            }
+        }
+        Ok(())
+    }
+
+    fn observe(&mut self, out: &Outputs) -> Result<Flow> {
+        let dt = out.time_s - self.last_s.unwrap_or(out.time_s);
+        self.last_s = Some(out.time_s);
+        if out.time_s < self.from_s {
+            return Ok(Flow::Continue);
+        }
+        self.measured_s += dt;
+        let mode = self.commands.status.map(|s| s.mode);
+        if mode != Some(self.mode.control_mode()) {
+            self.off_mode_s += dt;
+        }
+        if let Some(e) = hover_error_m(out, &self.commands) {
+            self.hover_error_mm.add(e * 1e3);
+        }
+        self.force_n.add(out.contact.load_cell_force_n);
+        for (a, v) in self.commands.valves.iter() {
+            self.valves[a] = self.valves[a].max(v.abs());
+        }
+        Ok(Flow::Continue)
+    }
+}
