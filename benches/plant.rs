@@ -5,7 +5,7 @@
 use std::sync::atomic::AtomicBool;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use gangway::scenario::Scenario;
+use gangway::scenario::{Overrides, Scenario};
 use gangway::sim::plant::Backend;
 use gangway::studies::run::{run as run_scenario, RunOptions};
 use gangway::Model;
@@ -14,16 +14,15 @@ const DURATION_S: f64 = 60.0;
 
 /// The shipped severe-waves scenario for 60 s on `backend`, through the one runner.
 fn run(model: &Model, backend: Backend) -> f64 {
-    let mut scenario = Scenario::load(model, "severe-waves").unwrap();
-    scenario.duration_s = DURATION_S;
-    scenario.backend = backend;
+    let mut overrides = Overrides::new();
+    overrides.duration_s(DURATION_S).backend(backend);
+    let scenario = Scenario::load_with(model, "severe-waves", &overrides).unwrap();
     let stop = AtomicBool::new(false);
     let opts = RunOptions {
         realtime: false,
         sinks: Vec::new(),
         stop: &stop,
         controller: None,
-        link: None,
     };
     run_scenario(model, &scenario, opts).unwrap().sim_time_s
 }

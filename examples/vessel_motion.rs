@@ -6,11 +6,13 @@
 
 use std::sync::atomic::AtomicBool;
 
+use gangway::control::ValveTimeline;
 use gangway::recording::{to_file, Recorder, FILE_SEND_PERIOD_S};
-use gangway::scenario::Scenario;
+use gangway::runtime::rig::Rig;
+use gangway::runtime::runner::{Flow, Link, Sink};
 use gangway::sim::plant::Backend;
+use gangway::sim::simulation::{Outputs, Simulation, Stepping};
 use gangway::sim::vessel_motion::{MotionSource, Sinusoid, HEAVE, PITCH, ROLL, YAW};
-use gangway::studies::run::{run, RunOptions};
 use gangway::{JointPositions, Model};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -33,33 +35,56 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             wave(YAW, 0.5f64.to_radians(), 30.0),
         ],
     };
-    // Start from a shipped scenario for its steps, then make it ours.
-    let mut scenario = Scenario::load(&model, "severe-waves")?;
-    scenario.name = "vessel-motion".into();
-    scenario.motion = motion;
-    scenario.backend = Backend::Multibody;
-    scenario.initial = JointPositions::new(60f64.to_radians(), 0.0, 4.0);
-    scenario.duration_s = if quick { 2.0 } else { 40.0 };
-    scenario.vessel_label = "built in code".into();
+    // The plant built in code (no scenario): the model's steps, the valves held centred.
+    let stepping = Stepping::from_params(&model.params);
+    let initial = JointPositions::new(60f64.to_radians(), 0.0, 4.0);
+    let sim = Simulation::new(&model, Backend::Multibody, &initial, motion, stepping)?;
+    let valves = ValveTimeline::neutral(stepping.mechanics_step_s);
+    let mut runner = Rig::new(sim).runner(Box::new(valves), Link::direct())?;
     let out = std::path::PathBuf::from("vessel_motion.rrd");
     let rec = to_file("gangway", &out, &[""])?;
-    let mut recorder = Recorder::new(rec, &model, "", scenario.transforms_hz, FILE_SEND_PERIOD_S)?;
-    let stop = AtomicBool::new(false);
-    let summary = run(
-        &model,
-        &scenario,
-        RunOptions {
-            realtime: false,
-            sinks: vec![&mut recorder],
-            stop: &stop,
-            controller: None,
-            link: None,
-        },
+    let mut recorder = Recorder::new(rec, &model, "", 50.0, FILE_SEND_PERIOD_S)?;
+    let mut peaks = Peaks::default();
+    let duration_s = if quick { 2.0 } else { 40.0 };
+    let started = std::time::Instant::now();
+    runner.run(
+        stepping.ticks(duration_s),
+        &mut [&mut recorder, &mut peaks],
+        &AtomicBool::new(false),
     )?;
+    let wall_s = started.elapsed().as_secs_f64();
     println!(
-        "{:.0} s simulated ({:.0}x real time); slew ranged {:.3}..{:.3} deg, luff A peak {:.1} bar; recorded to {}",
-        summary.sim_time_s, summary.real_time_factor, summary.joint_ranges.slew_deg.min, summary.joint_ranges.slew_deg.max,
-        summary.luffing.port_a.peak_bar, out.display()
+        "{duration_s:.0} s simulated ({:.0}x real time); slew ranged {:.3}..{:.3} deg, luff A peak {:.1} bar; recorded to {}",
+        duration_s / wall_s,
+        peaks.slew_deg[0],
+        peaks.slew_deg[1],
+        peaks.luff_a_pa / 1e5,
+        out.display()
     );
     Ok(())
+}
+
+/// The slew's range and the luff cylinder's peak A pressure.
+struct Peaks {
+    slew_deg: [f64; 2],
+    luff_a_pa: f64,
+}
+
+impl Default for Peaks {
+    fn default() -> Peaks {
+        Peaks {
+            slew_deg: [f64::INFINITY, f64::NEG_INFINITY],
+            luff_a_pa: f64::NEG_INFINITY,
+        }
+    }
+}
+
+impl Sink for Peaks {
+    fn observe(&mut self, out: &Outputs) -> gangway::Result<Flow> {
+        let slew = out.joints.positions.slew_angle_rad.to_degrees();
+        self.slew_deg = [self.slew_deg[0].min(slew), self.slew_deg[1].max(slew)];
+        let a = out.circuits.luff.actuator_a_pressure_pa();
+        self.luff_a_pa = self.luff_a_pa.max(a);
+        Ok(Flow::Continue)
+    }
 }

@@ -16,9 +16,11 @@
 //!    the model's geometry, never the simulation.
 //! 5. [`sim`]: the simulation (one tick: vessel → loads → contact → plant → hydraulics), the
 //!    plant backends, contact, brakes, circuits, vessel motion and waves.
-//! 6. [`runtime`]: the runner on integer ticks, the link, the sensors, the twin's alarms,
-//!    the faults.
-//! 7. [`scenario`]: scenario files and what a run is made of.
+//! 6. [`runtime`]: the rig (the plant side of a run, for a controller or an outside caller
+//!    to plug into), the runner on integer ticks and its external stepping API, the link,
+//!    the sensors, the twin's alarms, the faults.
+//! 7. [`scenario`]: scenario files, the one way to change a run ([`scenario::Overrides`]),
+//!    and what a run is made of.
 //! 8. [`hil`]: the ADS link, a controller whose decisions come from a PLC.
 //! 9. [`recording`]: the rerun sink (cargo feature `recording`).
 //! 10. [`studies`]: a run and its summary, the cross-check, static, pressure feedback, fig.

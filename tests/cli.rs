@@ -292,8 +292,8 @@ fn crosscheck_reports_every_signal_on_both_backends() {
     let run = |backend| {
         let mut s = scenario.simulation(&model, backend).unwrap();
         let mut luff = vec![];
-        while s.time_s() < scenario.duration_s - 1e-9 {
-            s.step(&scenario.timeline.at(s.time_s())).unwrap();
+        while s.time_s() < scenario.duration_s() - 1e-9 {
+            s.step(&scenario.timeline().at(s.time_s())).unwrap();
             luff.push((s.time_s(), s.joints().positions.luff_angle_rad.to_degrees()));
         }
         luff
@@ -363,11 +363,11 @@ fn run_writes_scenario_rrd_here_and_a_summary_with_the_documented_keys() {
     // the luff range are those of its own steps (the mean over the steps' ends).
     let model = gangway::Model::embedded().unwrap();
     let scenario = gangway::scenario::Scenario::load(&model, "luff-step").unwrap();
-    let mut s = scenario.simulation(&model, scenario.backend).unwrap();
+    let mut s = scenario.simulation(&model, scenario.backend()).unwrap();
     let (mut peak, mut sum, mut n) = (0.0f64, 0.0, 0);
     let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
     while s.time_s() < 2.0 - 1e-9 {
-        s.step(&scenario.timeline.at(s.time_s())).unwrap();
+        s.step(&scenario.timeline().at(s.time_s())).unwrap();
         let p = s.circuit(Axis::Luff).actuator_a_pressure_pa() / 1e5;
         (peak, sum, n) = (peak.max(p), sum + p, n + 1);
         let luff = s.joints().positions.luff_angle_rad.to_degrees();

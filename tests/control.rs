@@ -26,7 +26,6 @@ fn run_text(model: &Model, name: &str, text: &str) -> Summary {
             sinks: Vec::new(),
             stop: &stop,
             controller: None,
-            link: None,
         },
     )
     .unwrap()
@@ -301,10 +300,13 @@ fn bad_control_input_is_one_line_naming_file_field_and_value() {
 
 /// The luff A pressure's oscillation in the slow lowering: (frequency Hz, amplitude bar).
 fn lowering_oscillation(model: &Model, pressure_feedback: bool, valve_hz: f64) -> (f64, f64) {
-    let scenario = Scenario::load(model, "pressure-feedback").unwrap();
-    let c =
-        gangway::studies::pressure_feedback::case(model, &scenario, valve_hz, pressure_feedback)
-            .unwrap();
+    let c = gangway::studies::pressure_feedback::case(
+        model,
+        "pressure-feedback",
+        valve_hz,
+        pressure_feedback,
+    )
+    .unwrap();
     (c.frequency_hz, c.amplitude_bar)
 }
 
@@ -354,8 +356,9 @@ fn pressure_feedback_adds_damping_the_ring_down_decays_faster() {
     // Once the lowering stops, the boom rings down; the logarithmic decrement of the luff
     // pressure's peaks is the damping. Pressure feedback must triple it, near enough (2.5x).
     let model = common::model();
-    let scenario = Scenario::load(&model, "pressure-feedback").unwrap();
-    let case = |pf| gangway::studies::pressure_feedback::case(&model, &scenario, 5.0, pf).unwrap();
+    let case = |pf| {
+        gangway::studies::pressure_feedback::case(&model, "pressure-feedback", 5.0, pf).unwrap()
+    };
     let off = case(false)
         .log_decrement
         .expect("without feedback it rings for several periods");
@@ -416,7 +419,6 @@ fn amc_is_entered_without_a_jump_in_the_valve_command() {
         sinks: vec![&mut sink],
         stop: &stop,
         controller: None,
-        link: None,
     };
     run(&model, &scenario, opts).unwrap();
     let amc: Vec<_> = sink

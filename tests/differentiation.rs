@@ -7,18 +7,19 @@ mod common;
 use gangway::control::filters::MruDifferentiator;
 use gangway::control::Channel;
 use gangway::params::MruRates;
-use gangway::scenario::Scenario;
+use gangway::scenario::{Overrides, Scenario};
 use gangway::sim::vessel_motion::VesselState;
 use gangway::studies::differentiation::compare;
 
 /// The spec's normal sea's heave through a link with delay `delay_s` and jitter `jitter_s`.
 fn heave(delay_s: f64, jitter_s: f64) -> gangway::studies::differentiation::Report {
     let model = common::model();
-    let mut s = Scenario::load(&model, "normal-waves").unwrap();
-    s.duration_s = 30.0;
-    s.control_params.link.sensor_delay_s = delay_s;
-    s.control_params.link.command_delay_s = delay_s;
-    s.control_params.link.jitter_s = jitter_s;
+    let mut overrides = Overrides::new();
+    overrides
+        .duration_s(30.0)
+        .delay_s(delay_s)
+        .jitter_s(jitter_s);
+    let s = Scenario::load_with(&model, "normal-waves", &overrides).unwrap();
     compare(&model, &s, Channel::HeaveM).unwrap().0
 }
 
@@ -91,7 +92,7 @@ fn differentiated_angles_give_the_vessels_body_rates() {
     let mut accel = [0.0f64; 6];
     for k in 0..10_000 {
         let t = k as f64 * dt;
-        let m = s.motion.sample(t);
+        let m = s.motion().sample(t);
         let rates = d.rates(&m.value, t);
         let v = VesselState::from_motion(&m);
         let truth = [
@@ -133,12 +134,13 @@ fn differentiated_angles_give_the_vessels_body_rates() {
 fn the_plc_on_differentiated_rates_hovers_as_on_measured_ones_over_a_delayed_link() {
     let model = common::model();
     let hold = |rates: MruRates, jitter_s: f64| {
-        let mut s = Scenario::load(&model, "operation-normal").unwrap();
-        s.duration_s = 60.0;
-        s.control_params.position.mru_rates = rates;
-        s.control_params.link.sensor_delay_s = 0.005;
-        s.control_params.link.command_delay_s = 0.005;
-        s.control_params.link.jitter_s = jitter_s;
+        let mut overrides = Overrides::new();
+        overrides
+            .duration_s(60.0)
+            .mru_rates(rates)
+            .delay_s(0.005)
+            .jitter_s(jitter_s);
+        let s = Scenario::load_with(&model, "operation-normal", &overrides).unwrap();
         let stop = std::sync::atomic::AtomicBool::new(false);
         let summary = gangway::studies::run::run(
             &model,
@@ -148,7 +150,6 @@ fn the_plc_on_differentiated_rates_hovers_as_on_measured_ones_over_a_delayed_lin
                 sinks: vec![],
                 stop: &stop,
                 controller: None,
-                link: None,
             },
         )
         .unwrap();

@@ -60,3 +60,26 @@ fn vessel_motion_records_its_run() {
     let out = run_quick("vessel_motion");
     assert!(out.contains("recorded to vessel_motion.rrd"), "{out}");
 }
+
+#[test]
+fn step_rig_lifts_the_boom_under_the_commands_it_sets() {
+    // The example sets the luff valve to +0.5 from 0.25 s to 1.25 s and reads the encoder:
+    // still before, rising during, then held (ringing, but neither falling back nor
+    // climbing on: the counterbalance valve holds the boom).
+    let out = run_quick("step_rig");
+    let rows: Vec<Vec<f64>> = out
+        .lines()
+        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let at = |t: f64| {
+        rows.iter()
+            .find(|r| (r[0] - t).abs() < 1e-6)
+            .unwrap_or_else(|| panic!("no row at {t} s: {out}"))[2]
+    };
+    assert_eq!(at(0.0), at(0.25), "still before the command: {out}");
+    assert!(at(1.25) - at(0.25) > 2.0, "the boom rose under +0.5: {out}");
+    let last = rows.last().unwrap()[2];
+    for r in rows.iter().filter(|r| r[0] >= 1.5) {
+        assert!((r[2] - last).abs() < 0.5, "held from 1.5 s on: {out}");
+    }
+}

@@ -10,7 +10,7 @@ use std::sync::atomic::AtomicBool;
 use gangway::base::axis::{Axis, PerAxis};
 use gangway::control::{Alarm, CommandFrame, Mode, ModeEvent};
 use gangway::runtime::runner::{Flow, Sink};
-use gangway::scenario::{Scenario, EMBEDDED};
+use gangway::scenario::{Overrides, Scenario, EMBEDDED};
 use gangway::sim::simulation::Outputs;
 use gangway::studies::run::{run, RunOptions};
 use gangway::Error;
@@ -127,7 +127,6 @@ fn trace_with(model: &gangway::Model, s: &Scenario) -> Trace {
             sinks: vec![&mut t],
             stop: &stop,
             controller: None,
-            link: None,
         },
     )
     .unwrap();
@@ -279,7 +278,7 @@ fn every_fault_scenario_raises_its_alarms_in_order_and_ends_in_its_safe_state() 
         assert!(
             EXPECTED.iter().any(|e| {
                 let s = scenario(e.name);
-                s.faults.iter().any(|f| f.kind.name() == kind)
+                s.faults().iter().any(|f| f.kind.name() == kind)
             }),
             "no shipped scenario for fault kind {kind}"
         );
@@ -341,7 +340,7 @@ fn a_lost_supply_decays_exponentially_and_the_luffing_is_held() {
     let s = scenario("fault-supply-loss");
     let t = trace(&s);
     let (p0, pt, tau, at) = (250.0e5, 1.0e5, 1.0, 20.0);
-    let h = s.stepping.hydraulic_step_s();
+    let h = s.stepping().hydraulic_step_s();
     for r in t.rows.iter().filter(|r| r.t > at && r.t < at + 5.0) {
         let exact = pt + (p0 - pt) * (-(r.t - at) / tau).exp();
         // Implicit Euler's error after n steps of h: about n (h/τ)²/2 of the excess.
@@ -732,8 +731,9 @@ fn the_fault_scenarios_recordings_read_back_complete() {
         .map(|e| e.name)
         .chain(["emergency-disconnect"]);
     for name in names {
-        let mut s = scenario(name);
-        s.plots.every_steps = 50;
+        // Plots at 20 Hz: a minimum and a maximum every 50 plant steps of 2 ms.
+        let s = Scenario::load_with(&model, name, Overrides::new().plots_hz(20.0)).unwrap();
+        assert_eq!(s.plots().every_steps, 50);
         let out = std::env::temp_dir().join(format!("gangway-faults-{name}.rrd"));
         let (r, summary) = readback::record(&model, &s, &out);
         drop(r);
@@ -763,9 +763,9 @@ fn the_fault_scenarios_recordings_read_back_complete() {
         let mode = rec.series("/control/mode", 0);
         let last = mode.last().map_or(0.0, |(t, _)| *t);
         assert!(
-            last >= s.duration_s - 0.1 - 1e-9,
+            last >= s.duration_s() - 0.1 - 1e-9,
             "{name}: the plots end at {last} s of {} s",
-            s.duration_s
+            s.duration_s()
         );
         let _ = std::fs::remove_file(&out);
     }
@@ -794,7 +794,10 @@ fn error(text: &str) -> String {
     let model = common::model();
     match Scenario::parse(&model, "bad", "bad.toml", text, None) {
         Err(e @ Error::Syntax { .. }) => e.to_string(),
-        other => panic!("expected a syntax error, got {:?}", other.map(|s| s.name)),
+        other => panic!(
+            "expected a syntax error, got {:?}",
+            other.map(|s| s.name().to_string())
+        ),
     }
 }
 
@@ -861,5 +864,5 @@ fn bad_fault_entries_name_the_file_line_and_field() {
     assert!(e.starts_with("bad.toml:11:"), "{e}");
     let apart = format!("{head}[[faults]]\nat_s = 1.0\nuntil_s = 5.0\nkind = \"valve_stuck\"\naxis = \"slew\"\n[[faults]]\nat_s = 5.0\nkind = \"valve_stuck\"\naxis = \"slew\"\n[[faults]]\nat_s = 2.0\nkind = \"valve_stuck\"\naxis = \"luff\"\n");
     let s = Scenario::parse(&common::model(), "ok", "ok.toml", &apart, None).unwrap();
-    assert_eq!(s.faults.len(), 3);
+    assert_eq!(s.faults().len(), 3);
 }

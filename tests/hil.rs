@@ -231,10 +231,10 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
     let sea = gangway::scenario::Scenario::load(&model, file.to_str().unwrap()).unwrap();
     // The motion reference unit reads the vessel where the plant is: at the end of the
     // plant step the tick is in (the plant steps at its first tick).
-    let tick_s = sea.stepping.hydraulic_step_s();
-    let per_step = sea.stepping.hydraulic_substeps as f64;
+    let tick_s = sea.stepping().hydraulic_step_s();
+    let per_step = sea.stepping().hydraulic_substeps as f64;
     let plant_s = ((motion[12] / tick_s).round() / per_step).ceil() * per_step * tick_s;
-    let pose = sea.motion.sample(plant_s).value;
+    let pose = sea.motion().sample(plant_s).value;
     assert!(
         pose[2].abs() > 0.01,
         "the sea moves the vessel: heave {}",

@@ -777,7 +777,6 @@ fn no_shipped_scenario_takes_the_hydraulics_more_than_the_usual_work_a_second() 
                 sinks: vec![&mut w],
                 stop: &stop,
                 controller: None,
-                link: None,
             },
         )
         .unwrap();

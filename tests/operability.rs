@@ -182,7 +182,6 @@ buttons = ["amc"]
         sinks: Vec::new(),
         stop: &stop,
         controller: None,
-        link: None,
     };
     let summary = gangway::studies::run::run(&model, &scenario, opts).unwrap();
     common::assert_rel("simulated", summary.sim_time_s, 345.0, 1e-9);

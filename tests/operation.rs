@@ -78,7 +78,6 @@ fn trace(model: &Model, name: &str, text: &str) -> (Scenario, Summary, Vec<Row>)
             sinks: vec![&mut t],
             stop: &stop,
             controller: None,
-            link: None,
         },
     )
     .unwrap();
@@ -109,7 +108,7 @@ impl Truth {
 
     /// The vessel's pose at `t` as the scenario's sea prescribes it.
     fn vessel(&self, s: &Scenario, t: f64) -> (Vector3<f64>, UnitQuaternion<f64>) {
-        let d = s.motion.sample(t).value;
+        let d = s.motion().sample(t).value;
         (
             Vector3::new(d[0], d[1], d[2]),
             UnitQuaternion::from_euler_angles(d[3], d[4], d[5]),
@@ -444,7 +443,7 @@ buttons = ["amc"]
             / (2 * half + 1) as f64;
         // The vessel rising: the luff lowers to hold the tip. Not within a second of a
         // reversal, where the counterbalance valve's pilot pressure builds up first.
-        let rate = s.motion.sample(t).rate[2];
+        let rate = s.motion().sample(t).rate[2];
         if rate.abs() < a * w * (w * REVERSAL_S).sin() {
             continue;
         }
@@ -532,11 +531,10 @@ fn luff_ripple(model: &Model, text: &str) -> (f64, f64, f64, f64) {
             sinks: vec![&mut luff],
             stop: &stop,
             controller: None,
-            link: None,
         },
     )
     .unwrap();
-    let (tau, dt) = (1.0, s.stepping.mechanics_step_s);
+    let (tau, dt) = (1.0, s.stepping().mechanics_step_s);
     let (mut low, mut out) = (luff.0[0].1, Vec::new());
     for &(t, p) in &luff.0 {
         low += dt / (tau + dt) * (p - low);
@@ -611,7 +609,7 @@ fn the_operational_cycles_end_at_their_initial_pose_without_an_alarm() {
         let lines: Vec<String> = summary.alarms.iter().map(|a| a.line()).collect();
         assert!(lines.is_empty(), "{name}: {lines:?}");
         let end = rows.last().unwrap();
-        let (q, q0) = (end.q.as_vector(), s.initial.as_vector());
+        let (q, q0) = (end.q.as_vector(), s.initial().as_vector());
         for a in 0..3 {
             assert!(
                 (q[a] - q0[a]).abs() <= k[a],

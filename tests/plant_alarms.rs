@@ -91,7 +91,6 @@ fn provoke(text: &str, probe: Probe, source: &str) -> (Vec<Alarm>, Vec<(f64, boo
         sinks: vec![&mut w],
         stop: &stop,
         controller: None,
-        link: None,
     };
     run(&model, &s, opts).unwrap();
     let alarms: Vec<Alarm> = w
@@ -306,7 +305,6 @@ buttons = ["amc"]
             sinks: vec![&mut w, &mut modes],
             stop: &stop,
             controller: None,
-            link: None,
         },
     )
     .unwrap();

@@ -13,7 +13,7 @@ use std::time::Duration;
 use gangway::base::axis::Axis;
 use gangway::model::luff_geometry::LuffGeometry;
 use gangway::recording::{self, Recorder};
-use gangway::scenario::Scenario;
+use gangway::scenario::{Overrides, Scenario};
 use gangway::sim::simulation::Simulation;
 use gangway::studies::run::{run, RunOptions};
 use readback::Readback;
@@ -43,15 +43,14 @@ fn at(series: &[(f64, f64)], t: f64) -> (f64, f64) {
 #[test]
 fn a_recording_has_the_entities_the_timeline_and_the_simulated_values() {
     let model = common::model();
-    let mut scenario = Scenario::load(&model, "luff-step").unwrap();
-    scenario.duration_s = 3.0;
+    let scenario = with_duration(&model, "luff-step", 3.0);
     let out = temp("luff.rrd");
     let recorder = record(&scenario, &out);
 
     // The same simulation, unrecorded: its own piston-side pressure and luff angle at 2 s.
-    let mut sim = scenario.simulation(&model, scenario.backend).unwrap();
+    let mut sim = scenario.simulation(&model, scenario.backend()).unwrap();
     while sim.time_s() < 2.0 - 1e-9 {
-        sim.step(&scenario.timeline.at(sim.time_s())).unwrap();
+        sim.step(&scenario.timeline().at(sim.time_s())).unwrap();
     }
     let own_bar = sim.circuit(Axis::Luff).actuator_a_pressure_pa() / 1e5;
     let own_luff_deg = sim.joints().positions.luff_angle_rad.to_degrees();
@@ -106,8 +105,7 @@ fn a_recording_has_the_entities_the_timeline_and_the_simulated_values() {
 #[test]
 fn the_drawn_luff_cylinder_is_as_long_as_the_geometry_says() {
     let model = common::model();
-    let mut scenario = Scenario::load(&model, "luff-step").unwrap();
-    scenario.duration_s = 4.0;
+    let scenario = with_duration(&model, "luff-step", 4.0);
     let out = temp("cylinder.rrd");
     let recorder = record(&scenario, &out);
     let r = Readback::open(&out);
@@ -140,7 +138,14 @@ fn the_drawn_luff_cylinder_is_as_long_as_the_geometry_says() {
 fn instance_in(path: &str, series: &str) -> usize {
     let model = common::model();
     let s = Scenario::load(&model, "luff-step").unwrap();
-    let sim = Simulation::new(&model, s.backend, &s.initial, s.motion, s.stepping).unwrap();
+    let sim = Simulation::new(
+        &model,
+        s.backend(),
+        &s.initial(),
+        s.motion().clone(),
+        s.stepping(),
+    )
+    .unwrap();
     let groups = recording::signals::groups(&sim.outputs(), None);
     let g = groups.iter().find(|g| g.path == path).unwrap();
     g.series.iter().position(|s| s == series).unwrap()
@@ -238,13 +243,13 @@ fn a_crosscheck_recording_overlays_both_backends() {
     let mut eq = Simulation::new(
         &model,
         gangway::sim::plant::Backend::Equivalent,
-        &scenario.initial,
-        scenario.motion.clone(),
-        scenario.stepping,
+        &scenario.initial(),
+        scenario.motion().clone(),
+        scenario.stepping(),
     )
     .unwrap();
     while eq.time_s() < 3.0 - 1e-9 {
-        eq.step(&scenario.timeline.at(eq.time_s())).unwrap();
+        eq.step(&scenario.timeline().at(eq.time_s())).unwrap();
     }
     let own = eq.circuit(Axis::Luff).actuator_a_pressure_pa() / 1e5;
     let a = instance_in("pressures/luffing", "actuator_a_bar");
@@ -291,10 +296,10 @@ fn a_live_viewer_that_goes_away_leaves_the_run_and_its_file_whole() {
 #[test]
 fn the_same_run_recorded_twice_logs_the_same_values_bit_for_bit() {
     let model = common::model();
-    let mut scenario = Scenario::load(&model, "local-waves").unwrap();
-    scenario.duration_s = 7.0; // through the first slew move
-                               // And the control system over a jittered link: its AMC from 1 s, every plotted series,
-                               // the control system's included.
+    // Through the first slew move.
+    let scenario = with_duration(&model, "local-waves", 7.0);
+    // And the control system over a jittered link: its AMC from 1 s, every plotted series,
+    // the control system's included.
     let text = "duration_s = 4.0\ndynamics = \"multibody\"\ncontrol = \"plc\"\n[vessel]\nsea_state = \"normal\"\n[initial]\ntelescope_m = 1.5\n[[operator]]\ntime_s = 1.0\nbuttons = [\"amc\"]\n[plc]\nsensor_delay_s = 0.005\ncommand_delay_s = 0.005\njitter_s = 0.003\n";
     let jittered = Scenario::parse(&model, "jitter", "jitter.toml", text, None).unwrap();
     for (scenario, least) in [(&scenario, 3501 * 50), (&jittered, 2001 * 60)] {
@@ -326,10 +331,10 @@ fn same_twice(scenario: &Scenario, least: usize) {
     assert!(
         a.len() > least,
         "{}: every step of every signal: {}",
-        scenario.name,
+        scenario.name(),
         a.len()
     );
-    assert!(a == b, "{}: the two recordings differ", scenario.name);
+    assert!(a == b, "{}: the two recordings differ", scenario.name());
 }
 
 #[test]
@@ -353,7 +358,7 @@ buttons = ["amc"]
     let scenario = Scenario::parse(&model, "hold", "hold.toml", text, None).unwrap();
     let out = temp("hold.rrd");
     let rec = recording::to_file("gangway-test", &out, &[""]).unwrap();
-    let mut recorder = Recorder::new(rec, &model, "", scenario.transforms_hz, 1.0)
+    let mut recorder = Recorder::new(rec, &model, "", scenario.transforms_hz(), 1.0)
         .unwrap()
         .with_control();
     let stop = AtomicBool::new(false);
@@ -362,7 +367,6 @@ buttons = ["amc"]
         sinks: vec![&mut recorder],
         stop: &stop,
         controller: None,
-        link: None,
     };
     let summary = run(&model, &scenario, options).unwrap();
     let r = Readback::open(&out);
@@ -421,12 +425,12 @@ buttons = ["amc"]
 /// every plant step); the luff A pressure series, the file's size and the summary's peak.
 fn luff_step_at(plots_hz: Option<f64>, name: &str) -> (Vec<(f64, f64)>, u64, f64) {
     let model = common::model();
-    let mut scenario = Scenario::load(&model, "luff-step").unwrap();
-    scenario.duration_s = 3.0;
+    let mut overrides = Overrides::new();
+    overrides.duration_s(3.0);
     if let Some(hz) = plots_hz {
-        scenario.plots.every_steps =
-            Scenario::plot_interval(hz, scenario.stepping.mechanics_step_s).unwrap();
+        overrides.plots_hz(hz);
     }
+    let scenario = Scenario::load_with(&model, "luff-step", &overrides).unwrap();
     let out = temp(name);
     let r = record(&scenario, &out);
     let k = instance(&r, "pressures/luffing", "actuator_a_bar");
@@ -440,7 +444,6 @@ fn luff_step_at(plots_hz: Option<f64>, name: &str) -> (Vec<(f64, f64)>, u64, f64
         sinks: vec![],
         stop: &stop,
         controller: None,
-        link: None,
     };
     let summary = run(&model, &scenario, options).unwrap();
     (series, size, summary.luffing.port_a.peak_bar)
@@ -495,8 +498,15 @@ fn a_scenario_records_only_its_plot_groups_and_refuses_one_that_does_not_exist()
     .unwrap();
     let text =
         format!("{base}\n[record]\ngroups = [\"pressures\", \"joints/angles\"]\nplots_hz = 50.0\n");
-    let mut scenario = Scenario::parse(&model, "groups", "groups.toml", &text, None).unwrap();
-    scenario.duration_s = 1.0;
+    let scenario = Scenario::parse_with(
+        &model,
+        "groups",
+        "groups.toml",
+        &text,
+        None,
+        Overrides::new().duration_s(1.0),
+    )
+    .unwrap();
     let out = temp("groups.rrd");
     record(&scenario, &out);
     let e = Readback::open(&out).entities();
@@ -549,7 +559,7 @@ fn a_scenario_records_only_its_plot_groups_and_refuses_one_that_does_not_exist()
 fn the_group_list_that_scenarios_are_checked_against_is_what_the_recorder_plots() {
     let model = common::model();
     let scenario = Scenario::load(&model, "operation-normal").unwrap();
-    let sim = scenario.simulation(&model, scenario.backend).unwrap();
+    let sim = scenario.simulation(&model, scenario.backend()).unwrap();
     let control = gangway::control::CommandFrame::default();
     let paths: Vec<String> = recording::signals::groups(&sim.outputs(), Some(&control))
         .into_iter()
@@ -617,4 +627,9 @@ fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
         assert_eq!(r.0.end, TimeRangeBoundary::CursorRelative(TimeInt(0)));
     }
     let _ = std::fs::remove_file(&out);
+}
+
+/// A shipped scenario, shortened.
+fn with_duration(model: &gangway::Model, name: &str, duration_s: f64) -> Scenario {
+    Scenario::load_with(model, name, Overrides::new().duration_s(duration_s)).unwrap()
 }

@@ -17,11 +17,15 @@ use gangway::{Axis, JointPositions, PerAxis, Result};
 /// Remembers every frame it was given; commands a constant slew effort.
 struct Recording {
     frames: Arc<Mutex<Vec<SensorFrame>>>,
+    cycle_s: f64,
 }
 
 impl Controller for Recording {
     fn name(&self) -> &str {
         "recording"
+    }
+    fn cycle_s(&self) -> f64 {
+        self.cycle_s
     }
     fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame> {
         self.frames.lock().unwrap().push(*frame);
@@ -84,14 +88,15 @@ fn simulation() -> Simulation {
 #[test]
 fn the_controller_cycles_on_whole_ticks_and_sinks_see_every_plant_step() {
     let frames = Arc::new(Mutex::new(Vec::new()));
-    let controller = Recording {
-        frames: frames.clone(),
-    };
     let sim = simulation();
     let h = sim.stepping().hydraulic_step_s();
     let per_plant = sim.stepping().ticks_per_plant_step();
     // A 3-tick cycle against the 2-tick plant step: the two do not line up.
-    let mut runner = Runner::new(sim, Box::new(controller), 3).unwrap();
+    let controller = Recording {
+        frames: frames.clone(),
+        cycle_s: 3.0 * h,
+    };
+    let mut runner = Runner::new(sim, Box::new(controller)).unwrap();
     let mut c = counter(None);
     let end = runner
         .run(60, &mut [&mut c], &AtomicBool::new(false))
@@ -115,30 +120,46 @@ fn the_controller_cycles_on_whole_ticks_and_sinks_see_every_plant_step() {
 
 #[test]
 fn a_sink_or_the_stop_flag_ends_the_run_at_a_plant_step() {
-    let timeline = || Box::new(gangway::control::ValveTimeline::default());
-    let mut runner = Runner::per_plant_step(simulation(), timeline()).unwrap();
+    let plant_step_s = simulation().stepping().mechanics_step_s;
+    let timeline = |cycle_s| Box::new(gangway::control::ValveTimeline::neutral(cycle_s));
+    let mut runner = Runner::new(simulation(), timeline(plant_step_s)).unwrap();
     let mut c = counter(Some(7));
     let end = runner
         .run(1000, &mut [&mut c], &AtomicBool::new(false))
         .unwrap();
     assert!(end.stopped && !end.interrupted);
     assert_eq!((c.steps, end.ticks), (7, 14));
-    let mut runner = Runner::per_plant_step(simulation(), timeline()).unwrap();
+    let mut runner = Runner::new(simulation(), timeline(plant_step_s)).unwrap();
     let mut c = counter(None);
     let end = runner
         .run(1000, &mut [&mut c], &AtomicBool::new(true))
         .unwrap();
     assert!(end.interrupted && end.ticks == 0 && c.finished);
-    assert!(Runner::new(simulation(), timeline(), 0).is_err());
+    // The controller's cycle: at least one tick, and a whole number of them.
+    let e = Runner::new(simulation(), timeline(0.0))
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("cycle_s = 0") && e.contains("at least one"),
+        "{e}"
+    );
+    let e = Runner::new(simulation(), timeline(1.5 * plant_step_s / 2.0))
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("whole number of hydraulic steps"), "{e}");
 }
 
 #[test]
 fn the_sensor_frame_reports_the_joints_pressures_and_vessel_and_maps_onto_the_ads_slots() {
     let frames = Arc::new(Mutex::new(Vec::new()));
+    let sim = simulation();
     let controller = Recording {
         frames: frames.clone(),
+        cycle_s: sim.stepping().mechanics_step_s,
     };
-    let mut runner = Runner::per_plant_step(simulation(), Box::new(controller)).unwrap();
+    let mut runner = Runner::new(sim, Box::new(controller)).unwrap();
     runner.run(400, &mut [], &AtomicBool::new(false)).unwrap();
     // The last cycle, at tick 398, against the state it was sampled from: the same
     // simulation under the same constant efforts, stepped to tick 398 by hand.
@@ -253,6 +274,10 @@ fn a_controller_that_writes_nan_gets_the_valve_held_neutral_with_one_alarm() {
         fn name(&self) -> &str {
             "nan"
         }
+        fn cycle_s(&self) -> f64 {
+            // The model's plant step (gangway.toml [simulation]).
+            0.002
+        }
         fn cycle(&mut self, _: &SensorFrame) -> Result<CommandFrame> {
             Ok(CommandFrame::valves(PerAxis::new(f64::NAN, 0.4, 0.0)))
         }
@@ -279,7 +304,7 @@ fn a_controller_that_writes_nan_gets_the_valve_held_neutral_with_one_alarm() {
             Ok(Flow::Continue)
         }
     }
-    let mut r = Runner::per_plant_step(calm_simulation(), Box::new(Nan)).unwrap();
+    let mut r = Runner::new(calm_simulation(), Box::new(Nan)).unwrap();
     let mut sink = Applied::default();
     let stop = AtomicBool::new(false);
     let end = r.run(2000, &mut [&mut sink], &stop).unwrap();
@@ -291,4 +316,82 @@ fn a_controller_that_writes_nan_gets_the_valve_held_neutral_with_one_alarm() {
         .filter(|a| a.message.contains("slew valve command not finite"))
         .collect();
     assert_eq!(nan.len(), 1, "{:?}", sink.alarms);
+}
+
+/// The external stepping API against the runner's own loop: the shipped luff step's valve
+/// timeline, once as the scenario's controller and once set from outside every cycle from
+/// the same timeline, ends in the same state bit for bit; reading the sensor frame between
+/// cycles changes nothing, and it is the frame the next cycle sends.
+#[test]
+fn a_rig_stepped_from_outside_runs_as_its_own_controller_does() {
+    let model = common::model();
+    let mut o = gangway::scenario::Overrides::new();
+    o.duration_s(2.0);
+    let scenario = gangway::scenario::Scenario::load_with(&model, "luff-step", &o).unwrap();
+    let end = scenario.end_tick();
+    let mut own = scenario.runner(&model, scenario.backend()).unwrap();
+    own.run(end, &mut [], &AtomicBool::new(false)).unwrap();
+    let dt = scenario.stepping().mechanics_step_s;
+    let mut outside = scenario
+        .rig(&model, scenario.backend())
+        .unwrap()
+        .external(dt)
+        .unwrap();
+    assert_eq!(outside.controller_name(), "external");
+    while outside.simulation().tick_count() < end {
+        let frame = outside.sensor_frame();
+        assert_eq!(frame, outside.sensor_frame(), "reading changes nothing");
+        assert_eq!(frame.time_s, outside.time_s());
+        let valves = scenario.timeline().at(frame.time_s);
+        outside.set_commands(CommandFrame::valves(valves)).unwrap();
+        outside.step_cycle().unwrap();
+    }
+    let (a, b) = (own.outputs(), outside.outputs());
+    assert_eq!(a.tick, b.tick);
+    assert_eq!(a.joints.positions, b.joints.positions);
+    assert_eq!(
+        a.circuits.luff.actuator_a_pressure_pa().to_bits(),
+        b.circuits.luff.actuator_a_pressure_pa().to_bits()
+    );
+    // The boom did move: this is no comparison of two idle runs.
+    assert!(
+        b.joints.positions.luff_angle_rad > 0.01,
+        "{:?}",
+        b.joints.positions
+    );
+    // advance: whole ticks only; set_commands: only where nobody else sets them.
+    let e = outside.advance(1e-5).unwrap_err().to_string();
+    assert!(
+        e.contains("duration_s = 0.00001") && e.contains("whole number"),
+        "{e}"
+    );
+    let before = outside.time_s();
+    outside.advance(0.1).unwrap();
+    common::assert_abs("advanced", outside.time_s() - before, 0.1, 1e-12, "s");
+    let e = own
+        .set_commands(CommandFrame::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("set_commands = valves"), "{e}");
+}
+
+/// The operator's inputs set from outside reach the sensor frame, in place of the timeline.
+#[test]
+fn the_operator_set_from_outside_is_in_the_sensor_frame() {
+    let model = common::model();
+    let scenario = gangway::scenario::Scenario::load(&model, "luff-step").unwrap();
+    let mut run = scenario
+        .rig(&model, scenario.backend())
+        .unwrap()
+        .external(0.01)
+        .unwrap();
+    assert_eq!(run.sensor_frame().operator.buttons, 0);
+    let operator = gangway::control::Operator {
+        joystick: [0.0, 0.25, 0.0, 0.0],
+        buttons: 1,
+    };
+    run.set_operator(operator);
+    run.step_cycle().unwrap();
+    common::assert_abs("one cycle", run.time_s(), 0.01, 1e-12, "s");
+    assert_eq!(run.sensor_frame().operator, operator);
 }

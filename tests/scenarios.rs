@@ -4,7 +4,7 @@
 mod common;
 
 use gangway::control::valve_timeline::interpolate;
-use gangway::scenario::{Scenario, EMBEDDED};
+use gangway::scenario::{Overrides, Scenario, EMBEDDED};
 
 const LUFF: &str = include_str!("../model/scenarios/luff-step.toml");
 
@@ -25,7 +25,7 @@ fn every_shipped_scenario_loads() {
     let model = common::model();
     for (name, _) in EMBEDDED {
         let s = Scenario::load(&model, name).unwrap();
-        assert!(s.duration_s > 0.0, "{name}");
+        assert!(s.duration_s() > 0.0, "{name}");
     }
     // And from the folder on disk, as a user would pass it.
     let path = concat!(
@@ -33,7 +33,7 @@ fn every_shipped_scenario_loads() {
         "/model/scenarios/luff-step.toml"
     );
     assert_eq!(
-        Scenario::load(&model, path).unwrap().timeline.at(2.0),
+        Scenario::load(&model, path).unwrap().timeline().at(2.0),
         gangway::PerAxis::new(0.0, 0.5, 0.0)
     );
 }
@@ -132,14 +132,13 @@ fn the_landing_touches_the_turbine_where_the_geometry_says() {
     // a 3 m radius, the bumper 0.3 m: first contact at telescope = 36 - 3 - 0.3 - 30 m.
     let model = common::model();
     let p = &model.params;
-    let mut s = Scenario::load(&model, "landing").unwrap();
-    s.override_vessel(&model, Some("calm"), None).unwrap();
-    let mut sim = s.simulation(&model, s.backend).unwrap();
+    let s = Scenario::load_with(&model, "landing", Overrides::new().sea_state("calm")).unwrap();
+    let mut sim = s.simulation(&model, s.backend()).unwrap();
     let expected =
         p.turbine.axis_position_m[0] - p.turbine.radius_m - p.contact.tip_radius_m - 30.0;
     while sim.outputs().contact.force_n.norm() == 0.0 {
         assert!(sim.time_s() < 15.0, "no contact by 15 s");
-        sim.step(&s.timeline.at(sim.time_s())).unwrap();
+        sim.step(&s.timeline().at(sim.time_s())).unwrap();
     }
     let at = sim.joints().positions.telescope_extension_m;
     // Seen at the end of the step that crosses it, after the sea has moved the tip by up to
@@ -150,7 +149,7 @@ fn the_landing_touches_the_turbine_where_the_geometry_says() {
     );
     // Held against the tower, it pushes: the force grows well beyond the first touch.
     while sim.time_s() < 20.0 {
-        sim.step(&s.timeline.at(sim.time_s())).unwrap();
+        sim.step(&s.timeline().at(sim.time_s())).unwrap();
     }
     assert!(sim.outputs().contact.force_n.norm() > 10_000.0);
 }

@@ -22,10 +22,4 @@ impl Volume {
     pub fn capacitance(&self, fluid: &Fluid, p_pa: f64) -> f64 {
         self.volume_m3 / fluid.effective_bulk_modulus(p_pa)
     }
-
-    /// Pressure rate for a net inflow (eq. 2.51 with V̇ = 0), in Pa/s.
-    #[inline]
-    pub fn pressure_rate(&self, fluid: &Fluid, p_pa: f64, net_inflow_m3_s: f64) -> f64 {
-        net_inflow_m3_s / self.capacitance(fluid, p_pa)
-    }
 }

@@ -80,6 +80,9 @@ pub enum SimulationError {
         usual: u64,
         time_s: f64,
     },
+    /// The run was stopped from outside (Ctrl-C) before its end.
+    #[error("{scenario}: interrupted at t = {time_s:.3} s")]
+    Interrupted { scenario: String, time_s: f64 },
     /// A valve effort given to the simulation is not a number in [−1, 1].
     #[error("{axis} valve effort = {value} at t = {time_s:.6} s: must be a number within [-1, 1]")]
     BadEffort {

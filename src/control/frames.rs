@@ -1,8 +1,12 @@
 //! The two frames between the gangway and whoever controls it: what a PLC reads each cycle
 //! (the [`SensorFrame`]) and what it writes (the [`CommandFrame`]). Plain data, SI inside.
 //!
-//! On the wire (ADS) they map onto the PLC's arrays by a layout file: see
-//! [`crate::hil::layout`] and `model/hil_layout.toml`, the spec's appendix C.1/C.3.
+//! The runner samples the sensor frame at each controller cycle's start and applies the
+//! command frame through the plant's valve guard and watchdog
+//! ([`crate::runtime::runner`]); a caller outside the crate reads and writes them through
+//! the same runner ([`crate::runtime::rig`]). On the wire (ADS) they map onto the PLC's
+//! arrays by a layout file: see `crate::hil::layout` and `model/hil_layout.toml`, the
+//! spec's appendix C.1/C.3.
 
 use super::status::Status;
 use crate::base::axis::PerAxis;
@@ -53,9 +57,10 @@ pub struct SensorFrame {
 pub struct CommandFrame {
     /// Valve efforts, each in [−1, 1].
     pub valves: PerAxis<f64>,
-    /// Brakes applied (room for the control system; the plant has none yet).
+    /// Brakes applied: spring-applied, released by the control system (the plant's
+    /// watchdog applies them when the frames stop).
     pub brakes: PerAxis<bool>,
-    /// Alarm bits (room for the safety logic).
+    /// The control system's alarm word ([`crate::control::alarm::bits`]).
     pub alarms: u32,
     /// What the control system publishes (None: a scripted controller).
     pub status: Option<Status>,

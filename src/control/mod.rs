@@ -29,6 +29,9 @@ use crate::base::error::Result;
 pub trait Controller: Send {
     /// A name for summaries ("valves", "plc", …).
     fn name(&self) -> &str;
+    /// The controller's cycle, in s. The runner turns it into whole ticks of the plant once,
+    /// and refuses a cycle that is not a whole number of them.
+    fn cycle_s(&self) -> f64;
     /// One cycle: the frame sampled at its start in, the commands for the cycle out.
     fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame>;
     /// Mode changes and refused requests since the last call (none for a scripted one).

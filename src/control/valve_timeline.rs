@@ -5,10 +5,13 @@ use super::{CommandFrame, Controller, SensorFrame};
 use crate::base::axis::PerAxis;
 use crate::base::error::Result;
 
-/// Per axis, (time s, effort) points, piecewise linear and held at the ends.
+/// Per axis, (time s, effort) points, piecewise linear and held at the ends, sampled once a
+/// cycle (a scenario's: once a plant step).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ValveTimeline {
     pub points: PerAxis<Vec<[f64; 2]>>,
+    /// How often the efforts are sampled, in s.
+    pub cycle_s: f64,
 }
 
 /// Piecewise-linear value of `points` at `t`, held at the ends; 0 with no points.
@@ -36,6 +39,15 @@ pub fn interpolate(points: &[[f64; 2]], t: f64) -> f64 {
 }
 
 impl ValveTimeline {
+    pub fn new(points: PerAxis<Vec<[f64; 2]>>, cycle_s: f64) -> ValveTimeline {
+        ValveTimeline { points, cycle_s }
+    }
+
+    /// Valves at rest, sampled every `cycle_s`.
+    pub fn neutral(cycle_s: f64) -> ValveTimeline {
+        ValveTimeline::new(PerAxis::default(), cycle_s)
+    }
+
     /// The efforts at `t`.
     pub fn at(&self, t: f64) -> PerAxis<f64> {
         self.points.as_ref().map(|_, p| interpolate(p, t))
@@ -45,6 +57,10 @@ impl ValveTimeline {
 impl Controller for ValveTimeline {
     fn name(&self) -> &str {
         "valves"
+    }
+
+    fn cycle_s(&self) -> f64 {
+        self.cycle_s
     }
 
     fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame> {

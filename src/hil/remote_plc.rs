@@ -236,6 +236,10 @@ impl Controller for RemotePlc {
         &self.name
     }
 
+    fn cycle_s(&self) -> f64 {
+        self.cycle.as_secs_f64()
+    }
+
     fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame> {
         let t = frame.time_s;
         let epoch = self.pace(t);

@@ -452,16 +452,6 @@ impl Mechanism {
             })
     }
 
-    pub fn joint_index(&self, name: &str) -> Result<usize> {
-        self.joints
-            .iter()
-            .position(|j| j.name == name)
-            .ok_or_else(|| Error::Urdf {
-                file: self.file.clone(),
-                message: format!("has no joint named {name:?}"),
-            })
-    }
-
     /// The actuated joint for coordinate `i` (0 slew, 1 luff, 2 telescope).
     pub fn actuated_joint(&self, i: usize) -> &Joint {
         &self.joints[self.actuated[i]]
@@ -527,12 +517,6 @@ impl Mechanism {
     pub fn pose_in_gangway_frame(&self, link: usize, q: &JointPositions) -> Isometry3<f64> {
         let poses = self.link_poses(q);
         self.joint_frame(self.actuated[0], &poses).inverse() * poses[link]
-    }
-
-    /// Pose of `link` relative to `base`, both at joint positions `q`.
-    pub fn relative_pose(&self, base: usize, link: usize, q: &JointPositions) -> Isometry3<f64> {
-        let poses = self.link_poses(q);
-        poses[base].inverse() * poses[link]
     }
 
     /// Checks that `q` is within the URDF limits. `arguments` names each coordinate as the

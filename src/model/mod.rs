@@ -71,6 +71,9 @@ pub struct Model {
     pub control: ControlParams,
     /// The control file as read, for errors found after loading.
     pub control_file: String,
+    /// The two parameter documents' text, for overlays ([`Model::with_params`]).
+    params_text: String,
+    control_text: String,
 }
 
 impl Model {
@@ -108,6 +111,7 @@ impl Model {
         )?;
         model.control = ControlParams::from_toml(&control_file, &control)?;
         model.control_file = control_file;
+        model.control_text = control;
         Ok(model)
     }
 
@@ -120,7 +124,50 @@ impl Model {
         dir: Option<PathBuf>,
     ) -> Result<Model> {
         let mechanism = Mechanism::from_urdf(urdf_file, urdf)?;
+        let text = params;
         let params = Params::from_toml(params_file, params)?;
+        Self::check_params(&params, params_file)?;
+        let model = Model {
+            mechanism,
+            params,
+            dir,
+            params_file: params_file.to_string(),
+            control: ControlParams::from_toml(CONTROL_EMBEDDED_NAME, EMBEDDED_CONTROL)?,
+            control_file: CONTROL_EMBEDDED_NAME.to_string(),
+            params_text: text.to_string(),
+            control_text: EMBEDDED_CONTROL.to_string(),
+        };
+        model.check_consistency(params_file)?;
+        Ok(model)
+    }
+
+    /// The text of `gangway.toml` as read.
+    pub fn params_text(&self) -> &str {
+        &self.params_text
+    }
+
+    /// The text of `control.toml` as read.
+    pub fn control_text(&self) -> &str {
+        &self.control_text
+    }
+
+    /// This mechanism with other parameters (an overlay of the files), checked as the files
+    /// are: each table's ranges, then the URDF's agreement with the lengths.
+    pub fn with_params(&self, params: Params, control: ControlParams) -> Result<Model> {
+        params.validate(&self.params_file)?;
+        Self::check_params(&params, &self.params_file)?;
+        control.validate(&self.control_file)?;
+        let model = Model {
+            params,
+            control,
+            ..self.clone()
+        };
+        model.check_consistency(&self.params_file)?;
+        Ok(model)
+    }
+
+    /// What the gangway needs of its parameters beyond their ranges.
+    fn check_params(params: &Params, params_file: &str) -> Result<()> {
         if params.telescope.drum_radius_m.is_none() {
             return Err(Error::invalid(
                 params_file,
@@ -145,16 +192,7 @@ impl Model {
                 "only the telescope has a winch drum and end stops",
             ));
         }
-        let model = Model {
-            mechanism,
-            params,
-            dir,
-            params_file: params_file.to_string(),
-            control: ControlParams::from_toml(CONTROL_EMBEDDED_NAME, EMBEDDED_CONTROL)?,
-            control_file: CONTROL_EMBEDDED_NAME.to_string(),
-        };
-        model.check_consistency(params_file)?;
-        Ok(model)
+        Ok(())
     }
 
     /// The bytes of a mesh the URDF names (relative to the model folder).

@@ -72,6 +72,18 @@ impl Stepping {
         self.hydraulic_substeps as u64
     }
 
+    /// A duration as a whole number of ticks, or why it is not one.
+    pub fn whole_ticks(&self, s: f64) -> std::result::Result<u64, String> {
+        let tick_s = self.hydraulic_step_s();
+        let n = (s / tick_s).round();
+        if !(s.is_finite() && s >= 0.0) || (n * tick_s - s).abs() > 1e-9 * s.max(1.0) {
+            return Err(format!(
+                "must be a whole number of hydraulic steps ({tick_s} s)"
+            ));
+        }
+        Ok(n as u64)
+    }
+
     /// The whole number of ticks nearest to `time_s`.
     pub fn ticks(&self, time_s: f64) -> u64 {
         (time_s / self.hydraulic_step_s()).round().max(0.0) as u64

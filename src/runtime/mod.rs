@@ -1,9 +1,10 @@
-//! A run in time: the runner's one stepping loop on integer ticks, the link between plant
-//! and controller, the sensors that make the sensor frame, the twin's own alarms and the
-//! faults a scenario plays.
+//! A run in time: the rig (the plant side of a run), the runner's one stepping loop on
+//! integer ticks, the link between plant and controller, the sensors that make the sensor
+//! frame, the twin's own alarms and the faults a scenario plays.
 
 pub mod faults;
 pub mod hover;
 pub mod plant_alarms;
+pub mod rig;
 pub mod runner;
 pub mod sensors;

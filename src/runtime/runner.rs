@@ -24,7 +24,9 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::base::axis::PerAxis;
 use crate::base::error::{Error, Result};
-use crate::control::{Alarm, CommandFrame, Controller, ModeEvent, OperatorTimeline, SensorFrame};
+use crate::control::{
+    Alarm, CommandFrame, Controller, ModeEvent, Operator, OperatorTimeline, SensorFrame,
+};
 use crate::runtime::faults::FaultPlayer;
 use crate::runtime::plant_alarms::PlantAlarms;
 use crate::runtime::sensors::Sensors;
@@ -187,20 +189,63 @@ impl Link {
     }
 }
 
-/// A controller's cycle must be at least one tick.
-fn check_cycle(cycle_ticks: u64) -> Result<()> {
-    if cycle_ticks == 0 {
-        return Err(Error::Domain(
-            "the controller cycle must be at least one tick".into(),
+/// A controller's cycle as whole ticks of `sim` (at least one), or why it is not.
+pub(crate) fn cycle_ticks(sim: &Simulation, cycle_s: f64) -> Result<u64> {
+    let ticks = sim
+        .stepping()
+        .whole_ticks(cycle_s)
+        .map_err(|reason| Error::argument("the controller's cycle_s", cycle_s, reason))?;
+    if ticks == 0 {
+        return Err(Error::argument(
+            "the controller's cycle_s",
+            cycle_s,
+            "must be at least one hydraulic step",
         ));
     }
-    Ok(())
+    Ok(ticks)
 }
 
-/// A simulation and the controller that sets its valves.
+/// Who sets the commands.
+enum Driver {
+    /// A controller, each cycle.
+    Controller(Box<dyn Controller>),
+    /// A caller outside the runner ([`Runner::set_commands`]): the commands go down the link
+    /// each cycle as they were last set.
+    External {
+        commands: CommandFrame,
+        cycle_s: f64,
+    },
+}
+
+/// What a stretch of stepping from outside raised ([`Runner::advance`]).
+#[derive(Debug, Clone, Default)]
+pub struct Advanced {
+    /// The controller's mode changes.
+    pub events: Vec<ModeEvent>,
+    /// Alarms, the controller's and the twin's.
+    pub alarms: Vec<Alarm>,
+}
+
+impl Sink for Advanced {
+    fn observe(&mut self, _: &Outputs) -> Result<Flow> {
+        Ok(Flow::Continue)
+    }
+    fn observe_control(&mut self, _: &CommandFrame, events: &[ModeEvent]) -> Result<()> {
+        self.events.extend_from_slice(events);
+        Ok(())
+    }
+    fn observe_alarms(&mut self, alarms: &[Alarm]) -> Result<()> {
+        self.alarms.extend_from_slice(alarms);
+        Ok(())
+    }
+}
+
+/// The plant side of a run and what sets its valves: built by
+/// [`Rig::runner`](crate::runtime::rig::Rig::runner) with a controller, or by
+/// [`Rig::external`](crate::runtime::rig::Rig::external) for a caller that steps it.
 pub struct Runner {
     sim: Simulation,
-    controller: Box<dyn Controller>,
+    driver: Driver,
     /// Controller cycle, in ticks.
     cycle_ticks: u64,
     link: Link,
@@ -226,6 +271,23 @@ pub struct Runner {
     nan_seen: PerAxis<bool>,
     /// The send tick of the commands in `applied` (None: the watchdog's).
     applied_sent: Option<u64>,
+    /// The operator's inputs from outside, in place of the timeline ([`Runner::set_operator`]).
+    operator_set: Option<Operator>,
+}
+
+/// The sensor frame at `out`: the sensors, the operator's inputs, the sensor faults and
+/// the twin's alarm word.
+fn sample(
+    sensors: &Sensors,
+    out: &Outputs,
+    operator: Operator,
+    faults: &mut FaultPlayer,
+    plant_alarms: u32,
+) -> SensorFrame {
+    let mut frame = sensors.sample(out, operator);
+    faults.apply_sensors(&mut frame);
+    frame.plant_alarms = plant_alarms;
+    frame
 }
 
 /// What the plant does when the commands stop: valves neutral, brakes applied (they are
@@ -237,93 +299,87 @@ fn fail_safe() -> CommandFrame {
     }
 }
 
-impl Runner {
-    /// `cycle_ticks`: the controller's cycle in ticks (at least one).
-    pub fn new(
-        sim: Simulation,
-        controller: Box<dyn Controller>,
-        cycle_ticks: u64,
-    ) -> Result<Runner> {
-        check_cycle(cycle_ticks)?;
-        Ok(Runner {
+/// The plant side a runner is made of ([`crate::runtime::rig::Rig`]).
+pub(crate) struct Plant {
+    pub sim: Simulation,
+    pub sensors: Sensors,
+    pub operator: OperatorTimeline,
+    pub faults: FaultPlayer,
+    pub plant_alarms: Option<PlantAlarms>,
+    pub watchdog_ticks: Option<u64>,
+}
+
+impl Plant {
+    /// `sim` with exact sensors, hands off the panel, no faults, no alarms, no watchdog.
+    pub fn new(sim: Simulation) -> Plant {
+        Plant {
             sim,
-            controller,
-            cycle_ticks,
-            link: Link::direct(),
             sensors: Sensors::default(),
             operator: OperatorTimeline::default(),
-            events: Vec::new(),
-            alarms: Vec::new(),
-            controller_wall: std::time::Duration::ZERO,
             faults: FaultPlayer::default(),
             plant_alarms: None,
             watchdog_ticks: None,
+        }
+    }
+}
+
+impl Runner {
+    /// `controller` at its own cycle over `link` (see [`crate::runtime::rig::Rig`]).
+    pub(crate) fn from_plant(
+        plant: Plant,
+        controller: Box<dyn Controller>,
+        link: Link,
+    ) -> Result<Runner> {
+        let ticks = cycle_ticks(&plant.sim, controller.cycle_s())?;
+        Ok(Self::assemble(
+            plant,
+            Driver::Controller(controller),
+            ticks,
+            link,
+        ))
+    }
+
+    /// Commands from outside, taken every `cycle_s`, over a direct link.
+    pub(crate) fn external_plant(plant: Plant, cycle_s: f64) -> Result<Runner> {
+        let ticks = cycle_ticks(&plant.sim, cycle_s)?;
+        let driver = Driver::External {
+            commands: CommandFrame::default(),
+            cycle_s,
+        };
+        Ok(Self::assemble(plant, driver, ticks, Link::direct()))
+    }
+
+    fn assemble(plant: Plant, driver: Driver, cycle_ticks: u64, link: Link) -> Runner {
+        Runner {
+            sim: plant.sim,
+            driver,
+            cycle_ticks,
+            link,
+            sensors: plant.sensors,
+            operator: plant.operator,
+            events: Vec::new(),
+            alarms: Vec::new(),
+            controller_wall: std::time::Duration::ZERO,
+            faults: plant.faults,
+            plant_alarms: plant.plant_alarms,
+            watchdog_ticks: plant.watchdog_ticks,
             watchdog_tripped: false,
             applied: CommandFrame::default(),
             nan_seen: PerAxis::default(),
             applied_sent: None,
-        })
+            operator_set: None,
+        }
     }
 
-    /// The faults to play (default: none).
-    pub fn with_faults(mut self, faults: FaultPlayer) -> Runner {
-        self.faults = faults;
-        self
-    }
-
-    /// The twin's own alarms (default: not watched).
-    pub fn with_plant_alarms(mut self, alarms: PlantAlarms) -> Runner {
-        self.plant_alarms = Some(alarms);
-        self
-    }
-
-    /// The plant's watchdog on the command frames, in ticks beyond the link's delays.
-    pub fn with_watchdog(mut self, ticks: u64) -> Runner {
-        self.watchdog_ticks = Some(ticks);
-        self
+    /// `controller` at its own cycle on `sim` alone: exact sensors, no operator, faults,
+    /// alarms or watchdog, a direct link.
+    pub fn new(sim: Simulation, controller: Box<dyn Controller>) -> Result<Runner> {
+        Self::from_plant(Plant::new(sim), controller, Link::direct())
     }
 
     /// The twin's alarm word (the raised plant alarms as bits).
     pub fn plant_alarm_word(&self) -> u32 {
         self.plant_alarms.as_ref().map_or(0, PlantAlarms::word)
-    }
-
-    /// Another controller at another cycle (in ticks), over a direct link: a remote PLC
-    /// in place of the scenario's own, whose link is real.
-    pub fn with_controller(
-        mut self,
-        controller: Box<dyn Controller>,
-        cycle_ticks: u64,
-    ) -> Result<Runner> {
-        check_cycle(cycle_ticks)?;
-        self.controller = controller;
-        self.cycle_ticks = cycle_ticks;
-        self.link = Link::direct();
-        Ok(self)
-    }
-
-    /// The link between plant and controller (default: direct).
-    pub fn with_link(mut self, link: Link) -> Runner {
-        self.link = link;
-        self
-    }
-
-    /// The sensors' resolution (default: exact).
-    pub fn with_sensors(mut self, sensors: Sensors) -> Runner {
-        self.sensors = sensors;
-        self
-    }
-
-    /// The operator's timeline (default: hands off, no buttons).
-    pub fn with_operator(mut self, operator: OperatorTimeline) -> Runner {
-        self.operator = operator;
-        self
-    }
-
-    /// A runner whose controller cycles once a plant step.
-    pub fn per_plant_step(sim: Simulation, controller: Box<dyn Controller>) -> Result<Runner> {
-        let ticks = sim.stepping().ticks_per_plant_step();
-        Self::new(sim, controller, ticks)
     }
 
     pub fn simulation(&self) -> &Simulation {
@@ -336,7 +392,97 @@ impl Runner {
     }
 
     pub fn controller_name(&self) -> &str {
-        self.controller.name()
+        match &self.driver {
+            Driver::Controller(c) => c.name(),
+            Driver::External { .. } => "external",
+        }
+    }
+
+    /// The controller's cycle, in s.
+    pub fn cycle_s(&self) -> f64 {
+        match &self.driver {
+            Driver::Controller(c) => c.cycle_s(),
+            Driver::External { cycle_s, .. } => *cycle_s,
+        }
+    }
+
+    /// The simulated time, in s.
+    pub fn time_s(&self) -> f64 {
+        self.sim.time_s()
+    }
+
+    /// The plant's state now.
+    pub fn outputs(&self) -> Outputs<'_> {
+        self.sim.outputs()
+    }
+
+    /// The sensor frame the plant would send now: what a controller cycle starting at this
+    /// instant sees (reading it changes nothing).
+    pub fn sensor_frame(&self) -> SensorFrame {
+        let out = self.sim.outputs();
+        let mut faults = self.faults.clone();
+        let operator = self.operator_at(out.time_s);
+        sample(
+            &self.sensors,
+            &out,
+            operator,
+            &mut faults,
+            self.plant_alarm_word(),
+        )
+    }
+
+    /// The operator's inputs at `t_s`: set from outside, or the timeline's.
+    fn operator_at(&self, t_s: f64) -> Operator {
+        match self.operator_set {
+            Some(op) => op,
+            None => self.operator.at(t_s),
+        }
+    }
+
+    /// The commands from now on, for a runner built by
+    /// [`Rig::external`](crate::runtime::rig::Rig::external): they go down the link at each
+    /// cycle start, the plant's valve guard and watchdog on the way as for any controller.
+    pub fn set_commands(&mut self, frame: CommandFrame) -> Result<()> {
+        match &mut self.driver {
+            Driver::External { commands, .. } => {
+                *commands = frame;
+                Ok(())
+            }
+            Driver::Controller(c) => Err(Error::argument(
+                "set_commands",
+                c.name(),
+                "this runner's controller sets the commands; build it with Rig::external",
+            )),
+        }
+    }
+
+    /// The operator's joystick and buttons from now on, in place of the scenario's timeline.
+    pub fn set_operator(&mut self, operator: Operator) {
+        self.operator_set = Some(operator);
+    }
+
+    /// Steps to the start of the next controller cycle.
+    pub fn step_cycle(&mut self) -> Result<Advanced> {
+        let tick = self.sim.tick_count();
+        let next = (tick / self.cycle_ticks + 1) * self.cycle_ticks;
+        self.advance_ticks(next - tick)
+    }
+
+    /// Steps `duration_s`, a whole number of ticks (hydraulic steps).
+    pub fn advance(&mut self, duration_s: f64) -> Result<Advanced> {
+        let ticks = self
+            .sim
+            .stepping()
+            .whole_ticks(duration_s)
+            .map_err(|reason| Error::argument("duration_s", duration_s, reason))?;
+        self.advance_ticks(ticks)
+    }
+
+    fn advance_ticks(&mut self, ticks: u64) -> Result<Advanced> {
+        let mut raised = Advanced::default();
+        let end = self.sim.tick_count() + ticks;
+        self.run_inner(end, &mut [&mut raised], &AtomicBool::new(false))?;
+        Ok(raised)
     }
 
     /// Runs until tick `end_tick`, a sink's stop or `stop`; the sinks finish in every case,
@@ -390,18 +536,24 @@ impl Runner {
             let link_up = !self.faults.link_lost(t);
             if tick.is_multiple_of(self.cycle_ticks) {
                 let out = self.sim.outputs();
-                let mut frame = self.sensors.sample(&out, self.operator.at(out.time_s));
-                self.faults.apply_sensors(&mut frame);
-                frame.plant_alarms = self.plant_alarm_word();
+                let operator = self.operator_at(out.time_s);
+                let word = self.plant_alarm_word();
+                let frame = sample(&self.sensors, &out, operator, &mut self.faults, word);
                 if link_up {
                     self.link.send_up(tick, frame);
                 }
                 if let Some(frame) = self.link.receive_up(tick) {
-                    let started = std::time::Instant::now();
-                    let commands = self.controller.cycle(&frame)?;
-                    self.controller_wall += started.elapsed();
-                    self.events.extend(self.controller.events());
-                    self.alarms.extend(self.controller.alarms());
+                    let commands = match &mut self.driver {
+                        Driver::Controller(controller) => {
+                            let started = std::time::Instant::now();
+                            let commands = controller.cycle(&frame)?;
+                            self.controller_wall += started.elapsed();
+                            self.events.extend(controller.events());
+                            self.alarms.extend(controller.alarms());
+                            commands
+                        }
+                        Driver::External { commands, .. } => *commands,
+                    };
                     if link_up {
                         self.link.send_down(tick, commands);
                     }

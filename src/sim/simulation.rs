@@ -448,11 +448,6 @@ impl Simulation {
         Ok(())
     }
 
-    /// The Newton iterations of each circuit's hydraulics so far (slew, luff, telescope).
-    pub fn hydraulic_iterations(&self) -> [u64; 3] {
-        PerAxis::from_fn(|a| self.circuits[a].work().iterations).into_array()
-    }
-
     /// The state now, for sinks and sensors.
     pub fn outputs(&self) -> Outputs<'_> {
         Outputs {

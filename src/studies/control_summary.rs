@@ -108,11 +108,19 @@ pub struct ControlStats {
     /// When the bumper last engaged, in s.
     bumper_since_s: f64,
     last_time_s: Option<f64>,
+    /// A command frame carried a control system's status.
+    controlled: bool,
 }
 
 impl ControlStats {
     pub fn new() -> ControlStats {
         ControlStats::default()
+    }
+
+    /// Whether a control system ran (a command frame carried its status): a scripted
+    /// controller's or a remote PLC's frames carry none.
+    pub fn controlled(&self) -> bool {
+        self.controlled
     }
 }
 
@@ -127,12 +135,15 @@ fn add_phase(p: &mut PhaseStats, dt: f64, error_mm: f64, force_n: f64, valves: &
 
 impl Sink for ControlStats {
     fn observe_control(&mut self, commands: &CommandFrame, events: &[ModeEvent]) -> Result<()> {
-        self.commands = *commands;
         self.summary.modes.extend(events.iter().map(|e| ModeLine {
             time_s: e.time_s,
             mode: e.mode.name(),
             reason: e.reason.clone(),
         }));
+        self.controlled |= commands.status.is_some();
+        if self.controlled {
+            self.commands = *commands;
+        }
         Ok(())
     }
 
@@ -144,6 +155,9 @@ impl Sink for ControlStats {
     fn observe(&mut self, out: &Outputs) -> Result<Flow> {
         let dt = out.time_s - self.last_time_s.unwrap_or(out.time_s);
         self.last_time_s = Some(out.time_s);
+        if !self.controlled {
+            return Ok(Flow::Continue);
+        }
         let valves = self.commands.valves;
         for (a, v) in valves.iter() {
             self.summary.peak_valve[a] = self.summary.peak_valve[a].max(v.abs());

@@ -130,7 +130,7 @@ pub fn cross_check(
     scenario: &Scenario,
     recorders: Option<[&mut dyn Sink; 2]>,
 ) -> Result<CrossCheck> {
-    let stepping = scenario.stepping;
+    let stepping = scenario.stepping();
     let runner = |backend| -> Result<Runner> { scenario.runner(model, backend) };
     let never = AtomicBool::new(false);
     let end = scenario.end_tick();
@@ -160,8 +160,8 @@ pub fn cross_check(
     drop(sinks);
     let n = comparison.step;
     Ok(CrossCheck {
-        scenario: scenario.name.clone(),
-        duration_s: scenario.duration_s,
+        scenario: scenario.name().to_string(),
+        duration_s: scenario.duration_s(),
         mechanics_step_s: stepping.mechanics_step_s,
         hydraulic_substeps: stepping.hydraulic_substeps,
         differences: SIGNALS

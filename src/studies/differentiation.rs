@@ -21,7 +21,7 @@ use crate::base::error::{Error, Result};
 use crate::control::filters::{Differentiator, LowPass};
 use crate::control::{Alarm, Channel, CommandFrame, Controller, ModeEvent, SensorFrame};
 use crate::model::Model;
-use crate::runtime::runner::{Flow, Link, Sink};
+use crate::runtime::runner::{Flow, Sink};
 use crate::scenario::Scenario;
 use crate::sim::simulation::Outputs;
 
@@ -116,6 +116,11 @@ impl Controller for Probe {
         self.inner.name()
     }
 
+    /// The PLC's cycle (`control.toml`), whoever the controller inside is.
+    fn cycle_s(&self) -> f64 {
+        self.cycle_s
+    }
+
     fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame> {
         let t = self.cycles as f64 * self.cycle_s;
         self.cycles += 1;
@@ -160,22 +165,13 @@ pub fn compare(model: &Model, scenario: &Scenario, channel: Channel) -> Result<(
             format!("is no position channel; use {}", names.join(", ")),
         ));
     }
-    let c = &scenario.control_params;
-    let ticks = |field: &str, s: f64| -> Result<u64> {
-        scenario
-            .whole_ticks(s)
-            .map_err(|reason| Error::invalid(&model.control_file, field, s, reason))
-    };
-    let cycle_ticks = ticks("cycle_s", c.cycle_s)?.max(1);
-    let link = Link::new(
-        ticks("link.sensor_delay_s", c.link.sensor_delay_s)?,
-        ticks("link.command_delay_s", c.link.command_delay_s)?,
-        ticks("link.jitter_s", c.link.jitter_s)?,
-        c.link.seed,
-    );
+    let c = &scenario.control_params();
+    // The probe sees the frames over the PLC's link, whoever the controller is.
+    let (inner, _) = scenario.controller(model)?;
+    let link = scenario.plc_link(model)?;
     let rows = Arc::new(Mutex::new(Vec::new()));
     let probe = Probe {
-        inner: scenario.controller(model)?,
+        inner,
         channel,
         cycle_s: c.cycle_s,
         cycles: 0,
@@ -193,15 +189,14 @@ pub fn compare(model: &Model, scenario: &Scenario, channel: Channel) -> Result<(
             realtime: false,
             sinks: vec![&mut joints],
             stop: &stop,
-            controller: Some((Box::new(probe), cycle_ticks)),
-            link: Some(link),
+            controller: Some((Box::new(probe), link)),
         },
     )?;
     let dof = |c: Channel| CHANNELS.iter().position(|x| *x == c).unwrap_or(0);
     let k = dof(channel);
     let truth = |t: f64| -> f64 {
         if k < 6 {
-            return scenario.motion.sample(t).rate[k];
+            return scenario.motion().sample(t).rate[k];
         }
         // A joint: its velocity between the plant steps around t.
         let j = &joints.0;
@@ -236,7 +231,7 @@ pub fn compare(model: &Model, scenario: &Scenario, channel: Channel) -> Result<(
         .collect();
     let compared: Vec<&Row> = rows.iter().filter(|r| r.time_s >= 1.0).collect();
     let report = Report {
-        scenario: scenario.name.clone(),
+        scenario: scenario.name().to_string(),
         channel: channel.name(),
         cycle_s: c.cycle_s,
         sensor_delay_s: c.link.sensor_delay_s,

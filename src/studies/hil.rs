@@ -8,7 +8,7 @@ use serde::Serialize;
 use crate::base::error::Result;
 use crate::hil::{exchange, HilReport, HilSummary, LinkConfig, RemotePlc};
 use crate::model::Model;
-use crate::runtime::runner::Sink;
+use crate::runtime::runner::{Link, Sink};
 use crate::scenario::Scenario;
 use crate::studies::run::{RunOptions, Summary};
 
@@ -25,8 +25,6 @@ pub struct HilOptions<'a> {
     pub link: LinkConfig,
     /// The connection made by [`crate::hil::connect`].
     pub exchange: exchange::Exchange,
-    /// The exchange cycle in ticks, from [`crate::hil::cycle_ticks`].
-    pub cycle_ticks: u64,
     /// More sinks: a recorder, a progress bar.
     pub sinks: Vec<&'a mut dyn Sink>,
     /// Set to stop early (Ctrl-C).
@@ -51,8 +49,7 @@ pub fn run(model: &Model, scenario: &Scenario, opts: HilOptions) -> Result<HilRu
             realtime: false,
             sinks: opts.sinks,
             stop: opts.stop,
-            controller: Some((Box::new(plc), opts.cycle_ticks)),
-            link: None,
+            controller: Some((Box::new(plc), Link::direct())),
         },
     );
     let report: Option<HilReport> = report.lock().ok().and_then(|mut r| r.take());

@@ -10,7 +10,7 @@ use serde::Serialize;
 use crate::base::error::Result;
 use crate::model::Model;
 use crate::runtime::runner::{Flow, Sink};
-use crate::scenario::Scenario;
+use crate::scenario::{Overrides, Scenario};
 use crate::sim::simulation::Outputs;
 use crate::studies::run::{run, RunOptions};
 
@@ -66,16 +66,20 @@ impl Sink for LuffPressure {
     }
 }
 
-/// Runs `scenario` (normally `pressure-feedback`) with the valve and feedback given.
+/// Runs the scenario `name_or_file` (normally `pressure-feedback`) with the valve and
+/// feedback given.
 pub fn case(
     model: &Model,
-    scenario: &Scenario,
+    name_or_file: &str,
     valve_bandwidth_hz: f64,
     pressure_feedback: bool,
 ) -> Result<Case> {
-    let mut scenario = scenario.clone();
-    scenario.control_params.pressure_feedback.enabled = pressure_feedback;
-    scenario.valve_bandwidth_hz = Some(valve_bandwidth_hz);
+    let mut overrides = Overrides::new();
+    overrides
+        .pressure_feedback(pressure_feedback)
+        .valve_bandwidth_hz(valve_bandwidth_hz);
+    let model = overrides.model(model)?;
+    let scenario = Scenario::load_with(&model, name_or_file, &overrides)?;
     let mut sink = LuffPressure {
         samples: vec![],
         ring_down: vec![],
@@ -86,9 +90,8 @@ pub fn case(
         sinks: vec![&mut sink],
         stop: &stop,
         controller: None,
-        link: None,
     };
-    run(model, &scenario, opts)?;
+    run(&model, &scenario, opts)?;
     let x = &sink.samples;
     let mean = x.iter().sum::<f64>() / x.len().max(1) as f64;
     let crossings = x
@@ -105,11 +108,11 @@ pub fn case(
 }
 
 /// The spec's four cases: 5 and 15 Hz, each without and with pressure feedback.
-pub fn study(model: &Model, scenario: &Scenario) -> Result<Vec<Case>> {
+pub fn study(model: &Model, name_or_file: &str) -> Result<Vec<Case>> {
     let mut cases = Vec::with_capacity(4);
     for hz in [5.0, 15.0] {
         for pf in [false, true] {
-            cases.push(case(model, scenario, hz, pf)?);
+            cases.push(case(model, name_or_file, hz, pf)?);
         }
     }
     Ok(cases)

@@ -9,7 +9,7 @@ use crate::base::axis::{Axis, PerAxis};
 use crate::base::error::Result;
 use crate::control::{Alarm, Controller};
 use crate::model::Model;
-use crate::runtime::runner::{Flow, Sink};
+use crate::runtime::runner::{Flow, Link, Sink};
 use crate::scenario::Scenario;
 use crate::sim::simulation::Outputs;
 use crate::studies::control_summary::{ControlStats, ControlSummary};
@@ -82,12 +82,9 @@ pub struct RunOptions<'a> {
     pub sinks: Vec<&'a mut dyn Sink>,
     /// Set to stop early (Ctrl-C).
     pub stop: &'a AtomicBool,
-    /// In place of the scenario's controller: a controller and its cycle in ticks, over a
-    /// direct link (a PLC over ADS, whose link is real).
-    pub controller: Option<(Box<dyn Controller>, u64)>,
-    /// The link between plant and controller in place of the scenario's (None: the
-    /// scenario's, or a direct one for a `controller` given here).
-    pub link: Option<crate::runtime::runner::Link>,
+    /// In place of the scenario's controller: a controller (at its own cycle) and the link
+    /// it works over (a PLC over ADS, whose link is real, over a direct one).
+    pub controller: Option<(Box<dyn Controller>, Link)>,
 }
 
 fn range() -> Range {
@@ -178,13 +175,12 @@ impl Sink for Pacer {
 
 /// Runs `scenario` to its end (or until `stop`), recording if asked.
 pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<Summary> {
-    let mut runner = scenario.runner(model, scenario.backend)?;
-    if let Some((controller, cycle_ticks)) = opts.controller.take() {
-        runner = runner.with_controller(controller, cycle_ticks)?;
-    }
-    if let Some(link) = opts.link.take() {
-        runner = runner.with_link(link);
-    }
+    let mut runner = match opts.controller.take() {
+        Some((controller, link)) => scenario
+            .rig(model, scenario.backend())?
+            .runner(controller, link)?,
+        None => scenario.runner(model, scenario.backend())?,
+    };
     let mut stats = Statistics {
         sums: PerAxis::default(),
         peaks: PerAxis::from_fn(|_| [f64::NEG_INFINITY; 2]),
@@ -194,14 +190,11 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
         time_s: 0.0,
         alarms: Vec::new(),
     };
-    let dt = scenario.stepping.mechanics_step_s;
+    let dt = scenario.stepping().mechanics_step_s;
     let mut pacer = opts.realtime.then(|| Pacer::new(dt));
-    let plc = scenario.control == crate::scenario::Control::Plc;
+    // A control system's run if its command frames say so (they carry its status).
     let mut control = ControlStats::new();
-    let mut sinks: Vec<&mut dyn Sink> = vec![&mut stats];
-    if plc {
-        sinks.push(&mut control);
-    }
+    let mut sinks: Vec<&mut dyn Sink> = vec![&mut stats, &mut control];
     if let Some(p) = pacer.as_mut() {
         sinks.push(p);
     }
@@ -225,16 +218,16 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
     };
     let sim_time = runner.simulation().time_s();
     Ok(Summary {
-        scenario: scenario.name.clone(),
-        backend: scenario.backend.name(),
+        scenario: scenario.name().to_string(),
+        backend: scenario.backend().name(),
         controller: runner.controller_name().to_string(),
-        vessel: scenario.vessel_label.clone(),
+        vessel: scenario.vessel_label().to_string(),
         sim_time_s: sim_time,
         wall_time_s: wall,
         real_time_factor: sim_time / wall.max(1e-9),
         controller_wall_time_s: runner.controller_wall_s(),
         mechanics_step_s: dt,
-        hydraulic_substeps: scenario.stepping.hydraulic_substeps,
+        hydraulic_substeps: scenario.stepping().hydraulic_substeps,
         slew: circuit(Axis::Slew),
         luffing: circuit(Axis::Luff),
         telescope: circuit(Axis::Telescope),
@@ -244,7 +237,7 @@ pub fn run(model: &Model, scenario: &Scenario, mut opts: RunOptions) -> Result<S
             telescope_m: stats.ranges.telescope.clone(),
         },
         peak_contact_force_n: stats.peak_contact_n,
-        control: plc.then_some(control.summary),
+        control: control.controlled().then_some(control.summary),
         interrupted: end.interrupted,
         missed_deadlines: pacer.map_or(0, |p| p.missed),
         alarms: stats.alarms,

@@ -134,7 +134,7 @@ pub fn settle(
     let dt = sim.stepping().mechanics_step_s;
     let end = sim.stepping().ticks(MAX_SETTLE_S);
     // The valves centred: a timeline with no points.
-    let mut runner = Runner::per_plant_step(sim, Box::new(ValveTimeline::default()))?;
+    let mut runner = Runner::new(sim, Box::new(ValveTimeline::neutral(dt)))?;
     let mut settler = Settler {
         steps_per_second: (1.0 / dt).round() as u64,
         steps: 0,

@@ -298,12 +298,18 @@ def toggler():
             state["pending"] = True
 
 
-def dump():
+def dump(final=False):
+    """Writes the stats atomically. Each thread writes its own temporary file (two writers
+    sharing one could truncate the other's after it was written), and once the peer is
+    stopping only the final dump replaces the file."""
     with lock:
         text = json.dumps(state)
-    tmp = args.stats + ".tmp"
+    tmp = "%s.%d.tmp" % (args.stats, threading.get_ident())
     with open(tmp, "w") as f:
         f.write(text)
+    if dying.is_set() and not final:
+        os.remove(tmp)
+        return
     os.replace(tmp, args.stats)
 
 
@@ -333,7 +339,7 @@ server = AdsTestServer(handler=handler, ip_address="127.0.0.1", port=args.port, 
 def stop(*_):
     dying.set()
     time.sleep(0.02)  # a read being answered notes itself before its reply goes out
-    dump()
+    dump(final=True)
     os._exit(0)
 
 

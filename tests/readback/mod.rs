@@ -19,12 +19,12 @@ pub fn record(model: &Model, scenario: &Scenario, out: &Path) -> (Recorder, Summ
         rec,
         model,
         "",
-        scenario.transforms_hz,
+        scenario.transforms_hz(),
         recording::FILE_SEND_PERIOD_S,
     )
     .unwrap()
-    .with_plots(scenario.plots.clone());
-    if scenario.control == gangway::scenario::Control::Plc {
+    .with_plots(scenario.plots().clone());
+    if scenario.control() == gangway::scenario::Control::Plc {
         r = r.with_control();
     }
     let stop = std::sync::atomic::AtomicBool::new(false);
@@ -33,7 +33,6 @@ pub fn record(model: &Model, scenario: &Scenario, out: &Path) -> (Recorder, Summ
         sinks: vec![&mut r],
         stop: &stop,
         controller: None,
-        link: None,
     };
     let summary = run(model, scenario, options).unwrap();
     (r, summary)

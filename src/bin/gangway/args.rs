@@ -1,10 +1,11 @@
 //! Argument groups shared by subcommands: a pose, scenario overrides, recording.
 
+use std::borrow::Cow;
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use gangway::scenario::Scenario;
+use gangway::scenario::{Overrides, Scenario};
 use gangway::sim::plant::Backend;
 use gangway::{Error, JointPositions, Model, Result};
 
@@ -116,73 +117,71 @@ pub struct ScenarioOverrides {
     /// (default: the scenario's `[record] plots_hz`, or every plant step).
     #[arg(long)]
     pub plots_hz: Option<f64>,
+    /// Set any value: `KEY=VALUE` with KEY a scenario key (`vessel.trim_deg`,
+    /// `plc.jitter_s`), `model.<table>.<key>` of gangway.toml or `control.<table>.<key>` of
+    /// control.toml, and VALUE in TOML (SI units, as in the files); repeatable.
+    #[arg(long, value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
 }
 
 impl ScenarioOverrides {
-    /// Applies the overrides to `scenario`.
-    pub fn apply(&self, model: &Model, scenario: &mut Scenario) -> Result<()> {
+    /// The overrides, as the library applies them (each checked as its file's value is,
+    /// and named by its flag in errors).
+    pub fn overrides(&self) -> Result<Overrides> {
+        let mut o = Overrides::new();
         if let Some(b) = self.dynamics {
-            scenario.backend = b.into();
+            o.backend(b.into())
+                .named("--dynamics", Backend::from(b).name());
         }
-        if self.sea.is_some() || self.heel_deg.is_some() {
-            scenario.override_vessel(model, self.sea.as_deref(), self.heel_deg)?;
+        if let Some(sea) = &self.sea {
+            o.sea_state(sea).named("--sea", sea);
+        }
+        if let Some(h) = self.heel_deg {
+            o.heel_deg(h).named("--heel-deg", h);
         }
         if let Some(d) = self.duration {
-            if !(d.is_finite() && d > 0.0 && d <= 86_400.0) {
-                return Err(Error::argument(
-                    "--duration",
-                    d,
-                    "must be within (0, 86400] s",
-                ));
-            }
-            scenario.duration_s = d;
+            o.duration_s(d).named("--duration", d);
         }
         if let Some(hz) = self.valve_bandwidth_hz {
-            if !(hz.is_finite() && hz > 0.0 && hz <= 1000.0) {
-                return Err(Error::argument(
-                    "--valve-bandwidth-hz",
-                    hz,
-                    "must be within (0, 1000] Hz",
-                ));
-            }
-            scenario.valve_bandwidth_hz = Some(hz);
+            o.valve_bandwidth_hz(hz).named("--valve-bandwidth-hz", hz);
         }
         if let Some(pf) = &self.pressure_feedback {
-            scenario.control_params.pressure_feedback.enabled = pf == "on";
+            o.pressure_feedback(pf == "on")
+                .named("--pressure-feedback", pf);
+        }
+        // The link's times in ms at this edge, checked in their unit here.
+        for (flag, ms) in [
+            ("--delay-ms", self.delay_ms),
+            ("--jitter-ms", self.jitter_ms),
+        ] {
+            if let Some(ms) = ms {
+                if !(ms.is_finite() && (0.0..=1000.0).contains(&ms)) {
+                    return Err(Error::argument(flag, ms, "must be within [0, 1000] ms"));
+                }
+            }
         }
         if let Some(ms) = self.delay_ms {
-            if !(ms.is_finite() && (0.0..=1000.0).contains(&ms)) {
-                return Err(Error::argument(
-                    "--delay-ms",
-                    ms,
-                    "must be within [0, 1000] ms",
-                ));
-            }
-            scenario.control_params.link.sensor_delay_s = ms * 1e-3;
-            scenario.control_params.link.command_delay_s = ms * 1e-3;
+            o.delay_s(ms * 1e-3).named("--delay-ms", ms);
         }
         if let Some(ms) = self.jitter_ms {
-            if !(ms.is_finite() && (0.0..=1000.0).contains(&ms)) {
-                return Err(Error::argument(
-                    "--jitter-ms",
-                    ms,
-                    "must be within [0, 1000] ms",
-                ));
-            }
-            scenario.control_params.link.jitter_s = ms * 1e-3;
+            o.jitter_s(ms * 1e-3).named("--jitter-ms", ms);
         }
         if let Some(r) = self.mru_rates {
-            scenario.control_params.position.mru_rates = match r {
-                MruRatesArg::Measured => gangway::params::MruRates::Measured,
-                MruRatesArg::Differentiated => gangway::params::MruRates::Differentiated,
+            let (rates, name) = match r {
+                MruRatesArg::Measured => (gangway::params::MruRates::Measured, "measured"),
+                MruRatesArg::Differentiated => {
+                    (gangway::params::MruRates::Differentiated, "differentiated")
+                }
             };
+            o.mru_rates(rates).named("--mru-rates", name);
         }
         if let Some(hz) = self.plots_hz {
-            scenario.plots.every_steps =
-                Scenario::plot_interval(hz, scenario.stepping.mechanics_step_s)
-                    .map_err(|reason| Error::argument("--plots-hz", hz, reason))?;
+            o.plots_hz(hz).named("--plots-hz", hz);
         }
-        Ok(())
+        for assignment in &self.set {
+            o.parse_assignment(assignment)?;
+        }
+        Ok(o)
     }
 }
 
@@ -202,11 +201,23 @@ pub struct ScenarioRunArgs {
 }
 
 impl ScenarioRunArgs {
-    /// The scenario with the overrides applied.
-    pub fn scenario(&self, model: &Model) -> Result<Scenario> {
-        let mut scenario = Scenario::load(model, &self.scenario)?;
-        self.overrides.apply(model, &mut scenario)?;
-        Ok(scenario)
+    /// The model and the scenario with the overrides applied.
+    pub fn setup<'m>(&self, model: &'m Model) -> Result<(Cow<'m, Model>, Scenario)> {
+        self.overrides.setup(model, &self.scenario)
+    }
+}
+
+impl ScenarioOverrides {
+    /// The model and the scenario `name_or_file` with these overrides applied.
+    pub fn setup<'m>(
+        &self,
+        model: &'m Model,
+        name_or_file: &str,
+    ) -> Result<(Cow<'m, Model>, Scenario)> {
+        let overrides = self.overrides()?;
+        let model = overrides.model(model)?;
+        let scenario = Scenario::load_with(&model, name_or_file, &overrides)?;
+        Ok((model, scenario))
     }
 }
 

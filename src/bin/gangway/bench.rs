@@ -5,7 +5,7 @@ use std::sync::atomic::AtomicBool;
 use clap::Args;
 
 use gangway::runtime::runner::Sink;
-use gangway::scenario::Scenario;
+use gangway::scenario::{Overrides, Scenario};
 use gangway::sim::plant::Backend;
 use gangway::studies::run::{run, RunOptions, Summary};
 use gangway::{Model, Result};
@@ -78,7 +78,7 @@ fn file_recorder(
         rec,
         model,
         "",
-        scenario.transforms_hz,
+        scenario.transforms_hz(),
         recording::FILE_SEND_PERIOD_S,
     )?))
 }
@@ -97,10 +97,12 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
     }
     let stop = AtomicBool::new(false);
     let mut results = serde_json::Map::new();
-    let mut scenario = Scenario::load(model, "severe-waves")?;
-    scenario.duration_s = 60.0;
     for backend in [Backend::Multibody, Backend::Equivalent] {
-        scenario.backend = backend;
+        let scenario = Scenario::load_with(
+            model,
+            "severe-waves",
+            Overrides::new().duration_s(60.0).backend(backend),
+        )?;
         let mut walls = [0.0; 2];
         for recording in [false, cfg!(feature = "recording")] {
             // Best of three: the least disturbed run.
@@ -125,7 +127,6 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
                     sinks,
                     stop: &stop,
                     controller: None,
-                    link: None,
                 };
                 let summary = run(model, &scenario, opts)?;
                 drop(recorder);
@@ -167,8 +168,7 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
     }
     // The control system's cost: the operational cycle in severe waves under the PLC at its
     // 1 ms cycle, the share of the wall time spent in its cycles (best of three).
-    let mut plc = Scenario::load(model, "operation-severe")?;
-    plc.duration_s = 60.0;
+    let plc = Scenario::load_with(model, "operation-severe", Overrides::new().duration_s(60.0))?;
     let mut best: Option<Summary> = None;
     for _ in 0..3 {
         let opts = RunOptions {
@@ -176,7 +176,6 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
             sinks: Vec::new(),
             stop: &stop,
             controller: None,
-            link: None,
         };
         let summary = run(model, &plc, opts)?;
         if best
@@ -204,15 +203,15 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
     results.insert("duration_s".into(), 60.0.into());
     results.insert(
         "mechanics_step_s".into(),
-        scenario.stepping.mechanics_step_s.into(),
+        plc.stepping().mechanics_step_s.into(),
     );
     results.insert(
         "hydraulic_substeps".into(),
-        scenario.stepping.hydraulic_substeps.into(),
+        plc.stepping().hydraulic_substeps.into(),
     );
     results.insert(
         "hydraulic_step_s".into(),
-        scenario.stepping.hydraulic_step_s().into(),
+        plc.stepping().hydraulic_step_s().into(),
     );
     if json {
         println!("{}", crate::to_json(&results));

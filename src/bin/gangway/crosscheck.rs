@@ -42,12 +42,12 @@ fn recorded(model: &Model, scenario: &Scenario, path: &std::path::Path) -> Resul
             rec.clone(),
             model,
             roots[k],
-            scenario.transforms_hz,
+            scenario.transforms_hz(),
             recording::FILE_SEND_PERIOD_S,
         )?
-        .with_plots(scenario.plots.clone())
+        .with_plots(scenario.plots().clone())
         .with_palette(gangway::studies::crosscheck::PALETTES[k]);
-        Ok::<_, gangway::Error>(if scenario.control == gangway::scenario::Control::Plc {
+        Ok::<_, gangway::Error>(if scenario.control() == gangway::scenario::Control::Plc {
             r.with_control()
         } else {
             r

@@ -43,8 +43,8 @@ pub fn main(model: &Model, a: DifferentiationArgs) -> Result<()> {
                 format!("is no position channel; use {}", names.join(", ")),
             )
         })?;
-    let mut scenario = gangway::scenario::Scenario::load(model, &a.scenario)?;
-    a.overrides.apply(model, &mut scenario)?;
+    let (model, scenario) = a.overrides.setup(model, &a.scenario)?;
+    let model = &*model;
     let (report, rows) = compare(model, &scenario, channel)?;
     if let Some(path) = &a.csv {
         write_csv(path, &rows)?;

@@ -7,7 +7,7 @@ use clap::Args;
 
 use gangway::hil::{self, Layout, LinkConfig, PlcAddress};
 use gangway::runtime::runner::Sink;
-use gangway::scenario::Control;
+use gangway::scenario::Layer;
 use gangway::studies::hil::HilOptions;
 use gangway::{Error, Model, Result};
 
@@ -62,33 +62,28 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
     };
     // The link is real and the control system is the PLC's: the in-process ones' knobs
     // do not apply.
-    for (flag, given) in [
-        ("--delay-ms", a.run.overrides.delay_ms.is_some()),
-        ("--jitter-ms", a.run.overrides.jitter_ms.is_some()),
-        (
-            "--pressure-feedback",
-            a.run.overrides.pressure_feedback.is_some(),
-        ),
-        ("--mru-rates", a.run.overrides.mru_rates.is_some()),
-    ] {
-        if given {
+    let overrides = a.run.overrides.overrides()?;
+    for e in overrides.entries() {
+        let in_process = e.layer == Layer::Control || e.path.first().is_some_and(|p| p == "plc");
+        if in_process {
             return Err(Error::argument(
-                flag,
-                "(given)",
+                e.origin.clone(),
+                e.shown.clone(),
                 "does not apply to hil: the link is ADS and the control system is the PLC's",
             ));
         }
     }
-    let mut scenario = a.run.scenario(model)?;
-    // The PLC takes the scenario's controller's place: no valve timeline, and none of the
-    // in-process PLC's status (mode, setpoint) to record or summarise.
-    scenario.control = Control::Valves;
+    // The PLC takes the scenario's controller's place (its rig, the plant side, is the
+    // scenario's): its command frames carry no in-process status to record or summarise.
+    let (model, scenario) = a.run.setup(model)?;
+    let model = &*model;
     let summary_file = create_summary_file(a.run.summary.as_deref())?;
     let stop = stop_on_ctrl_c();
-    let cycle_ticks = hil::cycle_ticks(&scenario, &link)?;
+    // A cycle that is no whole number of ticks is refused before any connection is tried.
+    hil::cycle_ticks(&scenario, &link)?;
     // Connected before the recording is opened: an unreachable PLC leaves no empty file.
     let exchange = hil::connect(&link)?;
-    let mut recording = recorder(model, &scenario, &a.run.record)?;
+    let mut recording = recorder(model, &scenario, &a.run.record, false)?;
     let mut sinks: Vec<&mut dyn Sink> = Vec::new();
     if let Some(r) = recording.sink.as_deref_mut() {
         sinks.push(r);
@@ -99,7 +94,6 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
         HilOptions {
             link,
             exchange,
-            cycle_ticks,
             sinks,
             stop: &stop,
         },

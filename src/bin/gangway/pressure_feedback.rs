@@ -17,8 +17,9 @@ pub struct PressureFeedbackArgs {
 }
 
 pub fn main(model: &Model, a: PressureFeedbackArgs) -> Result<()> {
-    let scenario = Scenario::load(model, &a.scenario)?;
-    let cases = study(model, &scenario)?;
+    // Checked before the four runs.
+    Scenario::load(model, &a.scenario)?;
+    let cases = study(model, &a.scenario)?;
     crate::print_report(&cases, a.json, print_cases);
     Ok(())
 }

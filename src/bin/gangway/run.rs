@@ -34,12 +34,15 @@ pub fn no_recording(flag: &str) -> Error {
 }
 
 pub fn main(model: &Model, a: RunArgs) -> Result<()> {
-    let scenario = a.run.scenario(model)?;
+    let (model, scenario) = a.run.setup(model)?;
+    let model = &*model;
     let summary_file = create_summary_file(a.run.summary.as_deref())?;
     let stop = stop_on_ctrl_c();
-    let mut recording = recorder(model, &scenario, &a.run.record)?;
-    let mut progress =
-        (scenario.duration_s > 1.0).then(|| Progress::new(&scenario.name, scenario.duration_s));
+    // The control system's plots for a scenario whose controller is one.
+    let controlled = scenario.control() == gangway::scenario::Control::Plc;
+    let mut recording = recorder(model, &scenario, &a.run.record, controlled)?;
+    let mut progress = (scenario.duration_s() > 1.0)
+        .then(|| Progress::new(scenario.name(), scenario.duration_s()));
     let mut sinks: Vec<&mut dyn Sink> = Vec::new();
     if let Some(r) = recording.sink.as_deref_mut() {
         sinks.push(r);
@@ -52,7 +55,6 @@ pub fn main(model: &Model, a: RunArgs) -> Result<()> {
         sinks,
         stop: &stop,
         controller: None,
-        link: None,
     };
     let summary = run(model, &scenario, opts)?;
     write_summary(summary_file, a.run.summary.as_deref(), &summary)?;
@@ -189,7 +191,12 @@ impl Recording {
 /// The recorder the arguments ask for, and the file it writes: a file by default; with a
 /// live viewer, a file only when --out names one.
 #[cfg(feature = "recording")]
-pub fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Recording> {
+pub fn recorder(
+    model: &Model,
+    scenario: &Scenario,
+    a: &RecordArgs,
+    controlled: bool,
+) -> Result<Recording> {
     use gangway::recording::{self, Live, Recorder};
     let live = if a.spawn {
         Some(Live::Spawn)
@@ -199,7 +206,7 @@ pub fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Re
     let out = match (&a.out, &live) {
         _ if a.no_record => None,
         (Some(out), _) => Some(out.clone()),
-        (None, None) => Some(PathBuf::from(format!("{}.rrd", scenario.name))),
+        (None, None) => Some(PathBuf::from(format!("{}.rrd", scenario.name()))),
         (None, Some(_)) => None,
     };
     if out.is_none() && live.is_none() {
@@ -211,14 +218,14 @@ pub fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Re
     } else {
         recording::FILE_SEND_PERIOD_S
     };
-    let recorder = Recorder::new(rec.clone(), model, "", scenario.transforms_hz, period)?
-        .with_plots(scenario.plots.clone());
+    let recorder = Recorder::new(rec.clone(), model, "", scenario.transforms_hz(), period)?
+        .with_plots(scenario.plots().clone());
     let recorder = if live.is_some() {
         recorder.with_live_viewer()
     } else {
         recorder
     };
-    let recorder = if scenario.control == gangway::scenario::Control::Plc {
+    let recorder = if controlled {
         recorder.with_control()
     } else {
         recorder
@@ -231,7 +238,7 @@ pub fn recorder(model: &Model, scenario: &Scenario, a: &RecordArgs) -> Result<Re
 }
 
 #[cfg(not(feature = "recording"))]
-pub fn recorder(_: &Model, _: &Scenario, a: &RecordArgs) -> Result<Recording> {
+pub fn recorder(_: &Model, _: &Scenario, a: &RecordArgs, _: bool) -> Result<Recording> {
     match (a.no_record, &a.out, a.spawn, &a.connect) {
         (true, ..) => Ok(Recording::none()),
         (false, Some(_), ..) => Err(no_recording("--out")),

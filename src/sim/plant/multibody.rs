@@ -152,12 +152,14 @@ impl MultibodyPlant {
         for &j in &mech.actuated {
             let child = mech.joints[j].child;
             let link = &mech.links[child];
-            let (moments, frame) = principal_frame(&link.inertia_kgm2).ok_or_else(|| {
-                Error::Domain(format!(
-                    "{}: link {:?}: its inertia tensor has no principal frame",
-                    mech.file, link.name
-                ))
-            })?;
+            let (moments, frame) =
+                principal_frame(&link.inertia_kgm2).ok_or_else(|| Error::Urdf {
+                    file: mech.file.clone(),
+                    message: format!(
+                        "link {:?}: its inertia tensor has no principal frame",
+                        link.name
+                    ),
+                })?;
             let mprops = MassProperties::with_principal_inertia_frame(
                 to_glam(&link.com_m),
                 link.mass_kg,

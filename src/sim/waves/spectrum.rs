@@ -73,11 +73,6 @@ impl Jonswap {
         Ok(s)
     }
 
-    /// With DNV's default γ for Tp/√Hs (section 3.5.5.5).
-    pub fn with_default_gamma(hs_m: f64, tp_s: f64) -> Result<Jonswap, String> {
-        Self::new(hs_m, tp_s, Self::default_gamma(hs_m, tp_s))
-    }
-
     /// DNV's γ from Tp/√Hs.
     pub fn default_gamma(hs_m: f64, tp_s: f64) -> f64 {
         let r = tp_s / hs_m.sqrt();

@@ -12,7 +12,7 @@ use crate::base::error::Result;
 use crate::control::{Alarm, CommandFrame, Mode, ModeEvent};
 use crate::model::Model;
 use crate::runtime::runner::{Flow, Sink};
-use crate::scenario::Scenario;
+use crate::scenario::{Overrides, Scenario};
 use crate::sim::plant::Backend;
 use crate::sim::simulation::Outputs;
 use crate::studies::control_summary::{hover_error_m, Stat};
@@ -142,10 +142,7 @@ pub fn scenario(
     sea: &SeaSettings,
 ) -> Result<Scenario> {
     let (file, text) = case.mode.template();
-    let mut t: toml::Table = toml::from_str(text).expect("the templates are TOML");
     let total_s = case.mode.warm_up_s() + duration_s;
-    t.insert("duration_s".into(), total_s.into());
-    t.insert("dynamics".into(), dynamics.name().into());
     let settings = sea;
     let mut sea = toml::Table::new();
     sea.insert("spectrum".into(), "jonswap".into());
@@ -157,10 +154,8 @@ pub fn scenario(
     if let Some(s) = settings.spreading_s {
         sea.insert("spreading_s".into(), s.into());
     }
-    t.get_mut("vessel")
-        .and_then(|v| v.as_table_mut())
-        .expect("the templates have [vessel]")
-        .insert("sea".into(), sea.into());
+    let mut overrides = Overrides::new();
+    overrides.duration_s(total_s).backend(dynamics).sea(sea);
     let name = format!(
         "{}-hs{}-tp{}-heading{}-seed{}",
         case.mode.name(),
@@ -169,8 +164,7 @@ pub fn scenario(
         case.heading_deg,
         case.seed
     );
-    let text = toml::to_string(&t).expect("a table serializes");
-    Scenario::parse(model, &name, file, &text, None)
+    Scenario::parse_with(model, &name, file, text, None, &overrides)
 }
 
 /// Runs `case` for `duration_s` of measured time and judges it.
@@ -190,14 +184,14 @@ pub fn run_case(
         sinks: vec![&mut metrics],
         stop,
         controller: None,
-        link: None,
     };
     let error = match run(model, &scenario, opts) {
         Ok(summary) if summary.interrupted => {
-            return Err(crate::base::error::Error::Domain(format!(
-                "{}: interrupted",
-                scenario.name
-            )))
+            return Err(crate::base::error::SimulationError::Interrupted {
+                scenario: scenario.name().to_string(),
+                time_s: summary.sim_time_s,
+            }
+            .into())
         }
         Ok(_) => None,
         Err(e) => Some(e.to_string()),
