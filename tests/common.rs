@@ -105,3 +105,19 @@ pub const SMALL_STUDY: [&str; 8] = [
     "--duration-s",
     "10",
 ];
+
+/// Runs `scenario` to its end with `sink` watching (no recording, not paced); its summary.
+pub fn run_with(
+    model: &Model,
+    scenario: &gangway::scenario::Scenario,
+    sink: &mut dyn gangway::runtime::runner::Sink,
+) -> gangway::studies::run::Summary {
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let opts = gangway::studies::run::RunOptions {
+        realtime: false,
+        sinks: vec![sink],
+        stop: &stop,
+        controller: None,
+    };
+    gangway::studies::run::run(model, scenario, opts).unwrap()
+}

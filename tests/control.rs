@@ -413,14 +413,7 @@ fn amc_is_entered_without_a_jump_in_the_valve_command() {
     let text = hold("sea_state = \"severe\"", 14.0, "").replace("time_s = 1.0", "time_s = 10.0");
     let scenario = Scenario::parse(&model, "entry", "entry.toml", &text, None).unwrap();
     let mut sink = LuffCommand::default();
-    let stop = AtomicBool::new(false);
-    let opts = RunOptions {
-        realtime: false,
-        sinks: vec![&mut sink],
-        stop: &stop,
-        controller: None,
-    };
-    run(&model, &scenario, opts).unwrap();
+    common::run_with(&model, &scenario, &mut sink);
     let amc: Vec<_> = sink
         .rows
         .iter()

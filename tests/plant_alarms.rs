@@ -85,14 +85,7 @@ fn provoke(text: &str, probe: Probe, source: &str) -> (Vec<Alarm>, Vec<(f64, boo
         states: Vec::new(),
         alarms: Vec::new(),
     };
-    let stop = AtomicBool::new(false);
-    let opts = RunOptions {
-        realtime: false,
-        sinks: vec![&mut w],
-        stop: &stop,
-        controller: None,
-    };
-    run(&model, &s, opts).unwrap();
+    common::run_with(&model, &s, &mut w);
     let alarms: Vec<Alarm> = w
         .alarms
         .iter()
