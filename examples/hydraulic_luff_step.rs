@@ -50,7 +50,7 @@ end_stop_damping_n_s_per_m = 1.0e6
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let quick = std::env::args().any(|a| a == "--quick");
     let fluid: FluidParams = toml::from_str(
-        "bulk_modulus_pa = 875.0e6\nsupply_pressure_bar = 250.0\ntank_pressure_bar = 1.0\nentrained_air_fraction = 0.0",
+        "bulk_modulus_pa = 875.0e6\nsupply_pressure_bar = 250.0\ntank_pressure_bar = 1.0\nentrained_air_fraction = 0.0\ndensity_kg_m3 = 870.0",
     )?;
     let valve_dynamics: ValveDynamics =
         toml::from_str("bandwidth_hz = 5.0\ndamping_ratio = 0.8\nlap = 0.01")?;

@@ -89,7 +89,13 @@ impl Sink for Trace {
             brakes_commanded: c.brakes,
             brakes_engaged: out.brakes_engaged,
             q: [q[0], q[1], q[2]],
-            supply_pa: out.circuits.slew.supply_pressure_pa(),
+            supply_pa: {
+                // One power unit feeds the three circuits: each sees its supply.
+                for (_, c) in out.circuits.iter() {
+                    assert_eq!(c.supply_pressure_pa(), out.supply_pressure_pa);
+                }
+                out.supply_pressure_pa
+            },
             luff_a_pa: luff.actuator_a_pressure_pa(),
             luff_stroke_m: out.motions.luff.position,
             luff_stroke_rate_m_s: out.motions.luff.velocity,

@@ -30,6 +30,8 @@ crate::parameters! {
         tank_pressure_pa = "tank_pressure_bar" in Bar, Within(0.0, 100.0);
         /// Volume fraction of free air at atmospheric pressure; 0 is the spec's constant β.
         entrained_air_fraction = "entrained_air_fraction" in Si, Below(0.5);
+        /// The oil's density, for orifices sized by their geometry (a burst hose), in kg/m³.
+        density_kg_m3 = "density_kg_m3" in Si, Within(500.0, 1500.0);
     }
 }
 

@@ -532,6 +532,7 @@ impl Runner {
             }
             let t = self.sim.time_s();
             self.faults.apply_plant(t, &mut self.sim);
+            self.sim.step_supply();
             // A lost link passes no frame either way: each side keeps the newest it had.
             let link_up = !self.faults.link_lost(t);
             if tick.is_multiple_of(self.cycle_ticks) {

@@ -49,7 +49,7 @@ impl Sensors {
                 .circuits
                 .as_ref()
                 .map(|_, c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]),
-            supply_pressure_pa: out.circuits.slew.supply_pressure_pa(),
+            supply_pressure_pa: out.supply_pressure_pa,
             bumper_force_n: out.contact.load_cell_force_n,
             motion_reference: MotionReference {
                 pose: d,

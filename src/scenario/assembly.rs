@@ -70,7 +70,10 @@ impl Scenario {
         Ok(Rig::new(self.simulation(model, backend)?)
             .with_operator(self.operator.clone())
             .with_sensors(Sensors::from_params(&c.encoders))
-            .with_faults(FaultPlayer::new(&self.faults))
+            .with_faults(FaultPlayer::new(
+                &self.faults,
+                model.params.fluid.density_kg_m3,
+            ))
             .with_plant_alarms(PlantAlarms::new(model.params.plant_alarms))
             .with_watchdog(watchdog))
     }

@@ -10,7 +10,7 @@
 //! runner ties a controller to it) or who watches (the sinks).
 
 use hydraulics::end_stop::EndStops;
-use hydraulics::{ActuatorMotion, Circuit};
+use hydraulics::{ActuatorMotion, Circuit, PowerUnit};
 use nalgebra::Vector3;
 
 use crate::base::axis::{Axis, PerAxis};
@@ -38,6 +38,10 @@ pub struct Simulation {
     /// Ticks done.
     tick: u64,
     stepping: Stepping,
+    /// The power unit that feeds the three circuits.
+    power_unit: PowerUnit,
+    /// The tick whose power-unit step is done ([`Simulation::step_supply`]).
+    supply_tick: Option<u64>,
     circuits: Circuits,
     plant: Box<dyn Plant>,
     motion: MotionSource,
@@ -116,6 +120,8 @@ pub struct Outputs<'a> {
     pub contact: ContactState,
     /// The vessel now, at the end of the last plant step (where the joints are).
     pub vessel: VesselState,
+    /// The power unit's supply pressure now, in Pa.
+    pub supply_pressure_pa: f64,
     /// The three circuits, read-only.
     pub circuits: &'a Circuits,
     /// The mechanism the plant was built from.
@@ -179,6 +185,8 @@ impl Simulation {
         Ok(Simulation {
             tick: 0,
             stepping,
+            power_unit: PowerUnit::new(&p.fluid),
+            supply_tick: None,
             circuits,
             plant,
             motion,
@@ -323,6 +331,7 @@ impl Simulation {
         }
         let s = (k + 1) as f64 / n as f64;
         let h = self.stepping.hydraulic_step_s();
+        self.step_supply();
         for (axis, c) in self.circuits.iter_mut() {
             let (a, b) = (self.motions[axis], self.motions_after[axis]);
             let motion = ActuatorMotion {
@@ -464,6 +473,7 @@ impl Simulation {
             jammed: self.holds.jammed(),
             contact: self.contact_state,
             vessel: self.vessel,
+            supply_pressure_pa: self.power_unit.supply_pressure_pa(),
             circuits: &self.circuits,
             mechanism: &self.mechanism,
             sim: self,
@@ -492,6 +502,33 @@ impl Simulation {
     /// One axis's circuit, read-only.
     pub fn circuit(&self, axis: Axis) -> &Circuit {
         &self.circuits[axis]
+    }
+
+    /// The power unit that feeds the circuits.
+    pub fn power_unit(&self) -> &PowerUnit {
+        &self.power_unit
+    }
+
+    /// The power unit's step for the coming tick (a tripped unit's bleed), fed to the
+    /// circuits: once per tick, at its start, before the sensors read the supply (the
+    /// runner calls it after the faults; [`Simulation::tick`] does if nobody has).
+    pub fn step_supply(&mut self) {
+        if self.supply_tick == Some(self.tick) {
+            return;
+        }
+        self.supply_tick = Some(self.tick);
+        if self.power_unit.step(self.stepping.hydraulic_step_s()) {
+            let supply_pa = self.power_unit.supply_pressure_pa();
+            for (_, c) in self.circuits.iter_mut() {
+                c.set_supply_pressure_pa(supply_pa);
+            }
+        }
+    }
+
+    /// Trips the power unit, its supply bleeding to tank with time constant `Some(τ)` in
+    /// s, or restarts it (`None`).
+    pub fn set_supply_tripped(&mut self, time_constant_s: Option<f64>) {
+        self.power_unit.set_tripped(time_constant_s);
     }
 
     /// One axis's circuit, to set its state (a test's starting pressures, a fault).

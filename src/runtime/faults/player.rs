@@ -8,13 +8,9 @@ use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use super::{Fault, FaultKind, Line, SensorMode, Side};
-use crate::base::axis::{Axis, PerAxis};
+use crate::base::axis::Axis;
 use crate::control::SensorFrame;
 use crate::sim::simulation::Simulation;
-
-/// Oil density for a burst hose's orifice, in kg/m³ (a mineral hydraulic oil, ISO VG 46 at
-/// 40 °C; the spec gives none).
-pub const OIL_DENSITY_KG_M3: f64 = 870.0;
 
 /// One fault with what it needs while it plays.
 #[derive(Debug, Clone)]
@@ -31,8 +27,8 @@ struct Playing {
 #[derive(Debug, Clone, Default)]
 pub struct FaultPlayer {
     faults: Vec<Playing>,
-    /// The supply pressure before any supply loss, per circuit, in Pa.
-    supply_pa: Option<PerAxis<f64>>,
+    /// The oil's density (`[fluid]`), for a burst hose's orifice, in kg/m³.
+    oil_density_kg_m3: f64,
 }
 
 fn point(line: Line, side: Side) -> LinePoint {
@@ -44,15 +40,9 @@ fn point(line: Line, side: Side) -> LinePoint {
     }
 }
 
-/// One tick of a tripped power unit's supply line: its compliance C bleeding to tank
-/// through a laminar conductance G, C dp/dt = −G (p − p_t), τ = C/G, by implicit Euler
-/// over `h_s` (so p decays as exp(−t/τ) to within h/τ).
-pub fn bleed_supply_pa(p_pa: f64, p_t_pa: f64, tau_s: f64, h_s: f64) -> f64 {
-    p_t_pa + (p_pa - p_t_pa) / (1.0 + h_s / tau_s)
-}
-
 impl FaultPlayer {
-    pub fn new(faults: &[Fault]) -> FaultPlayer {
+    /// `faults` in an oil of `oil_density_kg_m3` (`[fluid]`).
+    pub fn new(faults: &[Fault], oil_density_kg_m3: f64) -> FaultPlayer {
         FaultPlayer {
             faults: faults
                 .iter()
@@ -66,7 +56,7 @@ impl FaultPlayer {
                     frozen: None,
                 })
                 .collect(),
-            supply_pa: None,
+            oil_density_kg_m3,
         }
     }
 
@@ -74,36 +64,21 @@ impl FaultPlayer {
         self.faults.is_empty()
     }
 
-    /// Before the tick at `t` (of length `h`): switches plant faults on and off, and bleeds
-    /// a lost supply.
+    /// Before the tick at `t`: switches plant faults on and off (a supply loss trips the
+    /// power unit, which bleeds its supply line).
     pub fn apply_plant(&mut self, t: f64, sim: &mut Simulation) {
-        let h = sim.stepping().hydraulic_step_s();
         if self.faults.is_empty() {
             return;
         }
-        let nominal = *self
-            .supply_pa
-            .get_or_insert_with(|| PerAxis::from_fn(|a| sim.circuit(a).supply_pressure_pa()));
         for p in &mut self.faults {
             let active = p.fault.active(t);
             let switched = active != p.on;
             p.on = active;
             match &p.fault.kind {
-                FaultKind::SupplyLoss { time_constant_s } => {
-                    for a in Axis::ALL {
-                        let c = sim.circuit_mut(a);
-                        let ps = if active {
-                            let tank = c.tank_pressure_pa();
-                            bleed_supply_pa(c.supply_pressure_pa(), tank, *time_constant_s, h)
-                        } else {
-                            nominal[a]
-                        };
-                        if active || switched {
-                            c.set_supply_pressure_pa(ps);
-                        }
-                    }
-                }
                 _ if !switched => {}
+                FaultKind::SupplyLoss { time_constant_s } => {
+                    sim.set_supply_tripped(active.then_some(*time_constant_s));
+                }
                 FaultKind::HoseBurst {
                     circuit,
                     line,
@@ -115,7 +90,7 @@ impl FaultPlayer {
                         Orifice::hole(
                             diameter_mm * 1e-3,
                             *discharge_coefficient,
-                            OIL_DENSITY_KG_M3,
+                            self.oil_density_kg_m3,
                         )
                     });
                     sim.circuit_mut((*circuit).into())
