@@ -308,12 +308,23 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
 const NEUTRAL_BOUND_S: f64 = 0.001 + 0.050 + 0.001 + 0.002;
 
 /// [`NEUTRAL_BOUND_S`] plus the latest the twin's controller cycles started against the
-/// wall clock in this run (its summary's `step_lateness_us.max`, itself held under 10 ms):
-/// neutral cannot come before the cycle that applies it runs.
+/// wall clock in this run (its summary's `step_lateness_us.max`): neutral cannot come before
+/// the cycle that applies it runs. The machine must pace the twin (99 % of its cycles within
+/// 10 ms of their time); its worst single stall is the scheduler's (18 ms in the README's
+/// 10-minute run on this 2-core machine), and it is in the bound.
 fn neutral_bound_s(summary: &Value) -> f64 {
-    let late_s = num(&summary["hil"]["step_lateness_us"]["max"]) * 1e-6;
-    assert!(late_s < 0.01, "the twin's cycles ran {late_s} s late");
-    NEUTRAL_BOUND_S + late_s
+    NEUTRAL_BOUND_S + twin_lateness_s(summary)
+}
+
+/// The twin's worst cycle lateness in a run, in s, once its pacing is checked.
+fn twin_lateness_s(summary: &Value) -> f64 {
+    let late = &summary["hil"]["step_lateness_us"];
+    let p99_s = num(&late["p99"]) * 1e-6;
+    assert!(
+        p99_s < 0.01,
+        "the twin's cycles ran {p99_s} s late at p99: {late}"
+    );
+    num(&late["max"]) * 1e-6
 }
 
 /// The first recorded time after `after_s` at which every valve command the plant stepped
@@ -492,8 +503,7 @@ fn a_silent_plc_sends_the_valves_neutral_within_the_bound_and_its_late_reply_is_
         before != 0.0,
         "the PLC's luff command was applied till then"
     );
-    let late_s = num(&s["hil"]["step_lateness_us"]["max"]) * 1e-6;
-    assert!(late_s < 0.01, "the twin's cycles ran {late_s} s late");
+    let late_s = twin_lateness_s(&s);
     let bound = 0.050 + 0.001 + 0.002 + late_s;
     let delay = neutral_s - asked;
     assert!(
