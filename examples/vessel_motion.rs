@@ -83,7 +83,7 @@ impl Sink for Peaks {
     fn observe(&mut self, out: &Outputs) -> gangway::Result<Flow> {
         let slew = out.joints.positions.slew_angle_rad.to_degrees();
         self.slew_deg = [self.slew_deg[0].min(slew), self.slew_deg[1].max(slew)];
-        let a = out.circuits.luff.actuator_a_pressure_pa();
+        let a = out.port_pressures_pa.luff[0];
         self.luff_a_pa = self.luff_a_pa.max(a);
         Ok(Flow::Continue)
     }

@@ -18,7 +18,8 @@
 //!    plant backends, contact, brakes, circuits, vessel motion and waves.
 //! 6. [`runtime`]: the rig (the plant side of a run, for a controller or an outside caller
 //!    to plug into), the runner on integer ticks and its external stepping API, the link,
-//!    the sensors, the twin's alarms, the faults.
+//!    the plant's valve guard (every controller's commands pass it), the sensors, the
+//!    twin's alarms, the faults.
 //! 7. [`scenario`]: scenario files, the one way to change a run ([`scenario::Overrides`]),
 //!    and what a run is made of.
 //! 8. [`hil`]: the ADS link, a controller whose decisions come from a PLC.

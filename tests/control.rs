@@ -272,6 +272,50 @@ fn bad_control_input_is_one_line_naming_file_field_and_value() {
         e.starts_with("control.toml: position.luff_gain_per_rad = NaN"),
         "{e}"
     );
+    // An array's element by its index, in the file's unit.
+    let tolerance = text
+        .lines()
+        .find(|l| l.starts_with("tolerance = "))
+        .unwrap();
+    let e = ControlParams::from_toml(
+        "control.toml",
+        &text.replace(tolerance, "tolerance = [0.01, -2.0, 0.05]"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert_eq!(
+        e,
+        "control.toml: park.tolerance[1] = -2: must be a positive number up to 1e12"
+    );
+    // A pressure in bar in the file, in Pa inside: named and quoted as the file has it.
+    let p = ControlParams::from_toml("control.toml", text).unwrap();
+    let bar = |key: &str| -> f64 {
+        let line = text.lines().find(|l| l.starts_with(key)).unwrap();
+        line.split('=')
+            .nth(1)
+            .unwrap()
+            .split('#')
+            .next()
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap()
+    };
+    assert_eq!(p.supervision.supply_low_pa, bar("supply_low_bar") * 1e5);
+    assert_eq!(
+        p.supervision.pressure_rate_limit_pa_s,
+        bar("pressure_rate_limit_bar_s") * 1e5
+    );
+    let e = ControlParams::from_toml(
+        "control.toml",
+        &text.replace("supply_low_bar = 150.0", "supply_low_bar = -150.0"),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("control.toml: supervision.supply_low_bar = -150:"),
+        "{e}"
+    );
     // An operator timeline out of order names its entry.
     let model = common::model();
     let bad = hold(

@@ -66,9 +66,9 @@ impl Sink for Trace {
     }
     fn observe(&mut self, out: &Outputs) -> gangway::Result<Flow> {
         let c = &self.commands;
-        let luff = &out.circuits.luff;
+        let luff = out.circuit(Axis::Luff);
         let q = out.joints.positions.as_vector();
-        let (tip, _) = out.tip_in_world();
+        let tip = out.tip.position_m;
         let v = &out.vessel;
         // The slew axis: the vessel's z through the slew bearing, found from the mechanism's
         // first actuated joint at the vessel's pose.
@@ -91,15 +91,15 @@ impl Sink for Trace {
             q: [q[0], q[1], q[2]],
             supply_pa: {
                 // One power unit feeds the three circuits: each sees its supply.
-                for (_, c) in out.circuits.iter() {
-                    assert_eq!(c.supply_pressure_pa(), out.supply_pressure_pa);
+                for (_, c) in out.hydraulics().iter() {
+                    assert_eq!(c.supply_pressure_pa, out.supply_pressure_pa);
                 }
                 out.supply_pressure_pa
             },
             luff_a_pa: luff.actuator_a_pressure_pa(),
             luff_stroke_m: out.motions.luff.position,
             luff_stroke_rate_m_s: out.motions.luff.velocity,
-            leak_m3_s: luff.leak_flow(LinePoint::ActuatorA).flow_m3_s,
+            leak_m3_s: luff.leak_flow_m3_s(LinePoint::ActuatorA),
             contact_n: out.contact.force_n,
             contact_slew_moment_n_m: moment,
             reach_m: (r.x * r.x + r.y * r.y).sqrt(),

@@ -123,11 +123,16 @@ fn finished(o: &Output, summary: &Path) -> Value {
 /// The link's and the remote PLC's alarms (the twin's plant alarms left out: they are the
 /// physics', tested in tests/faults.rs).
 fn alarms(s: &Value) -> Vec<String> {
+    alarms_from(s, "hil")
+}
+
+/// The messages of the alarms whose source starts with `source`.
+fn alarms_from(s: &Value, source: &str) -> Vec<String> {
     s["alarms"]
         .as_array()
         .unwrap()
         .iter()
-        .filter(|a| a["source"].as_str().unwrap().starts_with("hil"))
+        .filter(|a| a["source"].as_str().unwrap().starts_with(source))
         .map(|a| a["message"].as_str().unwrap().to_string())
         .collect()
 }
@@ -396,6 +401,32 @@ fn a_killed_plc_sends_the_valves_neutral_within_the_bound_and_a_restarted_one_re
         "neutral {:.1} ms after the PLC's last command (bound {:.1} ms)",
         delay * 1e3,
         bound * 1e3
+    );
+    // The plant's valve guard went fail-safe: the brakes held while the PLC was away, and
+    // the PLC's release let them go again.
+    let slew_brake = rec.series("/brakes", 0);
+    let held = |from: f64, to: f64| {
+        slew_brake
+            .iter()
+            .filter(|(t, _)| (from..to).contains(t))
+            .all(|(_, b)| *b == 1.0)
+    };
+    assert!(
+        held(neutral_s + 0.01, neutral_s + 1.0),
+        "brakes held when silent"
+    );
+    assert!(
+        slew_brake
+            .iter()
+            .any(|(t, b)| *t > neutral_s + 1.0 && *b == 0.0),
+        "brakes released when the PLC resumed"
+    );
+    let watchdog = alarms_from(&s, "plant.watchdog");
+    assert!(
+        watchdog
+            .iter()
+            .any(|m| m.starts_with("the controller has no fresh commands")),
+        "{watchdog:?}"
     );
     // ~1.5 s without a PLC: that many cycles neutral, at 1 ms.
     let neutral = num(&h["neutral_cycles"]);
@@ -697,12 +728,14 @@ fn a_nan_effort_goes_neutral_and_an_overdriven_one_is_clamped_each_with_one_alar
     assert!(num(&h["non_finite_commands"]) > 750.0, "{h}");
     assert!(num(&h["clamped_commands"]) > 500.0, "{h}");
     let a = alarms(&s);
-    // Each raised once, at its onset.
-    let nan: Vec<_> = a
+    // Each raised once, at its onset: the NaN by the plant's valve guard, the overdrive by
+    // the link.
+    let valve = alarms_from(&s, "plant.valve");
+    let nan: Vec<_> = valve
         .iter()
-        .filter(|m| m.contains("slew_effort = NaN"))
+        .filter(|m| m.starts_with("slew valve command not finite"))
         .collect();
-    assert_eq!(nan.len(), 1, "{a:?}");
+    assert_eq!(nan.len(), 1, "{valve:?}");
     let clamped: Vec<_> = a
         .iter()
         .filter(|m| m.contains("luff_effort = 1.7") && m.contains("clamped to 1"))
@@ -916,11 +949,18 @@ fn faults_reach_a_plc_over_ads_through_the_layout() {
             )
         })
         .collect();
+    // The link loss trips the plant's watchdog, and the link's return clears it (before the
+    // PLC's first frame the plant is fail-safe too, with its own alarm).
     let watchdog = twin
         .iter()
-        .position(|a| a.starts_with("plant.watchdog no command frame"));
-    let cleared = twin.iter().position(|a| a == "plant.watchdog cleared");
-    assert!(watchdog.is_some() && watchdog < cleared, "{twin:?}");
+        .position(|a| a.starts_with("plant.watchdog no command frame"))
+        .unwrap_or_else(|| panic!("no watchdog: {twin:?}"));
+    assert!(
+        twin[watchdog..]
+            .iter()
+            .any(|a| a == "plant.watchdog cleared"),
+        "{twin:?}"
+    );
     let _ = std::fs::remove_file(&out);
     let _ = std::fs::remove_file(&summary);
     let _ = std::fs::remove_file(&file);
@@ -974,15 +1014,20 @@ fn a_hostile_plc_cannot_put_a_nan_into_the_plant_or_crash_the_twin() {
         assert!(num(&r["min"]).is_finite() && num(&r["max"]).is_finite());
     }
     let a = alarms(&s);
-    for (k, name) in ["slew_effort", "luff_effort", "telescope_effort"]
-        .iter()
-        .enumerate()
+    let valve = alarms_from(&s, "plant.valve");
+    for (k, (name, axis)) in [
+        ("slew_effort", "slew"),
+        ("luff_effort", "luff"),
+        ("telescope_effort", "telescope"),
+    ]
+    .iter()
+    .enumerate()
     {
         let sent = num(&p["nonfinite_onsets"][k]);
         let over = num(&p["overrange_onsets"][k]);
-        let nan_alarms = a
+        let nan_alarms = valve
             .iter()
-            .filter(|m| m.starts_with(&format!("{name} = ")) && m.contains("neutral"))
+            .filter(|m| m.starts_with(&format!("{axis} valve command not finite")))
             .count() as f64;
         let clamp_alarms = a
             .iter()

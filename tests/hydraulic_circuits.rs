@@ -626,7 +626,8 @@ fn every_circuit_names_each_output_once_with_its_unit() {
     let cs = circuits(&params);
     for (c, nodes) in [(&cs.slew, 5), (&cs.luff, 4), (&cs.telescope, 5)] {
         let mut names = vec![];
-        c.for_each_signal(|name, value| {
+        let snapshot = c.snapshot(&hydraulics::ActuatorMotion::default());
+        snapshot.for_each_signal(|name, value| {
             assert!(value.is_finite());
             names.push(name);
         });
@@ -711,8 +712,17 @@ fn a_lost_supply_takes_nothing_back_and_the_raised_load_is_held() {
     for _ in 0..1000 {
         rig.step(0.5, 1e-3);
     }
-    let tank = rig.circuit.tank_pressure_pa();
-    rig.circuit.set_supply_pressure_pa(tank);
+    let (rated, tank) = (
+        rig.circuit.supply_pressure_pa(),
+        rig.circuit.tank_pressure_pa(),
+    );
+    let mut unit = hydraulics::PowerUnit::with_pressures(rated, tank);
+    unit.set_tripped(Some(1e-6));
+    for _ in 0..5 {
+        unit.step(1e-3);
+    }
+    assert!(unit.outlet().check_closed && unit.supply_pressure_pa() < tank + 1.0);
+    rig.circuit.set_supply(unit.outlet());
     let mut x = Vec::new();
     for _ in 0..5000 {
         rig.step(0.5, 1e-3);
@@ -753,8 +763,8 @@ fn no_shipped_scenario_takes_the_hydraulics_more_than_the_usual_work_a_second() 
         fn observe(&mut self, out: &Outputs) -> gangway::Result<Flow> {
             let second = (out.time_s + 1e-9).floor() as u64;
             if second != self.second {
-                for (k, (_, c)) in out.circuits.iter().enumerate() {
-                    let done = c.work().iterations;
+                for (k, (_, c)) in out.hydraulics().iter().enumerate() {
+                    let done = c.work.iterations;
                     self.most[k] = self.most[k].max(done - self.last[k]);
                     self.last[k] = done;
                 }

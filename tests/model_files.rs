@@ -468,3 +468,34 @@ fn the_mutations_that_hung_the_twin_are_one_line_in_well_under_a_second() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `[plant_alarms]` reads bar and l/min from the file and holds Pa and m³/s inside; an
+/// error quotes the file's number in the file's unit.
+#[test]
+fn plant_alarm_thresholds_are_si_inside_and_the_file_units_at_the_edge() {
+    let text = include_str!("../model/gangway.toml");
+    let value = |key: &str| -> f64 {
+        let line = text.lines().find(|l| l.starts_with(key)).unwrap();
+        let v = line.split('=').nth(1).unwrap().split('#').next().unwrap();
+        v.trim().parse().unwrap()
+    };
+    let a = Model::embedded().unwrap().params.plant_alarms;
+    assert_eq!(a.cavitation_pa, value("cavitation_bar") * 1e5);
+    assert_eq!(a.over_pressure_pa, value("over_pressure_bar") * 1e5);
+    assert_eq!(a.relief_flow_m3_s, value("relief_flow_l_min") / 60_000.0);
+    let e = load_toml(&text.replace("over_pressure_bar = 280.0", "over_pressure_bar = -280.0"));
+    assert!(
+        one_line(&e).starts_with("test.toml: plant_alarms.over_pressure_bar = -280:"),
+        "{e}"
+    );
+    let e = load_toml(&text.replace(
+        "contact_band_n = [2000.0, 6000.0]",
+        "contact_band_n = [7000.0, 6000.0]",
+    ));
+    assert!(
+        one_line(&e).contains(
+            "plant_alarms.contact_band_n[0] = 7000: must be smaller than plant_alarms.contact_band_n[1] = 6000"
+        ),
+        "{e}"
+    );
+}

@@ -516,7 +516,7 @@ fn luff_ripple(model: &Model, text: &str) -> (f64, f64, f64, f64) {
     impl Sink for Luff {
         fn observe(&mut self, out: &Outputs) -> gangway::Result<Flow> {
             self.0
-                .push((out.time_s, out.circuits.luff.actuator_a_pressure_pa() / 1e5));
+                .push((out.time_s, out.port_pressures_pa.luff[0] / 1e5));
             Ok(Flow::Continue)
         }
     }

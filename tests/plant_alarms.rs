@@ -141,8 +141,8 @@ fn valves(duration_s: f64, initial: &str, commands: &str) -> String {
 #[test]
 fn the_relief_alarm_follows_the_telescope_relief_valves_flow() {
     let probe: Probe = |m, out, _| {
-        let q = m.params.plant_alarms.relief_flow_l_min / 60_000.0;
-        out.circuits.telescope.flows().relief_a_to_b.abs() > q
+        let q = m.params.plant_alarms.relief_flow_m3_s;
+        out.circuit(Axis::Telescope).flows.relief_a_to_b.abs() > q
     };
     let (alarms, expected) = provoke(shipped("landing"), probe, "plant.relief");
     assert_follows(
@@ -161,12 +161,12 @@ fn the_relief_alarm_follows_the_telescope_relief_valves_flow() {
 #[test]
 fn the_cavitation_alarm_names_the_luffing_circuit_where_its_void_forms_and_fills() {
     let probe: Probe = |m, out, _| {
-        let c = &out.circuits.luff;
-        let low = c.node_pressures()[..c.node_count()]
-            .iter()
-            .cloned()
+        let low = out
+            .circuit(Axis::Luff)
+            .pressures_pa
+            .into_iter()
             .fold(f64::INFINITY, f64::min);
-        low <= m.params.plant_alarms.cavitation_bar * 1e5
+        low <= m.params.plant_alarms.cavitation_pa
     };
     // The shipped 10 s, and 10 s more for the void to fill.
     let text = shipped("luff-step").replace("duration_s = 10.0", "duration_s = 20.0");
@@ -196,12 +196,12 @@ fn the_cavitation_alarm_names_the_luffing_circuit_where_its_void_forms_and_fills
 #[test]
 fn the_over_pressure_alarm_follows_a_stopped_lowering() {
     let probe: Probe = |m, out, _| {
-        let c = &out.circuits.luff;
-        let high = c.node_pressures()[..c.node_count()]
-            .iter()
-            .cloned()
+        let high = out
+            .circuit(Axis::Luff)
+            .pressures_pa
+            .into_iter()
             .fold(f64::NEG_INFINITY, f64::max);
-        high > m.params.plant_alarms.over_pressure_bar * 1e5
+        high > m.params.plant_alarms.over_pressure_pa
     };
     let text = valves(
         6.0,
@@ -222,12 +222,7 @@ fn the_over_pressure_alarm_follows_a_stopped_lowering() {
 #[test]
 fn the_end_stop_alarm_follows_the_telescopes_stop_load() {
     let probe: Probe = |_, out, _| {
-        out.stop_loads.telescope != 0.0
-            || out
-                .circuits
-                .telescope
-                .end_stop_force(&out.motions.telescope)
-                != 0.0
+        out.stop_loads.telescope != 0.0 || out.circuit(Axis::Telescope).end_stop_force != 0.0
     };
     let text = valves(
         8.0,

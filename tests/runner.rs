@@ -350,8 +350,8 @@ fn a_rig_stepped_from_outside_runs_as_its_own_controller_does() {
     assert_eq!(a.tick, b.tick);
     assert_eq!(a.joints.positions, b.joints.positions);
     assert_eq!(
-        a.circuits.luff.actuator_a_pressure_pa().to_bits(),
-        b.circuits.luff.actuator_a_pressure_pa().to_bits()
+        a.port_pressures_pa.luff[0].to_bits(),
+        b.port_pressures_pa.luff[0].to_bits()
     );
     // The boom did move: this is no comparison of two idle runs.
     assert!(

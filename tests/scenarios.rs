@@ -97,6 +97,24 @@ fn an_unknown_sea_state_lists_the_known_ones() {
     assert!(e.contains("severe") && e.contains("normal"), "{e}");
 }
 
+/// The line comes from the TOML parser's spans, so a table written inline or as dotted
+/// keys is found where it is (a scan for `[vessel]` would have said line 1).
+#[test]
+fn an_error_in_an_inline_table_or_a_dotted_key_names_its_own_line() {
+    let rest = LUFF.replace("[vessel]\nsea_state = \"calm\"\n", "");
+    for vessel in [
+        "vessel = { sea_state = \"stormy\" }",
+        "vessel.sea_state = \"stormy\"",
+    ] {
+        let text = format!("# first\n# second\n{vessel}\n{rest}");
+        let e = error(&text);
+        assert!(
+            e.starts_with("bad.toml:3: vessel.sea_state"),
+            "{vessel}: {e}"
+        );
+    }
+}
+
 #[test]
 fn an_initial_pose_outside_the_limits_is_refused() {
     let text = format!("{LUFF}\n[initial]\nluff_deg = 20.0\n");

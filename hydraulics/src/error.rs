@@ -15,7 +15,8 @@ pub fn shown(v: f64) -> String {
 #[error("{component}.{parameter} = {}: {reason}", shown(*value))]
 pub struct ParamError {
     pub component: String,
-    pub parameter: &'static str,
+    /// Its name in the file (an array's element with its index: `tolerance[2]`).
+    pub parameter: String,
     pub value: f64,
     pub reason: String,
 }
@@ -23,13 +24,13 @@ pub struct ParamError {
 impl ParamError {
     pub fn new(
         component: &str,
-        parameter: &'static str,
+        parameter: impl Into<String>,
         value: f64,
         reason: impl Into<String>,
     ) -> ParamError {
         ParamError {
             component: component.to_string(),
-            parameter,
+            parameter: parameter.into(),
             value,
             reason: reason.into(),
         }

@@ -44,8 +44,8 @@ pub mod spool;
 pub mod volume;
 
 pub use circuit::{
-    ActuatorLoad, ActuatorMotion, Circuit, CircuitLayout, CircuitParams, CylinderCircuitParams,
-    Integrator, LeakFlow, LinePoint, MotorCircuitParams, Power, Work,
+    ActuatorLoad, ActuatorMotion, Circuit, CircuitLayout, CircuitParams, CircuitSnapshot,
+    CylinderCircuitParams, Integrator, LeakFlow, LinePoint, MotorCircuitParams, Power, Work,
 };
 pub use counterbalance_valve::CounterbalanceParams;
 pub use cylinder::CylinderParams;

@@ -56,6 +56,10 @@ impl Unit {
     }
 }
 
+/// The largest magnitude a parameter may have in its file's unit when its range gives no
+/// tighter bound: a larger number is a typo, not a gangway.
+pub const MAX_MAGNITUDE: f64 = 1e12;
+
 /// The values a parameter may take. Every range refuses NaN and infinities, and every one
 /// has physical bounds: beyond them a value is a typo, not a machine, and would take the
 /// simulation out of the numbers it can represent.
@@ -67,6 +71,13 @@ pub enum Range {
     Below(f64),
     /// [lo, hi], in the file's unit.
     Within(f64, f64),
+    /// A positive normal number up to [`MAX_MAGNITUDE`] in the file's unit (a divisor, a
+    /// stiffness).
+    Positive,
+    /// Zero, or a positive normal number up to [`MAX_MAGNITUDE`].
+    NonNegative,
+    /// Any finite number within ±[`MAX_MAGNITUDE`] (a coordinate).
+    Finite,
 }
 
 impl Range {
@@ -77,6 +88,11 @@ impl Range {
                 Range::Fraction => (0.01..=1.0).contains(&si),
                 Range::Below(upper) => (0.0..unit.to_si(upper)).contains(&si),
                 Range::Within(lo, hi) => (unit.to_si(lo)..=unit.to_si(hi)).contains(&si),
+                Range::Positive => si.is_normal() && si > 0.0 && si <= unit.to_si(MAX_MAGNITUDE),
+                Range::NonNegative => {
+                    si == 0.0 || si.is_normal() && si > 0.0 && si <= unit.to_si(MAX_MAGNITUDE)
+                }
+                Range::Finite => si.abs() <= unit.to_si(MAX_MAGNITUDE),
             }
     }
 
@@ -85,6 +101,11 @@ impl Range {
             Range::Fraction => "must be within [0.01, 1]".into(),
             Range::Below(upper) => format!("must be within [0, {upper})"),
             Range::Within(lo, hi) => format!("must be within [{lo}, {hi}]"),
+            Range::Positive => format!("must be a positive number up to {MAX_MAGNITUDE:e}"),
+            Range::NonNegative => {
+                format!("must be zero or a positive number up to {MAX_MAGNITUDE:e}")
+            }
+            Range::Finite => format!("must be a finite number within ±{MAX_MAGNITUDE:e}"),
         }
     }
 
@@ -92,7 +113,7 @@ impl Range {
     pub fn check(
         self,
         table: &str,
-        file_name: &'static str,
+        file_name: &str,
         unit: Unit,
         si: f64,
     ) -> Result<(), ParamError> {
@@ -122,6 +143,10 @@ pub fn sub_table(table: &str, name: &str) -> String {
 ///
 /// - `name = "file_name" in Unit, Range;`: an `f64`, SI inside, `Unit` in the file;
 /// - `name ?= "file_name" in Unit, Range;`: an optional `f64`;
+/// - `name[N] = "file_name" in Unit, Range;`: an array `[f64; N]`, each element in range
+///   (an error names it `file_name[i]`);
+/// - `name = "file_name" as Type;`: a value that is not a number (a flag, a choice, a seed),
+///   read as it is;
 /// - `name: Type = "table";`: a sub-table with a `check(table)` (one declared with this
 ///   macro);
 /// - `name ?: Type = "table";`: an optional sub-table.
@@ -162,6 +187,28 @@ macro_rules! __parameters_munch {
             [$($m)*] $name [$($rule)?]
             [$($fields)* $(#[$fm])* pub $field: Option<f64>,]
             [$($entries)* (optional $field $fname Option<f64> ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
+            $($tail)*
+        }
+    };
+    // Array of scalars.
+    ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*] [$($entries:tt)*]
+     $(#[$fm:meta])* $field:ident [$n:literal] = $fname:literal in $unit:ident, $range:ident $(($($arg:expr),+))? ;
+     $($tail:tt)*) => {
+        $crate::__parameters_munch! {
+            [$($m)*] $name [$($rule)?]
+            [$($fields)* $(#[$fm])* pub $field: [f64; $n],]
+            [$($entries)* (array $field $fname [f64; $n] ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
+            $($tail)*
+        }
+    };
+    // Not a number.
+    ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*] [$($entries:tt)*]
+     $(#[$fm:meta])* $field:ident = $fname:literal as $ty:ty ;
+     $($tail:tt)*) => {
+        $crate::__parameters_munch! {
+            [$($m)*] $name [$($rule)?]
+            [$($fields)* $(#[$fm])* pub $field: $ty,]
+            [$($entries)* (plain $field $fname $ty ;)]
             $($tail)*
         }
     };
@@ -231,6 +278,12 @@ macro_rules! __parameter_to_si {
     (optional, $v:expr, $unit:ident, $range:expr) => {
         $v.map(|v| $crate::parameters::Unit::$unit.to_si(v))
     };
+    (array, $v:expr, $unit:ident, $range:expr) => {
+        $v.map(|v| $crate::parameters::Unit::$unit.to_si(v))
+    };
+    (plain, $v:expr) => {
+        $v
+    };
     (table, $v:expr) => {
         $v
     };
@@ -250,6 +303,19 @@ macro_rules! __parameter_check {
             Some(v) => $range.check($table, $fname, $crate::parameters::Unit::$unit, v),
             None => Ok(()),
         }
+    };
+    (array, $v:expr, $table:expr, $fname:literal, $unit:ident, $range:expr) => {
+        $v.iter().enumerate().try_for_each(|(i, v)| {
+            $range.check(
+                $table,
+                &format!("{}[{i}]", $fname),
+                $crate::parameters::Unit::$unit,
+                *v,
+            )
+        })
+    };
+    (plain, $v:expr, $table:expr, $fname:literal) => {
+        ::core::result::Result::<(), $crate::ParamError>::Ok(())
     };
     (table, $v:expr, $table:expr, $fname:literal) => {
         $v.check(&$crate::parameters::sub_table($table, $fname))

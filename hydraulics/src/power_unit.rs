@@ -4,6 +4,10 @@
 //! A tripped unit's supply line bleeds to tank: its compliance C through a laminar
 //! conductance G, C dp/dt = −G (p − p_t), τ = C/G, stepped by implicit Euler (so p decays
 //! as exp(−t/τ) to within h/τ). A restarted unit is back at its rated pressure at once.
+//!
+//! Its outlet check valve: a unit that delivers its rated pressure is an ideal source (its
+//! line's accumulator and relief take what flows back); one below its rating (tripped,
+//! bleeding) has stopped, and lets nothing flow back into it from the circuits.
 
 use crate::fluid::FluidParams;
 
@@ -17,6 +21,15 @@ pub struct PowerUnit {
     trip_time_constant_s: Option<f64>,
     /// The supply changed since the last step (a restart).
     changed: bool,
+}
+
+/// The unit's outlet, as a circuit sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outlet {
+    /// The supply pressure, in Pa.
+    pub pressure_pa: f64,
+    /// The outlet check valve lets nothing back into the unit.
+    pub check_closed: bool,
 }
 
 /// One step of `h_s` of a tripped unit's supply line bleeding to tank with time constant
@@ -50,6 +63,15 @@ impl PowerUnit {
     /// The supply pressure now, in Pa.
     pub fn supply_pressure_pa(&self) -> f64 {
         self.supply_pa
+    }
+
+    /// What the circuits are fed now: the supply pressure, and whether the outlet check
+    /// valve is closed to flow back into the unit.
+    pub fn outlet(&self) -> Outlet {
+        Outlet {
+            pressure_pa: self.supply_pa,
+            check_closed: self.supply_pa < self.rated_pa,
+        }
     }
 
     pub fn is_tripped(&self) -> bool {
@@ -88,6 +110,10 @@ mod tests {
         let (rated, tank, tau, h) = (250e5, 1e5, 1.0, 5e-4);
         let mut unit = PowerUnit::with_pressures(rated, tank);
         assert!(!unit.step(h), "a running unit's supply does not change");
+        assert!(
+            !unit.outlet().check_closed,
+            "a running unit takes flow back"
+        );
         unit.set_tripped(Some(tau));
         let n = 2000; // 1 s
         for _ in 0..n {
@@ -98,6 +124,10 @@ mod tests {
         let p = unit.supply_pressure_pa();
         assert!((p - exact).abs() <= bound, "{p} against {exact} ± {bound}");
         assert!(p > tank && p < rated);
+        assert!(
+            unit.outlet().check_closed,
+            "a tripped unit lets nothing back in"
+        );
         unit.set_tripped(None);
         assert!(unit.step(h), "the circuits take the restored supply");
         assert_eq!(unit.supply_pressure_pa(), rated);

@@ -99,8 +99,8 @@ impl Error {
     pub fn parameter(file: &str, e: hydraulics::ParamError) -> Self {
         Self::invalid(
             file,
-            format!("{}.{}", e.component, e.parameter),
-            e.value,
+            hydraulics::parameters::sub_table(&e.component, &e.parameter),
+            hydraulics::shown(e.value),
             e.reason,
         )
     }

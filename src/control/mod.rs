@@ -42,4 +42,9 @@ pub trait Controller: Send {
     fn alarms(&mut self) -> Vec<Alarm> {
         Vec::new()
     }
+    /// After a cycle: the controller has no fresh commands to give (a PLC over a link that
+    /// is down or silent beyond its bound). The plant's valve guard then goes fail-safe.
+    fn silent(&self) -> bool {
+        false
+    }
 }

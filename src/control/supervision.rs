@@ -41,7 +41,7 @@ pub struct Supervisor {
 fn rate_limit(p: &SupervisionParams, ch: Channel) -> f64 {
     match ch.instrument() {
         Instrument::Encoder(a) => p.encoder_rate_limit[a.index()],
-        Instrument::Pressure => p.pressure_rate_limit_bar_s * 1e5,
+        Instrument::Pressure => p.pressure_rate_limit_pa_s,
         Instrument::Force => f64::INFINITY,
         Instrument::MotionReference => match ch as usize - Channel::SurgeM as usize {
             0..=2 => p.mru_rate_limit_m_s,
@@ -138,7 +138,7 @@ impl Supervisor {
                 }
             }
         }
-        let low = f.supply_pressure_pa.is_nan() || f.supply_pressure_pa < p.supply_low_bar * 1e5;
+        let low = f.supply_pressure_pa.is_nan() || f.supply_pressure_pa < p.supply_low_pa;
         if low {
             let since = *self.supply_low_since_s.get_or_insert(t);
             found.supply_low = t - since >= p.supply_low_s;

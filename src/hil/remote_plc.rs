@@ -4,12 +4,15 @@
 //! communication thread and takes the newest commands it has read, without waiting for
 //! the network.
 //!
-//! What it refuses, and the alarm it raises (once per onset, at the simulated time):
+//! What is particular to the link (each raised once per onset, at the simulated time):
 //! - **link lost** (the thread reports a failed request) or **no fresh command** for one
-//!   exchange cycle plus the timeout: all valves neutral, alarm;
-//! - a **NaN or infinite effort**: that valve neutral, alarm;
+//!   exchange cycle plus the timeout: the PLC is [`Controller::silent`], alarm; the plant's
+//!   valve guard ([`crate::runtime::valve_guard`]) then goes fail-safe;
 //! - an effort **outside [−1, 1]**: clamped to it, warning;
 //! - a frame whose PLC `sequence` is lower than one already applied: refused, warning.
+//!
+//! A NaN or infinite effort passes on (counted here): the plant's valve guard holds that
+//! valve neutral and raises the alarm, as it does for any controller.
 
 use std::sync::atomic::Ordering;
 use std::sync::{Arc, Mutex};
@@ -40,11 +43,12 @@ pub struct PacingStats {
     pub frames_applied: u64,
     /// Frames refused for a sequence lower than one applied.
     pub frames_out_of_order: u64,
-    /// Cycles with a valve neutral because of a NaN or infinite effort.
+    /// Frames applied with a NaN or infinite effort (the plant's valve guard holds that
+    /// valve neutral).
     pub non_finite_commands: u64,
     /// Cycles with an effort clamped to [−1, 1].
     pub clamped_commands: u64,
-    /// Cycles spent neutral because the link was down or silent.
+    /// Cycles spent silent (the plant fail-safe) because the link was down or silent.
     pub neutral_cycles: u64,
     /// The longest time from the last command read to the cycle that went neutral, in µs.
     pub max_neutral_delay_us: u64,
@@ -66,8 +70,8 @@ pub struct RemotePlc {
     neutral: bool,
     /// The neutral state was alarmed (link lost or silent): its end is reported.
     neutral_alarmed: bool,
-    /// Per effort: NaN seen, clamped (for alarms at onset only).
-    bad: PerAxis<(bool, bool)>,
+    /// Per effort: clamped (for its warning at the onset only).
+    bad: PerAxis<bool>,
     alarms: Vec<Alarm>,
     stats: PacingStats,
     /// Where the measurements go when the controller is dropped (at the run's end).
@@ -157,7 +161,7 @@ impl RemotePlc {
                         time_s,
                         Severity::Alarm,
                         "hil.link",
-                        format!("PLC link lost ({reason}); valves neutral, reconnecting"),
+                        format!("PLC link lost ({reason}); reconnecting"),
                     )
                 }
                 LinkEvent::Restored { attempts, .. } => self.alarm(
@@ -196,21 +200,12 @@ impl RemotePlc {
         let mut efforts = f.frame.efforts;
         for (k, a) in Axis::ALL.into_iter().enumerate() {
             let v = efforts[a];
-            let (was_nan, was_clamped) = self.bad[a];
+            let was_clamped = self.bad[a];
             let name = EFFORTS[k].name();
             let nan = !v.is_finite();
             let clamped = !nan && v.abs() > 1.0;
             if nan {
-                efforts[a] = 0.0;
                 self.stats.non_finite_commands += 1;
-                if !was_nan {
-                    self.alarm(
-                        time_s,
-                        Severity::Alarm,
-                        "hil.command",
-                        format!("{name} = {v} from the PLC: valve neutral"),
-                    );
-                }
             } else if clamped {
                 efforts[a] = v.clamp(-1.0, 1.0);
                 self.stats.clamped_commands += 1;
@@ -223,7 +218,7 @@ impl RemotePlc {
                     );
                 }
             }
-            self.bad[a] = (nan, clamped);
+            self.bad[a] = clamped;
         }
         self.commands = f.frame.commands(efforts);
         self.test_bit = f.frame.test_bit;
@@ -267,7 +262,7 @@ impl Controller for RemotePlc {
                 Severity::Alarm,
                 "hil.link",
                 format!(
-                    "no command from the PLC for {:.1} ms (bound {:.1} ms); valves neutral",
+                    "no command from the PLC for {:.1} ms (bound {:.1} ms); the plant goes fail-safe",
                     age.as_secs_f64() * 1e3,
                     self.stale_after.as_secs_f64() * 1e3
                 ),
@@ -284,9 +279,12 @@ impl Controller for RemotePlc {
         self.neutral = neutral;
         if neutral {
             self.stats.neutral_cycles += 1;
-            return Ok(CommandFrame::default());
         }
         Ok(self.commands)
+    }
+
+    fn silent(&self) -> bool {
+        self.neutral
     }
 
     fn alarms(&mut self) -> Vec<Alarm> {

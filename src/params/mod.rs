@@ -1,10 +1,12 @@
 //! `model/gangway.toml`: every parameter that is not mechanism geometry or mass, typed.
 //!
-//! The file's names carry its units (bar, l/min, cm3/rev, degrees at this edge). The
-//! hydraulic tables are declared once, in the `hydraulics` crate ([`hydraulics::parameters!`]):
-//! SI fields read from the file's names and units, each with one range. Unknown fields are
-//! rejected, and [`Params::validate`] checks ranges with errors that name file, field and
-//! value in the file's unit.
+//! The file's names carry its units (bar, l/min, cm3/rev, degrees at this edge). Every
+//! table is declared once with [`hydraulics::parameters!`] (the hydraulic ones in the
+//! `hydraulics` crate, the gangway's own here and in `control.toml`'s [`ControlParams`]):
+//! each field's type, its name and unit in the file and its one range, SI inside. Unknown
+//! fields are rejected, and [`Params::validate`] checks every table, each error naming the
+//! file, the field and the value in the file's unit. The sea states' lists of sinusoids are
+//! the one exception, checked by [`validate::Checker`].
 
 mod brakes;
 mod control;
@@ -20,6 +22,8 @@ pub use plant_alarms::PlantAlarmParams;
 pub use stepping::{Stepping, SteppingError};
 
 use serde::Deserialize;
+
+use hydraulics::ParamError;
 
 use crate::base::error::{Error, Result};
 use crate::params::validate::Checker;
@@ -106,121 +110,182 @@ impl SeaState {
     }
 }
 
-/// Time stepping. The hydraulic step (the tick) is derived: the plant step over the
-/// substeps.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Simulation {
-    /// Step of the plant (multibody or equivalent), in s.
-    pub mechanics_step_s: f64,
-    /// Hydraulic steps per plant step.
-    pub hydraulic_substeps: usize,
-    /// rapier solver iterations (substeps) per plant step.
-    pub solver_iterations: usize,
+hydraulics::parameters! {
+    /// Table 2.1: the DH lengths (eq. 2.14-2.16).
+    pub struct DhLengths {
+        /// Slew bearing to luff pivot, vertical, in m.
+        l1_m = "l1_m" in Si, NonNegative;
+        /// Slew axis to luff pivot, horizontal, in m.
+        l2_m = "l2_m" in Si, NonNegative;
+        /// Luff pivot to tip along the boom with the telescope retracted, in m.
+        l3_m = "l3_m" in Si, Positive;
+        /// Boom axis to tip, normal to the boom, in m.
+        l4_m = "l4_m" in Si, NonNegative;
+    }
 }
 
-/// Table 2.1: the DH lengths (eq. 2.14-2.16).
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DhLengths {
-    /// Slew bearing to luff pivot, vertical, in m.
-    pub l1_m: f64,
-    /// Slew axis to luff pivot, horizontal, in m.
-    pub l2_m: f64,
-    /// Luff pivot to tip along the boom with the telescope retracted, in m.
-    pub l3_m: f64,
-    /// Boom axis to tip, normal to the boom, in m.
-    pub l4_m: f64,
+hydraulics::parameters! {
+    /// Table 2.3 and fig. 2.7: the luff cylinder anchors, measured from the luff pivot.
+    pub struct LuffCylinderAnchors {
+        /// King anchor, outboard of the pivot, in m.
+        l1_m = "l1_m" in Si, NonNegative;
+        /// King anchor, below the pivot, in m.
+        l2_m = "l2_m" in Si, Positive;
+        /// Boom anchor, below the boom axis, in m.
+        l3_m = "l3_m" in Si, NonNegative;
+        /// Boom anchor, along the boom, in m.
+        l4_m = "l4_m" in Si, Positive;
+    }
 }
 
-/// Table 2.3 and fig. 2.7: the luff cylinder anchors, measured from the luff pivot.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LuffCylinderAnchors {
-    /// King anchor, outboard of the pivot, in m.
-    pub l1_m: f64,
-    /// King anchor, below the pivot, in m.
-    pub l2_m: f64,
-    /// Boom anchor, below the boom axis, in m.
-    pub l3_m: f64,
-    /// Boom anchor, along the boom, in m.
-    pub l4_m: f64,
+hydraulics::parameters! {
+    /// The slew and luff limits of the URDF as spring-dampers that act only beyond them, as
+    /// appendix C.7 does for the telescope (values not given in the spec). A stop is then a
+    /// load that can be read (`gangway static` reports it), where a rigid constraint's
+    /// reaction could not: rapier does not write multibody limit impulses back.
+    pub struct JointStops {
+        /// Slew stop stiffness beyond a limit, in N·m/rad.
+        slew_stiffness_n_m_per_rad = "slew_stiffness_n_m_per_rad" in Si, Positive;
+        /// Slew stop damping beyond a limit, in N·m·s/rad.
+        slew_damping_n_m_s_per_rad = "slew_damping_n_m_s_per_rad" in Si, NonNegative;
+        /// Luff stop stiffness beyond a limit, in N·m/rad.
+        luff_stiffness_n_m_per_rad = "luff_stiffness_n_m_per_rad" in Si, Positive;
+        /// Luff stop damping beyond a limit, in N·m·s/rad.
+        luff_damping_n_m_s_per_rad = "luff_damping_n_m_s_per_rad" in Si, NonNegative;
+    }
 }
 
-/// The slew and luff limits of the URDF as spring-dampers that act only beyond them, as
-/// appendix C.7 does for the telescope (values not given in the spec). A stop is then a load
-/// that can be read (`gangway static` reports it), where a rigid constraint's reaction could
-/// not: rapier does not write multibody limit impulses back.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct JointStops {
-    /// Slew stop stiffness beyond a limit, in N·m/rad.
-    pub slew_stiffness_n_m_per_rad: f64,
-    /// Slew stop damping beyond a limit, in N·m·s/rad.
-    pub slew_damping_n_m_s_per_rad: f64,
-    /// Luff stop stiffness beyond a limit, in N·m/rad.
-    pub luff_stiffness_n_m_per_rad: f64,
-    /// Luff stop damping beyond a limit, in N·m·s/rad.
-    pub luff_damping_n_m_s_per_rad: f64,
+hydraulics::parameters! {
+    /// The tip-turbine contact, eq. 2.38-2.40.
+    pub struct Contact {
+        /// Contact spring k_s (eq. 2.38), in N/m.
+        stiffness_n_per_m = "stiffness_n_per_m" in Si, Positive;
+        /// Contact damping along the normal, in N·s/m.
+        damping_n_s_per_m = "damping_n_s_per_m" in Si, NonNegative;
+        /// Sliding friction coefficient (eq. 2.40 reads as coefficient 1).
+        friction_coefficient = "friction_coefficient" in Si, NonNegative;
+        /// Velocity scale v0 of the tanh friction (eq. 2.40), in m/s.
+        friction_velocity_m_s = "friction_velocity_m_s" in Si, Positive;
+        /// Radius of the bumper at the tip, in m.
+        tip_radius_m = "tip_radius_m" in Si, Positive;
+    }
 }
 
-/// The tip-turbine contact, eq. 2.38-2.40.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Contact {
-    /// Contact spring k_s (eq. 2.38), in N/m.
-    pub stiffness_n_per_m: f64,
-    /// Contact damping along the normal, in N·s/m.
-    pub damping_n_s_per_m: f64,
-    /// Sliding friction coefficient (eq. 2.40 reads as coefficient 1).
-    pub friction_coefficient: f64,
-    /// Velocity scale v0 of the tanh friction (eq. 2.40), in m/s.
-    pub friction_velocity_m_s: f64,
-    /// Radius of the bumper at the tip, in m.
-    pub tip_radius_m: f64,
+hydraulics::parameters! {
+    /// The wind turbine: a vertical cylinder in the world frame.
+    pub struct Turbine where bottom_below_top {
+        /// World x, y of the cylinder axis, in m.
+        axis_position_m[2] = "axis_position_m" in Si, Finite;
+        /// Cylinder radius, in m.
+        radius_m = "radius_m" in Si, Positive;
+        /// World z of the cylinder's bottom, in m.
+        bottom_z_m = "bottom_z_m" in Si, Finite;
+        /// World z of the cylinder's top, in m.
+        top_z_m = "top_z_m" in Si, Finite;
+    }
 }
 
-/// The wind turbine: a vertical cylinder in the world frame.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Turbine {
-    /// World x, y of the cylinder axis, in m.
-    pub axis_position_m: [f64; 2],
-    /// Cylinder radius, in m.
-    pub radius_m: f64,
-    /// World z of the cylinder's bottom, in m.
-    pub bottom_z_m: f64,
-    /// World z of the cylinder's top, in m.
-    pub top_z_m: f64,
+impl Turbine {
+    fn bottom_below_top(&self, table: &str) -> std::result::Result<(), ParamError> {
+        smaller(
+            table,
+            ("bottom_z_m", self.bottom_z_m),
+            ("top_z_m", self.top_z_m),
+        )
+    }
 }
 
-/// Section 3.1.3 and appendix D: the design requirements behind Table 3.4.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SizingRequirements {
-    /// Tip speed required along each axis, in m/s.
-    pub tip_speed_m_s: f64,
-    /// Time from zero to full speed, in s.
-    pub ramp_time_s: f64,
-    /// Maximum heel, in degrees.
-    pub heel_deg: f64,
-    /// External tip load in the gangway frame (eq. 3.1), in N.
-    pub tip_load_n: [f64; 3],
-    /// Dynamic amplification factor (eq. 3.1).
-    pub dynamic_amplification_factor: f64,
-    /// The physical luffing cylinders (Table 3.3).
-    pub luffing_cylinders: PhysicalCylinders,
+hydraulics::parameters! {
+    /// Time stepping. The hydraulic step (the tick) is derived: the plant step over the
+    /// substeps. Its ranges are [`Stepping::check`]'s, wherever a stepping is read from.
+    pub struct Simulation where stepping_in_range {
+        /// Step of the plant (multibody or equivalent), in s.
+        mechanics_step_s = "mechanics_step_s" as f64;
+        /// Hydraulic steps per plant step.
+        hydraulic_substeps = "hydraulic_substeps" as usize;
+        /// rapier solver iterations (substeps) per plant step.
+        solver_iterations = "solver_iterations" as usize;
+    }
 }
 
-/// A set of identical cylinders acting in parallel.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PhysicalCylinders {
-    pub count: u32,
-    /// Bore diameter of each cylinder, in m.
-    pub bore_diameter_m: f64,
-    /// Rod diameter of each cylinder, in m.
-    pub rod_diameter_m: f64,
+impl Simulation {
+    fn stepping_in_range(&self, table: &str) -> std::result::Result<(), ParamError> {
+        let stepping = Stepping {
+            mechanics_step_s: self.mechanics_step_s,
+            hydraulic_substeps: self.hydraulic_substeps,
+            solver_iterations: self.solver_iterations,
+        };
+        stepping
+            .check()
+            .map_err(|(field, value, reason)| ParamError::new(table, field, value, reason))
+    }
+}
+
+hydraulics::parameters! {
+    /// Section 3.1.3 and appendix D: the design requirements behind Table 3.4.
+    pub struct SizingRequirements {
+        /// Tip speed required along each axis, in m/s.
+        tip_speed_m_s = "tip_speed_m_s" in Si, Positive;
+        /// Time from zero to full speed, in s.
+        ramp_time_s = "ramp_time_s" in Si, Positive;
+        /// Maximum heel, in degrees.
+        heel_deg = "heel_deg" in Si, Within(0.0, 45.0);
+        /// External tip load in the gangway frame (eq. 3.1), in N.
+        tip_load_n[3] = "tip_load_n" in Si, Finite;
+        /// Dynamic amplification factor (eq. 3.1).
+        dynamic_amplification_factor = "dynamic_amplification_factor" in Si, Within(1.0, 10.0);
+        /// The physical luffing cylinders (Table 3.3).
+        luffing_cylinders: PhysicalCylinders = "luffing_cylinders";
+    }
+}
+
+hydraulics::parameters! {
+    /// A set of identical cylinders acting in parallel.
+    pub struct PhysicalCylinders where one_or_more_with_a_rod_inside_the_bore {
+        count = "count" as u32;
+        /// Bore diameter of each cylinder, in m.
+        bore_diameter_m = "bore_diameter_m" in Si, Positive;
+        /// Rod diameter of each cylinder, in m.
+        rod_diameter_m = "rod_diameter_m" in Si, Positive;
+    }
+}
+
+impl PhysicalCylinders {
+    fn one_or_more_with_a_rod_inside_the_bore(
+        &self,
+        table: &str,
+    ) -> std::result::Result<(), ParamError> {
+        if self.count == 0 {
+            return Err(ParamError::new(table, "count", 0.0, "must be at least 1"));
+        }
+        smaller(
+            table,
+            ("rod_diameter_m", self.rod_diameter_m),
+            ("bore_diameter_m", self.bore_diameter_m),
+        )
+    }
+}
+
+/// `small < large`, two fields of `table`: the rule between them.
+pub(crate) fn smaller(
+    table: &str,
+    small: (&str, f64),
+    large: (&str, f64),
+) -> std::result::Result<(), ParamError> {
+    if small.1 < large.1 {
+        Ok(())
+    } else {
+        Err(ParamError::new(
+            table,
+            small.0,
+            small.1,
+            format!(
+                "must be smaller than {} = {}",
+                hydraulics::parameters::sub_table(table, large.0),
+                large.1
+            ),
+        ))
+    }
 }
 
 impl PhysicalCylinders {
@@ -243,146 +308,32 @@ impl Params {
         Ok(params)
     }
 
-    /// Range and consistency checks.
+    /// Range and consistency checks, each table its own ([`hydraulics::parameters!`]); the
+    /// sea states' lists of sinusoids here.
     pub fn validate(&self, file: &str) -> Result<()> {
-        let c = Checker::new(file);
-        let k = c.table("kinematics");
-        let dh = &self.kinematics;
-        k.non_negative("l1_m", dh.l1_m)?;
-        k.non_negative("l2_m", dh.l2_m)?;
-        k.positive("l3_m", dh.l3_m)?;
-        k.non_negative("l4_m", dh.l4_m)?;
-        let g = c.table("luff_cylinder_geometry");
-        let a = &self.luff_cylinder_geometry;
-        for (name, value) in [
-            ("l1_m", a.l1_m),
-            ("l2_m", a.l2_m),
-            ("l3_m", a.l3_m),
-            ("l4_m", a.l4_m),
-        ] {
-            g.non_negative(name, value)?;
-        }
-        g.positive("l4_m", a.l4_m)?;
-        g.positive("l2_m", a.l2_m)?;
-
-        let hydraulic = |e| Error::parameter(file, e);
-        self.fluid.check("fluid").map_err(hydraulic)?;
-        self.directional_valve
+        let named = |e| Error::parameter(file, e);
+        self.kinematics.check("kinematics").map_err(named)?;
+        (self.luff_cylinder_geometry)
+            .check("luff_cylinder_geometry")
+            .map_err(named)?;
+        self.fluid.check("fluid").map_err(named)?;
+        (self.directional_valve)
             .check("directional_valve")
-            .map_err(hydraulic)?;
-        self.slew.check("slew").map_err(hydraulic)?;
-        self.luffing.check("luffing").map_err(hydraulic)?;
-        self.telescope.check("telescope").map_err(hydraulic)?;
-
-        let js = c.table("joint_stops");
-        let stops = &self.joint_stops;
-        js.positive(
-            "slew_stiffness_n_m_per_rad",
-            stops.slew_stiffness_n_m_per_rad,
-        )?;
-        js.non_negative(
-            "slew_damping_n_m_s_per_rad",
-            stops.slew_damping_n_m_s_per_rad,
-        )?;
-        js.positive(
-            "luff_stiffness_n_m_per_rad",
-            stops.luff_stiffness_n_m_per_rad,
-        )?;
-        js.non_negative(
-            "luff_damping_n_m_s_per_rad",
-            stops.luff_damping_n_m_s_per_rad,
-        )?;
-
-        let b = c.table("brakes");
-        let br = &self.brakes;
-        for (name, v) in [
-            ("slew_capacity_n_m", br.slew_capacity_n_m),
-            ("slew_stiffness_n_m_per_rad", br.slew_stiffness_n_m_per_rad),
-            ("telescope_capacity_n", br.telescope_capacity_n),
-            (
-                "telescope_stiffness_n_per_m",
-                br.telescope_stiffness_n_per_m,
-            ),
-        ] {
-            b.positive(name, v)?;
-        }
-        b.non_negative("slew_damping_n_m_s_per_rad", br.slew_damping_n_m_s_per_rad)?;
-        b.non_negative(
-            "telescope_damping_n_s_per_m",
-            br.telescope_damping_n_s_per_m,
-        )?;
-
-        let pa = c.table("plant_alarms");
-        let al = &self.plant_alarms;
-        pa.non_negative("relief_flow_l_min", al.relief_flow_l_min)?;
-        pa.non_negative("cavitation_bar", al.cavitation_bar)?;
-        pa.positive("over_pressure_bar", al.over_pressure_bar)?;
-        pa.non_negative("contact_band_n[0]", al.contact_band_n[0])?;
-        pa.less(
-            ("contact_band_n[0]", al.contact_band_n[0]),
-            ("contact_band_n[1]", al.contact_band_n[1]),
-        )?;
-        pa.positive("contact_max_n", al.contact_max_n)?;
-        pa.within("contact_settle_s", al.contact_settle_s, 0.0, 60.0)?;
-        pa.positive("hover_error_m", al.hover_error_m)?;
-        pa.within("on_delay_s", al.on_delay_s, 0.0, 10.0)?;
-        pa.within("off_delay_s", al.off_delay_s, 0.0, 60.0)?;
-
-        let t = c.table("turbine");
-        t.finite("axis_position_m[0]", self.turbine.axis_position_m[0])?;
-        t.finite("axis_position_m[1]", self.turbine.axis_position_m[1])?;
-        t.positive("radius_m", self.turbine.radius_m)?;
-        t.finite("bottom_z_m", self.turbine.bottom_z_m)?;
-        t.less(
-            ("bottom_z_m", self.turbine.bottom_z_m),
-            ("top_z_m", self.turbine.top_z_m),
-        )?;
-
-        let ct = c.table("contact");
-        ct.positive("stiffness_n_per_m", self.contact.stiffness_n_per_m)?;
-        ct.non_negative("damping_n_s_per_m", self.contact.damping_n_s_per_m)?;
-        ct.non_negative("friction_coefficient", self.contact.friction_coefficient)?;
-        ct.positive("friction_velocity_m_s", self.contact.friction_velocity_m_s)?;
-        ct.positive("tip_radius_m", self.contact.tip_radius_m)?;
-
+            .map_err(named)?;
+        self.slew.check("slew").map_err(named)?;
+        self.luffing.check("luffing").map_err(named)?;
+        self.telescope.check("telescope").map_err(named)?;
+        self.joint_stops.check("joint_stops").map_err(named)?;
+        self.brakes.check("brakes").map_err(named)?;
+        self.plant_alarms.check("plant_alarms").map_err(named)?;
+        self.turbine.check("turbine").map_err(named)?;
+        self.contact.check("contact").map_err(named)?;
+        self.simulation.check("simulation").map_err(named)?;
+        self.sizing.check("sizing").map_err(named)?;
+        let c = Checker::new(file);
         for (name, sea) in &self.sea_states {
             sea.validate(&c.table(&format!("sea_states.{name}")))?;
         }
-        let sim = &self.simulation;
-        let stepping = Stepping {
-            mechanics_step_s: sim.mechanics_step_s,
-            hydraulic_substeps: sim.hydraulic_substeps,
-            solver_iterations: sim.solver_iterations,
-        };
-        if let Err((field, value, reason)) = stepping.check() {
-            return Err(c.table("simulation").fail(field, value, reason));
-        }
-
-        let s = c.table("sizing");
-        let z = &self.sizing;
-        s.positive("tip_speed_m_s", z.tip_speed_m_s)?;
-        s.positive("ramp_time_s", z.ramp_time_s)?;
-        s.within("heel_deg", z.heel_deg, 0.0, 45.0)?;
-        for (i, f) in z.tip_load_n.iter().enumerate() {
-            s.finite(&format!("tip_load_n[{i}]"), *f)?;
-        }
-        s.within(
-            "dynamic_amplification_factor",
-            z.dynamic_amplification_factor,
-            1.0,
-            10.0,
-        )?;
-        let lc = s.table("luffing_cylinders");
-        let cyl = &z.luffing_cylinders;
-        if cyl.count == 0 {
-            return Err(lc.fail("count", 0.0, "must be at least 1"));
-        }
-        lc.positive("bore_diameter_m", cyl.bore_diameter_m)?;
-        lc.positive("rod_diameter_m", cyl.rod_diameter_m)?;
-        lc.less(
-            ("rod_diameter_m", cyl.rod_diameter_m),
-            ("bore_diameter_m", cyl.bore_diameter_m),
-        )?;
         Ok(())
     }
 }

@@ -1,28 +1,35 @@
 //! `[plant_alarms]`: the thresholds and debounce of the twin's own alarms
 //! ([`crate::runtime::plant_alarms`]).
 
-use serde::Deserialize;
+use hydraulics::ParamError;
 
-/// `[plant_alarms]` of `gangway.toml`.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PlantAlarmParams {
-    /// A relief valve counts as open above this flow, in l/min.
-    pub relief_flow_l_min: f64,
-    /// Cavitation threshold, absolute, in bar.
-    pub cavitation_bar: f64,
-    /// Over-pressure limit, absolute, in bar.
-    pub over_pressure_bar: f64,
-    /// The bumper force band in bumper mode, in N.
-    pub contact_band_n: [f64; 2],
-    /// The band applies once bumper mode has held this long, in s.
-    pub contact_settle_s: f64,
-    /// The bumper force that alarms in any mode, in N.
-    pub contact_max_n: f64,
-    /// The hover error limit, in m.
-    pub hover_error_m: f64,
-    /// A condition must hold this long to raise, in s.
-    pub on_delay_s: f64,
-    /// And be gone this long to clear, in s.
-    pub off_delay_s: f64,
+hydraulics::parameters! {
+    /// `[plant_alarms]` of `gangway.toml`.
+    pub struct PlantAlarmParams where band_ordered {
+        /// A relief valve counts as open above this flow, in m³/s.
+        relief_flow_m3_s = "relief_flow_l_min" in LitrePerMinute, NonNegative;
+        /// Cavitation threshold, absolute, in Pa.
+        cavitation_pa = "cavitation_bar" in Bar, NonNegative;
+        /// Over-pressure limit, absolute, in Pa.
+        over_pressure_pa = "over_pressure_bar" in Bar, Positive;
+        /// The bumper force band in bumper mode, in N.
+        contact_band_n[2] = "contact_band_n" in Si, NonNegative;
+        /// The band applies once bumper mode has held this long, in s.
+        contact_settle_s = "contact_settle_s" in Si, Within(0.0, 60.0);
+        /// The bumper force that alarms in any mode, in N.
+        contact_max_n = "contact_max_n" in Si, Positive;
+        /// The hover error limit, in m.
+        hover_error_m = "hover_error_m" in Si, Positive;
+        /// A condition must hold this long to raise, in s.
+        on_delay_s = "on_delay_s" in Si, Within(0.0, 10.0);
+        /// And be gone this long to clear, in s.
+        off_delay_s = "off_delay_s" in Si, Within(0.0, 60.0);
+    }
+}
+
+impl PlantAlarmParams {
+    fn band_ordered(&self, table: &str) -> Result<(), ParamError> {
+        let [lo, hi] = self.contact_band_n;
+        crate::params::smaller(table, ("contact_band_n[0]", lo), ("contact_band_n[1]", hi))
+    }
 }

@@ -5,8 +5,7 @@
 
 use crate::base::error::{Error, Result};
 
-/// The largest magnitude any parameter may have, in its file's unit.
-pub const MAX_MAGNITUDE: f64 = 1e12;
+pub use hydraulics::parameters::MAX_MAGNITUDE;
 
 /// Checks the fields of one file; `prefix` is the dotted path of the table being checked.
 pub struct Checker<'a> {
@@ -65,19 +64,6 @@ impl<'a> Checker<'a> {
         }
     }
 
-    /// A positive number, normal (not a subnormal), up to [`MAX_MAGNITUDE`].
-    pub fn positive(&self, field: &str, value: f64) -> Result<()> {
-        if value.is_normal() && value > 0.0 && value <= MAX_MAGNITUDE {
-            Ok(())
-        } else {
-            Err(self.fail(
-                field,
-                value,
-                format!("must be a positive number up to {MAX_MAGNITUDE:e}"),
-            ))
-        }
-    }
-
     /// Zero, or a positive normal number up to [`MAX_MAGNITUDE`].
     pub fn non_negative(&self, field: &str, value: f64) -> Result<()> {
         if value == 0.0 || value.is_normal() && value > 0.0 && value <= MAX_MAGNITUDE {
@@ -98,19 +84,6 @@ impl<'a> Checker<'a> {
             Ok(())
         } else {
             Err(self.fail(field, value, format!("must be within [{lo}, {hi}]")))
-        }
-    }
-
-    /// `small < large`, both fields of this table.
-    pub fn less(&self, small: (&str, f64), large: (&str, f64)) -> Result<()> {
-        if small.1 < large.1 {
-            Ok(())
-        } else {
-            Err(self.fail(
-                small.0,
-                small.1,
-                format!("must be smaller than {} = {}", self.path(large.0), large.1),
-            ))
         }
     }
 }

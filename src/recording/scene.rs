@@ -211,7 +211,7 @@ impl SceneColumns {
         self.pending.times_s.push(s.time_s);
         if s.tick >= self.next_trail_tick {
             self.next_trail_tick += s.ticks(TRAIL_PERIOD_S);
-            self.trail.push_back(v32(&s.tip_in_world().0));
+            self.trail.push_back(v32(&s.tip.position_m));
             while self.trail.len() as f64 > TRAIL_S / TRAIL_PERIOD_S {
                 self.trail.pop_front();
             }

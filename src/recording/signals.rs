@@ -33,7 +33,7 @@ pub fn for_each(
     control: Option<&CommandFrame>,
     mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn() -> String, f64),
 ) {
-    for (axis, c) in s.circuits.iter() {
+    for (axis, c) in s.hydraulics().iter() {
         let circuit = axis.circuit();
         // The circuit reports pressures, then the valve, then flows: three groups.
         c.for_each_signal(|name, v| {

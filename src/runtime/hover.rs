@@ -9,5 +9,5 @@ use crate::sim::simulation::Outputs;
 /// AMC, or a scripted controller).
 pub fn hover_error_m(out: &Outputs, commands: &CommandFrame) -> Option<f64> {
     let sp = commands.status?.setpoint_w?;
-    Some((nalgebra::Vector3::from(sp) - out.tip_in_world().0).norm())
+    Some((nalgebra::Vector3::from(sp) - out.tip.position_m).norm())
 }

@@ -179,19 +179,21 @@ impl PlantAlarms {
             now[c as usize][scope] = true;
         };
         let bar = |pa: f64| pa / 1e5;
-        for (a, c) in out.circuits.iter() {
+        for a in Axis::ALL {
+            // The snapshot's fields read here, by value: the rest is never made.
+            let c = out.circuit(a);
+            let (relief_open, void_m3) = (c.relief_open(p.relief_flow_m3_s), c.void_m3);
+            let (low, high) = (c.lowest_pressure_pa, c.highest_pressure_pa);
+            let end_stop_force = c.end_stop_force;
             let k = a.index();
-            if c.relief_open(p.relief_flow_l_min / 60_000.0) {
+            if relief_open {
                 hold(Condition::Relief, k, &|| {
                     format!("{} relief valve open", a.name())
                 });
             }
-            let nodes = &c.node_pressures()[..c.node_count()];
-            let low = nodes.iter().cloned().fold(f64::INFINITY, f64::min);
-            let high = nodes.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-            if bar(low) <= p.cavitation_bar {
+            if low <= p.cavitation_pa {
                 hold(Condition::Cavitation, k, &|| {
-                    let void_ml = c.cavities_m3().iter().sum::<f64>() * 1e6;
+                    let void_ml = void_m3 * 1e6;
                     format!(
                         "{} circuit cavitates: {:.2} bar, {void_ml:.1} ml of void",
                         a.circuit(),
@@ -199,17 +201,17 @@ impl PlantAlarms {
                     )
                 });
             }
-            if bar(high) > p.over_pressure_bar {
+            if high > p.over_pressure_pa {
                 hold(Condition::OverPressure, k, &|| {
                     format!(
                         "{} circuit over-pressure: {:.0} bar > {:.0} bar",
                         a.circuit(),
                         bar(high),
-                        p.over_pressure_bar
+                        bar(p.over_pressure_pa)
                     )
                 });
             }
-            if out.stop_loads[a] != 0.0 || c.end_stop_force(&out.motions[a]) != 0.0 {
+            if out.stop_loads[a] != 0.0 || end_stop_force != 0.0 {
                 hold(Condition::EndStop, k, &|| {
                     format!("{} end stop hit", a.name())
                 });

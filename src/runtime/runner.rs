@@ -5,7 +5,8 @@
 //! if the tick starts a controller cycle:  link.send_up(sensors(sim, operator(t)))
 //!                                         frame = link.latest_up()  → commands = controller.cycle(frame)
 //!                                         link.send_down(commands)
-//! sim.tick(link.latest_down().valves)
+//! guard.pass(link.latest_down())         the valve guard: fail-safe when stale, a NaN valve neutral
+//! sim.tick(guard.applied().valves)
 //! if the tick ends a plant step:          every sink observes sim.outputs() and the commands
 //! ```
 //!
@@ -22,7 +23,6 @@ use rand::Rng;
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use crate::base::axis::PerAxis;
 use crate::base::error::{Error, Result};
 use crate::control::{
     Alarm, CommandFrame, Controller, ModeEvent, Operator, OperatorTimeline, SensorFrame,
@@ -30,6 +30,7 @@ use crate::control::{
 use crate::runtime::faults::FaultPlayer;
 use crate::runtime::plant_alarms::PlantAlarms;
 use crate::runtime::sensors::Sensors;
+use crate::runtime::valve_guard::{Offered, ValveGuard, Watchdog};
 use crate::sim::simulation::{Outputs, Simulation};
 
 /// Whether the run goes on after a sink has looked.
@@ -260,17 +261,10 @@ pub struct Runner {
     faults: FaultPlayer,
     /// The twin's own alarms (None: not watched).
     plant_alarms: Option<PlantAlarms>,
-    /// The plant's watchdog: commands older than this (beyond the link's delay), in ticks,
-    /// put the valves to neutral and apply the brakes (None: no watchdog).
-    watchdog_ticks: Option<u64>,
-    /// The watchdog has tripped.
-    watchdog_tripped: bool,
-    /// The commands the plant is under this tick (after the watchdog).
-    applied: CommandFrame,
-    /// A valve command was not finite (for its alarm at onset only).
-    nan_seen: PerAxis<bool>,
-    /// The send tick of the commands in `applied` (None: the watchdog's).
-    applied_sent: Option<u64>,
+    /// The plant's valve guard: what the plant steps under this tick.
+    guard: ValveGuard,
+    /// The controller said at its last cycle that it has no fresh commands.
+    silent: bool,
     /// The operator's inputs from outside, in place of the timeline ([`Runner::set_operator`]).
     operator_set: Option<Operator>,
 }
@@ -288,15 +282,6 @@ fn sample(
     faults.apply_sensors(&mut frame);
     frame.plant_alarms = plant_alarms;
     frame
-}
-
-/// What the plant does when the commands stop: valves neutral, brakes applied (they are
-/// spring-applied and released by the control system).
-fn fail_safe() -> CommandFrame {
-    CommandFrame {
-        brakes: PerAxis::new(true, true, true),
-        ..CommandFrame::default()
-    }
 }
 
 /// The plant side a runner is made of ([`crate::runtime::rig::Rig`]).
@@ -350,6 +335,13 @@ impl Runner {
     }
 
     fn assemble(plant: Plant, driver: Driver, cycle_ticks: u64, link: Link) -> Runner {
+        // The watchdog's bound counts beyond the cycle and the link's delays.
+        let bound_ticks = plant.watchdog_ticks.map(|w| {
+            w + cycle_ticks
+                + link.command_delay_ticks
+                + link.sensor_delay_ticks
+                + 2 * link.jitter_ticks
+        });
         Runner {
             sim: plant.sim,
             driver,
@@ -362,11 +354,8 @@ impl Runner {
             controller_wall: std::time::Duration::ZERO,
             faults: plant.faults,
             plant_alarms: plant.plant_alarms,
-            watchdog_ticks: plant.watchdog_ticks,
-            watchdog_tripped: false,
-            applied: CommandFrame::default(),
-            nan_seen: PerAxis::default(),
-            applied_sent: None,
+            guard: ValveGuard::new(bound_ticks),
+            silent: false,
             operator_set: None,
         }
     }
@@ -549,6 +538,7 @@ impl Runner {
                             let started = std::time::Instant::now();
                             let commands = controller.cycle(&frame)?;
                             self.controller_wall += started.elapsed();
+                            self.silent = controller.silent();
                             self.events.extend(controller.events());
                             self.alarms.extend(controller.alarms());
                             commands
@@ -561,21 +551,21 @@ impl Runner {
                 }
             }
             self.link.receive_down(tick);
-            let brakes = self.applied.brakes;
+            let brakes = self.guard.applied().brakes;
             self.watch(tick);
             // The brakes engage where the joints are when they are applied (and a fault may
             // have failed or mended one).
-            if self.applied.brakes != brakes || !self.faults.is_empty() {
-                self.sim.command_brakes(&self.applied.brakes);
+            if self.guard.applied().brakes != brakes || !self.faults.is_empty() {
+                self.sim.command_brakes(&self.guard.applied().brakes);
             }
-            self.sim.tick(&self.applied.valves)?;
+            self.sim.tick(&self.guard.applied().valves)?;
             if self.sim.tick_count().is_multiple_of(plant_ticks) {
                 let out = self.sim.outputs();
                 if let Some(p) = &mut self.plant_alarms {
-                    p.observe(&out, &self.applied, &mut self.alarms);
+                    p.observe(&out, self.guard.applied(), &mut self.alarms);
                 }
                 for s in sinks.iter_mut() {
-                    s.observe_control(&self.applied, &self.events)?;
+                    s.observe_control(self.guard.applied(), &self.events)?;
                 }
                 self.events.clear();
                 if !self.alarms.is_empty() {
@@ -598,52 +588,22 @@ impl Runner {
         Ok(end)
     }
 
-    /// The plant's watchdog: the commands it steps under this tick.
+    /// The plant's valve guard: the commands it steps under this tick.
     fn watch(&mut self, tick: u64) {
-        let allowed = self.watchdog_ticks.map(|w| {
-            w + self.cycle_ticks
-                + self.link.command_delay_ticks
-                + self.link.sensor_delay_ticks
-                + 2 * self.link.jitter_ticks
-        });
-        let stale = allowed.is_some_and(|a| self.link.command_age(tick) > a);
-        // Nothing new: the same frame as last tick, the watchdog as it was.
-        let sent = self.link.latest_down.0;
-        if stale == self.watchdog_tripped && Some(sent) == self.applied_sent {
-            return;
-        }
-        self.applied_sent = (!stale).then_some(sent);
-        if stale != self.watchdog_tripped {
-            self.watchdog_tripped = stale;
-            if let Some(p) = &mut self.plant_alarms {
-                p.set_watchdog(stale.then(|| {
-                    format!(
-                        "no command frame for {:.0} ms: valves neutral, brakes applied",
-                        self.sim.stepping().time_s(self.link.command_age(tick)) * 1e3
-                    )
-                }));
-            }
-        }
-        self.applied = if stale {
-            fail_safe()
-        } else {
-            *self.link.commands()
+        let offered = Offered {
+            frame: self.link.commands(),
+            sent_tick: self.link.latest_down.0,
+            age_ticks: self.link.command_age(tick),
+            silent: self.silent,
         };
-        // A valve driver does not pass what is not a number: that valve is held neutral.
-        for (a, v) in self.applied.valves.iter_mut() {
-            if !v.is_finite() {
-                *v = 0.0;
-                if !self.nan_seen[a] {
-                    self.nan_seen[a] = true;
-                    self.alarms.push(Alarm::new(
-                        self.sim.time_s(),
-                        crate::control::Severity::Alarm,
-                        "plant.valve",
-                        format!("{} valve command not finite: held neutral", a.name()),
-                    ));
-                }
-            } else {
-                self.nan_seen[a] = false;
+        let sim = &self.sim;
+        let clock = || (sim.time_s(), sim.stepping().hydraulic_step_s());
+        if let Some(change) = self.guard.pass(offered, clock, &mut self.alarms) {
+            if let Some(p) = &mut self.plant_alarms {
+                p.set_watchdog(match change {
+                    Watchdog::Tripped(why) => Some(why),
+                    Watchdog::Cleared => None,
+                });
             }
         }
     }

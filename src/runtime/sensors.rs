@@ -45,10 +45,7 @@ impl Sensors {
                     v
                 }
             }),
-            pressures_pa: out
-                .circuits
-                .as_ref()
-                .map(|_, c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]),
+            pressures_pa: out.port_pressures_pa,
             supply_pressure_pa: out.supply_pressure_pa,
             bumper_force_n: out.contact.load_cell_force_n,
             motion_reference: MotionReference {

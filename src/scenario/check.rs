@@ -15,35 +15,65 @@ use crate::scenario::Scenario;
 use crate::sim::simulation::Stepping;
 use crate::sim::vessel_motion::MotionSource;
 
-/// The line (1-based) of the `n`-th (1-based) `header` line, for errors in arrays of tables.
-fn nth_line(text: &str, header: &str, n: usize) -> usize {
-    text.lines()
-        .enumerate()
-        .filter(|(_, l)| l.trim() == header)
-        .nth(n.saturating_sub(1))
-        .map_or(1, |(i, _)| i + 1)
+/// The line (1-based) of byte `offset` in `text`.
+fn line_at(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
+}
+
+/// Where `path` (table names, then a key or an array's 0-based index) is in `text`, by the
+/// TOML parser's spans: the deepest part of it the file has (a missing key: its table).
+/// `text` parsed before, so the parse does not fail; if it did, line 1.
+fn line_of_path(text: &str, path: &[Part]) -> usize {
+    use toml::de::{DeTable, DeValue};
+    let Ok(doc) = DeTable::parse(text) else {
+        return 1;
+    };
+    let mut offset = 0;
+    let mut value: Option<&DeValue> = None;
+    let mut table = Some(doc.get_ref());
+    for part in path {
+        let next = match (part, value) {
+            (Part::Key(k), _) => table.and_then(|t| t.get(*k)),
+            (Part::Index(i), Some(DeValue::Array(a))) => a.get(*i),
+            _ => None,
+        };
+        let Some(next) = next else {
+            break;
+        };
+        offset = next.span().start;
+        value = Some(next.get_ref());
+        table = match next.get_ref() {
+            DeValue::Table(t) => Some(t),
+            _ => None,
+        };
+    }
+    line_at(text, offset)
+}
+
+/// One step of a path into a TOML document.
+enum Part<'a> {
+    Key(&'a str),
+    Index(usize),
 }
 
 /// The line (1-based) of `key` in `[table]` (or at the top for ""), for error messages.
 fn line_of(text: &str, table: &str, key: &str) -> usize {
-    let mut current = String::new();
-    for (i, line) in text.lines().enumerate() {
-        let t = line.trim();
-        if t.starts_with('[') && !t.starts_with("[[") {
-            current = t.trim_matches(|c| c == '[' || c == ']').trim().to_string();
-            continue;
-        }
-        if current == table {
-            if let Some(rest) = t.strip_prefix(key) {
-                if rest.trim_start().starts_with('=') {
-                    return i + 1;
-                }
-            }
-        }
-    }
-    text.lines()
-        .position(|l| l.trim() == format!("[{table}]"))
-        .map_or(1, |i| i + 1)
+    let mut path: Vec<Part> = table
+        .split('.')
+        .filter(|t| !t.is_empty())
+        .map(Part::Key)
+        .collect();
+    path.push(Part::Key(key));
+    line_of_path(text, &path)
+}
+
+/// The line (1-based) of the `n`-th (1-based) entry of the array of tables `[[key]]`.
+fn nth_line(text: &str, key: &str, n: usize) -> usize {
+    line_of_path(text, &[Part::Key(key), Part::Index(n.saturating_sub(1))])
 }
 
 /// Where the text being checked came from, for its errors: the file, its text (for line
@@ -364,7 +394,7 @@ impl Scenario {
         let operator =
             OperatorTimeline::from_entries(&f.operator).map_err(|(n, message)| Error::Syntax {
                 file: file.to_string(),
-                line: nth_line(text, "[[operator]]", n),
+                line: nth_line(text, "operator", n),
                 message: format!("operator entry {n}: {message}"),
             })?;
         // A run shortened by an override ends before its later faults.
@@ -372,7 +402,7 @@ impl Scenario {
         let faults = crate::runtime::faults::from_tables(&f.faults, fault_window_s).map_err(
             |(n, message)| Error::Syntax {
                 file: file.to_string(),
-                line: nth_line(text, "[[faults]]", n),
+                line: nth_line(text, "faults", n),
                 message: format!("faults entry {n}: {message}"),
             },
         )?;

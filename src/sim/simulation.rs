@@ -10,7 +10,7 @@
 //! runner ties a controller to it) or who watches (the sinks).
 
 use hydraulics::end_stop::EndStops;
-use hydraulics::{ActuatorMotion, Circuit, PowerUnit};
+use hydraulics::{ActuatorMotion, Circuit, CircuitSnapshot, PowerUnit};
 use nalgebra::Vector3;
 
 use crate::base::axis::{Axis, PerAxis};
@@ -70,6 +70,9 @@ pub struct Simulation {
     motions_after: ActuatorMotions,
     /// The joints after the last plant step (the plant's state until the next).
     joints: JointState,
+    /// The tip in the world after the last plant step, with `vessel`: where the next plant
+    /// step's contact starts.
+    tip: TipInWorld,
     mechanism: Mechanism,
     /// The tip link (the bumper and its load cell), by index in the mechanism.
     tip_link: usize,
@@ -78,6 +81,8 @@ pub struct Simulation {
     gangway_in_vessel: nalgebra::UnitQuaternion<f64>,
     /// Each circuit's Newton iterations at the last simulated second's end.
     work_mark: [u64; 3],
+    /// Ticks in a simulated second (at least one), for the work guard.
+    ticks_per_second: u64,
 }
 
 /// The most Newton iterations a circuit's hydraulics takes in any one simulated second of
@@ -91,8 +96,9 @@ pub const USUAL_ITERATIONS_PER_S: u64 = 2600;
 /// 256 × (6 + 48) = 13 824) fits within it; every tick split like that does not.
 pub const WORK_BOUND_ITERATIONS_PER_S: u64 = 20 * USUAL_ITERATIONS_PER_S;
 
-/// The simulation's state after a tick, for sinks and sensors: plain values and read-only
-/// views.
+/// The simulation's state after a tick, for sinks and sensors: plain values (the tip in the
+/// world once per plant step, the circuits' as a snapshot when asked) and the mechanism,
+/// read-only.
 #[derive(Clone, Copy)]
 pub struct Outputs<'a> {
     /// Ticks done.
@@ -122,11 +128,36 @@ pub struct Outputs<'a> {
     pub vessel: VesselState,
     /// The power unit's supply pressure now, in Pa.
     pub supply_pressure_pa: f64,
-    /// The three circuits, read-only.
-    pub circuits: &'a Circuits,
+    /// Each actuator's A and B port pressures now, in Pa (what the transmitters read).
+    pub port_pressures_pa: PerAxis<[f64; 2]>,
+    /// The tip in the world frame, at the end of the last plant step.
+    pub tip: TipInWorld,
     /// The mechanism the plant was built from.
     pub mechanism: &'a Mechanism,
-    sim: &'a Simulation,
+    circuits: &'a Circuits,
+}
+
+impl Outputs<'_> {
+    /// The three circuits now as plain values ([`CircuitSnapshot`]: every node's pressure
+    /// and void, the supply, the valve, the flows, the end stops' force at `motions`), made
+    /// when asked: made for every plant step of every run, they cost 15 % of the equivalent
+    /// backend's instructions.
+    pub fn hydraulics(&self) -> PerAxis<CircuitSnapshot> {
+        PerAxis::from_fn(|a| self.circuit(a))
+    }
+
+    /// One circuit now, as plain values.
+    #[inline]
+    pub fn circuit(&self, axis: Axis) -> CircuitSnapshot {
+        self.circuits[axis].snapshot(&self.motions[axis])
+    }
+}
+
+/// The tip (the bumper) in the world frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TipInWorld {
+    pub position_m: Vector3<f64>,
+    pub velocity_m_s: Vector3<f64>,
 }
 
 impl Outputs<'_> {
@@ -134,11 +165,6 @@ impl Outputs<'_> {
     /// comparison.
     pub fn ticks(&self, period_s: f64) -> u64 {
         ((period_s / self.tick_s).round() as u64).max(1)
-    }
-
-    /// The tip in the world frame, position and velocity, with the vessel of `vessel`.
-    pub fn tip_in_world(&self) -> (Vector3<f64>, Vector3<f64>) {
-        self.sim.tip_in_world(&self.vessel)
     }
 }
 
@@ -182,6 +208,7 @@ impl Simulation {
         let no_holds = PerAxis::default();
         let (efforts, stop_loads) =
             Self::loads(&circuits, &joint_stops, &luff, &joints, &motions, &no_holds);
+        let tip = tip_in_world(plant.as_ref(), &vessel);
         Ok(Simulation {
             tick: 0,
             stepping,
@@ -202,10 +229,12 @@ impl Simulation {
             motions,
             motions_after: motions,
             joints,
+            tip,
             mechanism: model.mechanism.clone(),
             tip_link: model.mechanism.link_index(crate::model::TIP_LINK)?,
             dh: model.dh(),
             work_mark: [0; 3],
+            ticks_per_second: stepping.ticks(1.0).max(1),
             gangway_in_vessel: {
                 let poses = model.mechanism.link_poses(&JointPositions::default());
                 model
@@ -300,17 +329,6 @@ impl Simulation {
         self.holds.set_jammed(axis, jammed, q[axis]);
     }
 
-    /// The tip in the world frame: position and velocity, with the vessel at `vessel`.
-    pub fn tip_in_world(&self, vessel: &VesselState) -> (Vector3<f64>, Vector3<f64>) {
-        let tip = self.plant.tip();
-        let r = vessel.attitude * tip.position_m;
-        let w = vessel.attitude * vessel.angular_velocity_rad_s;
-        (
-            vessel.position_m + r,
-            vessel.velocity_m_s + w.cross(&r) + vessel.attitude * tip.velocity_m_s,
-        )
-    }
-
     /// Advances one tick under the valve efforts (each in [−1, 1]: anything else is an
     /// error, and the state is left as it was); at the first tick of a plant step, steps
     /// the plant.
@@ -372,7 +390,10 @@ impl Simulation {
             &self.motions,
             &hold_loads,
         );
-        let (tip, tip_velocity) = self.tip_in_world(&vessel);
+        let TipInWorld {
+            position_m: tip,
+            velocity_m_s: tip_velocity,
+        } = self.tip;
         let q = self.joints.positions;
         let (mech, dh, gangway) = (&self.mechanism, &self.dh, self.gangway_in_vessel);
         // The tip's effective mass along a world direction: 1/(tᵀ J M⁻¹ Jᵀ t).
@@ -405,6 +426,7 @@ impl Simulation {
             .stepping
             .time_s(self.tick + self.stepping.ticks_per_plant_step());
         self.vessel = self.motion.state(end);
+        self.tip = tip_in_world(self.plant.as_ref(), &self.vessel);
         self.contact_state = contact;
         self.efforts = efforts;
         self.stop_loads = stop_loads;
@@ -434,8 +456,7 @@ impl Simulation {
     /// run (each step's iteration is bounded; this bounds their sum, so that no input makes
     /// a run crawl on for hours).
     fn check_work(&mut self) -> Result<()> {
-        let per_second = self.stepping.ticks(1.0).max(1);
-        if !self.tick.is_multiple_of(per_second) {
+        if !self.tick.is_multiple_of(self.ticks_per_second) {
             return Ok(());
         }
         for (axis, c) in self.circuits.iter() {
@@ -474,9 +495,13 @@ impl Simulation {
             contact: self.contact_state,
             vessel: self.vessel,
             supply_pressure_pa: self.power_unit.supply_pressure_pa(),
-            circuits: &self.circuits,
+            port_pressures_pa: PerAxis::from_fn(|a| {
+                let c = &self.circuits[a];
+                [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]
+            }),
+            tip: self.tip,
             mechanism: &self.mechanism,
-            sim: self,
+            circuits: &self.circuits,
         }
     }
 
@@ -518,9 +543,9 @@ impl Simulation {
         }
         self.supply_tick = Some(self.tick);
         if self.power_unit.step(self.stepping.hydraulic_step_s()) {
-            let supply_pa = self.power_unit.supply_pressure_pa();
+            let outlet = self.power_unit.outlet();
             for (_, c) in self.circuits.iter_mut() {
-                c.set_supply_pressure_pa(supply_pa);
+                c.set_supply(outlet);
             }
         }
     }
@@ -539,6 +564,17 @@ impl Simulation {
     /// The mechanism (our reading of the URDF) the simulation was built from.
     pub fn mechanism(&self) -> &Mechanism {
         &self.mechanism
+    }
+}
+
+/// The plant's tip in the world frame, with the vessel at `vessel`.
+fn tip_in_world(plant: &dyn Plant, vessel: &VesselState) -> TipInWorld {
+    let tip = plant.tip();
+    let r = vessel.attitude * tip.position_m;
+    let w = vessel.attitude * vessel.angular_velocity_rad_s;
+    TipInWorld {
+        position_m: vessel.position_m + r,
+        velocity_m_s: vessel.velocity_m_s + w.cross(&r) + vessel.attitude * tip.velocity_m_s,
     }
 }
 

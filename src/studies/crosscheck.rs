@@ -46,7 +46,7 @@ const SIGNALS: [(&str, &str); 9] = [
 fn sample(s: &Outputs) -> [f64; 9] {
     let q = s.joints.positions;
     let bar = |p: f64| p / 1e5;
-    let c = s.circuits;
+    let c = s.hydraulics();
     [
         q.slew_angle_rad.to_degrees(),
         q.luff_angle_rad.to_degrees(),

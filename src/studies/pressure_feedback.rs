@@ -56,7 +56,7 @@ struct LuffPressure {
 
 impl Sink for LuffPressure {
     fn observe(&mut self, out: &Outputs) -> Result<Flow> {
-        let p = out.circuits.luff.actuator_a_pressure_pa();
+        let p = out.port_pressures_pa.luff[0];
         if (WINDOW_S.0..WINDOW_S.1).contains(&out.time_s) {
             self.samples.push(p);
         } else if out.time_s >= RING_DOWN_FROM_S {

@@ -119,11 +119,8 @@ impl Sink for Statistics {
     fn observe(&mut self, out: &Outputs) -> Result<Flow> {
         self.steps += 1;
         self.time_s = out.time_s;
-        for (axis, c) in out.circuits.iter() {
-            for (side, p) in [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()]
-                .iter()
-                .enumerate()
-            {
+        for (axis, ports) in out.port_pressures_pa.iter() {
+            for (side, p) in ports.iter().enumerate() {
                 self.sums[axis][side] += p;
                 self.peaks[axis][side] = self.peaks[axis][side].max(*p);
             }

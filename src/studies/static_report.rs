@@ -103,8 +103,7 @@ pub struct StaticReport {
     pub settle_time_s: f64,
 }
 
-fn motor(c: &hydraulics::Circuit) -> MotorPressures {
-    let (a, b) = (c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa());
+fn motor([a, b]: [f64; 2]) -> MotorPressures {
     MotorPressures {
         port_a_bar: pa_to_bar(a),
         port_b_bar: pa_to_bar(b),
@@ -151,7 +150,7 @@ pub fn settle(
     let stops = StopLoads {
         slew_torque_nm: out.stop_loads.slew,
         luff_torque_nm: out.stop_loads.luff,
-        luff_cylinder_force_n: out.circuits.luff.end_stop_force(&out.motions.luff),
+        luff_cylinder_force_n: out.circuit(Axis::Luff).end_stop_force,
         telescope_force_n: out.stop_loads.telescope,
     };
     let mut reasons = Vec::new();
@@ -164,10 +163,7 @@ pub fn settle(
     let reason = (!settled).then(|| reasons.join("; "));
     let cyl = &model.params.luffing.cylinder;
     let mu = cyl.piston_area_m2() / cyl.annulus_area_m2();
-    let (pa, pb) = (
-        out.circuits.luff.actuator_a_pressure_pa(),
-        out.circuits.luff.actuator_b_pressure_pa(),
-    );
+    let [pa, pb] = out.port_pressures_pa.luff;
     let pose = |q: &JointPositions| StaticPose {
         slew_deg: q.slew_angle_rad.to_degrees(),
         luff_deg: q.luff_angle_rad.to_degrees(),
@@ -185,8 +181,8 @@ pub fn settle(
             chamber_b_bar: pa_to_bar(pb),
             load_pressure_bar: pa_to_bar(pa - pb / mu),
         },
-        slew: motor(&out.circuits.slew),
-        telescope: motor(&out.circuits.telescope),
+        slew: motor(out.port_pressures_pa.slew),
+        telescope: motor(out.port_pressures_pa.telescope),
         joint_loads: JointLoads {
             slew_torque_nm: e.slew.pressure_effort - stops.slew_torque_nm,
             luff_torque_nm: (e.luff.pressure_effort - stops.luff_cylinder_force_n) * lever
@@ -219,9 +215,7 @@ struct Settler {
 type Window = (PerAxis<[f64; 2]>, PerAxis<[f64; 2]>);
 
 fn port_pressures(out: &Outputs) -> PerAxis<[f64; 2]> {
-    out.circuits
-        .as_ref()
-        .map(|_, c| [c.actuator_a_pressure_pa(), c.actuator_b_pressure_pa()])
+    out.port_pressures_pa
 }
 
 impl Sink for Settler {

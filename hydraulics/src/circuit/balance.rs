@@ -60,10 +60,9 @@ impl Circuit {
             LoadSense::Tank => (self.tank_pa, FIXED),
         };
         let mut supply = self.compensator.flow(self.supply_pa, pp, p_ls);
-        // A running power unit is an ideal source at the supply pressure: its line's
-        // accumulator and relief take what flows back. A tripped one (below its rated
-        // pressure) has stopped, and its outlet check valve lets nothing back in.
-        if self.supply_pa < self.rated_supply_pa && supply.flow_m3_s < 0.0 {
+        // The power unit's outlet check valve ([`crate::power_unit`]): closed, it lets
+        // nothing back in.
+        if self.supply_check_closed && supply.flow_m3_s < 0.0 {
             supply = PortFlow::default();
         }
         bal.add(FIXED, nd.compensator_outlet, ls_node, &supply);

@@ -18,6 +18,7 @@ mod load;
 mod nodes;
 mod params;
 mod power;
+mod snapshot;
 
 pub use balance::Flows;
 pub use load::{ActuatorLoad, ActuatorMotion};
@@ -26,6 +27,7 @@ pub use params::{
     CircuitLayout, CircuitParams, CylinderCircuitParams, Integrator, MotorCircuitParams,
 };
 pub use power::{Power, Work};
+pub use snapshot::CircuitSnapshot;
 
 use crate::counterbalance_valve::CounterbalanceValve;
 use crate::cylinder::Cylinder;
@@ -59,6 +61,8 @@ pub struct Circuit {
     /// The supply pressure it was built with: a pressure ten times this is a runaway (a
     /// supply that has been lost does not lower the bound).
     rated_supply_pa: f64,
+    /// The power unit's outlet check valve is closed: nothing flows back into it.
+    supply_check_closed: bool,
     tank_pa: f64,
     node_volume: Volume,
     compensator: PressureCompensator,
@@ -97,6 +101,15 @@ pub enum LinePoint {
     ValveB,
     ActuatorA,
     ActuatorB,
+}
+
+impl LinePoint {
+    pub const ALL: [LinePoint; 4] = [
+        LinePoint::ValveA,
+        LinePoint::ValveB,
+        LinePoint::ActuatorA,
+        LinePoint::ActuatorB,
+    ];
 }
 
 /// Flow through a leak at one node, for checks: (node pressure, flow out), in Pa and m³/s.
@@ -184,6 +197,7 @@ impl Circuit {
             fluid: p.fluid.fluid(),
             supply_pa: p.fluid.supply_pressure_pa,
             rated_supply_pa: p.fluid.supply_pressure_pa,
+            supply_check_closed: false,
             tank_pa: p.fluid.tank_pressure_pa,
             node_volume: Volume::new(node_volume_m3),
             compensator,
@@ -213,10 +227,11 @@ impl Circuit {
         self.supply_pa
     }
 
-    /// Sets the supply pressure (a power unit that trips or recovers), in Pa; it is held
-    /// at or above the tank pressure.
-    pub fn set_supply_pressure_pa(&mut self, p_pa: f64) {
-        self.supply_pa = p_pa.max(self.tank_pa);
+    /// Feeds the circuit from a power unit's outlet (one that trips or recovers): its
+    /// pressure, held at or above the tank pressure, and its check valve.
+    pub fn set_supply(&mut self, outlet: crate::power_unit::Outlet) {
+        self.supply_pa = outlet.pressure_pa.max(self.tank_pa);
+        self.supply_check_closed = outlet.check_closed;
     }
 
     /// The tank pressure, in Pa.
@@ -269,11 +284,6 @@ impl Circuit {
         if !self.spool_stuck {
             self.valve.spool.advance(command, dt);
         }
-    }
-
-    /// Whether the cross-port relief passes flow now (beyond `threshold_m3_s`).
-    pub fn relief_open(&self, threshold_m3_s: f64) -> bool {
-        self.relief.is_some() && self.flows.relief_a_to_b.abs() > threshold_m3_s
     }
 
     pub fn name(&self) -> &str {
@@ -329,54 +339,5 @@ impl Circuit {
     /// Node pressures in node order, in Pa.
     pub fn node_pressures(&self) -> [f64; MAX_NODES] {
         self.pressure
-    }
-
-    /// Every output with its name (SI units in the name), for plots and logs.
-    pub fn for_each_signal(&self, mut f: impl FnMut(&'static str, f64)) {
-        const PRESSURES: [&str; 5] = [
-            "compensator_outlet_pressure_pa",
-            "valve_a_pressure_pa",
-            "valve_b_pressure_pa",
-            "actuator_a_pressure_pa",
-            "actuator_b_pressure_pa",
-        ];
-        const VOIDS: [&str; 5] = [
-            "compensator_outlet_void_m3",
-            "valve_a_void_m3",
-            "valve_b_void_m3",
-            "actuator_a_void_m3",
-            "actuator_b_void_m3",
-        ];
-        // A line without counterbalance valve has one node: report it once.
-        let duplicate = |r: usize, node: usize| match NodeRole::ALL[r] {
-            NodeRole::ActuatorA => node == self.nodes.valve_a,
-            NodeRole::ActuatorB => node == self.nodes.valve_b,
-            _ => false,
-        };
-        for (r, name) in PRESSURES.iter().enumerate() {
-            let node = self.nodes.of(NodeRole::ALL[r]);
-            if !duplicate(r, node) {
-                f(name, self.pressure[node]);
-            }
-        }
-        f("valve_command", self.command);
-        f("spool_position", self.valve.spool.position);
-        let fl = &self.flows;
-        f("supply_flow_m3_s", fl.supply);
-        f("valve_a_flow_m3_s", fl.valve_a);
-        f("valve_b_flow_m3_s", fl.valve_b);
-        f("actuator_a_flow_m3_s", fl.actuator_a);
-        f("actuator_b_flow_m3_s", fl.actuator_b);
-        if self.relief.is_some() {
-            f("relief_a_to_b_flow_m3_s", fl.relief_a_to_b);
-        }
-        // The void a cavitating node holds (zero otherwise): what the 0.05 bar floor stands
-        // for, to be seen rather than inferred from a pressure plateau.
-        for (r, name) in VOIDS.iter().enumerate() {
-            let node = self.nodes.of(NodeRole::ALL[r]);
-            if !duplicate(r, node) {
-                f(name, self.cavity_m3[node]);
-            }
-        }
     }
 }

@@ -82,7 +82,7 @@ impl Plc {
                     format!(
                         "supply lost: {:.0} bar below {:.0} bar",
                         f.supply_pressure_pa / 1e5,
-                        self.p.supervision.supply_low_bar
+                        self.p.supervision.supply_low_pa / 1e5
                     ),
                 )
             }),

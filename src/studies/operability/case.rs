@@ -122,6 +122,10 @@ pub struct CaseResult {
     /// The twin stopped with an error (a solver that did not converge): the case fails,
     /// with what was measured up to then, and the tables count it.
     pub error: Option<String>,
+    /// The same error, typed (the circuit, node, pressure and time of a non-convergence),
+    /// for a caller in this process; not in the tables or a shard's file.
+    #[serde(skip)]
+    pub simulation_error: Option<crate::base::error::SimulationError>,
 }
 
 /// Peak |valve command| per axis (1: the spool at its stop).
@@ -194,15 +198,26 @@ pub fn run_case(
             .into())
         }
         Ok(_) => None,
-        Err(e) => Some(e.to_string()),
+        Err(e) => Some(e),
     };
     let mut r = metrics.judge(*case, criteria);
     if let Some(e) = error {
-        r.pass = false;
-        r.failed.insert(0, format!("simulation error: {e}"));
-        r.error = Some(e);
+        r.fail_with(e);
     }
     Ok(r)
+}
+
+impl CaseResult {
+    /// The twin stopped with `e`: the case fails, the error first among its reasons.
+    fn fail_with(&mut self, e: crate::base::error::Error) {
+        let text = e.to_string();
+        self.pass = false;
+        self.failed.insert(0, format!("simulation error: {text}"));
+        self.error = Some(text);
+        if let crate::base::error::Error::Simulation(s) = e {
+            self.simulation_error = Some(s);
+        }
+    }
 }
 
 /// The sink that measures a case after its warm-up.
@@ -300,6 +315,7 @@ impl Metrics {
             case,
             pass: failed.is_empty(),
             failed,
+            simulation_error: None,
             hover_error_max_mm: hover_max,
             hover_error_rms_mm: self.hover_error_mm.rms(),
             valve_utilisation: ValveUtilisation {
@@ -359,5 +375,41 @@ impl Sink for Metrics {
             self.valves[a] = self.valves[a].max(v.abs());
         }
         Ok(Flow::Continue)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::base::error::{Error, SimulationError};
+
+    #[test]
+    fn a_case_that_stops_on_a_simulation_error_fails_and_keeps_the_error_typed() {
+        let case = Case {
+            mode: CaseMode::Amc,
+            hs_m: 2.0,
+            tp_s: 8.0,
+            heading_deg: 90.0,
+            seed: 1,
+        };
+        let mut r = Metrics::new(CaseMode::Amc).judge(case, &Criteria::embedded());
+        let e = SimulationError::NotFinite {
+            backend: "multibody",
+            time_s: 3.5,
+            q: [1e300, 0.0, 0.0],
+        };
+        r.fail_with(Error::Simulation(e.clone()));
+        assert!(!r.pass);
+        assert_eq!(r.simulation_error, Some(e.clone()));
+        assert!(r.failed[0].starts_with("simulation error: multibody plant state is not finite"));
+        assert_eq!(r.error.as_deref(), Some(e.to_string().as_str()));
+        // A file error is no simulation error: reported, not typed as one.
+        let mut r2 = r.clone();
+        r2.simulation_error = None;
+        r2.fail_with(Error::Peer {
+            peer: "x".into(),
+            message: "y".into(),
+        });
+        assert_eq!(r2.simulation_error, None);
     }
 }
