@@ -71,8 +71,18 @@ pub struct InFrame {
 /// What happened to the connection, for the alarms.
 #[derive(Debug, Clone, PartialEq)]
 pub enum LinkEvent {
-    Lost { reason: String },
-    Restored { attempts: u32 },
+    Lost {
+        reason: String,
+    },
+    Restored {
+        attempts: u32,
+    },
+    /// A frame whose PLC `sequence` is lower than one already taken: refused here, where
+    /// every frame read is seen, so it never reaches the simulation however late it runs.
+    OutOfOrder {
+        sequence: f64,
+        after: f64,
+    },
 }
 
 /// The communication thread's measurements, handed back when it ends.
@@ -389,12 +399,15 @@ impl Comm {
         };
         let mut seq = 0u64;
         let mut last_bit: Option<f64> = None;
+        // The highest PLC sequence taken on this connection (a restarted PLC counts anew).
+        let mut last_sequence: Option<f64> = None;
         // (the test bit, when the read that brought it ended)
         let mut pending_echo: Option<(f64, Instant)> = None;
         while !self.stop.load(Ordering::Relaxed) {
             if self.conn.is_none() {
                 self.reconnect(&mut stats);
                 pending_echo = None;
+                last_sequence = None;
                 continue;
             }
             // Wait for the simulation's next sensor frame (it wakes this thread), or a
@@ -442,12 +455,23 @@ impl Comm {
                 stats.overruns += 1;
             }
             let frame = self.cfg.layout.decode(&read_buffers);
-            seq += 1;
-            self.tx.write(InFrame {
-                frame,
-                seq,
-                read_ns: nanos_since(epoch, t3),
-            });
+            match (frame.sequence, last_sequence) {
+                (Some(s), Some(last)) if s < last => {
+                    let _ = self.events.send(LinkEvent::OutOfOrder {
+                        sequence: s,
+                        after: last,
+                    });
+                }
+                _ => {
+                    last_sequence = frame.sequence.or(last_sequence);
+                    seq += 1;
+                    self.tx.write(InFrame {
+                        frame,
+                        seq,
+                        read_ns: nanos_since(epoch, t3),
+                    });
+                }
+            }
             if last_bit.is_some_and(|b| b != frame.test_bit) {
                 stats.toggles += 1;
                 pending_echo = Some((frame.test_bit, t3));

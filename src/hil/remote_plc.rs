@@ -9,7 +9,8 @@
 //!   exchange cycle plus the timeout: the PLC is [`Controller::silent`], alarm; the plant's
 //!   valve guard ([`crate::runtime::valve_guard`]) then goes fail-safe;
 //! - an effort **outside [−1, 1]**: clamped to it, warning;
-//! - a frame whose PLC `sequence` is lower than one already applied: refused, warning.
+//! - a frame whose PLC `sequence` is lower than one already taken on this connection:
+//!   refused by the communication thread, which sees every frame read, warning.
 //!
 //! A NaN or infinite effort passes on (counted here): the plant's valve guard holds that
 //! valve neutral and raises the alarm, as it does for any controller.
@@ -64,7 +65,6 @@ pub struct RemotePlc {
     name: String,
     commands: CommandFrame,
     last_seq: u64,
-    last_plc_sequence: Option<f64>,
     last_read_ns: u64,
     test_bit: f64,
     neutral: bool,
@@ -103,7 +103,6 @@ impl RemotePlc {
             name,
             commands: CommandFrame::default(),
             last_seq: 0,
-            last_plc_sequence: None,
             last_read_ns: 0,
             test_bit: 0.0,
             neutral: false,
@@ -170,6 +169,15 @@ impl RemotePlc {
                     "hil.link",
                     format!("PLC link restored after {attempts} attempt(s); handles re-created"),
                 ),
+                LinkEvent::OutOfOrder { sequence, after } => {
+                    self.stats.frames_out_of_order += 1;
+                    self.alarm(
+                        time_s,
+                        Severity::Warning,
+                        "hil.command",
+                        format!("PLC frame with sequence {sequence} after {after}: refused"),
+                    );
+                }
             }
         }
     }
@@ -182,21 +190,6 @@ impl RemotePlc {
         }
         self.last_seq = f.seq;
         self.last_read_ns = f.read_ns;
-        if let (Some(s), Some(last)) = (f.frame.sequence, self.last_plc_sequence) {
-            if s < last {
-                self.stats.frames_out_of_order += 1;
-                self.alarm(
-                    time_s,
-                    Severity::Warning,
-                    "hil.command",
-                    format!("PLC frame with sequence {s} after {last}: refused"),
-                );
-                return;
-            }
-        }
-        if f.frame.sequence.is_some() {
-            self.last_plc_sequence = f.frame.sequence;
-        }
         let mut efforts = f.frame.efforts;
         for (k, a) in Axis::ALL.into_iter().enumerate() {
             let v = efforts[a];
