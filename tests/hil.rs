@@ -534,8 +534,13 @@ fn a_silent_plc_sends_the_valves_neutral_within_the_bound_and_its_late_reply_is_
         before != 0.0,
         "the PLC's luff command was applied till then"
     );
+    // The PLC dates the request from the twin's last frame plus the wall time since that
+    // frame arrived; the frame left late by the twin's lateness and took its write's round
+    // trip to arrive, so the estimate of `asked` is early by up to both. The twin's
+    // lateness also delays the cycle that applies neutral.
     let late_s = twin_lateness_s(&s);
-    let bound = 0.050 + 0.001 + 0.002 + late_s;
+    let write_s = num(&h["round_trip_us"]["max"]) * 1e-6;
+    let bound = 0.050 + 0.001 + 0.002 + 2.0 * late_s + write_s;
     let delay = neutral_s - asked;
     assert!(
         delay > 0.0 && delay <= bound,
