@@ -9,7 +9,7 @@ use std::process::{Command, Output};
 use std::sync::atomic::AtomicBool;
 
 use gangway::sim::plant::Backend;
-use gangway::studies::operability::case::{run_case, SeaSettings};
+use gangway::studies::operability::case::{run_case, CaseSettings, SeaSettings};
 use gangway::studies::operability::study::Progress;
 use gangway::studies::operability::{Case, CaseMode, Criteria, Scatter, Shard, Study};
 
@@ -76,17 +76,9 @@ fn bisection_finds_the_limit_a_full_sweep_finds() {
                 heading_deg: 180.0,
                 seed: 1,
             };
-            run_case(
-                &model,
-                &case,
-                20.0,
-                Backend::Multibody,
-                &s.criteria,
-                &SeaSettings::built_in(),
-                &stop,
-            )
-            .unwrap()
-            .pass
+            let mut to_the_end = s.case_settings();
+            to_the_end.stop_at_first_violation = false;
+            run_case(&model, &case, &to_the_end, &stop).unwrap().pass
         })
         .collect();
     let first_fail = sweep.iter().position(|p| !p);
@@ -201,16 +193,14 @@ fn a_bumper_case_holds_its_force_setpoint() {
         heading_deg: 90.0,
         seed: 1,
     };
-    let r = run_case(
-        &model,
-        &case,
-        20.0,
-        Backend::Multibody,
-        &Criteria::embedded(),
-        &SeaSettings::built_in(),
-        &stop,
-    )
-    .unwrap();
+    let settings = CaseSettings {
+        duration_s: 20.0,
+        dynamics: Backend::Multibody,
+        criteria: Criteria::embedded(),
+        sea: SeaSettings::built_in(),
+        stop_at_first_violation: true,
+    };
+    let r = run_case(&model, &case, &settings, &stop).unwrap();
     assert!(r.pass, "{r:?}");
     assert!(
         r.bumper_force_min_n < setpoint_n && setpoint_n < r.bumper_force_max_n,
@@ -424,4 +414,114 @@ fn bad_input_gets_one_line_and_no_table() {
     );
     assert!(merged.join("limits.md").exists());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A sea steeper than DNV-RP-C205's limit (S_p = 2π Hs/(g Tp²) of 1/15 at Tp ≤ 8 s) is
+/// not a sea state: the study runs none, and its tables say so. At Tp 4 s the limit is
+/// Hs = 1.67 m by hand; at Tp 3.5 s it is 1.28 m, below the whole grid.
+#[test]
+fn breaking_seas_are_not_run_and_the_tables_mark_them() {
+    let model = common::model();
+    let mut s = study(vec![1.5, 2.0, 3.0], vec![3.5, 4.0], vec![180.0], 10.0);
+    s.dynamics = Backend::Equivalent;
+    let stop = AtomicBool::new(false);
+    let file = s
+        .run(&model, Shard::WHOLE, &stop, &|_: Progress| {})
+        .unwrap();
+    let hand = |tp: f64| 9.81 * tp * tp / (2.0 * std::f64::consts::PI * 15.0);
+    assert!((hand(4.0) - 1.665).abs() < 1e-3 && hand(3.5) < 1.5);
+    let line = |tp: f64| file.lines.iter().find(|l| l.line.tp_s == tp).unwrap();
+    assert!(line(3.5).cases.is_empty());
+    assert_eq!(line(3.5).breaking_hs_m, Some(1.5));
+    assert_eq!(line(4.0).breaking_hs_m, Some(2.0));
+    assert!(!line(4.0).cases.is_empty());
+    assert!(line(4.0).cases.iter().all(|c| c.case.hs_m <= hand(4.0)));
+    let report = gangway::studies::operability::report::Report::new(&file, &Scatter::embedded());
+    let md = report.markdown();
+    assert!(md.contains("| 3.5 | breaking |"), "{md}");
+    let t = &report.tables[0];
+    let row = md.lines().find(|l| l.starts_with("| 4 |")).unwrap();
+    if !t.reached[1][0] {
+        assert_eq!(t.limit_hs_m[1][0], Some(1.5));
+        assert!(row.contains(">= 1.5*"), "{row}");
+    }
+    let csv = report.limits_csv();
+    assert!(csv.lines().any(|l| l == "amc,3.5,180,,false,1.5"), "{csv}");
+    assert!(
+        csv.lines()
+            .any(|l| l.starts_with("amc,4,180,") && l.ends_with(",2")),
+        "{csv}"
+    );
+}
+
+/// The shipped scatter diagram holds no breaking sea: its percentages are those of sea
+/// states only, whatever the tables mark.
+#[test]
+fn the_shipped_scatter_diagram_holds_no_breaking_sea() {
+    use gangway::sim::waves::steepness::is_sea_state;
+    for c in Scatter::embedded().cells {
+        if c.probability > 0.0 {
+            assert!(
+                is_sea_state(c.hs_m, c.tp_s),
+                "Hs {} m at Tp {} s",
+                c.hs_m,
+                c.tp_s
+            );
+        }
+    }
+}
+
+/// A failing case ends at its first violation (every criterion only gets worse with time):
+/// the same verdicts, limits and first failed criterion as running each case to its end,
+/// with fewer seconds simulated.
+#[test]
+fn a_failing_case_stops_at_its_first_violation_with_the_verdict_of_a_full_run() {
+    let model = common::model();
+    let mut s = study(vec![1.0, 2.0, 3.0], vec![8.0], vec![180.0], 30.0);
+    s.criteria.hover_error_max_mm = 40.0;
+    s.dynamics = Backend::Equivalent;
+    let stop = AtomicBool::new(false);
+    let early = s
+        .run(&model, Shard::WHOLE, &stop, &|_: Progress| {})
+        .unwrap();
+    let line = &early.lines[0];
+    let mut to_the_end = s.case_settings();
+    to_the_end.stop_at_first_violation = false;
+    let mut stopped = 0;
+    for c in &line.cases {
+        let full = run_case(&model, &c.case, &to_the_end, &stop).unwrap();
+        assert_eq!(c.pass, full.pass, "Hs {}", c.case.hs_m);
+        assert_eq!(full.stopped_at_s, None);
+        if c.pass {
+            assert_eq!(c.stopped_at_s, None);
+            assert_eq!(c, &full, "a passing case runs to its end");
+        } else {
+            let t = c.stopped_at_s.expect("a failing case stops early");
+            assert!(
+                c.measured_s < full.measured_s,
+                "{} s of {}",
+                c.measured_s,
+                full.measured_s
+            );
+            assert!(t < 30.0 + 30.0, "stopped at {t} s");
+            // What it was stopped for is among the full run's failures (by criterion; the
+            // values grow after the stop).
+            let criteria = |failed: &[String]| -> Vec<String> {
+                failed
+                    .iter()
+                    .map(|f| f.split(':').next().unwrap().to_string())
+                    .collect()
+            };
+            let (now, end) = (criteria(&c.failed), criteria(&full.failed));
+            assert!(
+                !now.is_empty() && now.iter().all(|k| end.contains(k)),
+                "{now:?} {end:?}"
+            );
+            stopped += 1;
+        }
+    }
+    assert!(
+        stopped > 0,
+        "no case failed: the test would not test the stop"
+    );
 }

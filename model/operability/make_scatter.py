@@ -13,7 +13,9 @@ not checked against the standard itself here. For a site, use a measured diagram
 
 Cells: Hs bins 0.5 m wide up to 12 m, each row's hs_m its upper bound; Tp bins 1 s wide,
 tp_s their centre, 2-22 s. The probability is P(Hs in bin) x P(Tp in bin | Hs at the bin's
-centre). Run: python3 make_scatter.py > scatter-north-atlantic.csv (standard library only).
+centre). A cell steeper than DNV-RP-C205 3.5.5.4's limit (S_p = 2 pi Hs / (g Tp^2) above
+1/15 at Tp <= 8 s, 1/25 at Tp >= 15 s, linear between; g = 9.81 m/s^2) is a breaking sea,
+not a sea state: the joint model's tail puts 0.042 % of the time there, left out. Run: python3 make_scatter.py > scatter-north-atlantic.csv (standard library only).
 """
 import math
 
@@ -23,6 +25,12 @@ B0, B1, B2 = 0.1334, 0.0264, -0.1906
 JONSWAP_GAMMA = 3.3
 TZ_OVER_TP = (0.6673 + 0.05037 * JONSWAP_GAMMA - 0.006230 * JONSWAP_GAMMA**2
               + 0.0003341 * JONSWAP_GAMMA**3)
+
+
+def breaking_hs(tp):
+    short, long = 1.0 / 15.0, 1.0 / 25.0
+    sp = short if tp <= 8 else long if tp >= 15 else short + (long - short) * (tp - 8) / 7
+    return sp * 9.81 * tp * tp / (2.0 * math.pi)
 
 
 def hs_cdf(h):
@@ -46,5 +54,5 @@ for i in range(24):
     mid = 0.5 * (lo + hi)
     for tp in range(2, 23):
         p = p_hs * (tp_cdf(tp + 0.5, mid) - tp_cdf(tp - 0.5, mid))
-        if p >= 1e-7:
+        if p >= 1e-7 and hi <= breaking_hs(tp) * (1 + 1e-12):
             print(f"{hi:.1f},{tp:.1f},{p:.7f}")

@@ -23,7 +23,7 @@ pub struct BenchArgs {
 
 /// `gangway bench --operability`.
 fn operability(model: &Model, json: bool) -> Result<()> {
-    use gangway::studies::operability::case::{run_case, SeaSettings};
+    use gangway::studies::operability::case::{run_case, CaseSettings, SeaSettings};
     use gangway::studies::operability::{Case, CaseMode, Criteria};
     let stop = AtomicBool::new(false);
     let mut results = serde_json::Map::new();
@@ -38,15 +38,15 @@ fn operability(model: &Model, json: bool) -> Result<()> {
                 seed: 1,
             };
             let start = std::time::Instant::now();
-            run_case(
-                model,
-                &case,
+            // To its end, pass or fail: the bench times a whole case.
+            let settings = CaseSettings {
                 duration_s,
-                backend,
-                &Criteria::embedded(),
-                &SeaSettings::built_in(),
-                &stop,
-            )?;
+                dynamics: backend,
+                criteria: Criteria::embedded(),
+                sea: SeaSettings::built_in(),
+                stop_at_first_violation: false,
+            };
+            run_case(model, &case, &settings, &stop)?;
             let wall_s = start.elapsed().as_secs_f64();
             let simulated_s = mode.warm_up_s() + duration_s;
             let key = format!("{}_{}_case_wall_s", backend.name(), mode.name());

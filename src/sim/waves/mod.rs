@@ -6,6 +6,7 @@
 pub mod rao;
 pub mod spectrum;
 pub mod spreading;
+pub mod steepness;
 pub mod synthesis;
 
 pub use rao::Raos;

@@ -87,6 +87,21 @@ impl SeaSettings {
     }
 }
 
+/// How the cases of a study run: their measured time, backend, criteria and seas, and
+/// when a failing one ends.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseSettings {
+    /// Measured time after the warm-up, in s.
+    pub duration_s: f64,
+    pub dynamics: Backend,
+    pub criteria: Criteria,
+    pub sea: SeaSettings,
+    /// A failing case ends at its first violation (the study's way): every criterion only
+    /// gets worse with time (a maximum, a minimum, a count, time outside the mode), so the
+    /// verdict is known then. false: run to the end, for every metric.
+    pub stop_at_first_violation: bool,
+}
+
 /// One case's sea and controller.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Case {
@@ -122,6 +137,10 @@ pub struct CaseResult {
     /// The twin stopped with an error (a solver that did not converge): the case fails,
     /// with what was measured up to then, and the tables count it.
     pub error: Option<String>,
+    /// The case ended at its first violation, at this simulated time, in s: its metrics
+    /// are those up to then (None: it ran to its end).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stopped_at_s: Option<f64>,
     /// The same error, typed (the circuit, node, pressure and time of a non-convergence),
     /// for a caller in this process; not in the tables or a shard's file.
     #[serde(skip)]
@@ -171,18 +190,20 @@ pub fn scenario(
     Scenario::parse_with(model, &name, file, text, None, &overrides)
 }
 
-/// Runs `case` for `duration_s` of measured time and judges it.
+/// Runs `case` for `settings.duration_s` of measured time (or to its first violation) and
+/// judges it.
 pub fn run_case(
     model: &Model,
     case: &Case,
-    duration_s: f64,
-    dynamics: Backend,
-    criteria: &Criteria,
-    sea: &SeaSettings,
+    settings: &CaseSettings,
     stop: &AtomicBool,
 ) -> Result<CaseResult> {
-    let scenario = scenario(model, case, duration_s, dynamics, sea)?;
+    let s = settings;
+    let scenario = scenario(model, case, s.duration_s, s.dynamics, &s.sea)?;
     let mut metrics = Metrics::new(case.mode);
+    if s.stop_at_first_violation {
+        metrics.stop_at_first_violation = Some(s.criteria);
+    }
     let opts = RunOptions {
         realtime: false,
         sinks: vec![&mut metrics],
@@ -200,7 +221,7 @@ pub fn run_case(
         Ok(_) => None,
         Err(e) => Some(e),
     };
-    let mut r = metrics.judge(*case, criteria);
+    let mut r = metrics.judge(*case, &s.criteria);
     if let Some(e) = error {
         r.fail_with(e);
     }
@@ -233,6 +254,10 @@ struct Metrics {
     off_mode_s: f64,
     measured_s: f64,
     last_s: Option<f64>,
+    /// Stop at the first violation of these criteria.
+    stop_at_first_violation: Option<Criteria>,
+    /// When it did.
+    stopped_at_s: Option<f64>,
 }
 
 impl Metrics {
@@ -249,10 +274,49 @@ impl Metrics {
             off_mode_s: 0.0,
             measured_s: 0.0,
             last_s: None,
+            stop_at_first_violation: None,
+            stopped_at_s: None,
         }
     }
 
     fn judge(self, case: Case, c: &Criteria) -> CaseResult {
+        let failed = self.failures(c);
+        let hover_max = self.hover_error_mm.max;
+        let (fmin, fmax) = self.force_band_n();
+        CaseResult {
+            case,
+            pass: failed.is_empty(),
+            failed,
+            simulation_error: None,
+            hover_error_max_mm: hover_max,
+            hover_error_rms_mm: self.hover_error_mm.rms(),
+            valve_utilisation: ValveUtilisation {
+                slew: self.valves.slew,
+                luff: self.valves.luff,
+                telescope: self.valves.telescope,
+            },
+            bumper_force_min_n: fmin,
+            bumper_force_max_n: fmax,
+            relief_openings: self.relief,
+            end_stop_hits: self.end_stops,
+            off_mode_s: self.off_mode_s,
+            measured_s: self.measured_s,
+            error: None,
+            stopped_at_s: self.stopped_at_s,
+        }
+    }
+
+    /// The bumper force's band so far, in N (0 and 0 without a sample).
+    fn force_band_n(&self) -> (f64, f64) {
+        match self.force_n.samples {
+            0 => (0.0, 0.0),
+            _ => (self.force_n.min, self.force_n.max),
+        }
+    }
+
+    /// The criteria failed so far, in the criteria file's order (empty: none). Each only
+    /// gets worse with time, so a failure now is a failure at the end.
+    fn failures(&self, c: &Criteria) -> Vec<String> {
         let mut failed = Vec::new();
         let hover_max = self.hover_error_mm.max;
         if self.off_mode_s > 0.0 {
@@ -280,10 +344,7 @@ impl Metrics {
                 ));
             }
         }
-        let (fmin, fmax) = match self.force_n.samples {
-            0 => (0.0, 0.0),
-            _ => (self.force_n.min, self.force_n.max),
-        };
+        let (fmin, fmax) = self.force_band_n();
         if self.mode == CaseMode::Bumper {
             let (low_ok, high_ok) = (fmin >= c.bumper_force_min_n, fmax <= c.bumper_force_max_n);
             if !low_ok {
@@ -311,26 +372,7 @@ impl Metrics {
                 self.relief, c.relief_openings_max
             ));
         }
-        CaseResult {
-            case,
-            pass: failed.is_empty(),
-            failed,
-            simulation_error: None,
-            hover_error_max_mm: hover_max,
-            hover_error_rms_mm: self.hover_error_mm.rms(),
-            valve_utilisation: ValveUtilisation {
-                slew: self.valves.slew,
-                luff: self.valves.luff,
-                telescope: self.valves.telescope,
-            },
-            bumper_force_min_n: fmin,
-            bumper_force_max_n: fmax,
-            relief_openings: self.relief,
-            end_stop_hits: self.end_stops,
-            off_mode_s: self.off_mode_s,
-            measured_s: self.measured_s,
-            error: None,
-        }
+        failed
     }
 }
 
@@ -373,6 +415,12 @@ impl Sink for Metrics {
         self.force_n.add(out.contact.load_cell_force_n);
         for (a, v) in self.commands.valves.iter() {
             self.valves[a] = self.valves[a].max(v.abs());
+        }
+        if let Some(c) = &self.stop_at_first_violation {
+            if !self.failures(c).is_empty() {
+                self.stopped_at_s = Some(out.time_s);
+                return Ok(Flow::Stop);
+            }
         }
         Ok(Flow::Continue)
     }

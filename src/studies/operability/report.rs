@@ -24,6 +24,10 @@ pub struct Table {
     /// `[tp][heading]`: a failure was found on the grid (false: the limit is at least the
     /// value shown).
     pub reached: Vec<Vec<bool>>,
+    /// `[tp][heading]`: the lowest grid Hs that breaks at that Tp (DNV-RP-C205's steepness
+    /// limit): not a sea state, not run. Absent when every cell is a sea state.
+    #[serde(skip_serializing_if = "no_breaking")]
+    pub breaking_hs_m: Vec<Vec<Option<f64>>>,
     /// Per heading, over the scatter diagram.
     pub operability: Vec<Operability>,
 }
@@ -54,17 +58,20 @@ impl Report {
                     .limit_hs_m
                     .iter()
                     .zip(&t.reached)
-                    .map(|(limits, reached)| {
+                    .zip(&t.breaking_hs_m)
+                    .map(|((limits, reached), breaking)| {
                         limits
                             .iter()
                             .zip(reached)
-                            .map(|(&limit, &reached)| {
+                            .zip(breaking)
+                            .map(|((&limit, &reached), &breaking)| {
                                 let fraction = match limit {
+                                    None if breaking == Some(study.hs_m[0]) => 0.5,
                                     None => 0.0,
                                     Some(h) if hi > lo => 0.1 + 0.9 * (h - lo) / (hi - lo),
                                     Some(_) => 1.0,
                                 };
-                                (fraction, cell(study, limit, reached))
+                                (fraction, cell(study, limit, reached, breaking))
                             })
                             .collect()
                     })
@@ -87,7 +94,7 @@ impl Report {
             columns: study.heading_deg.iter().map(|h| format!("{h}")).collect(),
             panels,
             footer: format!(
-                "{} s per case, {} seed(s), {} dynamics; operability over the scatter diagram {}",
+                "{} s per case, {} seed(s), {} dynamics; operability over the scatter diagram {}; *: higher Hs breaks (DNV-RP-C205 3.5.5.4)",
                 study.duration_s,
                 study.seeds.len(),
                 study.dynamics.name(),
@@ -142,18 +149,18 @@ impl Report {
     /// One row per (mode, Tp, heading): the limiting Hs (empty: the lowest fails) and
     /// whether a failure was found on the grid.
     pub fn limits_csv(&self) -> String {
-        let mut csv = String::from("mode,tp_s,heading_deg,limit_hs_m,reached\n");
+        let mut csv = String::from("mode,tp_s,heading_deg,limit_hs_m,reached,breaking_hs_m\n");
         for t in &self.tables {
             for (i, tp) in t.tp_s.iter().enumerate() {
                 for (j, h) in t.heading_deg.iter().enumerate() {
+                    let shown = |v: Option<f64>| v.map(|l| l.to_string()).unwrap_or_default();
                     let _ = writeln!(
                         csv,
-                        "{},{tp},{h},{},{}",
+                        "{},{tp},{h},{},{},{}",
                         t.mode,
-                        t.limit_hs_m[i][j]
-                            .map(|l| l.to_string())
-                            .unwrap_or_default(),
-                        t.reached[i][j]
+                        shown(t.limit_hs_m[i][j]),
+                        t.reached[i][j],
+                        shown(t.breaking_hs_m[i][j]),
                     );
                 }
             }
@@ -198,7 +205,7 @@ impl Report {
         );
         let _ = writeln!(
             md,
-            "Cells: the highest Hs (m) that passes for every seed; `>= x`: no failure up to the grid's top; `< x`: the lowest fails. Heading: the direction the waves travel, 180 = head seas.\n"
+            "Cells: the highest Hs (m) that passes for every seed; `>= x`: no failure up to the grid's top; `< x`: the lowest fails; `*`: the grid's higher Hs at this Tp break (steeper than DNV-RP-C205 3.5.5.4's S_p = 2π Hs/(g Tp²) of 1/15 at Tp <= 8 s to 1/25 at Tp >= 15 s): not a sea state, not run; `breaking`: no Hs of the grid is a sea state at this Tp. Heading: the direction the waves travel, 180 = head seas.\n"
         );
         for t in &self.tables {
             let _ = writeln!(md, "## {}\n", t.mode);
@@ -214,7 +221,13 @@ impl Report {
             for (i, tp) in t.tp_s.iter().enumerate() {
                 let _ = write!(md, "| {tp} |");
                 for j in 0..t.heading_deg.len() {
-                    let _ = write!(md, " {} |", cell(s, t.limit_hs_m[i][j], t.reached[i][j]));
+                    let c = cell(
+                        s,
+                        t.limit_hs_m[i][j],
+                        t.reached[i][j],
+                        t.breaking_hs_m[i][j],
+                    );
+                    let _ = write!(md, " {c} |");
                 }
                 md.push('\n');
             }
@@ -240,19 +253,26 @@ impl Report {
     }
 }
 
-/// A limit as the tables show it.
-pub fn cell(study: &Study, limit: Option<f64>, reached: bool) -> String {
-    match (limit, reached) {
-        (None, _) => format!("< {}", study.hs_m[0]),
-        (Some(h), false) => format!(">= {h}"),
-        (Some(h), true) => format!("{h}"),
+/// A limit as the tables show it; `breaking`: the lowest grid Hs that breaks at its Tp.
+pub fn cell(study: &Study, limit: Option<f64>, reached: bool, breaking: Option<f64>) -> String {
+    match (limit, reached, breaking) {
+        (None, _, Some(b)) if b == study.hs_m[0] => "breaking".into(),
+        (None, _, _) => format!("< {}", study.hs_m[0]),
+        (Some(h), false, Some(_)) => format!(">= {h}*"),
+        (Some(h), false, None) => format!(">= {h}"),
+        (Some(h), true, _) => format!("{h}"),
     }
+}
+
+fn no_breaking(cells: &[Vec<Option<f64>>]) -> bool {
+    cells.iter().flatten().all(Option::is_none)
 }
 
 fn table(study: &Study, lines: &[LineResult], modes: &[CaseMode], scatter: &Scatter) -> Table {
     let (nt, nh) = (study.tp_s.len(), study.heading_deg.len());
     let mut limit = vec![vec![Some(f64::INFINITY); nh]; nt];
     let mut reached = vec![vec![false; nh]; nt];
+    let mut breaking = vec![vec![None; nh]; nt];
     for l in lines.iter().filter(|l| modes.contains(&l.line.mode)) {
         let i = study
             .tp_s
@@ -269,6 +289,8 @@ fn table(study: &Study, lines: &[LineResult], modes: &[CaseMode], scatter: &Scat
             _ => None,
         };
         reached[i][j] |= l.first_fail_hs_m.is_some();
+        // The steepness limit is the Tp's alone: every line of a cell has the same.
+        breaking[i][j] = l.breaking_hs_m;
     }
     let operability = (0..nh)
         .map(|j| {
@@ -283,6 +305,7 @@ fn table(study: &Study, lines: &[LineResult], modes: &[CaseMode], scatter: &Scat
         heading_deg: study.heading_deg.clone(),
         limit_hs_m: limit,
         reached,
+        breaking_hs_m: breaking,
         operability,
     }
 }
@@ -290,14 +313,14 @@ fn table(study: &Study, lines: &[LineResult], modes: &[CaseMode], scatter: &Scat
 /// One row per case run, in line order.
 pub fn cases_csv(lines: &[LineResult]) -> String {
     let mut csv = String::from(
-        "line,mode,tp_s,heading_deg,seed,hs_m,pass,hover_error_max_mm,hover_error_rms_mm,valve_slew,valve_luff,valve_telescope,bumper_force_min_n,bumper_force_max_n,relief_openings,end_stop_hits,off_mode_s,failed\n",
+        "line,mode,tp_s,heading_deg,seed,hs_m,pass,hover_error_max_mm,hover_error_rms_mm,valve_slew,valve_luff,valve_telescope,bumper_force_min_n,bumper_force_max_n,relief_openings,end_stop_hits,off_mode_s,measured_s,stopped_at_s,failed\n",
     );
     for l in lines {
         for c in &l.cases {
             let v = &c.valve_utilisation;
             let _ = writeln!(
                 csv,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},\"{}\"",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},\"{}\"",
                 l.line.index,
                 c.case.mode.name(),
                 c.case.tp_s,
@@ -315,6 +338,8 @@ pub fn cases_csv(lines: &[LineResult]) -> String {
                 c.relief_openings,
                 c.end_stop_hits,
                 c.off_mode_s,
+                c.measured_s,
+                c.stopped_at_s.map(|t| t.to_string()).unwrap_or_default(),
                 c.failed.join("; ").replace('"', "'"),
             );
         }

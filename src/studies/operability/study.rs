@@ -5,12 +5,13 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use super::case::{run_case, Case, CaseMode, CaseResult, SeaSettings};
+use super::case::{run_case, Case, CaseMode, CaseResult, CaseSettings, SeaSettings};
 use super::criteria::Criteria;
 use crate::base::error::{Error, Result};
 use crate::model::Model;
 use crate::scenario::{SeaSpec, SpectrumKind};
 use crate::sim::plant::Backend;
+use crate::sim::waves::steepness::is_sea_state;
 
 /// Everything that decides a study's results: two shards merge only when their studies
 /// are equal.
@@ -72,6 +73,10 @@ pub struct LineResult {
     pub first_fail_hs_m: Option<f64>,
     /// The cases run, in bisection order.
     pub cases: Vec<CaseResult>,
+    /// The lowest Hs of the grid beyond DNV-RP-C205's steepness limit at the line's Tp
+    /// (a breaking sea, not run); None: every grid Hs is a sea state.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub breaking_hs_m: Option<f64>,
 }
 
 /// `--shard K/N`: the lines whose index is K − 1 modulo N.
@@ -232,6 +237,20 @@ impl Study {
         Ok(())
     }
 
+    /// How its cases run: each failing one ends at its first violation.
+    pub fn case_settings(&self) -> CaseSettings {
+        CaseSettings {
+            duration_s: self.duration_s,
+            dynamics: self.dynamics,
+            criteria: self.criteria,
+            sea: SeaSettings {
+                raos: self.raos.clone(),
+                spreading_s: self.spreading_s,
+            },
+            stop_at_first_violation: true,
+        }
+    }
+
     /// The sea of a case.
     pub fn sea(&self, hs_m: f64, tp_s: f64, heading_deg: f64, seed: u64) -> SeaSpec {
         SeaSpec {
@@ -288,7 +307,13 @@ impl Study {
         stop: &AtomicBool,
         progress: &(dyn Fn(Progress) + Sync),
     ) -> Result<LineResult> {
-        let n = self.hs_m.len() as isize;
+        // The grid's sea states at this Tp: Hs ascends, so they are a prefix.
+        let sea_states = self
+            .hs_m
+            .iter()
+            .take_while(|&&hs| is_sea_state(hs, line.tp_s))
+            .count();
+        let n = sea_states as isize;
         let (mut pass, mut fail) = (-1isize, n);
         let mut cases = Vec::new();
         while fail - pass > 1 && !stop.load(Ordering::Relaxed) {
@@ -300,18 +325,7 @@ impl Study {
                 heading_deg: line.heading_deg,
                 seed: line.seed,
             };
-            let r = run_case(
-                model,
-                &case,
-                self.duration_s,
-                self.dynamics,
-                &self.criteria,
-                &SeaSettings {
-                    raos: self.raos.clone(),
-                    spreading_s: self.spreading_s,
-                },
-                stop,
-            )?;
+            let r = run_case(model, &case, &self.case_settings(), stop)?;
             progress(Progress::Case(&r));
             if r.pass {
                 pass = mid;
@@ -328,6 +342,7 @@ impl Study {
             limit_hs_m: (pass >= 0).then(|| self.hs_m[pass as usize]),
             first_fail_hs_m: (fail < n).then(|| self.hs_m[fail as usize]),
             cases,
+            breaking_hs_m: self.hs_m.get(sea_states).copied(),
         })
     }
 }
