@@ -71,6 +71,14 @@ pub fn hand_model_dropped_inertias_kgm2(q: &JointPositions) -> (f64, f64) {
 }
 
 /// A file of a folder, or a panic naming it.
+/// The number a TOML text gives `key` on the first line that starts with it (its comment
+/// cut), read as text: a value to check a parse against, independently of it.
+pub fn toml_number(text: &str, key: &str) -> f64 {
+    let line = text.lines().find(|l| l.starts_with(key)).unwrap();
+    let v = line.split('=').nth(1).unwrap().split('#').next().unwrap();
+    v.trim().parse().unwrap()
+}
+
 pub fn read(dir: &std::path::Path, file: &str) -> Vec<u8> {
     std::fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{}/{file}: {e}", dir.display()))
 }

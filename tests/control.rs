@@ -289,18 +289,7 @@ fn bad_control_input_is_one_line_naming_file_field_and_value() {
     );
     // A pressure in bar in the file, in Pa inside: named and quoted as the file has it.
     let p = ControlParams::from_toml("control.toml", text).unwrap();
-    let bar = |key: &str| -> f64 {
-        let line = text.lines().find(|l| l.starts_with(key)).unwrap();
-        line.split('=')
-            .nth(1)
-            .unwrap()
-            .split('#')
-            .next()
-            .unwrap()
-            .trim()
-            .parse()
-            .unwrap()
-    };
+    let bar = |key| common::toml_number(text, key);
     assert_eq!(p.supervision.supply_low_pa, bar("supply_low_bar") * 1e5);
     assert_eq!(
         p.supervision.pressure_rate_limit_pa_s,

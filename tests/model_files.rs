@@ -474,11 +474,7 @@ fn the_mutations_that_hung_the_twin_are_one_line_in_well_under_a_second() {
 #[test]
 fn plant_alarm_thresholds_are_si_inside_and_the_file_units_at_the_edge() {
     let text = include_str!("../model/gangway.toml");
-    let value = |key: &str| -> f64 {
-        let line = text.lines().find(|l| l.starts_with(key)).unwrap();
-        let v = line.split('=').nth(1).unwrap().split('#').next().unwrap();
-        v.trim().parse().unwrap()
-    };
+    let value = |key| common::toml_number(text, key);
     let a = Model::embedded().unwrap().params.plant_alarms;
     assert_eq!(a.cavitation_pa, value("cavitation_bar") * 1e5);
     assert_eq!(a.over_pressure_pa, value("over_pressure_bar") * 1e5);

@@ -33,11 +33,12 @@ fn line_of_path(text: &str, path: &[Part]) -> usize {
         return 1;
     };
     let mut offset = 0;
+    // Where the path has got to: the document, then each value it names.
     let mut value: Option<&DeValue> = None;
-    let mut table = Some(doc.get_ref());
     for part in path {
         let next = match (part, value) {
-            (Part::Key(k), _) => table.and_then(|t| t.get(*k)),
+            (Part::Key(k), None) => doc.get_ref().get(*k),
+            (Part::Key(k), Some(DeValue::Table(t))) => t.get(*k),
             (Part::Index(i), Some(DeValue::Array(a))) => a.get(*i),
             _ => None,
         };
@@ -46,10 +47,6 @@ fn line_of_path(text: &str, path: &[Part]) -> usize {
         };
         offset = next.span().start;
         value = Some(next.get_ref());
-        table = match next.get_ref() {
-            DeValue::Table(t) => Some(t),
-            _ => None,
-        };
     }
     line_at(text, offset)
 }
