@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Remakes the README's pictures in a headless rerun viewer that renders in software:
-# docs/landing.png (the landing scenario at 20 s) and docs/crosscheck.png (the luff step on
-# both backends, overlaid). Needs: apt install mesa-vulkan-drivers;
+# docs/landing.png (the landing scenario at 20 s), docs/crosscheck.png (the luff step on
+# both backends, overlaid) and docs/walk-to-work.png (an operability case's AMC hold in the
+# walk-to-work layout). Needs: apt install mesa-vulkan-drivers;
 # pip install rerun-sdk==0.36.3 pillow.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +12,8 @@ cargo build --release
 gangway=target/release/gangway
 "$gangway" run --scenario landing --duration 20 --out "$tmp/landing.rrd"
 "$gangway" crosscheck --scenario luff-step --out "$tmp/crosscheck.rrd" > /dev/null
+"$gangway" run --scenario model/operability/amc.toml --layout walk-to-work --duration 40 \
+    --set vessel.sea.hs_m=2.0 --set vessel.sea.heading_deg=150 --out "$tmp/walk-to-work.rrd" > /dev/null
 # The pip `rerun` is a Python wrapper; run the real binary so it can be stopped.
 viewer=$(python3 -c 'import rerun_cli, os; print(os.path.join(os.path.dirname(rerun_cli.__file__), "rerun"))')
 
@@ -44,3 +47,4 @@ PY
 
 shoot "$tmp/landing.rrd" docs/landing.png
 shoot "$tmp/crosscheck.rrd" docs/crosscheck.png
+shoot "$tmp/walk-to-work.rrd" docs/walk-to-work.png

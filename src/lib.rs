@@ -6,11 +6,12 @@
 //! The code lives in rooms, from the ground up; **a room imports only from rooms below it**,
 //! and there are no import cycles (`tests/rooms.rs` checks both, in the test command):
 //!
-//! 1. [`base`]: errors, the axes ([`Axis`], [`PerAxis`]), units.
+//! 1. [`base`]: errors, the axes ([`Axis`], [`PerAxis`]), units, the shipped inputs.
 //! 2. [`params`]: every parameter table and its checks (`gangway.toml`, `control.toml`, the
 //!    stepping, brakes and plant alarms).
 //! 3. [`model`]: the mechanism read from the URDF, kinematics, the luff geometry, joint-space
-//!    dynamics, the spec's equivalent inertias; [`Model`] holds them with the parameters.
+//!    dynamics, the spec's equivalent inertias, the vessel's hull and the layouts; [`Model`]
+//!    holds them with the parameters, placed by a layout.
 //! 4. [`control`]: the controller boundary (sensor and command frames, [`control::Controller`]),
 //!    the valve timeline and the gangway's control system. It knows frames, kinematics and
 //!    the model's geometry, never the simulation.

@@ -129,3 +129,28 @@ pub fn run_with(
     };
     gangway::studies::run::run(model, scenario, opts).unwrap()
 }
+
+/// The embedded model placed by the walk-to-work layout (the operability study's default).
+pub fn walk_to_work() -> Model {
+    model()
+        .with_layout(&gangway::model::layout::Layout::load("walk-to-work").unwrap())
+        .expect("the walk-to-work layout applies")
+}
+
+/// ∫ₐᵇ f by Simpson's rule on `n` (even) intervals.
+pub fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
+    let h = (b - a) / n as f64;
+    let sum: f64 = (0..=n)
+        .map(|k| {
+            let w = if k == 0 || k == n {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            w * f(a + h * k as f64)
+        })
+        .sum();
+    sum * h / 3.0
+}

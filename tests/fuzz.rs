@@ -1,7 +1,7 @@
 //! No input may hang the twin or crash it: a deterministic mutation suite over the shipped
 //! inputs (every scenario, `gangway.toml`, `control.toml`, `gangway.urdf`, the HIL layout,
-//! a CSV vessel motion and the operability criteria), each mutated file run through the
-//! command line as a user would.
+//! a CSV vessel motion, the operability criteria, the walk-to-work layout and the hull), each
+//! mutated file run through the command line as a user would.
 //!
 //! A case passes if the command runs (exit 0), or exits 2 with one line that names the
 //! mutated file. It fails on a panic, any other exit code, more than one line of error, or
@@ -55,6 +55,23 @@ fn run_args(dir: &Path, scenario: &str) -> Vec<String> {
         "run",
         "--scenario",
         scenario,
+        "--no-record",
+        "--duration",
+        "2",
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+/// The AMC operability template in a layout, for 2 s.
+fn layout_args(layout: &str) -> Vec<String> {
+    let template = root().join("model/operability/amc.toml");
+    [
+        "run",
+        "--scenario",
+        &template.display().to_string(),
+        "--layout",
+        layout,
         "--no-record",
         "--duration",
         "2",
@@ -138,6 +155,26 @@ fn targets() -> Vec<Target> {
                 ]
                 .map(String::from)
                 .to_vec()
+            },
+        },
+        Target {
+            file: "layout.toml",
+            text: read("model/layouts/walk-to-work.toml"),
+            args: |d| layout_args(&s(d, "layout.toml")),
+        },
+        Target {
+            file: "hull.toml",
+            text: read("model/vessel/sov88.toml"),
+            // The walk-to-work layout on this hull file.
+            args: |d| {
+                let layout = s(d, "hull-layout.toml");
+                std::fs::write(
+                    &layout,
+                    read("model/layouts/walk-to-work.toml")
+                        .replace("hull = \"sov88\"", "hull = \"hull.toml\""),
+                )
+                .unwrap();
+                layout_args(&layout)
             },
         },
     ];

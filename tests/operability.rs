@@ -40,6 +40,7 @@ fn study(hs_m: Vec<f64>, tp_s: Vec<f64>, heading_deg: Vec<f64>, duration_s: f64)
         criteria: Criteria::embedded(),
         raos: "built-in".into(),
         spreading_s: None,
+        layout: "walk-to-work".into(),
         model: "test".into(),
         gangway_version: "test".into(),
     }
@@ -47,18 +48,20 @@ fn study(hs_m: Vec<f64>, tp_s: Vec<f64>, heading_deg: Vec<f64>, duration_s: f64)
 
 /// Bisection runs ⌈log2(n + 1)⌉ cases where a sweep runs n; it must find the limit the
 /// sweep finds: the highest Hs below the first failure (the sweep also checks the
-/// monotonicity the bisection assumes). A 40 mm hover criterion puts the limit inside the
-/// grid.
+/// monotonicity the bisection assumes). A 45 mm hover criterion puts the limit inside the
+/// grid. (At Tp 8 s the hover error falls again from Hs 3.0 to 3.5 m, 61 to 48 mm at 150°:
+/// DNV's γ(Tp/√Hs) rises from 1.5 to 2.3 there and takes energy from the spectrum's
+/// high-frequency tail; with γ held, it rises, 55 to 63 mm. The grid stops at 3.0 m.)
 #[test]
 fn bisection_finds_the_limit_a_full_sweep_finds() {
-    let model = common::model();
+    let model = common::walk_to_work();
     let mut s = study(
-        vec![0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5],
+        vec![0.5, 1.0, 1.5, 2.0, 2.5, 3.0],
         vec![8.0],
-        vec![180.0],
+        vec![150.0],
         20.0,
     );
-    s.criteria.hover_error_max_mm = 40.0;
+    s.criteria.hover_error_max_mm = 45.0;
     let stop = AtomicBool::new(false);
     let file = s
         .run(&model, Shard::WHOLE, &stop, &|_: Progress| {})
@@ -73,7 +76,7 @@ fn bisection_finds_the_limit_a_full_sweep_finds() {
                 mode: CaseMode::Amc,
                 hs_m,
                 tp_s: 8.0,
-                heading_deg: 180.0,
+                heading_deg: 150.0,
                 seed: 1,
             };
             let mut to_the_end = s.case_settings();
@@ -183,7 +186,7 @@ buttons = ["amc"]
 /// band of a case holds it, within the criteria's 2-6 kN.
 #[test]
 fn a_bumper_case_holds_its_force_setpoint() {
-    let model = common::model();
+    let model = common::walk_to_work();
     let setpoint_n = model.control.bumper.force_setpoint_n;
     let stop = AtomicBool::new(false);
     let case = Case {
@@ -274,7 +277,7 @@ fn bad_input_gets_one_line_and_no_table() {
     }
     // An RAO file with a NaN, and one with a heading missing.
     let built_in =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("model/vessel/sov85.4"))
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("model/vessel/sov88.4"))
             .unwrap();
     let data: Vec<&str> = built_in.lines().filter(|l| !l.starts_with('#')).collect();
     let first = data[0];
@@ -436,7 +439,7 @@ fn breaking_seas_are_not_run_and_the_tables_mark_them() {
     assert_eq!(line(4.0).breaking_hs_m, Some(2.0));
     assert!(!line(4.0).cases.is_empty());
     assert!(line(4.0).cases.iter().all(|c| c.case.hs_m <= hand(4.0)));
-    let report = gangway::studies::operability::report::Report::new(&file, &Scatter::embedded());
+    let report = gangway::studies::operability::report::Report::new(&file, &[Scatter::embedded()]);
     let md = report.markdown();
     assert!(md.contains("| 3.5 | breaking |"), "{md}");
     let t = &report.tables[0];
@@ -471,12 +474,59 @@ fn the_shipped_scatter_diagram_holds_no_breaking_sea() {
     }
 }
 
+/// One spectral shape: the shipped diagram's Tz → Tp is the cases' JONSWAP, DNV's γ(Tp/√Hs).
+/// A cell's probability again from the joint model its header gives (DNV-RP-C205's North
+/// Atlantic Hs-Tz), each Tp bin's edges turned into Tz by the zero-crossing period of the
+/// study's own spectrum, 2π √(m0/m2) of `Jonswap` at `default_gamma` (not the diagram's
+/// polynomial fit of Tz/Tp), within 5 % (the spectrum's moments are integrated over a finite
+/// band: 1.5 % on Tz): γ = 3.3 throughout would move these cells by 74-250 %.
+#[test]
+fn the_scatter_diagram_converts_tz_to_tp_with_the_cases_spectrum() {
+    use gangway::sim::waves::Jonswap;
+    // 2/√π ∫0^x e^(−t²) dt.
+    let erf = |x: f64| {
+        common::simpson(|t| (-t * t).exp(), 0.0, x, 2000) * 2.0 / std::f64::consts::PI.sqrt()
+    };
+    let weibull = |h: f64| {
+        let (a, b, g) = (3.041, 1.484, 0.661);
+        if h <= g {
+            0.0
+        } else {
+            1.0 - (-((h - g) / a).powf(b)).exp()
+        }
+    };
+    let tp_cdf = |tp: f64, hs: f64| {
+        let s = Jonswap::new(hs, tp, Jonswap::default_gamma(hs, tp)).unwrap();
+        let tz = 2.0 * std::f64::consts::PI * (s.moment(0) / s.moment(2)).sqrt();
+        let mu = 0.70 + 1.27 * hs.powf(0.131);
+        let sigma = 0.1334 + 0.0264 * (-0.1906 * hs).exp();
+        0.5 * (1.0 + erf((tz.ln() - mu) / (sigma * 2f64.sqrt())))
+    };
+    let scatter = Scatter::embedded();
+    for (hs_hi, tp) in [(1.5, 7.0), (2.0, 8.0), (2.5, 9.0), (3.0, 10.0)] {
+        let cell = scatter
+            .cells
+            .iter()
+            .find(|c| c.hs_m == hs_hi && c.tp_s == tp)
+            .unwrap();
+        let mid = hs_hi - 0.25;
+        let p = (weibull(hs_hi) - weibull(hs_hi - 0.5))
+            * (tp_cdf(tp + 0.5, mid) - tp_cdf(tp - 0.5, mid));
+        common::assert_rel(
+            &format!("cell Hs {hs_hi} Tp {tp}"),
+            cell.probability,
+            p,
+            0.05,
+        );
+    }
+}
+
 /// A failing case ends at its first violation (every criterion only gets worse with time):
 /// the same verdicts, limits and first failed criterion as running each case to its end,
 /// with fewer seconds simulated.
 #[test]
 fn a_failing_case_stops_at_its_first_violation_with_the_verdict_of_a_full_run() {
-    let model = common::model();
+    let model = common::walk_to_work();
     let mut s = study(vec![1.0, 2.0, 3.0], vec![8.0], vec![180.0], 30.0);
     s.criteria.hover_error_max_mm = 40.0;
     s.dynamics = Backend::Equivalent;
@@ -523,5 +573,51 @@ fn a_failing_case_stops_at_its_first_violation_with_the_verdict_of_a_full_run() 
     assert!(
         stopped > 0,
         "no case failed: the test would not test the stop"
+    );
+}
+
+/// A case whose sea at t = 0 moves the vessel more than the layout's start clearance (the tip
+/// would start inside the turbine) fails with that reason instead of stopping the study: the
+/// walk-to-work layout with the spec's 1.2 m start, in beam seas of Hs 2 m, Tp 12 s (the
+/// vessel's roll and sway at t = 0 move the tip 1.36 m towards the turbine).
+#[test]
+fn a_sea_that_starts_the_tip_in_the_turbine_fails_its_case() {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("model/layouts/walk-to-work.toml"),
+    )
+    .unwrap()
+    .replace("start_clearance_m = 3.0", "start_clearance_m = 1.2")
+    .replace("distance_m = 37.1", "distance_m = 35.3");
+    let layout = gangway::model::layout::Layout::parse("close", "close.toml", &text, None).unwrap();
+    let model = common::model().with_layout(&layout).unwrap();
+    let case = Case {
+        mode: CaseMode::Amc,
+        hs_m: 2.0,
+        tp_s: 12.0,
+        heading_deg: 90.0,
+        seed: 1,
+    };
+    let settings = CaseSettings {
+        duration_s: 1.0,
+        dynamics: Backend::Equivalent,
+        criteria: Criteria::embedded(),
+        sea: SeaSettings::built_in(),
+        stop_at_first_violation: true,
+    };
+    let r = run_case(&model, &case, &settings, &AtomicBool::new(false)).unwrap();
+    assert!(!r.pass);
+    assert_eq!(r.failed.len(), 1, "{:?}", r.failed);
+    assert!(
+        r.failed[0].starts_with("start: the sea at t = 0 puts the tip 0.156 m into the turbine"),
+        "{:?}",
+        r.failed
+    );
+    // The shipped layout's 3.0 m start clears it.
+    let shipped = common::walk_to_work();
+    let r = run_case(&shipped, &case, &settings, &AtomicBool::new(false)).unwrap();
+    assert!(
+        r.failed.iter().all(|f| !f.starts_with("start:")),
+        "{:?}",
+        r.failed
     );
 }

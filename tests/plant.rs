@@ -238,16 +238,13 @@ fn cylinder_length_and_rate_from_link_poses_agree_with_the_cosine_rule() {
 
 #[test]
 fn contact_spring_gives_penetration_f_over_k_and_friction_opposes_sliding() {
-    let p = common::model().params;
-    let contact = TurbineContact::new(&p.turbine, &p.contact);
+    let model = common::model();
+    let (p, axis) = (&model.params, model.turbine_axis_m());
+    let contact = TurbineContact::new(&p.turbine, axis, &p.contact);
     let k = p.contact.stiffness_n_per_m;
     // Tip on the x axis, inside the surface by 2 cm.
-    let surface_x = p.turbine.axis_position_m[0] - p.turbine.radius_m;
-    let tip = Vector3::new(
-        surface_x - p.contact.tip_radius_m + 0.02,
-        p.turbine.axis_position_m[1],
-        5.0,
-    );
+    let surface_x = axis[0] - p.turbine.radius_m;
+    let tip = Vector3::new(surface_x - p.contact.tip_radius_m + 0.02, axis[1], 5.0);
     let still = contact.evaluate(&tip, &Vector3::zeros(), None);
     assert_rel("penetration", still.penetration_m, 0.02, 1e-9);
     assert_rel("spring force", -still.force_n.x, k * 0.02, 1e-9);
@@ -729,10 +726,11 @@ fn the_equivalent_backend_feels_heel_and_the_telescope_weight_as_its_hand_model_
 
 #[test]
 fn contact_damping_and_friction_have_their_magnitudes() {
-    let p = common::model().params;
+    let model = common::model();
+    let (p, axis) = (&model.params, model.turbine_axis_m());
     let c = &p.contact;
-    let contact = TurbineContact::new(&p.turbine, c);
-    let surface_x = p.turbine.axis_position_m[0] - p.turbine.radius_m;
+    let contact = TurbineContact::new(&p.turbine, axis, c);
+    let surface_x = axis[0] - p.turbine.radius_m;
     let depth = 0.02;
     let tip = Vector3::new(surface_x - c.tip_radius_m + depth, 0.0, 5.0);
     // Pressing in at 0.1 m/s: F_n = k δ + c v = 1e5 · 0.02 + 1e4 · 0.1 = 3000 N.

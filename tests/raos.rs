@@ -1,6 +1,9 @@
 //! The RAO reader (WAMIT .4) and the built-in vessel's RAOs, against the physics of long
 //! waves and the hull's symmetry.
 
+mod common;
+
+use gangway::model::hull::Hull;
 use gangway::sim::waves::rao::{Raos, BUILT_IN};
 
 const HEAVE: usize = 2;
@@ -96,7 +99,7 @@ fn raos_interpolate_linearly_between_the_files_points() {
     let (lo, hi) = r.omega_range_rad_s();
     let e = r.at(hi * 1.5, 90.0).unwrap_err();
     assert!(
-        e.contains("outside its frequencies") && e.contains("sov85.4"),
+        e.contains("outside its frequencies") && e.contains("sov88.4"),
         "{e}"
     );
     assert!(r.at(lo * 0.5, 90.0).is_err());
@@ -112,7 +115,7 @@ fn a_bad_rao_file_names_the_file_line_and_field() {
         v[k] = text;
         v.join("\n")
     };
-    let nan = lines[first].replacen("1.382316E-02", "NaN", 1);
+    let nan = lines[first].replacen("5.468805E-03", "NaN", 1);
     assert_ne!(nan, lines[first]);
     let e = Raos::parse("bad.4", &with(first, &nan)).unwrap_err();
     assert!(
@@ -133,10 +136,10 @@ fn a_bad_rao_file_names_the_file_line_and_field() {
     )
     .unwrap_err();
     assert!(e.contains("I = 7"), "{e}");
-    let wrong = lines[first].replacen("2.277508E-02", "3.277508E-02", 1);
+    let wrong = lines[first].replacen("1.383799E-02", "2.383799E-02", 1);
     let e = Raos::parse("bad.4", &with(first, &wrong)).unwrap_err();
     assert!(e.contains("do not agree"), "{e}");
-    assert!(lines[first].contains("2.277508E-02"));
+    assert!(lines[first].contains("1.383799E-02"));
 }
 
 use gangway::sim::vessel_motion::MotionSource;
@@ -297,4 +300,248 @@ fn a_spread_head_sea_sways_and_rolls_the_vessel() {
         head < spread_heave && spread_heave < beam,
         "heave: head {head}, spread {spread_heave}, beam {beam}"
     );
+}
+
+/// The number after `key = ` in the RAO file's header (what Capytaine computed of the hull).
+fn header_value(key: &str) -> f64 {
+    let line = BUILT_IN
+        .lines()
+        .take_while(|l| l.starts_with('#'))
+        .find(|l| l.contains(&format!("{key} = ")))
+        .unwrap_or_else(|| panic!("the header has no {key}"));
+    header_values(line, key)[0]
+}
+
+/// The numbers of `key = x` or `key = [x, y, z]` in a header line.
+fn header_values(line: &str, key: &str) -> Vec<f64> {
+    let rest = &line[line.find(&format!("{key} = ")).unwrap() + key.len() + 3..];
+    let value = if let Some(list) = rest.strip_prefix('[') {
+        &list[..list.find(']').unwrap()]
+    } else {
+        rest.split([',', ' ']).next().unwrap()
+    };
+    value
+        .split(',')
+        .map(|v| {
+            v.trim()
+                .parse()
+                .unwrap_or_else(|e| panic!("{key}: {v}: {e}"))
+        })
+        .collect()
+}
+
+/// The centre of buoyancy's z in Capytaine's frame (the waterline at 0).
+fn header_cob_z_m() -> f64 {
+    let line = BUILT_IN.lines().find(|l| l.contains("cob_m = ")).unwrap();
+    header_values(line, "cob_m")[2]
+}
+
+/// The hull's hydrostatics by hand: its sections integrated in closed form (a rectangle less
+/// the bilge's corners, each r²(1 − π/4) with its centroid r (5/6 − π/4)/(1 − π/4) above the
+/// keel) and along the length by Simpson's rule, against what Capytaine's panel integrals gave.
+struct Hydrostatics {
+    volume_m3: f64,
+    /// The centre of buoyancy below the waterline, in m.
+    kb_below_waterline_m: f64,
+    gm_m: f64,
+}
+
+fn hand_hydrostatics(h: &Hull) -> Hydrostatics {
+    let corner = 1.0 - std::f64::consts::FRAC_PI_4;
+    let corner_centroid = (5.0 / 6.0 - std::f64::consts::FRAC_PI_4) / corner;
+    let section = |x: f64| {
+        (
+            h.half_breadth_m(x),
+            h.keel_depth_m(x),
+            h.bilge_radius_at_m(x),
+        )
+    };
+    let along = |f: &dyn Fn(f64, f64, f64) -> f64| {
+        common::simpson(
+            |x| {
+                let (b, t, r) = section(x);
+                f(b, t, r)
+            },
+            h.stern_x_m,
+            h.bow_x_m,
+            4000,
+        )
+    };
+    let volume = along(&|b, t, r| 2.0 * (b * t - corner * r * r));
+    // The section's area times its centroid's depth (positive down).
+    let moment =
+        along(&|b, t, r| 2.0 * (b * t * t / 2.0 - corner * r * r * (t - corner_centroid * r)));
+    let inertia = along(&|b, _, _| 2.0 / 3.0 * b * b * b);
+    let kb_below = moment / volume;
+    let g_above = h.cog_above_waterline_m();
+    Hydrostatics {
+        volume_m3: volume,
+        kb_below_waterline_m: kb_below,
+        gm_m: inertia / volume - kb_below - g_above,
+    }
+}
+
+/// Displacement, centre of buoyancy and GM of the built-in hull by hand, against the
+/// RAO file's (Capytaine's panels: the bilge's arcs as 4 chords, 47 stations), and the GM
+/// inside the 1.5-2.5 m of a loaded SOV.
+#[test]
+fn the_hulls_hydrostatics_match_a_hand_integration() {
+    let hull = Hull::built_in();
+    let hand = hand_hydrostatics(&hull);
+    // The chords cut 0.02 r² from each bilge: 0.5 % of the section.
+    common::assert_rel(
+        "displacement volume",
+        header_value("volume_m3"),
+        hand.volume_m3,
+        0.01,
+    );
+    // cob_m is Capytaine's z of the centre of buoyancy, the waterline at 0.
+    common::assert_abs(
+        "centre of buoyancy below the waterline",
+        -header_cob_z_m(),
+        hand.kb_below_waterline_m,
+        0.03,
+        "m",
+    );
+    common::assert_abs("GM", header_value("gm_m"), hand.gm_m, 0.05, "m");
+    assert!((1.5..=2.5).contains(&hand.gm_m), "GM {} m", hand.gm_m);
+    // The README's table: 7842 m³, KB 3.26 m, GM 2.00 m (by hand, to its rounding and the
+    // panels' 1 %).
+    common::assert_rel("README's displacement", hand.volume_m3, 7842.0, 0.01);
+    common::assert_abs(
+        "README's KB",
+        hull.draft_m - hand.kb_below_waterline_m,
+        3.26,
+        0.03,
+        "m",
+    );
+    common::assert_abs("README's GM", hand.gm_m, 2.00, 0.05, "m");
+    // C44 = ρ g ∇ GM.
+    common::assert_rel(
+        "C44",
+        header_value("c44_n_m"),
+        hull.water_density_kg_m3 * 9.81 * hand.volume_m3 * hand.gm_m,
+        0.02,
+    );
+}
+
+/// The roll resonance: the beam-sea roll RAO peaks at 2π k/√(g GM) (k the radius of
+/// gyration, GM by hand) stretched by the added inertia, √(1 + A44/I44), between 8 and 14 s,
+/// with at least 3 of the file's frequencies inside its half-power band.
+#[test]
+fn the_roll_resonance_lies_between_8_and_14_s_and_the_grid_resolves_it() {
+    let hull = Hull::built_in();
+    let gm = hand_hydrostatics(&hull).gm_m;
+    let r = Raos::built_in();
+    let roll: Vec<f64> = r
+        .omega_rad_s
+        .iter()
+        .map(|&w| r.at(w, 90.0).unwrap()[ROLL].norm())
+        .collect();
+    let k = (0..roll.len())
+        .max_by(|&a, &b| roll[a].total_cmp(&roll[b]))
+        .unwrap();
+    assert!(k > 0 && k + 1 < roll.len());
+    // The peak between the grid's points: the parabola through the three around it.
+    let (w0, w1, w2) = (r.omega_rad_s[k - 1], r.omega_rad_s[k], r.omega_rad_s[k + 1]);
+    let (y0, y1, y2) = (roll[k - 1], roll[k], roll[k + 1]);
+    let num = (w1 - w0).powi(2) * (y1 - y2) - (w1 - w2).powi(2) * (y1 - y0);
+    let den = (w1 - w0) * (y1 - y2) - (w1 - w2) * (y1 - y0);
+    let peak_period_s = 2.0 * std::f64::consts::PI / (w1 - 0.5 * num / den);
+    let dry_s = 2.0 * std::f64::consts::PI * hull.roll_radius_of_gyration_m / (9.81 * gm).sqrt();
+    let added = header_value("a44_kg_m2") / header_value("i44_kg_m2");
+    assert!((0.05..0.4).contains(&added), "A44/I44 = {added}");
+    common::assert_rel(
+        "roll peak period",
+        peak_period_s,
+        dry_s * (1.0 + added).sqrt(),
+        0.015,
+    );
+    assert!(
+        (8.0..=14.0).contains(&peak_period_s),
+        "roll resonance at {peak_period_s} s"
+    );
+    let peak2 = roll[k] * roll[k];
+    let inside = roll.iter().filter(|&&x| x * x >= 0.5 * peak2).count();
+    assert!(inside >= 3, "{inside} frequencies in the half-power band");
+    // The README's figures: the peak at 11.6 s, 10.8 s dry, A44/I44 0.168, 5 grid points.
+    common::assert_abs("README's roll peak", peak_period_s, 11.6, 0.05, "s");
+    common::assert_abs("README's dry roll period", dry_s, 10.8, 0.05, "s");
+    common::assert_abs("README's A44/I44", added, 0.168, 0.0005, "");
+    assert_eq!(
+        inside, 5,
+        "the README's 5 frequencies in the half-power band"
+    );
+}
+
+/// Long waves tilt the vessel with the surface: pitch in head seas → the wave slope k A,
+/// k = ω²/g, and roll in beam seas likewise (the hull is short against a 2.7 km wave).
+#[test]
+fn in_long_waves_the_vessel_tilts_with_the_wave_slope() {
+    let r = Raos::built_in();
+    let (lo, _) = r.omega_range_rad_s();
+    let slope = lo * lo / 9.81;
+    common::assert_rel(
+        "pitch, head seas",
+        r.at(lo, 180.0).unwrap()[4].norm(),
+        slope,
+        0.1,
+    );
+    common::assert_rel(
+        "roll, beam seas",
+        r.at(lo, 90.0).unwrap()[ROLL].norm(),
+        slope,
+        0.1,
+    );
+}
+
+/// Mirroring: the file's headings over 0-180° give those over 180-360° by the centre plane's
+/// symmetry; Capytaine solved 195-345° as such (tests/data/sov88-mirrored.4) and agrees to
+/// the files' printed digits, in head seas (195° against 165°) as at every other heading.
+#[test]
+fn mirrored_headings_match_the_solver_at_those_headings() {
+    let r = Raos::built_in();
+    let solved = Raos::parse(
+        "tests/data/sov88-mirrored.4",
+        include_str!("data/sov88-mirrored.4"),
+    )
+    .unwrap();
+    assert!(solved.headings_deg.contains(&195.0));
+    let mut compared = 0;
+    for &w in &solved.omega_rad_s {
+        for &beta in &solved.headings_deg {
+            let (got, want) = (r.at(w, beta).unwrap(), solved.at(w, beta).unwrap());
+            for m in 0..6 {
+                let scale = want[m].norm().max(1e-6);
+                assert!(
+                    (got[m] - want[m]).norm() <= 2e-4 * scale + 1e-8,
+                    "mode {m} at {w} rad/s, {beta} deg: mirrored {} solved {}",
+                    got[m],
+                    want[m]
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared >= 6 * 6 * 15, "{compared}");
+}
+
+/// Beam seas of Hs 3 m, Tp 9 s (JONSWAP, DNV's γ = 1 there) roll the built-in vessel about
+/// 2.1° RMS, √∫|RAO|²S dω over the file's frequencies (the README's figure; the box of
+/// before rolled 0.25°, the measurement).
+#[test]
+fn beam_seas_of_hs_3_m_roll_the_sov_about_2_degrees_rms() {
+    use gangway::sim::waves::{Jonswap, Spectrum};
+    let r = Raos::built_in();
+    let s = Jonswap::new(3.0, 9.0, Jonswap::default_gamma(3.0, 9.0)).unwrap();
+    let (lo, hi) = r.omega_range_rad_s();
+    let n = 20_000;
+    let dw = (hi - lo) / n as f64;
+    let variance: f64 = (0..n)
+        .map(|k| {
+            let w = lo + dw * (k as f64 + 0.5);
+            r.at(w, 90.0).unwrap()[ROLL].norm_sqr() * s.density(w) * dw
+        })
+        .sum();
+    common::assert_abs("roll RMS", variance.sqrt().to_degrees(), 2.1, 0.1, "deg");
 }

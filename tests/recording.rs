@@ -633,3 +633,47 @@ fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
 fn with_duration(model: &gangway::Model, name: &str, duration_s: f64) -> Scenario {
     Scenario::load_with(model, name, Overrides::new().duration_s(duration_s)).unwrap()
 }
+
+/// The recording draws the layout: the walk-to-work hull's waterline where the hull's
+/// outline is (stern to stem, the half-beam at its widest, at the waterline's height in the
+/// vessel frame), its surface in place of the URDF's vessel mesh, the tower where the
+/// layout stands it, and the turbine on its axis.
+#[test]
+fn a_recording_draws_the_layout() {
+    let base = common::model();
+    let layout = gangway::model::layout::Layout::load("walk-to-work").unwrap();
+    let model = base.with_layout(&layout).unwrap();
+    let hull = layout.hull.clone().unwrap();
+    let scenario = Scenario::load_with(
+        &model,
+        "model/operability/amc.toml",
+        Overrides::new().duration_s(0.1).sea_state("calm"),
+    )
+    .unwrap();
+    let out = temp("layout.rrd");
+    readback::record(&model, &scenario, &out);
+    let r = Readback::open(&out);
+    let strips = r.values_of::<rerun::components::LineStrip3D>("/world/vessel/waterline", "strips");
+    let points: Vec<[f32; 3]> = strips[0].0.iter().map(|p| p.0).collect();
+    let (lo, hi) = points.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| {
+        (lo.min(p[0]), hi.max(p[0]))
+    });
+    assert_eq!(
+        (lo as f64, hi as f64),
+        (hull.stern_x_m as f32 as f64, hull.bow_x_m as f32 as f64)
+    );
+    let widest = points.iter().map(|p| p[1].abs()).fold(0.0f32, f32::max);
+    assert_eq!(widest as f64, 0.5 * hull.beam_m);
+    for p in &points {
+        assert_eq!(p[2] as f64, -hull.cog_above_waterline_m() as f32 as f64);
+    }
+    assert!(r.entities().contains("/world/vessel/mesh"));
+    let tower = r.rows::<rerun::components::Translation3D>("/world/vessel/tower", "translation");
+    let t = layout.tower.unwrap().position_m;
+    assert_eq!(tower[0].1[0].0 .0, [t.x as f32, t.y as f32, t.z as f32]);
+    let centres = r.values_of::<rerun::components::Translation3D>("/world/turbine", "centers");
+    let [ax, ay] = model.turbine_axis_m();
+    let c = centres[0].0 .0;
+    assert_eq!((c[0], c[1]), (ax as f32, ay as f32));
+    let _ = std::fs::remove_file(&out);
+}

@@ -152,8 +152,7 @@ fn the_landing_touches_the_turbine_where_the_geometry_says() {
     let p = &model.params;
     let s = Scenario::load_with(&model, "landing", Overrides::new().sea_state("calm")).unwrap();
     let mut sim = s.simulation(&model, s.backend()).unwrap();
-    let expected =
-        p.turbine.axis_position_m[0] - p.turbine.radius_m - p.contact.tip_radius_m - 30.0;
+    let expected = model.turbine_axis_m()[0] - p.turbine.radius_m - p.contact.tip_radius_m - 30.0;
     while sim.outputs().contact.force_n.norm() == 0.0 {
         assert!(sim.time_s() < 15.0, "no contact by 15 s");
         sim.step(&s.timeline().at(sim.time_s())).unwrap();

@@ -5,8 +5,10 @@ diagram in (Hs, Tp).
 Source: the joint model of Hs and Tz that DNV-RP-C205 (section 3.6.3, app. C) gives for the
 North Atlantic: Hs a 3-parameter Weibull (scale 3.041 m, shape 1.484, location 0.661 m);
 ln Tz given Hs normal with mean a0 + a1 Hs^a2 (0.70, 1.27, 0.131) and standard deviation
-b0 + b1 exp(b2 Hs) (0.1334, 0.0264, -0.1906). Tp = Tz / (0.6673 + 0.05037 g - 0.006230 g^2
-+ 0.0003341 g^3) with JONSWAP's g = 3.3 (DNV-RP-C205 3.5.5.4): Tp = 1.286 Tz.
+b0 + b1 exp(b2 Hs) (0.1334, 0.0264, -0.1906). Tz = Tp (0.6673 + 0.05037 g - 0.006230 g^2
++ 0.0003341 g^3) (DNV-RP-C205 3.5.5.4) with the same JONSWAP g as the study's cases:
+DNV-RP-C205 3.5.5.5's g(Tp / sqrt(Hs)), 5 up to 3.6, exp(5.75 - 1.15 Tp / sqrt(Hs)) to 5,
+1 beyond, at the Hs bin's centre (Tp = 1.25-1.41 Tz).
 The parameters are as the literature quotes DNV-RP-C205's North Atlantic model; they were
 not checked against the standard itself here. For a site, use a measured diagram
 (gangway operability --scatter FILE).
@@ -15,16 +17,23 @@ Cells: Hs bins 0.5 m wide up to 12 m, each row's hs_m its upper bound; Tp bins 1
 tp_s their centre, 2-22 s. The probability is P(Hs in bin) x P(Tp in bin | Hs at the bin's
 centre). A cell steeper than DNV-RP-C205 3.5.5.4's limit (S_p = 2 pi Hs / (g Tp^2) above
 1/15 at Tp <= 8 s, 1/25 at Tp >= 15 s, linear between; g = 9.81 m/s^2) is a breaking sea,
-not a sea state: the joint model's tail puts 0.042 % of the time there, left out. Run: python3 make_scatter.py > scatter-north-atlantic.csv (standard library only).
+not a sea state: the joint model's tail puts 0.077 % of the time there (43 cells), left out. Run: python3 make_scatter.py > scatter-north-atlantic.csv (standard library only).
 """
 import math
 
 ALPHA, BETA, GAMMA = 3.041, 1.484, 0.661
 A0, A1, A2 = 0.70, 1.27, 0.131
 B0, B1, B2 = 0.1334, 0.0264, -0.1906
-JONSWAP_GAMMA = 3.3
-TZ_OVER_TP = (0.6673 + 0.05037 * JONSWAP_GAMMA - 0.006230 * JONSWAP_GAMMA**2
-              + 0.0003341 * JONSWAP_GAMMA**3)
+
+
+def jonswap_gamma(hs, tp):
+    """DNV-RP-C205 3.5.5.5: the peak enhancement from Tp / sqrt(Hs) (src/sim/waves/spectrum.rs)."""
+    r = tp / math.sqrt(hs)
+    return 5.0 if r <= 3.6 else math.exp(5.75 - 1.15 * r) if r < 5.0 else 1.0
+
+
+def tz_over_tp(g):
+    return 0.6673 + 0.05037 * g - 0.006230 * g**2 + 0.0003341 * g**3
 
 
 def breaking_hs(tp):
@@ -40,7 +49,7 @@ def hs_cdf(h):
 def tp_cdf(tp, hs):
     mu = A0 + A1 * hs**A2
     sigma = B0 + B1 * math.exp(B2 * hs)
-    tz = tp * TZ_OVER_TP
+    tz = tp * tz_over_tp(jonswap_gamma(hs, tp))  # increasing in tp: a CDF in Tp
     return 0.5 * (1.0 + math.erf((math.log(tz) - mu) / (sigma * math.sqrt(2.0))))
 
 

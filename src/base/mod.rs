@@ -1,5 +1,7 @@
-//! The ground every room stands on: errors, the three axes and one value per axis, units.
+//! The ground every room stands on: errors, the three axes and one value per axis, units,
+//! and the inputs that ship compiled in.
 
 pub mod axis;
 pub mod error;
+pub mod shipped;
 pub mod units;

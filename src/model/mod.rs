@@ -3,19 +3,22 @@
 //! A model folder holds all three; [`Model::from_sources`] takes the embedded control file.
 
 pub mod equivalent_inertia;
+pub mod hull;
 pub mod joint_space_dynamics;
 pub mod joints;
 pub mod kinematics;
+pub mod layout;
 pub mod luff_geometry;
 pub mod mechanism;
 
 use std::path::{Path, PathBuf};
 
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
 use crate::base::error::{Error, Result};
 use crate::model::joints::JointPositions;
 use crate::model::kinematics::DhChain;
+use crate::model::layout::Layout;
 use crate::model::luff_geometry::LuffGeometry;
 use crate::model::mechanism::Mechanism;
 use crate::params::{ControlParams, Params};
@@ -58,11 +61,18 @@ pub const BOOM_ANCHOR_LINK: &str = "luff_cylinder_boom_anchor";
 /// How far the URDF may disagree with the TOML lengths before loading fails, in m.
 const CONSISTENCY_TOLERANCE_M: f64 = 1e-6;
 
-/// Mechanism and parameters.
+/// The URDF's fixed joint a layout places: the tower's foot on the vessel.
+pub const MOUNT_JOINT: &str = "mount";
+
+/// Mechanism and parameters, placed by a layout.
 #[derive(Debug, Clone)]
 pub struct Model {
     pub mechanism: Mechanism,
     pub params: Params,
+    /// Where the tower and the turbine stand ([`Model::with_layout`]; the spec's by default).
+    pub layout: Layout,
+    /// The layout's working pose ([`layout`]), within the joints' limits.
+    pub working_pose: JointPositions,
     /// Folder the URDF's relative mesh paths resolve against (None when embedded).
     pub dir: Option<PathBuf>,
     /// The parameter file as read, for errors found after loading.
@@ -130,6 +140,8 @@ impl Model {
         let model = Model {
             mechanism,
             params,
+            layout: Layout::spec(),
+            working_pose: JointPositions::default(),
             dir,
             params_file: params_file.to_string(),
             control: ControlParams::from_toml(CONTROL_EMBEDDED_NAME, EMBEDDED_CONTROL)?,
@@ -138,7 +150,184 @@ impl Model {
             control_text: EMBEDDED_CONTROL.to_string(),
         };
         model.check_consistency(params_file)?;
+        let layout = model.layout.clone();
+        model.with_layout(&layout)
+    }
+
+    /// This model placed by `layout`: the tower's foot (the URDF's joint "mount") where the
+    /// layout stands it, the turbine where it stands, and the working pose, checked: the tower
+    /// on the deck, the turbine clear of the hull, the working pose within the joints' limits.
+    /// Each refusal is one error naming the layout's file, the field and the clearance.
+    pub fn with_layout(&self, layout: &Layout) -> Result<Model> {
+        let mut model = Model {
+            layout: layout.clone(),
+            ..self.clone()
+        };
+        let file = &layout.file;
+        if let Some(tower) = layout.tower {
+            let m = &mut model.mechanism;
+            let mount = m
+                .joints
+                .iter()
+                .position(|j| j.name == MOUNT_JOINT)
+                .ok_or_else(|| Error::Urdf {
+                    file: m.file.clone(),
+                    message: format!(
+                        "has no joint {MOUNT_JOINT:?}, which {file} places (its [tower])"
+                    ),
+                })?;
+            m.joints[mount].origin = Isometry3::from_parts(
+                Translation3::from(tower.position_m),
+                UnitQuaternion::from_axis_angle(&Vector3::z_axis(), tower.parked_heading_rad),
+            );
+            if let Some(hull) = &layout.hull {
+                let d = hull.signed_distance_m(tower.position_m.x, tower.position_m.y);
+                if d >= 0.0 {
+                    return Err(Error::invalid(
+                        file,
+                        "tower.position_m",
+                        format!(
+                            "[{}, {}, {}]",
+                            tower.position_m.x, tower.position_m.y, tower.position_m.z
+                        ),
+                        format!(
+                            "the tower stands {d:.2} m off the deck of hull {} ({})",
+                            hull.name, hull.file
+                        ),
+                    ));
+                }
+            }
+        }
+        let turbine = &model.params.turbine;
+        let [ax, ay] = layout.turbine_axis_m;
+        if let Some(hull) = &layout.hull {
+            let clearance = hull.signed_distance_m(ax, ay) - turbine.radius_m;
+            if clearance <= 0.0 {
+                return Err(Error::invalid(
+                    file,
+                    "turbine.distance_m",
+                    layout.turbine_distance_m,
+                    format!(
+                        "the turbine (radius {} m, its axis at x = {ax:.2} m, y = {ay:.2} m) reaches {:.2} m into hull {} (clearance {clearance:.2} m; {})",
+                        turbine.radius_m,
+                        -clearance,
+                        hull.name,
+                        hull.file
+                    ),
+                ));
+            }
+        }
+        model.working_pose = model
+            .reach_working_pose()
+            .map_err(|e| match (e, &layout.hull) {
+                // The hull sets the heights: the landing's in the world is above its waterline.
+                (
+                    Error::Invalid {
+                        file,
+                        field,
+                        value,
+                        reason,
+                    },
+                    Some(hull),
+                ) => Error::Invalid {
+                    file,
+                    field,
+                    value,
+                    reason: format!("{reason} (on hull {}, {})", hull.name, hull.file),
+                },
+                (e, _) => e,
+            })?;
         Ok(model)
+    }
+
+    /// The layout's working pose: the gangway slewed to face the turbine's axis, the tip at
+    /// the landing's height with its bumper `start_clearance_m` from the turbine's surface
+    /// (eq. 2.19-2.24), rounded to 1e-9 rad and m (a pose an operator sets).
+    fn reach_working_pose(&self) -> Result<JointPositions> {
+        let layout = &self.layout;
+        let m = &self.mechanism;
+        let poses = m.link_poses(&JointPositions::default());
+        let mounting = m.joint_frame(m.actuated[0], &poses);
+        let king = mounting.translation.vector;
+        let [ax, ay] = layout.turbine_axis_m;
+        let (dx, dy) = (ax - king.x, ay - king.y);
+        let to_axis = (dx * dx + dy * dy).sqrt();
+        let gap = self.params.turbine.radius_m
+            + self.params.contact.tip_radius_m
+            + layout.start_clearance_m;
+        let file = &layout.file;
+        if to_axis <= gap {
+            return Err(Error::invalid(
+                file,
+                "turbine.distance_m",
+                layout.turbine_distance_m,
+                format!(
+                    "the turbine's axis is {to_axis:.2} m from the slew axis: the working pose's tip would be inside the turbine"
+                ),
+            ));
+        }
+        let reach = to_axis - gap;
+        let target = Point3::new(
+            king.x + dx / to_axis * reach,
+            king.y + dy / to_axis * reach,
+            layout.landing_z_m(),
+        );
+        let p = mounting.inverse() * target;
+        let q = self.dh().inverse(&p.coords).map_err(|e| {
+            Error::invalid(
+                file,
+                "landing.height_m",
+                layout.landing_height_m,
+                e.to_string(),
+            )
+        })?;
+        let round = |x: f64| (x * 1e9).round() / 1e9;
+        let q = JointPositions::new(
+            round(q.slew_angle_rad),
+            round(q.luff_angle_rad),
+            round(q.telescope_extension_m),
+        );
+        let fields = [
+            (
+                "turbine.bearing_deg",
+                layout.turbine_bearing_rad.to_degrees(),
+                "deg",
+                180.0 / std::f64::consts::PI,
+            ),
+            (
+                "landing.height_m",
+                layout.landing_height_m,
+                "deg",
+                180.0 / std::f64::consts::PI,
+            ),
+            ("turbine.distance_m", layout.turbine_distance_m, "m", 1.0),
+        ];
+        for (k, (field, value, unit, per_si)) in fields.into_iter().enumerate() {
+            let j = m.actuated_joint(k);
+            let v = q.as_vector()[k];
+            let beyond = (j.lower - v).max(v - j.upper);
+            if beyond > 0.0 {
+                return Err(Error::invalid(
+                    file,
+                    field,
+                    value,
+                    format!(
+                        "the working pose needs the {} joint at {:.3} {unit}, {:.3} {unit} beyond its limits [{:.3}, {:.3}] {unit}",
+                        j.name,
+                        v * per_si,
+                        beyond * per_si,
+                        j.lower * per_si,
+                        j.upper * per_si
+                    ),
+                ));
+            }
+        }
+        Ok(q)
+    }
+
+    /// The turbine's axis in the world frame, x and y, in m (the layout's).
+    pub fn turbine_axis_m(&self) -> [f64; 2] {
+        self.layout.turbine_axis_m
     }
 
     /// The text of `gangway.toml` as read.
@@ -163,7 +352,8 @@ impl Model {
             ..self.clone()
         };
         model.check_consistency(&self.params_file)?;
-        Ok(model)
+        let layout = model.layout.clone();
+        model.with_layout(&layout)
     }
 
     /// What the gangway needs of its parameters beyond their ranges.

@@ -172,10 +172,9 @@ hydraulics::parameters! {
 }
 
 hydraulics::parameters! {
-    /// The wind turbine: a vertical cylinder in the world frame.
+    /// The wind turbine: a vertical cylinder in the world frame, its axis where the layout
+    /// stands it (`crate::model::layout`).
     pub struct Turbine where bottom_below_top {
-        /// World x, y of the cylinder axis, in m.
-        axis_position_m[2] = "axis_position_m" in Si, Finite;
         /// Cylinder radius, in m.
         radius_m = "radius_m" in Si, Positive;
         /// World z of the cylinder's bottom, in m.

@@ -58,6 +58,25 @@ fn parts(pose: &Isometry3<f64>) -> ([f32; 3], [f32; 4]) {
     )
 }
 
+/// A hull's surface as a mesh, flat-shaded (each triangle its own vertices and normal).
+fn hull_mesh(hull: &crate::model::hull::Hull) -> rerun::Mesh3D {
+    let tris = hull.surface_triangles(60);
+    let mut positions = Vec::with_capacity(3 * tris.len());
+    let mut normals = Vec::with_capacity(3 * tris.len());
+    for t in &tris {
+        let [a, b, c] = t.map(Vector3::from);
+        let n = (b - a)
+            .cross(&(c - a))
+            .try_normalize(1e-12)
+            .unwrap_or(Vector3::z());
+        for p in [a, b, c] {
+            positions.push(v32(&p));
+            normals.push(v32(&n));
+        }
+    }
+    rerun::Mesh3D::new(positions).with_vertex_normals(normals)
+}
+
 /// Buffers 3D frames at its rate between sends.
 pub struct SceneColumns {
     links: [usize; 5],
@@ -120,6 +139,32 @@ impl SceneColumns {
             110
         };
         for (i, (_, path)) in CHAIN.iter().enumerate() {
+            if i == 0 {
+                if let Some(hull) = &model.layout.hull {
+                    // The layout's hull in place of the URDF's vessel mesh, and its waterline.
+                    let [r, g, b] = COLOURS[0];
+                    log(
+                        self.path(&format!("{path}/mesh")),
+                        &hull_mesh(hull).with_albedo_factor(
+                            rerun::datatypes::Rgba32::from_unmultiplied_rgba(r, g, b, alpha),
+                        ),
+                    )?;
+                    let z = -hull.cog_above_waterline_m() as f32;
+                    let mut outline: Vec<[f32; 3]> = hull
+                        .outline_m(96)
+                        .iter()
+                        .map(|&[x, y]| [x as f32, y as f32, z])
+                        .collect();
+                    outline.push(outline[0]);
+                    log(
+                        self.path(&format!("{path}/waterline")),
+                        &rerun::LineStrips3D::new([outline])
+                            .with_radii([0.08])
+                            .with_colors([rerun::Color::from_rgb(40, 120, 200)]),
+                    )?;
+                    continue;
+                }
+            }
             for (k, (file, origin)) in model.mechanism.links[self.links[i]]
                 .meshes
                 .iter()
@@ -151,8 +196,8 @@ impl SceneColumns {
                 [t.radius_m as f32],
             )
             .with_centers([[
-                t.axis_position_m[0] as f32,
-                t.axis_position_m[1] as f32,
+                model.turbine_axis_m()[0] as f32,
+                model.turbine_axis_m()[1] as f32,
                 ((t.bottom_z_m + t.top_z_m) / 2.0) as f32,
             ]])
             .with_colors([rerun::Color::from_rgb(230, 230, 235)]),

@@ -58,7 +58,7 @@ pub enum SpectrumKind {
 
 /// `[vessel] sea = { spectrum = "jonswap", hs_m = 2.5, tp_s = 8.0, heading_deg = 150, seed = 1 }`:
 /// an irregular sea (crate::sim::waves) through the vessel's RAOs (`raos`: "built-in", the
-/// 85 m vessel of `model/vessel/sov85.4`, or a WAMIT .4 file beside the scenario).
+/// 88 m service operation vessel of `model/vessel/sov88.4`, or a WAMIT .4 file beside the scenario).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SeaSpec {
@@ -160,9 +160,20 @@ impl SeaSpec {
     }
 }
 
+/// `[initial] pose = "layout"`: a named pose in place of the three joints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InitialPose {
+    /// The layout's working pose (`crate::Model::working_pose`): facing the turbine at the
+    /// landing's height, the bumper `start_clearance_m` from it.
+    Layout,
+}
+
 #[derive(Debug, Clone, Copy, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InitialSection {
+    /// A named pose; slew_deg, luff_deg and telescope_m are then left out.
+    pub pose: Option<InitialPose>,
     #[serde(default)]
     pub slew_deg: f64,
     #[serde(default)]

@@ -4,7 +4,7 @@ use crate::base::error::Result;
 use crate::model::joints::JointPositions;
 use crate::model::Model;
 use crate::scenario::check::Source;
-use crate::scenario::file::ScenarioFile;
+use crate::scenario::file::{InitialPose, ScenarioFile};
 use crate::sim::contact::TurbineContact;
 use crate::sim::vessel_motion::MotionSource;
 
@@ -19,7 +19,7 @@ pub fn initial_penetration(model: &Model, motion: &MotionSource, q: &JointPositi
     let vessel = motion.state(0.0);
     let tip_world = vessel.position_m + vessel.attitude * tip;
     let p = &model.params;
-    let state = TurbineContact::new(&p.turbine, &p.contact).evaluate(
+    let state = TurbineContact::new(&p.turbine, model.turbine_axis_m(), &p.contact).evaluate(
         &tip_world,
         &nalgebra::Vector3::zeros(),
         None,
@@ -37,11 +37,24 @@ impl Source<'_> {
         label: &str,
     ) -> Result<JointPositions> {
         let i = f.initial;
-        let initial = JointPositions::new(
-            i.slew_deg.to_radians(),
-            i.luff_deg.to_radians(),
-            i.telescope_m,
-        );
+        let initial = match i.pose {
+            Some(InitialPose::Layout) => {
+                if (i.slew_deg, i.luff_deg, i.telescope_m) != (0.0, 0.0, 0.0) {
+                    return Err(self.bad(
+                        "initial",
+                        "pose",
+                        &"\"layout\"",
+                        "the layout's working pose is the whole pose: leave out slew_deg, luff_deg and telescope_m",
+                    ));
+                }
+                self.model.working_pose
+            }
+            None => JointPositions::new(
+                i.slew_deg.to_radians(),
+                i.luff_deg.to_radians(),
+                i.telescope_m,
+            ),
+        };
         for (k, (key, shown, per_si)) in [
             ("slew_deg", i.slew_deg, 180.0 / std::f64::consts::PI),
             ("luff_deg", i.luff_deg, 180.0 / std::f64::consts::PI),
@@ -82,9 +95,9 @@ impl Source<'_> {
                 let d = motion.sample(0.0).value;
                 format!(
                         "the pose (slew {} deg, luff {} deg, telescope {} m) starts the tip {penetration_m:.3} m inside the turbine, with the vessel where {label} starts it (surge {:.2} m, sway {:.2} m, yaw {:.2} deg)",
-                        i.slew_deg,
-                        i.luff_deg,
-                        i.telescope_m,
+                        round6(initial.slew_angle_rad.to_degrees()),
+                        round6(initial.luff_angle_rad.to_degrees()),
+                        round6(initial.telescope_extension_m),
                         d[0],
                         d[1],
                         d[5].to_degrees()
@@ -93,4 +106,8 @@ impl Source<'_> {
         }
         Ok(initial)
     }
+}
+
+fn round6(x: f64) -> f64 {
+    (x * 1e6).round() / 1e6
 }

@@ -50,9 +50,9 @@ pub use file::{
 pub use initial::initial_penetration;
 pub use overrides::{Layer, Overrides};
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use crate::base::error::{Error, Result};
+use crate::base::error::Result;
 use crate::control::{OperatorTimeline, ValveTimeline};
 use crate::model::joints::JointPositions;
 use crate::model::Model;
@@ -259,45 +259,14 @@ impl Scenario {
 
     /// A shipped scenario by name, or a file by path, with `overrides`' scenario entries.
     pub fn load_with(model: &Model, name_or_file: &str, overrides: &Overrides) -> Result<Scenario> {
-        if let Some((name, text)) = EMBEDDED.iter().find(|(n, _)| *n == name_or_file) {
-            return Self::parse_with(
-                model,
-                name,
-                &format!("{SCENARIO_DIR}/{name}.toml (embedded)"),
-                text,
-                None,
-                overrides,
-            );
-        }
-        let path = Path::new(name_or_file);
-        if !path.exists() && !name_or_file.ends_with(".toml") {
-            return Err(Error::argument(
-                "--scenario",
-                name_or_file,
-                format!(
-                    "no such file or scenario; shipped: {}",
-                    embedded_names().join(", ")
-                ),
-            ));
-        }
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            file: file.clone(),
-            source,
-        })?;
-        let name = path
-            .file_stem()
-            .and_then(|s| s.to_str())
-            .unwrap_or("scenario")
-            .to_string();
-        Self::parse_with(
-            model,
-            &name,
-            &file,
-            &text,
-            path.parent().map(Path::to_path_buf),
-            overrides,
-        )
+        let s = crate::base::shipped::shipped_or_file(
+            name_or_file,
+            EMBEDDED,
+            SCENARIO_DIR,
+            "scenario",
+            "--scenario",
+        )?;
+        Self::parse_with(model, &s.name, &s.file, &s.text, s.dir, overrides)
     }
 
     /// Plant steps per plot interval for `plots_hz` samples per second (the nearest whole

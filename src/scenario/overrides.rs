@@ -51,6 +51,9 @@ pub struct Overrides {
     entries: Vec<Entry>,
     /// Where the last setter's entries start (for [`Overrides::named`]).
     mark: usize,
+    /// The layout the run's model is placed by (`crate::model::layout`): a shipped one's
+    /// name or a file. None: the model's own (the spec's).
+    layout: Option<String>,
 }
 
 /// A TOML value as a caller reads it (strings without quotes).
@@ -372,7 +375,7 @@ impl Overrides {
                 for e in self.layer(layer) {
                     let one = Overrides {
                         entries: vec![e.clone()],
-                        mark: 0,
+                        ..Overrides::default()
                     };
                     one.apply(layer, &mut t)?;
                     if let Err(why) = t.clone().try_into::<T>() {
@@ -395,6 +398,23 @@ impl Overrides {
     /// `model` with the entries for `gangway.toml` and `control.toml` applied and checked
     /// as the files are (borrowed when there are none).
     pub fn model<'m>(&self, model: &'m Model) -> Result<Cow<'m, Model>> {
+        let model = self.parameters(model)?;
+        match &self.layout {
+            None => Ok(model),
+            Some(layout) => Ok(Cow::Owned(
+                model.with_layout(&crate::model::layout::Layout::load(layout)?)?,
+            )),
+        }
+    }
+
+    /// The model placed by a layout: a shipped one (`walk-to-work`, `spec`) or a layout file.
+    pub fn layout(&mut self, name_or_file: &str) -> &mut Overrides {
+        self.layout = Some(name_or_file.to_string());
+        self
+    }
+
+    /// The parameter layers applied to `model`.
+    fn parameters<'m>(&self, model: &'m Model) -> Result<Cow<'m, Model>> {
         let has = |layer| self.layer(layer).next().is_some();
         if !has(Layer::Params) && !has(Layer::Control) {
             return Ok(Cow::Borrowed(model));

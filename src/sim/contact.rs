@@ -52,11 +52,12 @@ pub struct ContactState {
 }
 
 impl TurbineContact {
-    pub fn new(turbine: &Turbine, law: &Contact) -> TurbineContact {
+    /// The turbine standing with its axis at `axis_m` (world x, y, in m: the layout's).
+    pub fn new(turbine: &Turbine, axis_m: [f64; 2], law: &Contact) -> TurbineContact {
         let half_height = 0.5 * (turbine.top_z_m - turbine.bottom_z_m);
         let centre = Vector3::new(
-            turbine.axis_position_m[0],
-            turbine.axis_position_m[1],
+            axis_m[0],
+            axis_m[1],
             0.5 * (turbine.top_z_m + turbine.bottom_z_m),
         );
         // parry's cylinder stands along its y axis: turn y up to z.

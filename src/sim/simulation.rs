@@ -217,7 +217,11 @@ impl Simulation {
             circuits,
             plant,
             motion,
-            contact: Some(TurbineContact::new(&p.turbine, &p.contact)),
+            contact: Some(TurbineContact::new(
+                &p.turbine,
+                model.turbine_axis_m(),
+                &p.contact,
+            )),
             joint_stops,
             luff,
             vessel,

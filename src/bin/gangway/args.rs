@@ -122,6 +122,9 @@ pub struct ScenarioOverrides {
     /// control.toml, and VALUE in TOML (SI units, as in the files); repeatable.
     #[arg(long, value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// The layout: a shipped one (spec, the default; walk-to-work) or a layout TOML file.
+    #[arg(long, value_name = "NAME|FILE")]
+    pub layout: Option<String>,
 }
 
 impl ScenarioOverrides {
@@ -129,6 +132,9 @@ impl ScenarioOverrides {
     /// and named by its flag in errors).
     pub fn overrides(&self) -> Result<Overrides> {
         let mut o = Overrides::new();
+        if let Some(layout) = &self.layout {
+            o.layout(layout);
+        }
         if let Some(b) = self.dynamics {
             o.backend(b.into())
                 .named("--dynamics", Backend::from(b).name());

@@ -16,7 +16,7 @@ pub struct BenchArgs {
     #[arg(long)]
     json: bool,
     /// Instead: the cost of one 20-minute operability case (JONSWAP Hs 2.5 m, Tp 8 s,
-    /// heading 150 deg; AMC and bumper) on each backend, on one thread.
+    /// heading 150 deg, the walk-to-work layout; AMC and bumper) on each backend, on one thread.
     #[arg(long)]
     operability: bool,
 }
@@ -28,6 +28,10 @@ fn operability(model: &Model, json: bool) -> Result<()> {
     let stop = AtomicBool::new(false);
     let mut results = serde_json::Map::new();
     let duration_s = 1200.0;
+    // The study's default layout.
+    let model = &model.with_layout(&gangway::model::layout::Layout::load(
+        gangway::model::layout::WALK_TO_WORK,
+    )?)?;
     for backend in [Backend::Multibody, Backend::Equivalent] {
         for mode in [CaseMode::Amc, CaseMode::Bumper] {
             let case = Case {

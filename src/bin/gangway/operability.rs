@@ -38,9 +38,10 @@ struct MergeArgs {
     /// operability.png.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
-    /// A scatter diagram CSV (hs_m,tp_s,probability) in place of the built-in one.
+    /// A scatter diagram CSV (hs_m,tp_s,probability) in place of the built-in ones (the
+    /// North Atlantic's and the North Sea's); repeatable.
     #[arg(long, value_name = "FILE")]
-    scatter: Option<PathBuf>,
+    scatter: Vec<PathBuf>,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -89,6 +90,10 @@ struct StudyArgs {
     /// Wave seeds per sea state (1…N); a cell's limit is the lowest over them.
     #[arg(long, default_value_t = 1)]
     seeds: u64,
+    /// Instead of --seeds: the seeds A…B (a study's further seeds, to set beside one run
+    /// with fewer; the cases of a seed are the same in any study).
+    #[arg(long, value_name = "A:B", conflicts_with = "seeds")]
+    seed_range: Option<String>,
     /// The controller mode: AMC hold, bumper, or both in turn.
     #[arg(long, value_enum, default_value = "amc")]
     mode: ModeArg,
@@ -97,15 +102,19 @@ struct StudyArgs {
     criteria: Option<PathBuf>,
     #[arg(long, value_enum, default_value = "multibody")]
     dynamics: DynamicsArg,
-    /// Vessel RAOs, a WAMIT .4 file (default: the built-in 85 m vessel).
+    /// Vessel RAOs, a WAMIT .4 file (default: the built-in 88 m vessel, sov88).
     #[arg(long, value_name = "FILE")]
     raos: Option<PathBuf>,
     /// cos-2s directional spreading's s (DNV-RP-C205 3.5.8; default: long-crested seas).
     #[arg(long)]
     spreading_s: Option<f64>,
-    /// A scatter diagram CSV (hs_m,tp_s,probability) in place of the built-in one.
+    /// The layout: a shipped one (walk-to-work, spec) or a layout TOML file.
+    #[arg(long, default_value = gangway::model::layout::WALK_TO_WORK, value_name = "NAME|FILE")]
+    layout: String,
+    /// A scatter diagram CSV (hs_m,tp_s,probability) in place of the built-in ones (the
+    /// North Atlantic's and the North Sea's); repeatable.
     #[arg(long, value_name = "FILE")]
-    scatter: Option<PathBuf>,
+    scatter: Vec<PathBuf>,
     /// Output folder.
     #[arg(long, default_value = "operability", value_name = "DIR")]
     out: PathBuf,
@@ -124,14 +133,37 @@ pub fn main(model: &Model, a: OperabilityArgs) -> Result<()> {
     }
 }
 
+/// `A:B`, 1 ≤ A ≤ B.
+fn seed_range(text: &str) -> Result<Vec<u64>> {
+    let bad = || {
+        Error::argument(
+            "--seed-range",
+            text,
+            "must be A:B with 1 <= A <= B <= 1000000",
+        )
+    };
+    let (a, b) = text.split_once(':').ok_or_else(bad)?;
+    let (a, b): (u64, u64) = (
+        a.trim().parse().map_err(|_| bad())?,
+        b.trim().parse().map_err(|_| bad())?,
+    );
+    if !(1 <= a && a <= b && b <= 1_000_000) {
+        return Err(bad());
+    }
+    Ok((a..=b).collect())
+}
+
 fn grid(flag: &str, text: &str) -> Result<Vec<f64>> {
     GridAxis::parse(text)
         .map(|g| g.values)
         .map_err(|why| Error::argument(flag, text, why))
 }
 
-fn scatter(path: Option<&Path>) -> Result<Scatter> {
-    path.map_or_else(|| Ok(Scatter::embedded()), Scatter::load)
+fn scatters(paths: &[PathBuf]) -> Result<Vec<Scatter>> {
+    if paths.is_empty() {
+        return Ok(Scatter::shipped());
+    }
+    paths.iter().map(|p| Scatter::load(p)).collect()
 }
 
 fn study(model: &Model, a: StudyArgs) -> Result<()> {
@@ -150,13 +182,16 @@ fn study(model: &Model, a: StudyArgs) -> Result<()> {
         Some(p) => Criteria::load(p)?,
         None => Criteria::embedded(),
     };
-    let scatter = scatter(a.scatter.as_deref())?;
-    let study = Study {
+    let scatters = scatters(&a.scatter)?;
+    let mut study = Study {
         hs_m: grid("--hs-m", &a.hs_m)?,
         tp_s: grid("--tp-s", &a.tp_s)?,
         heading_deg: grid("--heading-deg", &a.heading_deg)?,
         duration_s: a.duration_s,
-        seeds: (1..=a.seeds).collect(),
+        seeds: match &a.seed_range {
+            None => (1..=a.seeds).collect(),
+            Some(r) => seed_range(r)?,
+        },
         modes: match a.mode {
             ModeArg::Amc => vec![CaseMode::Amc],
             ModeArg::Bumper => vec![CaseMode::Bumper],
@@ -172,10 +207,13 @@ fn study(model: &Model, a: StudyArgs) -> Result<()> {
             .as_ref()
             .map_or_else(|| "built-in".into(), |p| p.display().to_string()),
         spreading_s: a.spreading_s,
-        model: gangway::studies::operability::study::model_fingerprint(model),
+        layout: a.layout.clone(),
+        model: String::new(),
         gangway_version: env!("CARGO_PKG_VERSION").into(),
     };
     study.check()?;
+    // Of the model as the cases run it: placed by the study's layout.
+    study.model = gangway::studies::operability::study::model_fingerprint(&study.laid_out(model)?);
     report::create_dir(&a.out)?;
     let shard = shard.unwrap_or(Shard::WHOLE);
     let lines = study
@@ -220,10 +258,16 @@ fn study(model: &Model, a: StudyArgs) -> Result<()> {
     let file = result?;
     let wall_s = start.elapsed().as_secs_f64();
     let cases: usize = file.lines.iter().map(|l| l.cases.len()).sum();
+    // What was simulated: a failing case only up to its first violation.
     let simulated_s: f64 = file
         .lines
         .iter()
-        .map(|l| l.cases.len() as f64 * (l.line.mode.warm_up_s() + study.duration_s))
+        .flat_map(|l| {
+            l.cases.iter().map(|c| {
+                c.stopped_at_s
+                    .unwrap_or(l.line.mode.warm_up_s() + c.measured_s)
+            })
+        })
         .sum();
     eprintln!(
         "operability: {cases} cases on {lines} lines in {wall_s:.1} s wall on {threads} thread(s), {simulated_s:.0} s simulated ({:.1}x real time in all, {:.1} s wall per case)",
@@ -242,18 +286,18 @@ fn study(model: &Model, a: StudyArgs) -> Result<()> {
         );
         return Ok(());
     }
-    finish(&file, &scatter, &a.out)
+    finish(&file, &scatters, &a.out)
 }
 
 fn merge(m: MergeArgs) -> Result<()> {
-    let scatter = scatter(m.scatter.as_deref())?;
+    let scatters = scatters(&m.scatter)?;
     let whole = report::merge(&m.inputs)?;
-    finish(&whole, &scatter, &m.out)
+    finish(&whole, &scatters, &m.out)
 }
 
 /// The tables of a whole study: written, and summed up on stderr.
-fn finish(whole: &ShardFile, scatter: &Scatter, out: &Path) -> Result<()> {
-    let report = Report::new(whole, scatter);
+fn finish(whole: &ShardFile, scatters: &[Scatter], out: &Path) -> Result<()> {
+    let report = Report::new(whole, scatters);
     report.write(whole, out)?;
     for c in whole.lines.iter().flat_map(|l| &l.cases) {
         if let Some(e) = &c.error {
@@ -268,26 +312,26 @@ fn finish(whole: &ShardFile, scatter: &Scatter, out: &Path) -> Result<()> {
         }
     }
     for t in &report.tables {
-        let best = t
-            .operability
-            .iter()
-            .zip(&t.heading_deg)
-            .max_by(|a, b| a.0.percent.total_cmp(&b.0.percent));
         let lowest = t
             .limit_hs_m
             .iter()
             .flatten()
             .map(|l| l.unwrap_or(0.0))
             .fold(f64::INFINITY, f64::min);
-        if let Some((o, h)) = best {
-            eprintln!(
-                "  {}: lowest limiting Hs {lowest} m; best heading {h} deg, {}{:.1} % operable ({}, Tp range covering {:.1} %)",
-                t.mode,
-                if o.lower_bound { ">= " } else { "" },
-                o.percent,
-                report.scatter,
-                o.covered_percent
-            );
+        for (name, row) in report.scatters.iter().zip(&t.operability) {
+            let best = row
+                .iter()
+                .zip(&t.heading_deg)
+                .max_by(|a, b| a.0.percent.total_cmp(&b.0.percent));
+            if let Some((o, h)) = best {
+                eprintln!(
+                    "  {}: lowest limiting Hs {lowest} m; best heading {h} deg, {}{:.1} % operable ({name}, Tp range covering {:.1} %)",
+                    t.mode,
+                    if o.lower_bound { ">= " } else { "" },
+                    o.percent,
+                    o.covered_percent
+                );
+            }
         }
     }
     eprintln!(

@@ -13,7 +13,7 @@
 //!   (dimensional, ULEN = 1).
 //! - Phase: the motion is Re(ξ e^{iωt}) for a wave whose elevation at the reference point
 //!   is Re(A e^{iωt}); Re and Im are read, |ξ| and PHASE are checked against them.
-//! - Reference point: the file's (the shipped `model/vessel/sov85.4`: the centre of gravity).
+//! - Reference point: the file's (the shipped `model/vessel/sov88.4`: the centre of gravity).
 //!
 //! Between the file's frequencies and headings the RAOs are interpolated linearly in Re and
 //! Im. Headings given over 0-180° only are mirrored for 180-360° (a vessel symmetric about
@@ -229,9 +229,9 @@ impl Raos {
 
 /// The built-in service operation vessel (85 × 19 × 6 m box hull, Capytaine 3.0;
 /// `model/vessel/make_raos.py`).
-pub const BUILT_IN: &str = include_str!("../../../model/vessel/sov85.4");
+pub const BUILT_IN: &str = include_str!("../../../model/vessel/sov88.4");
 /// Its name in messages.
-pub const BUILT_IN_FILE: &str = "model/vessel/sov85.4";
+pub const BUILT_IN_FILE: &str = "model/vessel/sov88.4";
 
 impl Raos {
     /// The built-in vessel's RAOs.

@@ -199,7 +199,10 @@ pub fn run_case(
     stop: &AtomicBool,
 ) -> Result<CaseResult> {
     let s = settings;
-    let scenario = scenario(model, case, s.duration_s, s.dynamics, &s.sea)?;
+    let scenario = match scenario(model, case, s.duration_s, s.dynamics, &s.sea) {
+        Ok(scenario) => scenario,
+        Err(e) => return starts_in_the_turbine(model, case, s).ok_or(e),
+    };
     let mut metrics = Metrics::new(case.mode);
     if s.stop_at_first_violation {
         metrics.stop_at_first_violation = Some(s.criteria);
@@ -226,6 +229,35 @@ pub fn run_case(
         r.fail_with(e);
     }
     Ok(r)
+}
+
+/// A case whose sea, at t = 0, moves the vessel so far that the template's start (the
+/// layout's working pose) would put the tip into the turbine fails: its sea moves the vessel
+/// more than the layout's start clearance (a larger sea only moves it further). None: it does
+/// not (the template's error is another).
+fn starts_in_the_turbine(model: &Model, case: &Case, s: &CaseSettings) -> Option<CaseResult> {
+    let sea = crate::scenario::SeaSpec {
+        spectrum: crate::scenario::SpectrumKind::Jonswap,
+        hs_m: case.hs_m,
+        tp_s: case.tp_s,
+        heading_deg: case.heading_deg,
+        seed: case.seed,
+        gamma: None,
+        components: crate::sim::waves::synthesis::DEFAULT_COMPONENTS,
+        spreading_s: s.sea.spreading_s,
+        raos: s.sea.raos.clone(),
+    };
+    let motion = sea.motion(None, 0.0, 0.0).ok()?;
+    let depth_m = crate::scenario::initial_penetration(model, &motion, &model.working_pose);
+    (depth_m > 0.0).then(|| {
+        let mut r = Metrics::new(case.mode).judge(*case, &s.criteria);
+        r.pass = false;
+        r.failed = vec![format!(
+            "start: the sea at t = 0 puts the tip {depth_m:.3} m into the turbine from the layout's working pose"
+        )];
+        r.stopped_at_s = Some(0.0);
+        r
+    })
 }
 
 impl CaseResult {

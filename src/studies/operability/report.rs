@@ -28,8 +28,8 @@ pub struct Table {
     /// limit): not a sea state, not run. Absent when every cell is a sea state.
     #[serde(skip_serializing_if = "no_breaking")]
     pub breaking_hs_m: Vec<Vec<Option<f64>>>,
-    /// Per heading, over the scatter diagram.
-    pub operability: Vec<Operability>,
+    /// Per scatter diagram (the report's `scatters`, in order), per heading.
+    pub operability: Vec<Vec<Operability>>,
 }
 
 /// The whole study's answer.
@@ -39,7 +39,8 @@ pub struct Report {
     pub cases_run: usize,
     /// Cases the twin could not finish (they count as failures).
     pub simulation_errors: usize,
-    pub scatter: String,
+    /// The scatter diagrams the percentages are over.
+    pub scatters: Vec<String>,
     pub tables: Vec<Table>,
 }
 
@@ -53,7 +54,7 @@ impl Report {
             .tables
             .iter()
             .map(|t| Panel {
-                title: format!("limiting Hs (m): {}", t.mode),
+                title: format!("limiting Hs (m): {}, layout {}", t.mode, study.layout),
                 cells: t
                     .limit_hs_m
                     .iter()
@@ -76,8 +77,7 @@ impl Report {
                             .collect()
                     })
                     .collect(),
-                column_notes: t
-                    .operability
+                column_notes: t.operability[0]
                     .iter()
                     .map(|o| {
                         format!(
@@ -98,21 +98,23 @@ impl Report {
                 study.duration_s,
                 study.seeds.len(),
                 study.dynamics.name(),
-                self.scatter
+                self.scatters[0]
             ),
         }
     }
 
     /// The tables of a complete study.
-    pub fn new(whole: &ShardFile, scatter: &Scatter) -> Report {
+    /// `scatters`: at least one diagram; the heat map's notes are over the first.
+    pub fn new(whole: &ShardFile, scatters: &[Scatter]) -> Report {
+        assert!(!scatters.is_empty(), "a report needs a scatter diagram");
         let study = &whole.study;
         let mut tables: Vec<Table> = study
             .modes
             .iter()
-            .map(|&mode| table(study, &whole.lines, &[mode], scatter))
+            .map(|&mode| table(study, &whole.lines, &[mode], scatters))
             .collect();
         if study.modes.len() > 1 {
-            tables.push(table(study, &whole.lines, &study.modes, scatter));
+            tables.push(table(study, &whole.lines, &study.modes, scatters));
         }
         Report {
             study: study.clone(),
@@ -123,7 +125,7 @@ impl Report {
                 .flat_map(|l| &l.cases)
                 .filter(|c| c.error.is_some())
                 .count(),
-            scatter: scatter.name.clone(),
+            scatters: scatters.iter().map(|s| s.name.clone()).collect(),
             tables,
         }
     }
@@ -175,7 +177,8 @@ impl Report {
         let _ = writeln!(md, "# Operability: limiting significant wave height\n");
         let _ = writeln!(
             md,
-            "JONSWAP seas through the RAOs `{}`, {} s measured per case after the warm-up, {} seed(s), {} dynamics, model {}, gangway {}. {} cases run by bisection on Hs over {:?} m.\n",
+            "Layout `{}`. JONSWAP seas through the RAOs `{}`, {} s measured per case after the warm-up, {} seed(s), {} dynamics, model {}, gangway {}. {} cases run by bisection on Hs over {:?} m.\n",
+            s.layout,
             s.raos,
             s.duration_s,
             s.seeds.len(),
@@ -231,23 +234,29 @@ impl Report {
                 }
                 md.push('\n');
             }
-            let _ = write!(md, "| operability, % of {} |", self.scatter);
-            for o in &t.operability {
-                let _ = write!(
-                    md,
-                    " {}{:.1} |",
-                    if o.lower_bound { ">= " } else { "" },
-                    o.percent
-                );
+            for (name, row) in self.scatters.iter().zip(&t.operability) {
+                let _ = write!(md, "| operability, % of {name} |");
+                for o in row {
+                    let _ = write!(
+                        md,
+                        " {}{:.1} |",
+                        if o.lower_bound { ">= " } else { "" },
+                        o.percent
+                    );
+                }
+                md.push('\n');
             }
             md.push('\n');
-            if let Some(o) = t.operability.first() {
-                let _ = writeln!(
-                    md,
-                    "\nThe study's Tp range covers {:.1} % of the diagram's time; the rest counts as not workable.\n",
-                    o.covered_percent
-                );
+            for (name, row) in self.scatters.iter().zip(&t.operability) {
+                if let Some(o) = row.first() {
+                    let _ = writeln!(
+                        md,
+                        "The study's Tp range covers {:.1} % of the time of {name}; the rest counts as not workable.",
+                        o.covered_percent
+                    );
+                }
             }
+            md.push('\n');
         }
         md
     }
@@ -268,7 +277,7 @@ fn no_breaking(cells: &[Vec<Option<f64>>]) -> bool {
     cells.iter().flatten().all(Option::is_none)
 }
 
-fn table(study: &Study, lines: &[LineResult], modes: &[CaseMode], scatter: &Scatter) -> Table {
+fn table(study: &Study, lines: &[LineResult], modes: &[CaseMode], scatters: &[Scatter]) -> Table {
     let (nt, nh) = (study.tp_s.len(), study.heading_deg.len());
     let mut limit = vec![vec![Some(f64::INFINITY); nh]; nt];
     let mut reached = vec![vec![false; nh]; nt];
@@ -292,11 +301,16 @@ fn table(study: &Study, lines: &[LineResult], modes: &[CaseMode], scatter: &Scat
         // The steepness limit is the Tp's alone: every line of a cell has the same.
         breaking[i][j] = l.breaking_hs_m;
     }
-    let operability = (0..nh)
-        .map(|j| {
-            let col: Vec<Option<f64>> = (0..nt).map(|i| limit[i][j]).collect();
-            let r: Vec<bool> = (0..nt).map(|i| reached[i][j]).collect();
-            scatter.operability(&study.tp_s, &col, &r)
+    let operability = scatters
+        .iter()
+        .map(|scatter| {
+            (0..nh)
+                .map(|j| {
+                    let col: Vec<Option<f64>> = (0..nt).map(|i| limit[i][j]).collect();
+                    let r: Vec<bool> = (0..nt).map(|i| reached[i][j]).collect();
+                    scatter.operability(&study.tp_s, &col, &r)
+                })
+                .collect()
         })
         .collect();
     Table {

@@ -4,8 +4,9 @@
 //! The file is CSV, `#` starts a comment, the header is `hs_m,tp_s,probability`: one row
 //! per cell, `hs_m` the cell's *upper* Hs bound (a cell counts as workable only when all of
 //! it is: conservative), `tp_s` its centre, `probability` any non-negative weight (they
-//! are normalised to sum to one). The shipped diagram is
-//! `model/operability/scatter-north-atlantic.csv`; its header says where it comes from.
+//! are normalised to sum to one). The shipped diagrams are
+//! `model/operability/scatter-north-atlantic.csv` and `scatter-north-sea.csv`; each header
+//! says where it comes from.
 
 use serde::Serialize;
 
@@ -14,6 +15,9 @@ use crate::base::error::{Error, Result};
 pub const EMBEDDED_NAME: &str = "north-atlantic (built-in)";
 const EMBEDDED: &str = include_str!("../../../model/operability/scatter-north-atlantic.csv");
 const EMBEDDED_FILE: &str = "model/operability/scatter-north-atlantic.csv (embedded)";
+pub const NORTH_SEA_NAME: &str = "north-sea (built-in)";
+const NORTH_SEA: &str = include_str!("../../../model/operability/scatter-north-sea.csv");
+const NORTH_SEA_FILE: &str = "model/operability/scatter-north-sea.csv (embedded)";
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cell {
@@ -43,8 +47,20 @@ pub struct Operability {
 }
 
 impl Scatter {
+    /// The North Atlantic's (DNV-RP-C205's joint model).
     pub fn embedded() -> Scatter {
         Scatter::parse(EMBEDDED_NAME, EMBEDDED_FILE, EMBEDDED).expect("the shipped diagram parses")
+    }
+
+    /// A North Sea wind-farm area's (a year of the coastDat-2 hindcast).
+    pub fn north_sea() -> Scatter {
+        Scatter::parse(NORTH_SEA_NAME, NORTH_SEA_FILE, NORTH_SEA)
+            .expect("the shipped diagram parses")
+    }
+
+    /// The shipped diagrams: the North Atlantic's, then the North Sea's.
+    pub fn shipped() -> Vec<Scatter> {
+        vec![Scatter::embedded(), Scatter::north_sea()]
     }
 
     pub fn load(path: &std::path::Path) -> Result<Scatter> {

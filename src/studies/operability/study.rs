@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 use super::case::{run_case, Case, CaseMode, CaseResult, CaseSettings, SeaSettings};
 use super::criteria::Criteria;
 use crate::base::error::{Error, Result};
+use crate::model::layout::Layout;
 use crate::model::Model;
 use crate::scenario::{SeaSpec, SpectrumKind};
 use crate::sim::plant::Backend;
@@ -31,18 +32,20 @@ pub struct Study {
     pub raos: String,
     /// cos-2s directional spreading's s (None: long-crested seas).
     pub spreading_s: Option<f64>,
+    /// The layout the cases run in: a shipped one's name or a file (`crate::model::layout`).
+    pub layout: String,
     /// The model's fingerprint ([`model_fingerprint`]): `--model` changes the results.
     pub model: String,
     pub gangway_version: String,
 }
 
-/// A fingerprint of what the model holds (mechanism, parameters, control system), not of
-/// where it was read from: SHA-256 of their debug print, its first 16 hex digits.
+/// A fingerprint of what the model holds (mechanism, parameters, control system, layout), not
+/// of where it was read from: SHA-256 of their debug print, its first 16 hex digits.
 pub fn model_fingerprint(model: &Model) -> String {
     use sha2::{Digest, Sha256};
     let text = format!(
-        "{:?}{:?}{:?}{:?}",
-        model.mechanism.links, model.mechanism.joints, model.params, model.control
+        "{:?}{:?}{:?}{:?}{:?}",
+        model.mechanism.links, model.mechanism.joints, model.params, model.control, model.layout
     );
     Sha256::digest(text.as_bytes())
         .iter()
@@ -237,6 +240,11 @@ impl Study {
         Ok(())
     }
 
+    /// `model` placed by the study's layout.
+    pub fn laid_out(&self, model: &Model) -> Result<Model> {
+        model.with_layout(&Layout::load(&self.layout)?)
+    }
+
     /// How its cases run: each failing one ends at its first violation.
     pub fn case_settings(&self) -> CaseSettings {
         CaseSettings {
@@ -276,6 +284,7 @@ impl Study {
         progress: &(dyn Fn(Progress) + Sync),
     ) -> Result<ShardFile> {
         self.check()?;
+        let model = &self.laid_out(model)?;
         let lines: Vec<Line> = self
             .lines()
             .into_iter()
