@@ -122,9 +122,6 @@ pub struct ScenarioOverrides {
     /// control.toml, and VALUE in TOML (SI units, as in the files); repeatable.
     #[arg(long, value_name = "KEY=VALUE")]
     pub set: Vec<String>,
-    /// The layout: a shipped one (spec, the default; walk-to-work) or a layout TOML file.
-    #[arg(long, value_name = "NAME|FILE")]
-    pub layout: Option<String>,
 }
 
 impl ScenarioOverrides {
@@ -132,9 +129,6 @@ impl ScenarioOverrides {
     /// and named by its flag in errors).
     pub fn overrides(&self) -> Result<Overrides> {
         let mut o = Overrides::new();
-        if let Some(layout) = &self.layout {
-            o.layout(layout);
-        }
         if let Some(b) = self.dynamics {
             o.backend(b.into())
                 .named("--dynamics", Backend::from(b).name());
@@ -209,18 +203,32 @@ pub struct ScenarioRunArgs {
 impl ScenarioRunArgs {
     /// The model and the scenario with the overrides applied.
     pub fn setup<'m>(&self, model: &'m Model) -> Result<(Cow<'m, Model>, Scenario)> {
-        self.overrides.setup(model, &self.scenario)
+        self.overrides.setup(model, &self.scenario, None)
+    }
+
+    /// The same with the model placed by `layout` (a shipped one's name or a file).
+    pub fn setup_in<'m>(
+        &self,
+        model: &'m Model,
+        layout: Option<&str>,
+    ) -> Result<(Cow<'m, Model>, Scenario)> {
+        self.overrides.setup(model, &self.scenario, layout)
     }
 }
 
 impl ScenarioOverrides {
-    /// The model and the scenario `name_or_file` with these overrides applied.
+    /// The model and the scenario `name_or_file` with these overrides applied, the model
+    /// placed by `layout` if one is given.
     pub fn setup<'m>(
         &self,
         model: &'m Model,
         name_or_file: &str,
+        layout: Option<&str>,
     ) -> Result<(Cow<'m, Model>, Scenario)> {
-        let overrides = self.overrides()?;
+        let mut overrides = self.overrides()?;
+        if let Some(layout) = layout {
+            overrides.layout(layout);
+        }
         let model = overrides.model(model)?;
         let scenario = Scenario::load_with(&model, name_or_file, &overrides)?;
         Ok((model, scenario))

@@ -43,7 +43,7 @@ pub fn main(model: &Model, a: DifferentiationArgs) -> Result<()> {
                 format!("is no position channel; use {}", names.join(", ")),
             )
         })?;
-    let (model, scenario) = a.overrides.setup(model, &a.scenario)?;
+    let (model, scenario) = a.overrides.setup(model, &a.scenario, None)?;
     let model = &*model;
     let (report, rows) = compare(model, &scenario, channel)?;
     if let Some(path) = &a.csv {

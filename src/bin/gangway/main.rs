@@ -128,3 +128,29 @@ pub fn print_report<T: serde::Serialize>(report: &T, json: bool, table: impl Fn(
 pub fn to_json<T: serde::Serialize>(value: &T) -> String {
     serde_json::to_string_pretty(value).expect("reports serialize")
 }
+
+#[cfg(test)]
+mod tests {
+    /// No subcommand has a flag twice (clap checks it only in debug builds, and the test
+    /// command builds release: two flattened `--layout`s once shadowed each other in `hil`).
+    #[test]
+    fn no_subcommand_has_a_flag_twice() {
+        use clap::CommandFactory;
+        let cli = super::Cli::command();
+        let mut subcommands = 0;
+        for sub in cli.get_subcommands() {
+            subcommands += 1;
+            let mut seen = std::collections::HashSet::new();
+            for arg in sub.get_arguments() {
+                if let Some(long) = arg.get_long() {
+                    assert!(
+                        seen.insert(long),
+                        "gangway {} --{long} twice",
+                        sub.get_name()
+                    );
+                }
+            }
+        }
+        assert!(subcommands > 5, "{subcommands} subcommands");
+    }
+}

@@ -21,6 +21,9 @@ pub struct RunArgs {
     /// Pace simulated time to wall time and count missed deadlines.
     #[arg(long)]
     realtime: bool,
+    /// The layout: a shipped one (spec, the default; walk-to-work) or a layout TOML file.
+    #[arg(long, value_name = "NAME|FILE")]
+    layout: Option<String>,
 }
 
 /// The error for asking a build without the `recording` feature to record.
@@ -34,7 +37,7 @@ pub fn no_recording(flag: &str) -> Error {
 }
 
 pub fn main(model: &Model, a: RunArgs) -> Result<()> {
-    let (model, scenario) = a.run.setup(model)?;
+    let (model, scenario) = a.run.setup_in(model, a.layout.as_deref())?;
     let model = &*model;
     let summary_file = create_summary_file(a.run.summary.as_deref())?;
     let stop = stop_on_ctrl_c();
