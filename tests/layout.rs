@@ -140,7 +140,7 @@ fn layout_file(name: &str, edit: &dyn Fn(String) -> String) -> std::path::PathBu
 fn a_layout_the_vessel_or_the_gangway_cannot_have_is_one_error_line() {
     let cases: [(&str, &str, &str, &str); 4] = [
         // The turbine's axis 8 m abeam: its 3 m radius reaches 5 m into the 10 m half-beam.
-        ("inside", "distance_m = 37.1", "distance_m = 8.0", "turbine.distance_m = 8: the turbine (radius 3 m, its axis at x = 0.00 m, y = -8.00 m) reaches 5.00 m into hull sov88 (clearance -5.00 m; model/vessel/sov88.toml (embedded))"),
+        ("inside", "distance_m = 37.1", "distance_m = 8.0", "turbine.distance_m = 8: the turbine (radius 3 m, its axis at x = 0.00 m, y = -8.00 m) reaches 5.00 m into hull sov88 (clearance -5.00 m; the hull model/vessel/sov88.toml (embedded), the radius model/gangway.toml (embedded))"),
         ("off-deck", "position_m = [0.0, -6.5, 2.35]", "position_m = [0.0, -11.0, 2.35]", "tower.position_m = [0, -11, 2.35]: the tower stands 1.00 m off the deck of hull sov88 (model/vessel/sov88.toml (embedded))"),
         ("far", "distance_m = 37.1", "distance_m = 60.0", "turbine.distance_m = 60: the working pose needs the telescope joint at"),
         ("high", "height_m = 25.0", "height_m = 40.0", "landing.height_m = 40: the working pose needs the luff joint at"),

@@ -208,35 +208,42 @@ impl Model {
                     "turbine.distance_m",
                     layout.turbine_distance_m,
                     format!(
-                        "the turbine (radius {} m, its axis at x = {ax:.2} m, y = {ay:.2} m) reaches {:.2} m into hull {} (clearance {clearance:.2} m; {})",
+                        "the turbine (radius {} m, its axis at x = {ax:.2} m, y = {ay:.2} m) reaches {:.2} m into hull {} (clearance {clearance:.2} m; the hull {}, the radius {})",
                         turbine.radius_m,
                         -clearance,
                         hull.name,
-                        hull.file
+                        hull.file,
+                        model.params_file
                     ),
                 ));
             }
         }
-        model.working_pose = model
-            .reach_working_pose()
-            .map_err(|e| match (e, &layout.hull) {
-                // The hull sets the heights: the landing's in the world is above its waterline.
-                (
-                    Error::Invalid {
-                        file,
-                        field,
-                        value,
-                        reason,
-                    },
-                    Some(hull),
-                ) => Error::Invalid {
-                    file,
-                    field,
-                    value,
-                    reason: format!("{reason} (on hull {}, {})", hull.name, hull.file),
-                },
-                (e, _) => e,
-            })?;
+        // The working pose is the gangway's as much as the layout's: its joints' limits and
+        // lengths (the URDF), the turbine's and the bumper's radii (gangway.toml), the heights
+        // (the hull's waterline).
+        let sources = format!(
+            "the gangway of {} and {}{}",
+            model.mechanism.file,
+            model.params_file,
+            layout.hull.as_ref().map_or(String::new(), |h| format!(
+                ", on hull {} ({})",
+                h.name, h.file
+            ))
+        );
+        model.working_pose = model.reach_working_pose().map_err(|e| match e {
+            Error::Invalid {
+                file,
+                field,
+                value,
+                reason,
+            } => Error::Invalid {
+                file,
+                field,
+                value,
+                reason: format!("{reason} ({sources})"),
+            },
+            e => e,
+        })?;
         Ok(model)
     }
 
