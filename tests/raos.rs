@@ -205,7 +205,7 @@ fn a_single_frequency_sea_reproduces_each_raos_amplitude_and_phase() {
 ///
 /// One record's variance is Σ |A_k|²/2 over its components, and three hours of it in time
 /// show that variance; over seeds (each band's frequency drawn anew) its mean is the
-/// integral. One record alone scatters about it: roll's sharp resonance at 15.7 s, far below
+/// integral. One record alone scatters about it: roll's sharp resonance at 11.7 s, beyond
 /// the spectrum's peak, is met by one or two components, so a single record's roll variance
 /// can be off by a factor of two.
 #[test]
@@ -544,4 +544,92 @@ fn beam_seas_of_hs_3_m_roll_the_sov_about_2_degrees_rms() {
         })
         .sum();
     common::assert_abs("roll RMS", variance.sqrt().to_degrees(), 2.1, 0.1, "deg");
+}
+
+/// The sampler a simulation steps the vessel with rotates each component's phasor by one
+/// plant step's e^{iωh} between exact evaluations every `ANCHOR_STEPS` steps: over three
+/// anchors' spans it stays within 1e-12 of the exact sum of sines and cosines (scaled by
+/// the sum of the amplitudes), on every degree of freedom, its rate and its acceleration;
+/// at an anchor it is the exact sum, bit for bit.
+#[test]
+fn the_rotated_phasors_follow_the_exact_sum_of_sines() {
+    use gangway::sim::motion_sampler::{MotionSampler, ANCHOR_STEPS};
+    let model = common::walk_to_work();
+    let stepping = gangway::params::Stepping::from_params(&model.params);
+    let s = Jonswap::new(2.5, 8.0, 2.0).unwrap();
+    let record = WaveRecord::new(&s, 200, 7);
+    let motion =
+        MotionSource::irregular(&record, &Raos::built_in(), s.peak_rad_s(), 90.0, 0.01, 0.0)
+            .unwrap();
+    let MotionSource::Irregular { components, .. } = &motion else {
+        unreachable!()
+    };
+    let scale = |f: &dyn Fn(f64, f64) -> f64| -> [f64; 6] {
+        std::array::from_fn(|i| {
+            components
+                .iter()
+                .map(|c| f(c.amplitude[i].norm(), c.omega_rad_s))
+                .sum()
+        })
+    };
+    let scales = [
+        scale(&|a, _| a),
+        scale(&|a, w| a * w),
+        scale(&|a, w| a * w * w),
+    ];
+    let mut sampler = MotionSampler::new(motion.clone(), stepping);
+    let per_step = stepping.ticks_per_plant_step();
+    let mut worst: f64 = 0.0;
+    for step in 0..3 * ANCHOR_STEPS + 17 {
+        let tick = step * per_step;
+        let got = sampler.sample(tick);
+        let exact = motion.sample(stepping.time_s(tick));
+        if step % ANCHOR_STEPS == 0 {
+            assert_eq!(got, exact, "step {step}: an anchor is the exact sum");
+        }
+        for (k, (g, e)) in [
+            (got.value, exact.value),
+            (got.rate, exact.rate),
+            (got.acceleration, exact.acceleration),
+        ]
+        .iter()
+        .enumerate()
+        {
+            for i in 0..6 {
+                worst = worst.max((g[i] - e[i]).abs() / scales[k][i]);
+            }
+        }
+    }
+    assert!(worst < 1e-12, "worst relative departure {worst:e}");
+    assert!(
+        worst > 0.0,
+        "the rotation is exercised (not the exact sum throughout)"
+    );
+}
+
+/// A step's motion depends on that step alone: asked out of order, or again, each step
+/// gives the same bits as in sequence (a run is deterministic whatever asks the sampler).
+#[test]
+fn a_step_asked_out_of_order_gives_the_same_bits_as_in_sequence() {
+    use gangway::sim::motion_sampler::MotionSampler;
+    let model = common::walk_to_work();
+    let stepping = gangway::params::Stepping::from_params(&model.params);
+    let s = Jonswap::new(3.0, 10.0, 1.5).unwrap();
+    let record = WaveRecord::new(&s, 200, 3);
+    let motion =
+        MotionSource::irregular(&record, &Raos::built_in(), s.peak_rad_s(), 150.0, 0.0, 0.0)
+            .unwrap();
+    let per_step = stepping.ticks_per_plant_step();
+    let mut in_sequence = MotionSampler::new(motion.clone(), stepping);
+    let sequence: Vec<_> = (0..700).map(|k| in_sequence.sample(k * per_step)).collect();
+    let mut scattered = MotionSampler::new(motion, stepping);
+    for step in [
+        699, 3, 300, 257, 256, 255, 0, 511, 512, 513, 300, 699, 1, 650,
+    ] {
+        assert_eq!(
+            scattered.sample(step * per_step),
+            sequence[step as usize],
+            "step {step}"
+        );
+    }
 }

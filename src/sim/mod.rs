@@ -5,6 +5,7 @@
 pub mod brakes;
 pub mod contact;
 pub mod hydraulic_circuits;
+pub mod motion_sampler;
 pub mod plant;
 pub mod simulation;
 pub mod vessel_motion;

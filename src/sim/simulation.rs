@@ -26,6 +26,7 @@ use crate::model::Model;
 use crate::sim::brakes::Holds;
 use crate::sim::contact::{ContactState, TurbineContact};
 use crate::sim::hydraulic_circuits::Circuits;
+use crate::sim::motion_sampler::MotionSampler;
 use crate::sim::plant::equivalent::EquivalentPlant;
 use crate::sim::plant::multibody::MultibodyPlant;
 use crate::sim::plant::{ActuatorEfforts, ActuatorMotions, Backend, JointState, Plant};
@@ -44,7 +45,7 @@ pub struct Simulation {
     supply_tick: Option<u64>,
     circuits: Circuits,
     plant: Box<dyn Plant>,
-    motion: MotionSource,
+    motion: MotionSampler,
     /// The turbine and the contact law; `None` for the gangway alone.
     contact: Option<TurbineContact>,
     /// The joints' end stops (slew and luff in rad, telescope in m): the URDF limits.
@@ -183,7 +184,8 @@ impl Simulation {
         for (_, c) in circuits.iter_mut() {
             c.set_integrator(hydraulics::Integrator::default());
         }
-        let vessel = motion.state(0.0);
+        let mut motion = MotionSampler::new(motion, stepping);
+        let vessel = motion.state(0);
         let [phi, theta, _] = [vessel.dofs[3], vessel.dofs[4], vessel.dofs[5]];
         let hold = gravity_load(
             &model.mechanism,
@@ -426,10 +428,9 @@ impl Simulation {
         self.joints = self.plant.joints();
         // The vessel where the step ends: what the sensors read with these joints, and where
         // the next step starts (one evaluation of the motion per plant step, as before).
-        let end = self
-            .stepping
-            .time_s(self.tick + self.stepping.ticks_per_plant_step());
-        self.vessel = self.motion.state(end);
+        self.vessel = self
+            .motion
+            .state(self.tick + self.stepping.ticks_per_plant_step());
         self.tip = tip_in_world(self.plant.as_ref(), &self.vessel);
         self.contact_state = contact;
         self.efforts = efforts;

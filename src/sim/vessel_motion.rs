@@ -142,6 +142,27 @@ pub struct Response {
     pub amplitude: [nalgebra::Complex<f64>; 6],
 }
 
+impl Response {
+    /// Its angle ωt + φ at `t_s`, in rad.
+    pub fn angle_rad(&self, t_s: f64) -> f64 {
+        self.omega_rad_s * t_s + self.phase_rad
+    }
+
+    /// Adds its motion at the angle whose sine and cosine are `s`, `c` to `m`:
+    /// Re(A e^{iθ}) = A_re cos θ − A_im sin θ, its rate ω Re(i A e^{iθ}), its acceleration
+    /// −ω² Re(A e^{iθ}).
+    #[inline]
+    pub fn add_to(&self, m: &mut Motion6, s: f64, c: f64) {
+        let om = self.omega_rad_s;
+        for (i, a) in self.amplitude.iter().enumerate() {
+            let x = a.re * c - a.im * s;
+            m.value[i] += x;
+            m.rate[i] -= om * (a.re * s + a.im * c);
+            m.acceleration[i] -= om * om * x;
+        }
+    }
+}
+
 /// Degree-of-freedom indices.
 pub const SURGE: usize = 0;
 pub const SWAY: usize = 1;
@@ -298,17 +319,10 @@ impl MotionSource {
                     value: *offset,
                     ..Motion6::default()
                 };
-                // One sine and cosine per component for all six degrees of freedom:
-                // Re(A e^{iθ}) = A_re cos θ − A_im sin θ, its rate ω Re(i A e^{iθ}).
+                // One sine and cosine per component for all six degrees of freedom.
                 for r in components {
-                    let (s, c) = (r.omega_rad_s * t_s + r.phase_rad).sin_cos();
-                    let om = r.omega_rad_s;
-                    for (i, a) in r.amplitude.iter().enumerate() {
-                        let x = a.re * c - a.im * s;
-                        m.value[i] += x;
-                        m.rate[i] -= om * (a.re * s + a.im * c);
-                        m.acceleration[i] -= om * om * x;
-                    }
+                    let (s, c) = r.angle_rad(t_s).sin_cos();
+                    r.add_to(&mut m, s, c);
                 }
                 m
             }
