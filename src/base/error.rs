@@ -45,6 +45,10 @@ pub enum Error {
     /// A peer (a PLC over ADS) is unreachable or refused a request.
     #[error("{peer}: {message}")]
     Peer { peer: String, message: String },
+    /// A scenario's start puts the tip into the turbine, `depth_m` deep: `error` says where
+    /// (an operability case whose sea does this fails, rather than its study).
+    #[error("{error}")]
+    StartsInTurbine { depth_m: f64, error: Box<Error> },
     /// A computation has no answer at this input (a singular Jacobian, an unreachable point).
     #[error("{0}")]
     Domain(String),

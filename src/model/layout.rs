@@ -95,8 +95,6 @@ pub struct Layout {
     pub hull: Option<Hull>,
     /// None: the URDF's mount.
     pub tower: Option<Tower>,
-    /// The turbine's axis in the world frame (the vessel frame at its mean pose), x and y, in m.
-    pub turbine_axis_m: [f64; 2],
     /// The turbine's axis as the file gives it: distance (m) and bearing (rad).
     pub turbine_distance_m: f64,
     pub turbine_bearing_rad: f64,
@@ -196,15 +194,18 @@ impl Layout {
             description: f.description,
             hull,
             tower,
-            turbine_axis_m: [
-                distance_m * bearing_rad.cos(),
-                distance_m * bearing_rad.sin(),
-            ],
             turbine_distance_m: distance_m,
             turbine_bearing_rad: bearing_rad,
             landing_height_m,
             start_clearance_m,
         })
+    }
+
+    /// The turbine's axis in the world frame (the vessel frame at its mean pose), x and y,
+    /// in m: its distance along its bearing.
+    pub fn turbine_axis_m(&self) -> [f64; 2] {
+        let (d, b) = (self.turbine_distance_m, self.turbine_bearing_rad);
+        [d * b.cos(), d * b.sin()]
     }
 
     /// The vessel frame's origin above the still waterline, in m: the hull's centre of

@@ -199,7 +199,7 @@ impl Model {
             }
         }
         let turbine = &model.params.turbine;
-        let [ax, ay] = layout.turbine_axis_m;
+        let [ax, ay] = layout.turbine_axis_m();
         if let Some(hull) = &layout.hull {
             let clearance = hull.signed_distance_m(ax, ay) - turbine.radius_m;
             if clearance <= 0.0 {
@@ -256,7 +256,7 @@ impl Model {
         let poses = m.link_poses(&JointPositions::default());
         let mounting = m.joint_frame(m.actuated[0], &poses);
         let king = mounting.translation.vector;
-        let [ax, ay] = layout.turbine_axis_m;
+        let [ax, ay] = layout.turbine_axis_m();
         let (dx, dy) = (ax - king.x, ay - king.y);
         let to_axis = (dx * dx + dy * dy).sqrt();
         let gap = self.params.turbine.radius_m
@@ -334,7 +334,7 @@ impl Model {
 
     /// The turbine's axis in the world frame, x and y, in m (the layout's).
     pub fn turbine_axis_m(&self) -> [f64; 2] {
-        self.layout.turbine_axis_m
+        self.layout.turbine_axis_m()
     }
 
     /// The text of `gangway.toml` as read.

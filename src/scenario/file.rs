@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::control::operator_timeline::OperatorEntry;
 use crate::sim::plant::Backend;
@@ -49,7 +49,7 @@ pub struct VesselSection {
 }
 
 /// Which spectrum an irregular sea has.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SpectrumKind {
     Jonswap,
@@ -59,7 +59,7 @@ pub enum SpectrumKind {
 /// `[vessel] sea = { spectrum = "jonswap", hs_m = 2.5, tp_s = 8.0, heading_deg = 150, seed = 1 }`:
 /// an irregular sea (crate::sim::waves) through the vessel's RAOs (`raos`: "built-in", the
 /// 88 m service operation vessel of `model/vessel/sov88.4`, or a WAMIT .4 file beside the scenario).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SeaSpec {
     pub spectrum: SpectrumKind,
@@ -92,6 +92,12 @@ fn default_raos() -> String {
 }
 
 impl SeaSpec {
+    /// Its `[vessel] sea` table: what a scenario file would say (its inverse is the
+    /// scenario's parser).
+    pub fn to_table(&self) -> toml::Table {
+        toml::Table::try_from(self).expect("a sea's fields are TOML values")
+    }
+
     /// The vessel motion of this sea, or what is wrong: `field = value: why`.
     pub fn motion(
         &self,

@@ -1,6 +1,6 @@
 //! `[initial]`: the pose at t = 0, within the joints' limits and clear of the turbine.
 
-use crate::base::error::Result;
+use crate::base::error::{Error, Result};
 use crate::model::joints::JointPositions;
 use crate::model::Model;
 use crate::scenario::check::Source;
@@ -91,7 +91,7 @@ impl Source<'_> {
             } else {
                 i.luff_deg
             };
-            return Err(self.bad("initial", key, &shown, &{
+            let error = self.bad("initial", key, &shown, &{
                 let d = motion.sample(0.0).value;
                 format!(
                         "the pose (slew {} deg, luff {} deg, telescope {} m) starts the tip {penetration_m:.3} m inside the turbine, with the vessel where {label} starts it (surge {:.2} m, sway {:.2} m, yaw {:.2} deg)",
@@ -102,7 +102,11 @@ impl Source<'_> {
                         d[1],
                         d[5].to_degrees()
                     )
-            }));
+            });
+            return Err(Error::StartsInTurbine {
+                depth_m: penetration_m,
+                error: Box::new(error),
+            });
         }
         Ok(initial)
     }

@@ -8,11 +8,11 @@ use serde::{Deserialize, Serialize};
 
 use super::criteria::Criteria;
 use crate::base::axis::PerAxis;
-use crate::base::error::Result;
+use crate::base::error::{Error, Result};
 use crate::control::{Alarm, CommandFrame, Mode, ModeEvent};
 use crate::model::Model;
 use crate::runtime::runner::{Flow, Sink};
-use crate::scenario::{Overrides, Scenario};
+use crate::scenario::{Overrides, Scenario, SeaSpec, SpectrumKind};
 use crate::sim::plant::Backend;
 use crate::sim::simulation::Outputs;
 use crate::studies::control_summary::{hover_error_m, Stat};
@@ -83,6 +83,22 @@ impl SeaSettings {
         SeaSettings {
             raos: "built-in".into(),
             spreading_s: None,
+        }
+    }
+
+    /// The sea of a case: DNV's JONSWAP of `hs_m`, `tp_s` (its γ from Tp/√Hs) from
+    /// `heading_deg`, seeded by `seed`, through these RAOs and spreading.
+    pub fn sea(&self, hs_m: f64, tp_s: f64, heading_deg: f64, seed: u64) -> SeaSpec {
+        SeaSpec {
+            spectrum: SpectrumKind::Jonswap,
+            hs_m,
+            tp_s,
+            heading_deg,
+            seed,
+            gamma: None,
+            components: crate::sim::waves::synthesis::DEFAULT_COMPONENTS,
+            spreading_s: self.spreading_s,
+            raos: self.raos.clone(),
         }
     }
 }
@@ -166,19 +182,12 @@ pub fn scenario(
 ) -> Result<Scenario> {
     let (file, text) = case.mode.template();
     let total_s = case.mode.warm_up_s() + duration_s;
-    let settings = sea;
-    let mut sea = toml::Table::new();
-    sea.insert("spectrum".into(), "jonswap".into());
-    sea.insert("hs_m".into(), case.hs_m.into());
-    sea.insert("tp_s".into(), case.tp_s.into());
-    sea.insert("heading_deg".into(), case.heading_deg.into());
-    sea.insert("seed".into(), (case.seed as i64).into());
-    sea.insert("raos".into(), settings.raos.as_str().into());
-    if let Some(s) = settings.spreading_s {
-        sea.insert("spreading_s".into(), s.into());
-    }
+    let sea = sea.sea(case.hs_m, case.tp_s, case.heading_deg, case.seed);
     let mut overrides = Overrides::new();
-    overrides.duration_s(total_s).backend(dynamics).sea(sea);
+    overrides
+        .duration_s(total_s)
+        .backend(dynamics)
+        .sea(sea.to_table());
     let name = format!(
         "{}-hs{}-tp{}-heading{}-seed{}",
         case.mode.name(),
@@ -201,7 +210,10 @@ pub fn run_case(
     let s = settings;
     let scenario = match scenario(model, case, s.duration_s, s.dynamics, &s.sea) {
         Ok(scenario) => scenario,
-        Err(e) => return starts_in_the_turbine(model, case, s).ok_or(e),
+        Err(Error::StartsInTurbine { depth_m, .. }) => {
+            return Ok(starts_in_the_turbine(case, &s.criteria, depth_m))
+        }
+        Err(e) => return Err(e),
     };
     let mut metrics = Metrics::new(case.mode);
     if s.stop_at_first_violation {
@@ -232,32 +244,16 @@ pub fn run_case(
 }
 
 /// A case whose sea, at t = 0, moves the vessel so far that the template's start (the
-/// layout's working pose) would put the tip into the turbine fails: its sea moves the vessel
-/// more than the layout's start clearance (a larger sea only moves it further). None: it does
-/// not (the template's error is another).
-fn starts_in_the_turbine(model: &Model, case: &Case, s: &CaseSettings) -> Option<CaseResult> {
-    let sea = crate::scenario::SeaSpec {
-        spectrum: crate::scenario::SpectrumKind::Jonswap,
-        hs_m: case.hs_m,
-        tp_s: case.tp_s,
-        heading_deg: case.heading_deg,
-        seed: case.seed,
-        gamma: None,
-        components: crate::sim::waves::synthesis::DEFAULT_COMPONENTS,
-        spreading_s: s.sea.spreading_s,
-        raos: s.sea.raos.clone(),
-    };
-    let motion = sea.motion(None, 0.0, 0.0).ok()?;
-    let depth_m = crate::scenario::initial_penetration(model, &motion, &model.working_pose);
-    (depth_m > 0.0).then(|| {
-        let mut r = Metrics::new(case.mode).judge(*case, &s.criteria);
-        r.pass = false;
-        r.failed = vec![format!(
-            "start: the sea at t = 0 puts the tip {depth_m:.3} m into the turbine from the layout's working pose"
-        )];
-        r.stopped_at_s = Some(0.0);
-        r
-    })
+/// layout's working pose) puts the tip `depth_m` into the turbine fails: its sea moves the
+/// vessel more than the layout's start clearance (a larger sea only moves it further).
+fn starts_in_the_turbine(case: &Case, criteria: &Criteria, depth_m: f64) -> CaseResult {
+    let mut r = Metrics::new(case.mode).judge(*case, criteria);
+    r.pass = false;
+    r.failed = vec![format!(
+        "start: the sea at t = 0 puts the tip {depth_m:.3} m into the turbine from the layout's working pose"
+    )];
+    r.stopped_at_s = Some(0.0);
+    r
 }
 
 impl CaseResult {

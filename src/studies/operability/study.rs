@@ -10,7 +10,6 @@ use super::criteria::Criteria;
 use crate::base::error::{Error, Result};
 use crate::model::layout::Layout;
 use crate::model::Model;
-use crate::scenario::{SeaSpec, SpectrumKind};
 use crate::sim::plant::Backend;
 use crate::sim::waves::steepness::is_sea_state;
 
@@ -219,10 +218,11 @@ impl Study {
         }
         // The sea of each (Tp, heading) at the lowest and highest Hs: the RAO file, its
         // frequency range and headings.
+        let sea = self.sea_settings();
         for &tp in &self.tp_s {
             for &heading in &self.heading_deg {
                 for &hs in [self.hs_m[0], self.hs_m[self.hs_m.len() - 1]].iter() {
-                    self.sea(hs, tp, heading, self.seeds[0])
+                    sea.sea(hs, tp, heading, self.seeds[0])
                         .motion(None, 0.0, 0.0)
                         .map_err(|why| {
                             let flag = match why.split(" = ").next() {
@@ -251,26 +251,16 @@ impl Study {
             duration_s: self.duration_s,
             dynamics: self.dynamics,
             criteria: self.criteria,
-            sea: SeaSettings {
-                raos: self.raos.clone(),
-                spreading_s: self.spreading_s,
-            },
+            sea: self.sea_settings(),
             stop_at_first_violation: true,
         }
     }
 
-    /// The sea of a case.
-    pub fn sea(&self, hs_m: f64, tp_s: f64, heading_deg: f64, seed: u64) -> SeaSpec {
-        SeaSpec {
-            spectrum: SpectrumKind::Jonswap,
-            hs_m,
-            tp_s,
-            heading_deg,
-            seed,
-            gamma: None,
-            components: crate::sim::waves::synthesis::DEFAULT_COMPONENTS,
-            spreading_s: self.spreading_s,
+    /// What its cases' seas share: the RAOs and the spreading.
+    pub fn sea_settings(&self) -> SeaSettings {
+        SeaSettings {
             raos: self.raos.clone(),
+            spreading_s: self.spreading_s,
         }
     }
 
