@@ -729,9 +729,14 @@ fn a_nan_effort_goes_neutral_and_an_overdriven_one_is_clamped_each_with_one_alar
     let s = finished(&c.output().unwrap(), &summary);
     drop(peer);
     let h = &s["hil"];
-    // NaN from 0.5 s on, 1.7 from 1 s on: most of the remaining cycles' frames held them.
-    assert!(num(&h["non_finite_commands"]) > 750.0, "{h}");
-    assert!(num(&h["clamped_commands"]) > 500.0, "{h}");
+    // NaN from 0.5 s on, 1.7 from 1 s on, of a 2 s run: of the frames the twin applied, up
+    // to 3/4 held the NaN and 1/2 the overdrive, less the peer's start-up; the bounds take
+    // half of each, as shares of the frames applied rather than counts of cycles, which a
+    // CI run lagging by 633 missed deadlines fell short of.
+    let frames = num(&h["frames_applied"]);
+    assert!(frames > 200.0, "{h}");
+    assert!(num(&h["non_finite_commands"]) > 0.375 * frames, "{h}");
+    assert!(num(&h["clamped_commands"]) > 0.25 * frames, "{h}");
     let a = alarms(&s);
     // Each raised once, at its onset: the NaN by the plant's valve guard, the overdrive by
     // the link.
@@ -900,6 +905,19 @@ fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line(
     let e = refused(port, "nomotion", &run);
     assert!(
         e.contains("P_Unity.adsMotion") && e.contains("0x710"),
+        "{e}"
+    );
+    drop(peer);
+    // A server that does not answer a symbol it lacks (pyads' bare test server): the line
+    // names the symbol, the two it did answer, and TwinCAT's 0x710, not a guess at routes.
+    let port = free_port();
+    let peer = Peer::start(&py, port, "silent", &["--no-motion", "--silent-unknown"]);
+    let e = refused(port, "silent", &run);
+    assert!(
+        e.contains("model/hil_layout.toml: symbol[2].name = P_Unity.adsMotion")
+            && e.contains("answered the lookup of `P_Unity.adsOutput`, `P_Unity.adsInput`")
+            && e.contains("0x710")
+            && !e.contains("route"),
         "{e}"
     );
     drop(peer);

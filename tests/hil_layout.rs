@@ -36,8 +36,8 @@ fn the_shipped_layout_is_the_specs_arrays_and_the_motion_array() {
         l.symbols[sym]
             .slots
             .iter()
-            .find(|(s, _)| *s == g)
-            .map(|(_, k)| *k)
+            .find(|s| s.signal == g)
+            .map(|s| s.index)
     };
     assert_eq!(slot(0, Signal::Effort(Axis::Slew)), Some(6));
     assert_eq!(slot(0, Signal::Effort(Axis::Telescope)), Some(8));
@@ -147,4 +147,131 @@ fn a_plc_address_is_a_net_id_and_optionally_a_host_and_port() {
         .unwrap_err()
         .to_string();
     assert!(e.starts_with("--ads-port = 0: "), "{e}");
+}
+
+/// A layout with a conversion of each kind: the wire's unit, a scale, an offset, a sign,
+/// and one signal in two slots.
+const CONVERTING: &str = r#"
+[[symbol]]
+name = "P.out"
+direction = "from_plc"
+length = 8
+[symbol.slots]
+slew_effort = 0
+luff_effort = { slot = 1, scale = 100.0 }
+telescope_effort = { slot = 2, sign = -1, offset = 0.5 }
+
+[[symbol]]
+name = "P.in"
+direction = "to_plc"
+length = 8
+[symbol.slots]
+luff_angle_rad = { slot = 0, unit = "deg" }
+slew_a_pressure_bar = { slot = 1, unit = "MPa" }
+bumper_force_n = { slot = 2, unit = "kN", sign = -1 }
+joystick_1 = { slot = 3, sign = -1 }
+telescope_b_pressure_bar = [4, { slot = 5, unit = "Pa" }]
+telescope_extension_m = { slot = 6, scale = 2.0, offset = -1.0 }
+"#;
+
+fn wire(bytes: &[u8], k: usize) -> f64 {
+    f64::from(f32::from_le_bytes(
+        bytes[4 * k..4 * k + 4].try_into().unwrap(),
+    ))
+}
+
+/// Each conversion kind against a hand value, twin → PLC: 0.5 rad is 28.6479°, 150 bar is
+/// 15 MPa, a 4 kN push with sign −1 is −4, the joystick's 0.3 negated is −0.3, 80 bar is 80
+/// in one slot and 8e6 Pa in the other, 1.25 m scaled by 2 less 1 is 1.5. PLC → twin, the
+/// inverse: 40 on a scale of 100 is 0.4; 0.2 with sign −1 and offset 0.5 is 0.3.
+#[test]
+fn a_slot_converts_by_its_unit_scale_offset_and_sign_and_back() {
+    let l = Layout::parse(CONVERTING, "bench.toml").unwrap();
+    let mut f = gangway::control::SensorFrame::default();
+    f.encoders.luff = 0.5;
+    f.encoders.telescope = 1.25;
+    f.pressures_pa.slew[0] = 150e5;
+    f.pressures_pa.telescope[1] = 80e5;
+    f.bumper_force_n = 4000.0;
+    f.operator.joystick[0] = 0.3;
+    let mut out = vec![Vec::new()];
+    l.encode(&f, 0.0, &mut out);
+    let hand = [
+        (0, 0.5 * 180.0 / std::f64::consts::PI),
+        (1, 15.0),
+        (2, -4.0),
+        (3, -0.3),
+        (4, 80.0),
+        (5, 8e6),
+        (6, 1.5),
+    ];
+    for (k, expected) in hand {
+        let got = wire(&out[0], k);
+        assert!(
+            (got - expected).abs() <= 1e-6 * expected.abs(),
+            "slot {k}: {got} on the wire, by hand {expected}"
+        );
+    }
+    let mut from_plc = vec![0u8; 32];
+    for (k, w) in [(0, 0.25f32), (1, 40.0), (2, 0.2)] {
+        from_plc[4 * k..4 * k + 4].copy_from_slice(&w.to_le_bytes());
+    }
+    let got = l.decode(&[from_plc]).efforts;
+    for (axis, expected) in [
+        (Axis::Slew, 0.25),
+        (Axis::Luff, 0.4),
+        (Axis::Telescope, 0.3),
+    ] {
+        assert!(
+            (got[axis] - expected).abs() < 1e-6,
+            "{axis:?}: {} from the wire, by hand {expected}",
+            got[axis]
+        );
+    }
+}
+
+/// A conversion the signal cannot have is one line naming the field and the value.
+#[test]
+fn a_conversion_that_cannot_be_is_one_line_naming_the_field() {
+    for (from, to, says) in [
+        (
+            r#"slew_a_pressure_bar = { slot = 1, unit = "MPa" }"#,
+            r#"slew_a_pressure_bar = { slot = 1, unit = "deg" }"#,
+            r#"symbol[1].slots.slew_a_pressure_bar.unit = "deg": must be one of bar, Pa, kPa, MPa"#,
+        ),
+        (
+            "joystick_1 = { slot = 3, sign = -1 }",
+            "joystick_1 = { slot = 3, sign = 2 }",
+            "symbol[1].slots.joystick_1.sign = 2: must be 1 or -1",
+        ),
+        (
+            "luff_effort = { slot = 1, scale = 100.0 }",
+            "luff_effort = { slot = 1, scale = 0.0 }",
+            "symbol[0].slots.luff_effort.scale = 0.0: must be a finite number other than 0",
+        ),
+        (
+            "luff_effort = { slot = 1, scale = 100.0 }",
+            "luff_effort = [1, 3]",
+            "symbol[0].slots.luff_effort = [1, 3]: comes from the PLC",
+        ),
+        (
+            "joystick_1 = { slot = 3, sign = -1 }",
+            "joystick_1 = { slot = 3, gain = -1 }",
+            "symbol[1].slots.joystick_1.gain = -1: is not a slot's field",
+        ),
+        (
+            "telescope_b_pressure_bar = [4, { slot = 5, unit = \"Pa\" }]",
+            "telescope_b_pressure_bar = [4, { slot = 6, unit = \"Pa\" }]",
+            "symbol[1].slots = 6: holds two signals",
+        ),
+    ] {
+        let text = CONVERTING.replacen(from, to, 1);
+        assert_ne!(text, CONVERTING, "{from}");
+        let e = refused(&text);
+        assert!(
+            e.starts_with("bench.toml: ") && e.contains(says),
+            "{from} → {to}: {e}"
+        );
+        assert_eq!(e.lines().count(), 1, "{e}");
+    }
 }

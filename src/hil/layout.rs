@@ -4,8 +4,11 @@
 //! third array for the motion reference unit; a user's PLC project gets its own file
 //! without recompiling.
 //!
-//! Units are in the signal names, as on the wire: angles in rad, lengths in m, pressures
-//! in bar, forces in N; efforts in [−1, 1]; bits as 0.0 / 1.0.
+//! Units are in the signal names: angles in rad, lengths in m, pressures in bar, forces in
+//! N; efforts in [−1, 1]; bits as 0.0 / 1.0. That is how they cross, unless a slot declares
+//! its own unit, scale, offset and sign (`luff_angle_rad = { slot = 5, unit = "deg" }`:
+//! [`super::conversion`]). A signal the twin writes may fill several slots
+//! (`telescope_b_pressure_bar = [11, 12]`); one it reads comes from one.
 
 use std::collections::BTreeMap;
 
@@ -14,6 +17,7 @@ use serde::Deserialize;
 use crate::base::axis::{Axis, PerAxis};
 use crate::base::error::{Error, Result};
 use crate::control::{Channel, CommandFrame, SensorFrame};
+use crate::hil::conversion::{Conversion, Quantity};
 
 /// The layout the twin ships with (the spec's arrays and the motion array).
 pub const DEFAULT_LAYOUT: &str = include_str!("../../model/hil_layout.toml");
@@ -176,7 +180,8 @@ struct SymbolFile {
     #[serde(rename = "type", default = "real")]
     element: Element,
     length: usize,
-    slots: BTreeMap<Signal, usize>,
+    /// A slot index, a table `{ slot, unit, scale, offset, sign }`, or an array of either.
+    slots: BTreeMap<Signal, toml::Value>,
 }
 
 fn real() -> Element {
@@ -196,8 +201,16 @@ pub struct Symbol {
     pub direction: Direction,
     pub element: Element,
     pub length: usize,
-    /// (signal, index) in index order.
-    pub slots: Vec<(Signal, usize)>,
+    /// In index order.
+    pub slots: Vec<Slot>,
+}
+
+/// One element of a symbol: the signal it carries and how.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Slot {
+    pub signal: Signal,
+    pub index: usize,
+    pub conversion: Conversion,
 }
 
 impl Symbol {
@@ -218,8 +231,8 @@ impl Symbol {
     fn encode(&self, values: impl Fn(Signal) -> f64, out: &mut Vec<u8>) {
         out.clear();
         out.resize(self.bytes(), 0);
-        for &(signal, k) in &self.slots {
-            let v = values(signal);
+        for slot in &self.slots {
+            let (k, v) = (slot.index, slot.conversion.to_wire(values(slot.signal)));
             match self.element {
                 Element::Real => out[4 * k..4 * k + 4].copy_from_slice(&(v as f32).to_le_bytes()),
                 Element::LReal => out[8 * k..8 * k + 8].copy_from_slice(&v.to_le_bytes()),
@@ -228,7 +241,8 @@ impl Symbol {
     }
 
     fn decode(&self, bytes: &[u8], mut set: impl FnMut(Signal, f64)) {
-        for &(signal, k) in &self.slots {
+        for slot in &self.slots {
+            let k = slot.index;
             let v = match self.element {
                 Element::Real => bytes
                     .get(4 * k..4 * k + 4)
@@ -237,7 +251,10 @@ impl Symbol {
                     .get(8 * k..8 * k + 8)
                     .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes"))),
             };
-            set(signal, v.unwrap_or(f64::NAN));
+            set(
+                slot.signal,
+                v.map_or(f64::NAN, |w| slot.conversion.from_wire(w)),
+            );
         }
     }
 }
@@ -331,18 +348,28 @@ impl Layout {
                     "must be within [1, 4096]",
                 ));
             }
-            let mut slots: Vec<(Signal, usize)> = s.slots.into_iter().collect();
-            slots.sort_by_key(|&(_, k)| k);
+            let mut slots: Vec<Slot> = Vec::new();
+            for (signal, value) in &s.slots {
+                let field = at(&format!("slots.{}", signal.name()));
+                let declared = slot_values(*signal, value, &field, s.direction)
+                    .map_err(|(field, value, reason)| invalid(field, value, &reason))?;
+                slots.extend(declared);
+            }
+            slots.sort_by_key(|slot| slot.index);
             for w in slots.windows(2) {
-                if w[0].1 == w[1].1 {
+                if w[0].index == w[1].index {
                     return Err(invalid(
                         at("slots"),
-                        w[0].1.to_string(),
-                        &format!("holds two signals ({:?} and {:?})", w[0].0, w[1].0),
+                        w[0].index.to_string(),
+                        &format!(
+                            "holds two signals ({:?} and {:?})",
+                            w[0].signal, w[1].signal
+                        ),
                     ));
                 }
             }
-            for &(signal, k) in &slots {
+            for slot in &slots {
+                let (signal, k) = (slot.signal, slot.index);
                 let name = signal.name();
                 if k >= s.length {
                     return Err(invalid(
@@ -358,7 +385,7 @@ impl Layout {
                         "goes the other way: this symbol's direction cannot carry it",
                     ));
                 }
-                if let Some(other) = seen.insert(signal, s.name.clone()) {
+                if let Some(other) = seen.insert(signal, s.name.clone()).filter(|o| *o != s.name) {
                     return Err(invalid(
                         at(&format!("slots.{name}")),
                         k.to_string(),
@@ -411,5 +438,113 @@ impl Layout {
             s.decode(buf, |g, v| f.set(g, v));
         }
         f
+    }
+}
+
+/// The slots a `slots` entry declares for `signal` (`field` names it in messages), or the
+/// field, value and reason it is refused for.
+fn slot_values(
+    signal: Signal,
+    value: &toml::Value,
+    field: &str,
+    direction: Direction,
+) -> std::result::Result<Vec<Slot>, (String, String, String)> {
+    let quantity = Quantity::of_name(&signal.name());
+    let index = |v: &toml::Value, field: &str| match v.as_integer() {
+        Some(k) if (0..=4095).contains(&k) => Ok(k as usize),
+        _ => Err((
+            field.to_string(),
+            v.to_string(),
+            "must be a slot index within [0, 4095]".to_string(),
+        )),
+    };
+    let one =
+        |v: &toml::Value, field: &str| -> std::result::Result<Slot, (String, String, String)> {
+            let Some(t) = v.as_table() else {
+                return Ok(Slot {
+                    signal,
+                    index: index(v, field)?,
+                    conversion: Conversion::none(quantity),
+                });
+            };
+            let sub = |key: &str| format!("{field}.{key}");
+            let bad = |key: &str, v: &toml::Value, reason: &str| {
+                Err((sub(key), v.to_string(), reason.to_string()))
+            };
+            if let Some(key) = t
+                .keys()
+                .find(|k| !["slot", "unit", "scale", "offset", "sign"].contains(&k.as_str()))
+            {
+                return bad(
+                    key,
+                    &t[key],
+                    "is not a slot's field (slot, unit, scale, offset, sign)",
+                );
+            }
+            let Some(slot) = t.get("slot") else {
+                return Err((sub("slot"), "(none)".into(), "is missing".into()));
+            };
+            let mut c = Conversion::none(quantity);
+            if let Some(u) = t.get("unit") {
+                let units = quantity.units();
+                match units.iter().find(|(name, _)| Some(*name) == u.as_str()) {
+                    Some(&(unit, per_unit)) => (c.unit, c.per_unit) = (unit, per_unit),
+                    None => {
+                        let names: Vec<&str> = units.iter().map(|(n, _)| *n).collect();
+                        return bad(
+                            "unit",
+                            u,
+                            &format!("must be one of {} for this signal", names.join(", ")),
+                        );
+                    }
+                }
+            }
+            let number = |key: &str| {
+                t.get(key)
+                    .map(|v| (v, v.as_float().or(v.as_integer().map(|i| i as f64))))
+            };
+            if let Some((v, x)) = number("scale") {
+                match x {
+                    Some(x) if x.is_finite() && x != 0.0 => c.scale = x,
+                    _ => return bad("scale", v, "must be a finite number other than 0"),
+                }
+            }
+            if let Some((v, x)) = number("offset") {
+                match x {
+                    Some(x) if x.is_finite() => c.offset = x,
+                    _ => return bad("offset", v, "must be a finite number"),
+                }
+            }
+            if let Some((v, x)) = number("sign") {
+                match x {
+                    Some(x) if x == 1.0 || x == -1.0 => c.sign = x,
+                    _ => return bad("sign", v, "must be 1 or -1"),
+                }
+            }
+            Ok(Slot {
+                signal,
+                index: index(slot, &sub("slot"))?,
+                conversion: c,
+            })
+        };
+    match value.as_array() {
+        Some(many) => {
+            if direction == Direction::FromPlc || many.is_empty() {
+                return Err((
+                    field.to_string(),
+                    value.to_string(),
+                    if many.is_empty() {
+                        "names no slot".to_string()
+                    } else {
+                        "comes from the PLC: a signal the twin reads has one slot".to_string()
+                    },
+                ));
+            }
+            many.iter()
+                .enumerate()
+                .map(|(i, v)| one(v, &format!("{field}[{i}]")))
+                .collect()
+        }
+        None => Ok(vec![one(value, field)?]),
     }
 }

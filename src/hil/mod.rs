@@ -13,6 +13,7 @@
 //! simulation thread returns it as `test_echo` in its next sensor frame.
 
 pub mod address;
+pub mod conversion;
 pub mod exchange;
 pub mod layout;
 pub mod remote_plc;

@@ -47,6 +47,11 @@ ap.add_argument("--luff-target-rad", type=float, default=0.0)
 ap.add_argument("--gain", type=float, default=3.0)
 ap.add_argument("--input-length", type=int, default=16, help="REALs in adsInput (16 = right)")
 ap.add_argument("--no-motion", action="store_true", help="do not declare adsMotion")
+ap.add_argument(
+    "--silent-unknown",
+    action="store_true",
+    help="answer an unknown symbol's lookup with nothing (as pyads' bare test server does)",
+)
 ap.add_argument("--freeze-after", type=float, default=None)
 ap.add_argument("--freeze-s", type=float, default=0.3)
 ap.add_argument("--nan-after", type=float, default=None)
@@ -138,6 +143,8 @@ class Plc(AdvancedHandler):
                 try:
                     self.get_variable_by_name(name)
                 except KeyError:
+                    if args.silent_unknown:
+                        time.sleep(3600)  # this request is never answered
                     flags = struct.unpack("<H", request.ams_header.state_flags)[0] | 1
                     return AmsResponseData(
                         struct.pack("<H", flags),
