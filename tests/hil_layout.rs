@@ -10,6 +10,19 @@ fn refused(text: &str) -> String {
     Layout::parse(text, "bench.toml").unwrap_err().to_string()
 }
 
+/// `base` with `from` replaced by `to` is refused in one line that names the file and says
+/// `says`.
+fn refused_as(base: &str, from: &str, to: &str, says: &str) {
+    let text = base.replacen(from, to, 1);
+    assert_ne!(text, base, "{from}");
+    let e = refused(&text);
+    assert!(
+        e.starts_with("bench.toml: ") && e.contains(says),
+        "{from} → {to}: {e}"
+    );
+    assert_eq!(e.lines().count(), 1, "{e}");
+}
+
 #[test]
 fn the_shipped_layout_is_the_specs_arrays_and_the_motion_array() {
     let l = Layout::default_layout();
@@ -87,14 +100,7 @@ fn a_layout_that_cannot_work_is_one_line_naming_the_file_and_field() {
             "symbol[0].length = 0",
         ),
     ] {
-        let text = DEFAULT_LAYOUT.replacen(from, to, 1);
-        assert_ne!(text, DEFAULT_LAYOUT, "{from}");
-        let e = refused(&text);
-        assert!(
-            e.starts_with("bench.toml: ") && e.contains(says),
-            "{from} → {to}: {e}"
-        );
-        assert_eq!(e.lines().count(), 1, "{e}");
+        refused_as(DEFAULT_LAYOUT, from, to, says);
     }
     // A misspelt signal, type or field: the file and the line.
     let e = refused(&DEFAULT_LAYOUT.replace("heave_m = 2", "heave = 2"));
@@ -265,13 +271,6 @@ fn a_conversion_that_cannot_be_is_one_line_naming_the_field() {
             "symbol[1].slots = 6: holds two signals",
         ),
     ] {
-        let text = CONVERTING.replacen(from, to, 1);
-        assert_ne!(text, CONVERTING, "{from}");
-        let e = refused(&text);
-        assert!(
-            e.starts_with("bench.toml: ") && e.contains(says),
-            "{from} → {to}: {e}"
-        );
-        assert_eq!(e.lines().count(), 1, "{e}");
+        refused_as(CONVERTING, from, to, says);
     }
 }

@@ -546,6 +546,27 @@ fn beam_seas_of_hs_3_m_roll_the_sov_about_2_degrees_rms() {
     common::assert_abs("roll RMS", variance.sqrt().to_degrees(), 2.1, 0.1, "deg");
 }
 
+/// The model's stepping and the built-in vessel's motion in JONSWAP (Hs, Tp, γ) seeded by
+/// `seed`, from `heading_deg`, about a heel of `heel_rad`.
+fn sea_and_stepping(
+    (hs, tp, gamma): (f64, f64, f64),
+    seed: u64,
+    heading_deg: f64,
+    heel_rad: f64,
+) -> (gangway::params::Stepping, MotionSource) {
+    let model = common::walk_to_work();
+    let s = Jonswap::new(hs, tp, gamma).unwrap();
+    let record = WaveRecord::new(&s, 200, seed);
+    let raos = Raos::built_in();
+    let motion =
+        MotionSource::irregular(&record, &raos, s.peak_rad_s(), heading_deg, heel_rad, 0.0)
+            .unwrap();
+    (
+        gangway::params::Stepping::from_params(&model.params),
+        motion,
+    )
+}
+
 /// The sampler a simulation steps the vessel with rotates each component's phasor by one
 /// plant step's e^{iωh} between exact evaluations every `ANCHOR_STEPS` steps: over three
 /// anchors' spans it stays within 1e-12 of the exact sum of sines and cosines (scaled by
@@ -554,13 +575,7 @@ fn beam_seas_of_hs_3_m_roll_the_sov_about_2_degrees_rms() {
 #[test]
 fn the_rotated_phasors_follow_the_exact_sum_of_sines() {
     use gangway::sim::motion_sampler::{MotionSampler, ANCHOR_STEPS};
-    let model = common::walk_to_work();
-    let stepping = gangway::params::Stepping::from_params(&model.params);
-    let s = Jonswap::new(2.5, 8.0, 2.0).unwrap();
-    let record = WaveRecord::new(&s, 200, 7);
-    let motion =
-        MotionSource::irregular(&record, &Raos::built_in(), s.peak_rad_s(), 90.0, 0.01, 0.0)
-            .unwrap();
+    let (stepping, motion) = sea_and_stepping((2.5, 8.0, 2.0), 7, 90.0, 0.01);
     let MotionSource::Irregular { components, .. } = &motion else {
         unreachable!()
     };
@@ -612,13 +627,7 @@ fn the_rotated_phasors_follow_the_exact_sum_of_sines() {
 #[test]
 fn a_step_asked_out_of_order_gives_the_same_bits_as_in_sequence() {
     use gangway::sim::motion_sampler::MotionSampler;
-    let model = common::walk_to_work();
-    let stepping = gangway::params::Stepping::from_params(&model.params);
-    let s = Jonswap::new(3.0, 10.0, 1.5).unwrap();
-    let record = WaveRecord::new(&s, 200, 3);
-    let motion =
-        MotionSource::irregular(&record, &Raos::built_in(), s.peak_rad_s(), 150.0, 0.0, 0.0)
-            .unwrap();
+    let (stepping, motion) = sea_and_stepping((3.0, 10.0, 1.5), 3, 150.0, 0.0);
     let per_step = stepping.ticks_per_plant_step();
     let mut in_sequence = MotionSampler::new(motion.clone(), stepping);
     let sequence: Vec<_> = (0..700).map(|k| in_sequence.sample(k * per_step)).collect();
