@@ -213,6 +213,17 @@ fn a_bumper_case_holds_its_force_setpoint() {
     common::assert_rel("measured time", r.measured_s, 20.0, 1e-3);
 }
 
+/// DNV-RP-C205's Hs marginal of the North Atlantic (table C-2): a 3-parameter Weibull,
+/// α 3.041 m, β 1.484, γ 0.661 m; the probability that Hs ≤ h.
+fn north_atlantic_hs_cdf(h: f64) -> f64 {
+    let (alpha, beta, gamma) = (3.041, 1.484, 0.661);
+    if h <= gamma {
+        0.0
+    } else {
+        1.0 - (-((h - gamma) / alpha).powf(beta)).exp()
+    }
+}
+
 /// The shipped diagram is the DNV-RP-C205 North Atlantic model it claims: its Hs marginal
 /// at each bin edge against the 3-parameter Weibull's closed form (the Tp bins and the
 /// 1e-7 floor lose a little of the mass).
@@ -221,14 +232,6 @@ fn the_shipped_scatter_diagram_follows_its_weibull_marginal() {
     let s = Scatter::embedded();
     let total: f64 = s.cells.iter().map(|c| c.probability).sum();
     common::assert_abs("normalised", total, 1.0, 1e-12, "");
-    let weibull = |h: f64| {
-        let (alpha, beta, gamma) = (3.041, 1.484, 0.661);
-        if h <= gamma {
-            0.0
-        } else {
-            1.0 - (-((h - gamma) / alpha).powf(beta)).exp()
-        }
-    };
     for h in [1.0, 2.0, 2.5, 3.0, 4.0, 6.0] {
         let p: f64 = s
             .cells
@@ -236,7 +239,13 @@ fn the_shipped_scatter_diagram_follows_its_weibull_marginal() {
             .filter(|c| c.hs_m <= h + 1e-9)
             .map(|c| c.probability)
             .sum();
-        common::assert_abs(&format!("P(Hs <= {h})"), p, weibull(h), 2e-3, "");
+        common::assert_abs(
+            &format!("P(Hs <= {h})"),
+            p,
+            north_atlantic_hs_cdf(h),
+            2e-3,
+            "",
+        );
     }
 }
 
@@ -487,14 +496,6 @@ fn the_scatter_diagram_converts_tz_to_tp_with_the_cases_spectrum() {
     let erf = |x: f64| {
         common::simpson(|t| (-t * t).exp(), 0.0, x, 2000) * 2.0 / std::f64::consts::PI.sqrt()
     };
-    let weibull = |h: f64| {
-        let (a, b, g) = (3.041, 1.484, 0.661);
-        if h <= g {
-            0.0
-        } else {
-            1.0 - (-((h - g) / a).powf(b)).exp()
-        }
-    };
     let tp_cdf = |tp: f64, hs: f64| {
         let s = Jonswap::new(hs, tp, Jonswap::default_gamma(hs, tp)).unwrap();
         let tz = 2.0 * std::f64::consts::PI * (s.moment(0) / s.moment(2)).sqrt();
@@ -510,7 +511,7 @@ fn the_scatter_diagram_converts_tz_to_tp_with_the_cases_spectrum() {
             .find(|c| c.hs_m == hs_hi && c.tp_s == tp)
             .unwrap();
         let mid = hs_hi - 0.25;
-        let p = (weibull(hs_hi) - weibull(hs_hi - 0.5))
+        let p = (north_atlantic_hs_cdf(hs_hi) - north_atlantic_hs_cdf(hs_hi - 0.5))
             * (tp_cdf(tp + 0.5, mid) - tp_cdf(tp - 0.5, mid));
         common::assert_rel(
             &format!("cell Hs {hs_hi} Tp {tp}"),
