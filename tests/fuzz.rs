@@ -99,9 +99,9 @@ fn targets() -> Vec<Target> {
             args: |d| run_args(d, "slew-step"),
         },
         Target {
-            file: "layout.toml",
-            text: read("model/hil_layout.toml"),
-            // No PLC listens: a layout the twin accepts ends in "cannot connect".
+            file: "hil-twin.toml",
+            text: read("model/hil/twin.toml"),
+            // No PLC listens: a HIL layout the twin accepts ends in "cannot connect".
             args: |d| {
                 [
                     "hil",
@@ -111,7 +111,25 @@ fn targets() -> Vec<Target> {
                     "luff-step",
                     "--no-record",
                     "--layout",
-                    &s(d, "layout.toml"),
+                    &s(d, "hil-twin.toml"),
+                ]
+                .map(String::from)
+                .to_vec()
+            },
+        },
+        Target {
+            file: "hil-spec.toml",
+            text: read("model/hil/spec.toml"),
+            args: |d| {
+                [
+                    "hil",
+                    "--plc",
+                    "127.0.0.1.1.1@127.0.0.1:9",
+                    "--scenario",
+                    "luff-step",
+                    "--no-record",
+                    "--layout",
+                    &s(d, "hil-spec.toml"),
                 ]
                 .map(String::from)
                 .to_vec()
@@ -365,7 +383,7 @@ fn case(k: usize, seed: u64, targets: &[Target], scratch: &Path) -> Result<bool,
         Some(2) => {
             let named = lines.first().is_some_and(|l| {
                 l.contains(target.file)
-                    || l.contains("cannot connect") && target.file == "layout.toml"
+                    || l.contains("cannot connect") && target.file.starts_with("hil-")
             });
             if lines.len() == 1 && named && !stderr.contains("panicked") {
                 Ok(false)

@@ -306,6 +306,299 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
     let _ = std::fs::remove_file(&file);
 }
 
+/// The spec's normal waves (eq. 4.2) at `t_s`: surge, sway, heave in m.
+fn eq_4_2(t_s: f64) -> [f64; 3] {
+    use std::f64::consts::PI;
+    // Before the peer's first read, the vessel rests where it starts.
+    if t_s <= 0.0 {
+        return [0.0; 3];
+    }
+    [
+        0.25 * (0.07 * PI * t_s).sin(),
+        0.25 * (0.06 * PI * t_s).sin(),
+        (0.05 * PI * t_s).sin(),
+    ]
+}
+
+/// When the spec's PLC stand-in started its clock, on the twin's: the median over the run
+/// of the recorded time less the peer's time of the heave recorded (eq. 4.2's heave rises
+/// for 10 s, so its time is asin(z)/ω), in s.
+fn peer_clock_offset_s(heave: &[(f64, f64)]) -> f64 {
+    let mut offsets: Vec<f64> = heave
+        .iter()
+        .filter(|(t, _)| *t > 0.05)
+        .map(|&(t, z)| t - z.asin() / (0.05 * std::f64::consts::PI))
+        .collect();
+    offsets.sort_by(f64::total_cmp);
+    let offset_s = offsets[offsets.len() / 2];
+    assert!(
+        (0.0..0.05).contains(&offset_s),
+        "the peer's clock starts {offset_s} s after the twin's"
+    );
+    offset_s
+}
+
+#[test]
+fn a_nan_or_a_jump_in_the_plcs_vessel_motion_is_held_with_one_alarm_each() {
+    let _one = serial();
+    let Some(py) = python("a_nan_or_a_jump_in_the_plcs_vessel_motion_is_held_with_one_alarm_each")
+    else {
+        return;
+    };
+    let port = free_port();
+    let peer = Peer::start(
+        &py,
+        port,
+        "motion-faults",
+        &["--spec-plc", "--motion-faults"],
+    );
+    let (mut c, out, summary) = hil_command(
+        port,
+        "motion-faults",
+        &[
+            "--layout",
+            "spec",
+            "--scenario",
+            "luff-step",
+            "--duration",
+            "3",
+        ],
+    );
+    let o = c.output().unwrap();
+    let s = finished(&o, &summary);
+    drop(peer);
+    // One alarm at each refusal's onset, one at its end: the NaN, then the 1 m jump.
+    let motion = alarms_from(&s, "hil.motion");
+    assert_eq!(motion.len(), 4, "{motion:?}");
+    assert!(
+        motion[0].starts_with("vessel heave = NaN from the PLC"),
+        "{motion:?}"
+    );
+    assert!(motion[2].starts_with("vessel heave stepped"), "{motion:?}");
+    for k in [1, 3] {
+        assert_eq!(motion[k], "the PLC's vessel motion is followed again");
+    }
+    // Every NaN frame and every jumped one refused: 0.2 s and 0.05 s of 1 ms reads.
+    let v = &s["hil"]["vessel_samples"];
+    assert!(num(&v["non_finite"]) > 150.0, "{v}");
+    assert!(num(&v["implausible"]) > 35.0, "{v}");
+    // The vessel never saw either: its heave finite, held through the NaN (the same value
+    // throughout), and never beyond eq. 4.2 by more than the lag allows.
+    let rec = Readback::open(&out);
+    let heave = rec.series("/vessel/translation", 2);
+    assert!(heave.iter().all(|(_, z)| z.is_finite()));
+    let offset_s = peer_clock_offset_s(&heave);
+    let held: Vec<f64> = heave
+        .iter()
+        .filter(|(t, _)| (1.02..1.18).contains(&(t - offset_s)))
+        .map(|(_, z)| *z)
+        .collect();
+    assert!(
+        held.len() > 10 && held.iter().all(|z| *z == held[0]),
+        "{held:?}"
+    );
+    let worst = heave
+        .iter()
+        .map(|&(t, z)| (z - eq_4_2(t - offset_s)[2]).abs())
+        .fold(0.0, f64::max);
+    // Held for 0.2 s at 0.157 m/s: 31 mm at most; the jump would have been 1 m.
+    assert!(worst < 0.04, "heave off eq. 4.2 by {worst} m");
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+}
+
+#[test]
+fn the_specs_plc_with_only_its_two_arrays_moves_the_vessel_reads_degrees_and_minus_fx_and_closes_its_loop(
+) {
+    let _one = serial();
+    let name = "the_specs_plc_with_only_its_two_arrays_moves_the_vessel_reads_degrees_and_minus_fx_and_closes_its_loop";
+    let Some(py) = python(name) else {
+        return;
+    };
+    let port = free_port();
+    let (target_deg, roll_rad) = (3.0, 0.02);
+    let peer = Peer::start(
+        &py,
+        port,
+        "spec",
+        &[
+            "--spec-plc",
+            "--luff-target-deg",
+            &target_deg.to_string(),
+            "--telescope-effort",
+            "0.1",
+            "--roll-amplitude-rad",
+            &roll_rad.to_string(),
+        ],
+    );
+    // The landing's start 0.1 m short of the turbine, in the scenario's severe sea, which
+    // must not run: the PLC's waves move the vessel. The operator holds every joystick axis.
+    let base = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("model/scenarios/landing.toml"),
+    )
+    .unwrap()
+    .replace("sea_state = \"normal\"", "sea_state = \"severe\"")
+    .replace("telescope_m = 1.0", "telescope_m = 2.6");
+    let file = temp("spec-scenario.toml");
+    std::fs::write(
+        &file,
+        format!("{base}\n[[operator]]\ntime_s = 0.5\njoystick = [0.25, -0.5, 0.75, 1.0]\n"),
+    )
+    .unwrap();
+    let (mut c, out, summary) = hil_command(
+        port,
+        "spec",
+        &[
+            "--layout",
+            "spec",
+            "--scenario",
+            file.to_str().unwrap(),
+            "--duration",
+            "4",
+        ],
+    );
+    let o = c.output().unwrap();
+    let s = finished(&o, &summary);
+    let p = peer.stop();
+    let h = &s["hil"];
+    let input: Vec<f64> = p["last_input"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(num)
+        .collect();
+    // Where the motion came from, in the summary.
+    assert_eq!(h["vessel_motion"], "PLC P_Unity.adsOutput[0..5]");
+    assert_eq!(s["vessel"], "from the PLC (P_Unity.adsOutput[0..5])");
+    let v = &h["vessel_samples"];
+    assert_eq!((num(&v["non_finite"]), num(&v["implausible"])), (0.0, 0.0));
+    // A new wave value in nearly every frame (the peer computes them at each read).
+    assert!(
+        num(&v["taken"]) > 0.9 * num(&h["frames_applied"]),
+        "{v} of {} frames",
+        h["frames_applied"]
+    );
+    // The operator's panel in the spec's order: joystick 0 negated (C.3), the rest as is.
+    assert_eq!(&input[..4], &[-0.25, -0.5, 0.75, 1.0]);
+    // The telescope's B pressure twice, as C.3 writes it, in every frame the PLC read.
+    assert_eq!(num(&p["telescope_b_mismatch"]), 0.0);
+    assert_eq!(input[11], input[12]);
+    // Pressures in bar (C.3's p*1e-5f): the luffing cylinder's A side holds the boom, tens of
+    // bar; each within the run's peak of its port.
+    assert!((10.0..300.0).contains(&input[9]), "luff A {} bar", input[9]);
+    for (k, circuit, port) in [
+        (7, "slew", "port_a"),
+        (8, "slew", "port_b"),
+        (9, "luffing", "port_a"),
+        (10, "telescope", "port_a"),
+        (11, "telescope", "port_b"),
+    ] {
+        let peak = num(&s[circuit][port]["peak_bar"]);
+        assert!(
+            (0.0..=peak + 1e-3).contains(&input[k]),
+            "{circuit} {port}: {} bar, peak {peak}",
+            input[k]
+        );
+    }
+    let rec = Readback::open(&out);
+    let last = |entity: &str, k: usize| rec.series(entity, k).last().unwrap().1;
+    // Angles in degrees (C.4's Rad2Deg): the last frame is the twin's last state, and the
+    // PLC's loop in degrees took the boom most of the way to its target from 0.
+    let luff_deg = last("/joints/angles", 1);
+    assert!(
+        (input[5] - luff_deg).abs() < 0.05,
+        "luff {} in the frame, {luff_deg} deg recorded",
+        input[5]
+    );
+    assert!(
+        (input[5] - target_deg).abs() < 0.5 * target_deg,
+        "the loop took the luff to {} deg, target {target_deg}",
+        input[5]
+    );
+    assert!((input[4] - last("/joints/angles", 0)).abs() < 0.05);
+    assert!((input[6] - last("/joints/telescope", 0)).abs() < 1e-3);
+    // -F_x: the load along the boom, positive as the turbine pushes the tip back, and most
+    // of the contact force (the tip meets the tower nearly head on; the rest is friction
+    // and the normal's angle to the boom as the vessel sways and the boom luffs).
+    let (load_n, contact_n) = (
+        last("/forces/contact", 1) * 1e3,
+        last("/forces/contact", 0) * 1e3,
+    );
+    assert!(
+        input[13] > 1e3,
+        "-F_x {} N: the tip is in contact",
+        input[13]
+    );
+    assert!(
+        (input[13] - load_n).abs() < 0.05 * load_n + 100.0,
+        "-F_x {} N in the frame, the load cell {load_n} N recorded",
+        input[13]
+    );
+    assert!(
+        input[13] > 0.8 * contact_n,
+        "{} of {contact_n} N",
+        input[13]
+    );
+    // The vessel moved by the PLC's eq. 4.2 (and its roll), not by the scenario's severe
+    // sea. The peer's clock starts at its first read, some milliseconds from the twin's
+    // start: that offset is the median over the run of the recorded time less the peer's
+    // time of the heave recorded (eq. 4.2's heave rises for 10 s, so its time is asin(z)/ω).
+    // Each pose then came within the exchange that brought it of the peer sending it: the
+    // longest round trip of the run, a cycle to apply it, the plant step that records it,
+    // and the twin's own lateness against the wall clock.
+    use std::f64::consts::PI;
+    let translation: Vec<Vec<(f64, f64)>> = (0..3)
+        .map(|k| rec.series("/vessel/translation", k))
+        .collect();
+    let roll = rec.series("/vessel/rotation", 0);
+    let offset_s = peer_clock_offset_s(&translation[2]);
+    let lag_s = num(&h["round_trip_us"]["max"]) * 1e-6 + 0.001 + 0.002 + twin_lateness_s(&s);
+    let rates = [0.25 * 0.07, 0.25 * 0.06, 0.05].map(|r| r * PI);
+    let (mut heave_max, mut worst_lag_s) = (0.0f64, 0.0f64);
+    for (i, &(t, heave)) in translation[2].iter().enumerate() {
+        let peer_s = (t - offset_s).max(0.0);
+        let wave = eq_4_2(peer_s);
+        worst_lag_s = worst_lag_s.max((heave - wave[2]).abs() / rates[2]);
+        for k in 0..3 {
+            let x = translation[k][i].1;
+            assert!(
+                (x - wave[k]).abs() <= rates[k] * lag_s + 1e-6,
+                "dof {k} at {t} s: {x} recorded, eq. 4.2 gives {} (lag bound {lag_s} s)",
+                wave[k]
+            );
+        }
+        let roll_deg = (roll_rad * (0.1 * PI * peer_s).sin()).to_degrees();
+        let roll_rate_deg_s = (roll_rad * 0.1 * PI).to_degrees();
+        assert!((roll[i].1 - roll_deg).abs() <= roll_rate_deg_s * lag_s + 1e-4);
+        heave_max = heave_max.max(heave.abs());
+    }
+    assert!(
+        heave_max > 0.5,
+        "the waves moved the vessel: heave {heave_max} m"
+    );
+    eprintln!(
+        "the peer's clock {:.2} ms after the twin's; heave within {:.2} ms of eq. 4.2 (bound {:.2} ms)",
+        offset_s * 1e3,
+        worst_lag_s * 1e3,
+        lag_s * 1e3
+    );
+    // The recording says where the motion came from.
+    let doc = rec.texts("/hil/latency").join("\n");
+    assert!(
+        doc.contains("vessel motion: PLC P_Unity.adsOutput[0..5]"),
+        "{doc}"
+    );
+    // The latency test runs through the spec's slot 15 both ways.
+    let toggles = num(&h["toggles"]);
+    assert!(toggles >= 25.0, "{toggles} toggles in 4 s");
+    assert!(num(&h["echo_us"]["count"]) >= toggles - 2.0);
+    assert!(p["latencies_ms"].as_array().unwrap().len() as f64 >= toggles - 3.0);
+    assert!(alarms(&s).is_empty(), "{:?}", alarms(&s));
+    let _ = std::fs::remove_file(&out);
+    let _ = std::fs::remove_file(&summary);
+    let _ = std::fs::remove_file(&file);
+}
+
 /// The bound on going neutral after the last command, on a machine that paces the twin
 /// perfectly: the exchange cycle in which the next read is asked, the request timeout, the
 /// cycle that applies neutral, and the recording's plant step (2 ms) that shows it, in s.
@@ -894,7 +1187,7 @@ fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line(
     let peer = Peer::start(&py, port, "short", &["--input-length", "8"]);
     let e = refused(port, "short", &run);
     assert!(
-        e.contains("model/hil_layout.toml")
+        e.contains("model/hil/twin.toml")
             && e.contains("symbol[1].length")
             && e.contains("32 bytes"),
         "{e}"
@@ -914,7 +1207,7 @@ fn an_unreachable_plc_a_bad_address_or_a_layout_that_does_not_match_is_one_line(
     let peer = Peer::start(&py, port, "silent", &["--no-motion", "--silent-unknown"]);
     let e = refused(port, "silent", &run);
     assert!(
-        e.contains("model/hil_layout.toml: symbol[2].name = P_Unity.adsMotion")
+        e.contains("model/hil/twin.toml (embedded): symbol[2].name = P_Unity.adsMotion")
             && e.contains("answered the lookup of `P_Unity.adsOutput`, `P_Unity.adsInput`")
             && e.contains("0x710")
             && !e.contains("route"),

@@ -24,7 +24,7 @@ fn refused_as(base: &str, from: &str, to: &str, says: &str) {
 }
 
 #[test]
-fn the_shipped_layout_is_the_specs_arrays_and_the_motion_array() {
+fn the_twin_layout_is_the_specs_array_names_and_the_motion_array() {
     let l = Layout::default_layout();
     let names: Vec<_> = l
         .symbols
@@ -273,4 +273,156 @@ fn a_conversion_that_cannot_be_is_one_line_naming_the_field() {
     ] {
         refused_as(CONVERTING, from, to, says);
     }
+}
+
+/// The `spec` layout is appendix C.1/C.3/C.4, slot by slot: the PLC's waves in
+/// adsOutput[0..5] (m, rad), its efforts in [6..8], its test bit in [15]; to the PLC the
+/// joystick with axis 0 negated, the slew and boom angles in degrees, the telescope in m,
+/// the pressures in bar with the telescope's B twice and no luffing B, −F_x in [13] and
+/// the echo in [15]; nothing else, and no third array.
+#[test]
+fn the_spec_layout_is_appendix_c_slot_by_slot() {
+    let l = Layout::load("spec").unwrap();
+    assert_eq!(l.file, "model/hil/spec.toml (embedded)");
+    let names: Vec<_> = l.symbols.iter().map(|s| s.name.as_str()).collect();
+    assert_eq!(names, ["P_Unity.adsOutput", "P_Unity.adsInput"]);
+    let table = |sym: usize| -> Vec<(usize, String, String, f64, f64, f64)> {
+        l.symbols[sym]
+            .slots
+            .iter()
+            .map(|s| {
+                let c = s.conversion;
+                (
+                    s.index,
+                    s.signal.name(),
+                    c.unit.to_string(),
+                    c.scale,
+                    c.offset,
+                    c.sign,
+                )
+            })
+            .collect()
+    };
+    let plain =
+        |k: usize, name: &str, unit: &str| (k, name.to_string(), unit.to_string(), 1.0, 0.0, 1.0);
+    assert_eq!(
+        table(0),
+        [
+            plain(0, "vessel_surge_m", "m"),
+            plain(1, "vessel_sway_m", "m"),
+            plain(2, "vessel_heave_m", "m"),
+            plain(3, "vessel_roll_rad", "rad"),
+            plain(4, "vessel_pitch_rad", "rad"),
+            plain(5, "vessel_yaw_rad", "rad"),
+            plain(6, "slew_effort", "1"),
+            plain(7, "luff_effort", "1"),
+            plain(8, "telescope_effort", "1"),
+            plain(15, "test_bit", "1"),
+        ]
+    );
+    let mut negated = plain(0, "joystick_1", "1");
+    negated.5 = -1.0;
+    assert_eq!(
+        table(1),
+        [
+            negated,
+            plain(1, "joystick_2", "1"),
+            plain(2, "joystick_3", "1"),
+            plain(3, "joystick_4", "1"),
+            plain(4, "slew_angle_rad", "deg"),
+            plain(5, "luff_angle_rad", "deg"),
+            plain(6, "telescope_extension_m", "m"),
+            plain(7, "slew_a_pressure_bar", "bar"),
+            plain(8, "slew_b_pressure_bar", "bar"),
+            plain(9, "luff_a_pressure_bar", "bar"),
+            plain(10, "telescope_a_pressure_bar", "bar"),
+            plain(11, "telescope_b_pressure_bar", "bar"),
+            plain(12, "telescope_b_pressure_bar", "bar"),
+            plain(13, "bumper_force_n", "N"),
+            plain(15, "test_echo", "1"),
+        ]
+    );
+    assert_eq!(l.vessel_slots().as_deref(), Some("P_Unity.adsOutput[0..5]"));
+    // The twin's own layout moves the vessel by its sea.
+    assert_eq!(Layout::default_layout().vessel_slots(), None);
+    // On the wire: 0.1 rad of luff is 5.7296°, a joystick's 0.4 is −0.4, the B pressure
+    // in both slots; from the PLC, 0.75 m of heave and 0.02 rad of roll as they are.
+    let mut f = gangway::control::SensorFrame::default();
+    f.encoders.luff = 0.1;
+    f.operator.joystick[0] = 0.4;
+    f.pressures_pa.telescope[1] = 42e5;
+    f.bumper_force_n = 1234.0;
+    let mut out = vec![Vec::new(), Vec::new()];
+    l.encode(&f, 1.0, &mut out);
+    let to_plc = &out[0];
+    for (k, expected) in [
+        (5, 0.1 * 180.0 / std::f64::consts::PI),
+        (0, -0.4),
+        (11, 42.0),
+        (12, 42.0),
+        (13, 1234.0),
+        (15, 1.0),
+    ] {
+        let got = wire(to_plc, k);
+        assert!(
+            (got - expected).abs() <= 1e-6 * expected.abs(),
+            "slot {k}: {got}, by hand {expected}"
+        );
+    }
+    let mut from_plc = vec![0u8; 64];
+    for (k, w) in [(2, 0.75f32), (3, 0.02), (7, -0.5)] {
+        from_plc[4 * k..4 * k + 4].copy_from_slice(&w.to_le_bytes());
+    }
+    let frame = l.decode(&[from_plc]);
+    assert_eq!(frame.vessel, [0.0, 0.0, 0.75, f64::from(0.02f32), 0.0, 0.0]);
+    assert_eq!(frame.efforts[Axis::Luff], -0.5);
+}
+
+/// A layout whose slots move the vessel needs `[vessel_motion]` (how its samples are
+/// checked), one without vessel slots must not have it, and its numbers are ranged: each
+/// one line naming the field.
+#[test]
+fn vessel_slots_and_their_vessel_motion_table_come_together() {
+    let spec = gangway::hil::layout::EMBEDDED
+        .iter()
+        .find(|(n, _)| *n == "spec")
+        .unwrap()
+        .1;
+    let table = spec.find("[vessel_motion]").unwrap();
+    let e = refused(&spec[..table]);
+    assert!(
+        e.starts_with("bench.toml: vessel_motion = (none): is missing"),
+        "{e}"
+    );
+    let e = refused(&format!(
+        "{DEFAULT_LAYOUT}\n[vessel_motion]\nmax_speed_m_s = 10.0\nmax_rate_rad_s = 1.0\nfit_window_s = 0.2\n"
+    ));
+    assert!(
+        e.contains("vessel_motion = (a table): applies to vessel slots"),
+        "{e}"
+    );
+    for (from, to, says) in [
+        (
+            "max_speed_m_s = 10.0",
+            "max_speed_m_s = 0.0",
+            "vessel_motion.max_speed_m_s = 0",
+        ),
+        (
+            "fit_window_s = 0.5",
+            "fit_window_s = nan",
+            "vessel_motion.fit_window_s = NaN",
+        ),
+        (
+            "max_rate_rad_s = 1.0",
+            "max_rate_rad_s = 100.0",
+            "vessel_motion.max_rate_rad_s = 100",
+        ),
+    ] {
+        refused_as(spec, from, to, says);
+    }
+    let e = Layout::load("nosuch").unwrap_err().to_string();
+    assert!(
+        e.contains("--layout = nosuch") && e.contains("twin, spec"),
+        "{e}"
+    );
 }

@@ -5,8 +5,8 @@
 //! command frame through the plant's valve guard and watchdog
 //! ([`crate::runtime::runner`]); a caller outside the crate reads and writes them through
 //! the same runner ([`crate::runtime::rig`]). On the wire (ADS) they map onto the PLC's
-//! arrays by a layout file: see `crate::hil::layout` and `model/hil_layout.toml`, the
-//! spec's appendix C.1/C.3.
+//! arrays by a layout file: see `crate::hil::layout`, `model/hil/twin.toml` and
+//! `model/hil/spec.toml` (the spec's appendix C.1/C.3).
 
 use super::status::Status;
 use crate::base::axis::PerAxis;

@@ -1,8 +1,10 @@
 //! Where each signal sits in the PLC's variables: the HIL layout, a TOML file of symbols
 //! (`[[symbol]]`: name, direction, element type, length, and `slots`, a table of signal =
-//! index). The default (`model/hil_layout.toml`) is the spec's appendix C.1/C.3 with a
-//! third array for the motion reference unit; a user's PLC project gets its own file
-//! without recompiling.
+//! index). Two ship: `twin` (`model/hil/twin.toml`, the default: the spec's array names
+//! with SI units and a third array for the motion reference unit, the twin's sea moving
+//! the vessel) and `spec` (`model/hil/spec.toml`: appendix C.1/C.3/C.4 slot by slot, in
+//! the spec's units, the PLC's waves moving the vessel). A user's PLC project gets its own
+//! file without recompiling.
 //!
 //! Units are in the signal names: angles in rad, lengths in m, pressures in bar, forces in
 //! N; efforts in [−1, 1]; bits as 0.0 / 1.0. That is how they cross, unless a slot declares
@@ -18,11 +20,17 @@ use crate::base::axis::{Axis, PerAxis};
 use crate::base::error::{Error, Result};
 use crate::control::{Channel, CommandFrame, SensorFrame};
 use crate::hil::conversion::{Conversion, Quantity};
+use crate::sim::motion_feed::FeedParams;
 
-/// The layout the twin ships with (the spec's arrays and the motion array).
-pub const DEFAULT_LAYOUT: &str = include_str!("../../model/hil_layout.toml");
-/// Its name in messages.
-pub const DEFAULT_LAYOUT_FILE: &str = "model/hil_layout.toml";
+/// The layouts compiled in, by name.
+pub const EMBEDDED: &[(&str, &str)] = &[
+    ("twin", DEFAULT_LAYOUT),
+    ("spec", include_str!("../../model/hil/spec.toml")),
+];
+/// The default layout's text: the twin's own (the spec's arrays in SI and the motion array).
+pub const DEFAULT_LAYOUT: &str = include_str!("../../model/hil/twin.toml");
+/// Its name.
+pub const DEFAULT_LAYOUT_NAME: &str = "twin";
 
 /// Which way a symbol's data goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -91,7 +99,21 @@ pub enum Signal {
     TestBit,
     /// A counter the PLC raises each cycle: lets the twin refuse frames out of order.
     Sequence,
+    /// A degree of freedom of the vessel's motion, sent by a PLC that owns the waves
+    /// (0..5: `vessel_surge_m`, `vessel_sway_m`, `vessel_heave_m`, `vessel_roll_rad`,
+    /// `vessel_pitch_rad`, `vessel_yaw_rad`; [`crate::sim::motion_feed`]).
+    Vessel(usize),
 }
+
+/// The vessel's degrees of freedom as the PLC sends them.
+const VESSEL: [&str; 6] = [
+    "vessel_surge_m",
+    "vessel_sway_m",
+    "vessel_heave_m",
+    "vessel_roll_rad",
+    "vessel_pitch_rad",
+    "vessel_yaw_rad",
+];
 
 impl Signal {
     /// Every signal, in a fixed order.
@@ -107,6 +129,7 @@ impl Signal {
         all.extend(Axis::ALL.map(Signal::Effort));
         all.extend(Axis::ALL.map(Signal::Brake));
         all.extend([Signal::AlarmWord, Signal::TestBit, Signal::Sequence]);
+        all.extend((0..6).map(Signal::Vessel));
         all
     }
 
@@ -124,6 +147,7 @@ impl Signal {
             Signal::AlarmWord => "alarm_word".into(),
             Signal::TestBit => "test_bit".into(),
             Signal::Sequence => "sequence".into(),
+            Signal::Vessel(dof) => VESSEL[dof].into(),
         }
     }
 
@@ -138,7 +162,8 @@ impl Signal {
             | Signal::Brake(_)
             | Signal::AlarmWord
             | Signal::TestBit
-            | Signal::Sequence => Direction::FromPlc,
+            | Signal::Sequence
+            | Signal::Vessel(_) => Direction::FromPlc,
             _ => Direction::ToPlc,
         }
     }
@@ -192,6 +217,8 @@ fn real() -> Element {
 #[serde(deny_unknown_fields)]
 struct LayoutFile {
     symbol: Vec<SymbolFile>,
+    /// With vessel slots: how their motion is checked and differentiated.
+    vessel_motion: Option<FeedParams>,
 }
 
 /// One PLC variable: an array of `length` elements.
@@ -267,6 +294,8 @@ pub struct PlcFrame {
     pub alarm_word: f64,
     pub test_bit: f64,
     pub sequence: Option<f64>,
+    /// The vessel's pose (m, rad), where the layout has its slots (0 where it has not).
+    pub vessel: [f64; 6],
 }
 
 impl PlcFrame {
@@ -277,6 +306,7 @@ impl PlcFrame {
             Signal::AlarmWord => self.alarm_word = v,
             Signal::TestBit => self.test_bit = v,
             Signal::Sequence => self.sequence = Some(v),
+            Signal::Vessel(dof) => self.vessel[dof] = v,
             _ => {}
         }
     }
@@ -300,24 +330,28 @@ impl PlcFrame {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Layout {
     pub symbols: Vec<Symbol>,
+    /// With vessel slots, the PLC moves the vessel: how its samples are taken.
+    pub vessel_motion: Option<FeedParams>,
     /// Where it came from, for messages.
     pub file: String,
 }
 
 impl Layout {
-    /// The shipped layout.
+    /// The default layout, `twin`.
     pub fn default_layout() -> Layout {
-        Layout::parse(DEFAULT_LAYOUT, DEFAULT_LAYOUT_FILE).expect("the shipped layout is valid")
+        Layout::load(DEFAULT_LAYOUT_NAME).expect("the shipped layouts are valid")
     }
 
-    /// Reads a layout file.
-    pub fn load(path: &std::path::Path) -> Result<Layout> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-            file: file.clone(),
-            source,
-        })?;
-        Layout::parse(&text, &file)
+    /// A shipped layout by name (`twin`, `spec`), or a layout file by path.
+    pub fn load(name_or_file: &str) -> Result<Layout> {
+        let s = crate::base::shipped::shipped_or_file(
+            name_or_file,
+            EMBEDDED,
+            "model/hil",
+            "HIL layout",
+            "--layout",
+        )?;
+        Layout::parse(&s.text, &s.file)
     }
 
     /// Parses and checks a layout: names unique, each slot inside its array, each signal
@@ -410,10 +444,64 @@ impl Layout {
                 ));
             }
         }
+        let moves_vessel = (0..6).any(|dof| seen.contains_key(&Signal::Vessel(dof)));
+        match (moves_vessel, raw.vessel_motion) {
+            (true, None) => {
+                return Err(invalid(
+                    "vessel_motion".into(),
+                    "(none)".into(),
+                    "is missing: a layout whose slots move the vessel needs \
+                     [vessel_motion] max_speed_m_s, max_rate_rad_s, fit_window_s",
+                ))
+            }
+            (false, Some(_)) => {
+                return Err(invalid(
+                    "vessel_motion".into(),
+                    "(a table)".into(),
+                    "applies to vessel slots (vessel_surge_m, …), and this layout has none",
+                ))
+            }
+            (_, Some(p)) => p
+                .check("vessel_motion")
+                .map_err(|e| Error::parameter(file, e))?,
+            (false, None) => {}
+        }
         Ok(Layout {
             symbols,
+            vessel_motion: raw.vessel_motion,
             file: file.to_string(),
         })
+    }
+
+    /// Where the vessel's motion comes from, for the summary and the recording: the slots
+    /// that carry it (`P_Unity.adsOutput[0..5]`), or `None` if the twin's sea moves it.
+    pub fn vessel_slots(&self) -> Option<String> {
+        self.vessel_motion?;
+        let mut parts = Vec::new();
+        for s in self.symbols(Direction::FromPlc) {
+            let k: Vec<usize> = s
+                .slots
+                .iter()
+                .filter(|slot| matches!(slot.signal, Signal::Vessel(_)))
+                .map(|slot| slot.index)
+                .collect();
+            match k.as_slice() {
+                [] => {}
+                [one] => parts.push(format!("{}[{one}]", s.name)),
+                [first, .., last] if last - first + 1 == k.len() => {
+                    parts.push(format!("{}[{first}..{last}]", s.name))
+                }
+                _ => parts.push(format!(
+                    "{}[{}]",
+                    s.name,
+                    k.iter()
+                        .map(|i| i.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )),
+            }
+        }
+        Some(parts.join(", "))
     }
 
     /// The symbols of one direction, in file order.

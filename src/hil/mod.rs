@@ -28,6 +28,7 @@ use serde::Serialize;
 
 use crate::base::error::{Error, Result};
 use crate::scenario::Scenario;
+use crate::sim::motion_feed::FeedStats;
 
 /// Width of the round-trip histogram's bins in the summary and the recording, in µs.
 pub const BIN_US: u64 = 50;
@@ -74,6 +75,11 @@ pub fn bins(h: &Histogram<u64>) -> Vec<u64> {
 pub struct HilSummary {
     pub plc: String,
     pub layout: String,
+    /// Where the vessel's motion came from: `scenario` (its sea), or the PLC's slots.
+    pub vessel_motion: String,
+    /// What became of the PLC's vessel poses (a layout with vessel slots).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vessel_samples: Option<FeedStats>,
     pub exchange_cycle_s: f64,
     pub timeout_s: f64,
     pub exchanges: u64,
@@ -119,6 +125,11 @@ impl HilSummary {
         HilSummary {
             plc: link.address.label(),
             layout: link.layout.file.clone(),
+            vessel_motion: link
+                .layout
+                .vessel_slots()
+                .map_or_else(|| "scenario".to_string(), |s| format!("PLC {s}")),
+            vessel_samples: report.as_ref().and_then(|r| r.vessel),
             exchange_cycle_s: link.cycle.as_secs_f64(),
             timeout_s: link.timeout.as_secs_f64(),
             exchanges: stats.map_or(0, |s| s.exchanges),

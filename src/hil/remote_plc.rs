@@ -14,6 +14,11 @@
 //!
 //! A NaN or infinite effort passes on (counted here): the plant's valve guard holds that
 //! valve neutral and raises the alarm, as it does for any controller.
+//!
+//! With a layout whose slots move the vessel, each new frame's pose is offered to the
+//! vessel's [`MotionFeed`], which holds it, checks it and differentiates it
+//! ([`crate::sim::motion_feed`]); a refused pose is alarmed once per onset (`hil.motion`),
+//! and its end too. On link loss no frame comes: the vessel rests at its last pose.
 
 use std::sync::atomic::Ordering;
 use std::sync::{Arc, Mutex};
@@ -26,6 +31,7 @@ use super::layout::{Layout, Signal};
 use crate::base::axis::{Axis, PerAxis};
 use crate::base::error::Result;
 use crate::control::{Alarm, CommandFrame, Controller, SensorFrame, Severity};
+use crate::sim::motion_feed::{FeedStats, MotionFeed, Offer, DOF_NAMES};
 
 const EFFORTS: [Signal; 3] = [
     Signal::Effort(Axis::Slew),
@@ -72,6 +78,10 @@ pub struct RemotePlc {
     neutral_alarmed: bool,
     /// Per effort: clamped (for its warning at the onset only).
     bad: PerAxis<bool>,
+    /// Where the PLC's vessel poses go, if its layout sends them.
+    vessel: Option<MotionFeed>,
+    /// The last pose offered was refused (for its alarm at the onset only).
+    vessel_held: bool,
     alarms: Vec<Alarm>,
     stats: PacingStats,
     /// Where the measurements go when the controller is dropped (at the run's end).
@@ -82,17 +92,21 @@ pub struct RemotePlc {
 #[derive(Debug, Clone)]
 pub struct HilReport {
     pub pacing: PacingStats,
+    /// What became of the PLC's vessel poses, if it sent them.
+    pub vessel: Option<FeedStats>,
     pub link: Option<LinkStats>,
 }
 
 impl RemotePlc {
-    /// The controller, and where its measurements will be when the run has dropped it.
+    /// The controller, and where its measurements will be when the run has dropped it;
+    /// `vessel`: where the PLC's vessel poses go, if its layout sends them.
     pub fn new(
         exchange: Exchange,
         layout: Layout,
         cycle: Duration,
         timeout: Duration,
         name: String,
+        vessel: Option<MotionFeed>,
     ) -> (RemotePlc, Arc<Mutex<Option<HilReport>>>) {
         let report = Arc::new(Mutex::new(None));
         let plc = RemotePlc {
@@ -108,6 +122,8 @@ impl RemotePlc {
             neutral: false,
             neutral_alarmed: false,
             bad: PerAxis::default(),
+            vessel,
+            vessel_held: false,
             alarms: Vec::new(),
             stats: PacingStats {
                 lateness_us: histogram(),
@@ -216,6 +232,42 @@ impl RemotePlc {
         self.commands = f.frame.commands(efforts);
         self.test_bit = f.frame.test_bit;
         self.stats.frames_applied += 1;
+        self.take_vessel(time_s, f.frame.vessel);
+    }
+
+    /// Offers the frame's vessel pose to the feed, and alarms a refusal's onset and end.
+    fn take_vessel(&mut self, time_s: f64, pose: [f64; 6]) {
+        let Some(feed) = &self.vessel else {
+            return;
+        };
+        let refused = match feed.offer(time_s, pose) {
+            Offer::Taken | Offer::Repeated => None,
+            Offer::NonFinite { dof, value } => Some(format!(
+                "vessel {} = {value} from the PLC: the vessel holds its last good motion",
+                DOF_NAMES[dof]
+            )),
+            Offer::Implausible { dof, step, bound } => Some(format!(
+                "vessel {} stepped {step:.4} from the last good value, more than the {bound:.4} \
+                 its largest plausible rate allows: the vessel holds its last good motion",
+                DOF_NAMES[dof]
+            )),
+        };
+        match refused {
+            Some(message) if !self.vessel_held => {
+                self.vessel_held = true;
+                self.alarm(time_s, Severity::Alarm, "hil.motion", message);
+            }
+            None if self.vessel_held => {
+                self.vessel_held = false;
+                self.alarm(
+                    time_s,
+                    Severity::Info,
+                    "hil.motion",
+                    "the PLC's vessel motion is followed again".into(),
+                );
+            }
+            _ => {}
+        }
     }
 }
 
@@ -292,6 +344,7 @@ impl Drop for RemotePlc {
         if let Ok(mut r) = self.report.lock() {
             *r = Some(HilReport {
                 pacing: self.stats.clone(),
+                vessel: self.vessel.as_ref().map(MotionFeed::stats),
                 link,
             });
         }

@@ -24,11 +24,19 @@ pub fn log_hil(rec: &RecordingStream, hil: &HilSummary) -> Result<()> {
         .map_err(rerun_error)?;
     let mut md = format!(
         "# Link to {}\n\nexchange cycle {:.3} ms, timeout {:.1} ms, layout `{}`\n\n\
+         vessel motion: {}\n\n\
          | µs | count | p50 | p95 | p99 | max |\n|---|---|---|---|---|---|\n",
         hil.plc,
         hil.exchange_cycle_s * 1e3,
         hil.timeout_s * 1e3,
-        hil.layout
+        hil.layout,
+        match &hil.vessel_samples {
+            Some(v) => format!(
+                "{} ({} samples taken, {} repeats, {} refused as NaN, {} as implausible steps)",
+                hil.vessel_motion, v.taken, v.repeated, v.non_finite, v.implausible
+            ),
+            None => hil.vessel_motion.clone(),
+        }
     );
     md += &row("ADS round trip per exchange", &hil.round_trip_us);
     md += &row("latency test: toggle read to echo written", &hil.echo_us);

@@ -12,6 +12,7 @@ use crate::runtime::sensors::Sensors;
 use crate::scenario::{Control, Scenario};
 use crate::sim::plant::Backend;
 use crate::sim::simulation::Simulation;
+use crate::sim::vessel_motion::MotionSource;
 
 impl Scenario {
     /// A simulation of the scenario's start on `backend` (the scenario's own, or the other
@@ -24,6 +25,17 @@ impl Scenario {
             self.motion.clone(),
             self.stepping,
         )
+    }
+
+    /// The scenario with its vessel moved by `motion` in place of its sea, `label` saying
+    /// by what: the one change a run makes after its scenario is checked, for a PLC that
+    /// owns the waves (a HIL layout with vessel slots).
+    pub fn moved_by(&self, motion: MotionSource, label: String) -> Scenario {
+        Scenario {
+            motion,
+            vessel_label: label,
+            ..self.clone()
+        }
     }
 
     /// The controller the scenario names (`control`) and the link it works over: the

@@ -5,6 +5,8 @@
 pub mod brakes;
 pub mod contact;
 pub mod hydraulic_circuits;
+pub mod motion6;
+pub mod motion_feed;
 pub mod motion_sampler;
 pub mod plant;
 pub mod simulation;

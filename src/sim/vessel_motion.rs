@@ -13,14 +13,9 @@ use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
 use crate::base::error::{Error, Result};
 use crate::params::SeaState;
+use crate::sim::motion_feed::MotionFeed;
 
-/// Value, rate and acceleration of the six degrees of freedom (m, rad).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Motion6 {
-    pub value: [f64; 6],
-    pub rate: [f64; 6],
-    pub acceleration: [f64; 6],
-}
+pub use crate::sim::motion6::Motion6;
 
 /// Where the vessel is and how it moves, at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -131,6 +126,9 @@ pub enum MotionSource {
         offset: [f64; 6],
         components: Vec<Response>,
     },
+    /// Sent from outside, once per exchange: a PLC over ADS that owns the waves, as the
+    /// spec's did ([`MotionFeed`]).
+    Fed(MotionFeed),
 }
 
 /// One wave component's motion of the six degrees of freedom:
@@ -314,6 +312,7 @@ impl MotionSource {
                 m
             }
             MotionSource::TimeSeries(ts) => ts.sample(t_s),
+            MotionSource::Fed(feed) => feed.motion(t_s),
             MotionSource::Irregular { offset, components } => {
                 let mut m = Motion6 {
                     value: *offset,

@@ -10,6 +10,8 @@ use crate::hil::{exchange, HilReport, HilSummary, LinkConfig, RemotePlc};
 use crate::model::Model;
 use crate::runtime::runner::{Link, Sink};
 use crate::scenario::Scenario;
+use crate::sim::motion_feed::MotionFeed;
+use crate::sim::vessel_motion::MotionSource;
 use crate::studies::run::{RunOptions, Summary};
 
 /// A HIL run's summary: the run's, and its link's under `hil`.
@@ -35,12 +37,23 @@ pub struct HilOptions<'a> {
 /// wall clock.
 pub fn run(model: &Model, scenario: &Scenario, opts: HilOptions) -> Result<HilRunSummary> {
     let link = opts.link;
+    // A layout with vessel slots: the PLC owns the waves, and the scenario's sea is not run.
+    let feed = link.layout.vessel_motion.map(MotionFeed::new);
+    let moved = match (&feed, link.layout.vessel_slots()) {
+        (Some(feed), Some(slots)) => Some(scenario.moved_by(
+            MotionSource::Fed(feed.clone()),
+            format!("from the PLC ({slots})"),
+        )),
+        _ => None,
+    };
+    let scenario = moved.as_ref().unwrap_or(scenario);
     let (plc, report) = RemotePlc::new(
         opts.exchange,
         link.layout.clone(),
         link.cycle,
         link.timeout,
         format!("ads {}", link.address.net_id_text()),
+        feed,
     );
     let result = crate::studies::run::run(
         model,

@@ -19,6 +19,12 @@ with a handler that plays the PLC's part.
   SIGTERM it stops answering first, then writes what it saw, so that nothing it sent is
   missing from the file.
 - It writes what it saw as JSON to --stats every 100 ms and when it ends (SIGTERM).
+- --spec-plc plays the spec's PLC (appendix C, section 3.4) against the twin's `spec`
+  layout: it declares only the spec's two arrays, writes eq. 4.2's waves (m; and a roll of
+  --roll-amplitude-rad, rad) into adsOutput[0..5] at every read, from its own clock since
+  the first read; reads adsInput in the spec's units (angles in degrees, joystick 0
+  negated, -F_x); and closes a proportional luff loop in degrees (--luff-target-deg) with
+  a constant telescope effort (--telescope-effort), as the spec's bumper holds the tip.
 """
 
 import argparse
@@ -47,6 +53,15 @@ ap.add_argument("--luff-target-rad", type=float, default=0.0)
 ap.add_argument("--gain", type=float, default=3.0)
 ap.add_argument("--input-length", type=int, default=16, help="REALs in adsInput (16 = right)")
 ap.add_argument("--no-motion", action="store_true", help="do not declare adsMotion")
+ap.add_argument("--spec-plc", action="store_true", help="play the spec's PLC (see above)")
+ap.add_argument("--luff-target-deg", type=float, default=0.0)
+ap.add_argument("--telescope-effort", type=float, default=0.0)
+ap.add_argument("--roll-amplitude-rad", type=float, default=0.0)
+ap.add_argument(
+    "--motion-faults",
+    action="store_true",
+    help="--spec-plc: a NaN heave from 1.0 to 1.2 s, then 1 m more heave from 2.0 to 2.05 s",
+)
 ap.add_argument(
     "--silent-unknown",
     action="store_true",
@@ -67,6 +82,8 @@ ap.add_argument(
     "subnormals, huge values, ordinary ones) and the sequence slot 14 jumps back at times",
 )
 args = ap.parse_args()
+if args.spec_plc:
+    args.no_motion = True
 
 lock = threading.Lock()
 state = {
@@ -99,6 +116,10 @@ state = {
     "nonfinite_onsets": [0, 0, 0],
     "overrange_onsets": [0, 0, 0],
     "sequence_jumps_back": 0,
+    # --spec-plc: the last waves written (its time since the first read, then surge, sway,
+    # heave, roll, pitch, yaw), and the largest |[11] - [12]| seen (telescope B twice).
+    "last_waves": None,
+    "telescope_b_mismatch": 0.0,
 }
 hostile = random.Random(args.hostile) if args.hostile is not None else None
 last_sent = None
@@ -189,6 +210,15 @@ class Plc(AdvancedHandler):
             out = self.get_variable_by_name(OUT)
             v = reals(out.value)
             v[15] = bit
+            if args.spec_plc:
+                waves = eq_4_2(now - started)
+                if args.motion_faults and 1.0 <= now - started < 1.2:
+                    waves[2] = float("nan")
+                if args.motion_faults and 2.0 <= now - started < 2.05:
+                    waves[2] += 1.0
+                v[0:6] = waves
+                with lock:
+                    state["last_waves"] = [now - started] + waves
             replay = (
                 args.replay_after is not None
                 and state["replayed_at_sim_s"] is None
@@ -271,12 +301,31 @@ class Plc(AdvancedHandler):
             if toggled_at is not None and v[15] == bit and state["pending"]:
                 state["latencies_ms"].append((time.monotonic() - toggled_at) * 1e3)
                 state["pending"] = False
-        # The PLC program: a proportional luff loop on the luff angle (slot 5).
-        effort = max(-1.0, min(1.0, args.gain * (args.luff_target_rad - v[5])))
+        # The PLC program: a proportional luff loop on the luff angle (slot 5), in rad, or in
+        # degrees as the spec's PLC has it.
+        if args.spec_plc:
+            with lock:
+                state["telescope_b_mismatch"] = max(state["telescope_b_mismatch"], abs(v[11] - v[12]))
+            error = math.radians(args.luff_target_deg - v[5])
+        else:
+            error = args.luff_target_rad - v[5]
+        effort = max(-1.0, min(1.0, args.gain * error))
         out = self.get_variable_by_name(OUT)
         o = reals(out.value)
-        o[6], o[7], o[8] = 0.0, effort, 0.0
+        o[6], o[7], o[8] = 0.0, effort, args.telescope_effort
         out.value = struct.pack("<16f", *o)
+
+
+def eq_4_2(t):
+    """The spec's normal waves (eq. 4.2): surge, sway, heave in m; a roll in rad if asked."""
+    return [
+        0.25 * math.sin(0.07 * math.pi * t),
+        0.25 * math.sin(0.06 * math.pi * t),
+        math.sin(0.05 * math.pi * t),
+        args.roll_amplitude_rad * math.sin(0.1 * math.pi * t),
+        0.0,
+        0.0,
+    ]
 
 
 def note_motion(v):

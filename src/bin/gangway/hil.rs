@@ -1,6 +1,5 @@
 //! `gangway hil`: a PLC over ADS drives the twin in real time.
 
-use std::path::PathBuf;
 use std::time::Duration;
 
 use clap::Args;
@@ -23,10 +22,11 @@ pub struct HilArgs {
     /// The PLC runtime's AMS port.
     #[arg(long, default_value_t = 851)]
     ads_port: u16,
-    /// Where the signals sit in the PLC's variables (default: the spec's arrays,
-    /// model/hil_layout.toml).
-    #[arg(long, value_name = "FILE")]
-    layout: Option<PathBuf>,
+    /// Where the signals sit in the PLC's variables: `twin` (the twin's own, SI, its sea
+    /// moving the vessel), `spec` (the spec's appendix C interface, its PLC's waves moving
+    /// the vessel) or a layout file.
+    #[arg(long, value_name = "NAME|FILE", default_value = "twin")]
+    layout: String,
     #[command(flatten)]
     run: ScenarioRunArgs,
     /// The exchange cycle, in ms (a whole number of hydraulic steps).
@@ -50,10 +50,7 @@ fn milliseconds(argument: &str, ms: f64, max: f64) -> Result<Duration> {
 
 pub fn main(model: &Model, a: HilArgs) -> Result<()> {
     let address = PlcAddress::parse(&a.plc, a.ads_port, "--plc")?;
-    let layout = match &a.layout {
-        Some(path) => Layout::load(path)?,
-        None => Layout::default_layout(),
-    };
+    let layout = Layout::load(&a.layout)?;
     let link = LinkConfig {
         address,
         layout,
@@ -125,6 +122,12 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
             h.frames_out_of_order,
             h.neutral_cycles
         );
+        if let Some(v) = &h.vessel_samples {
+            eprintln!(
+                "  vessel motion: {}: {} poses taken, {} repeated, {} refused (NaN), {} refused (implausible step)",
+                h.vessel_motion, v.taken, v.repeated, v.non_finite, v.implausible
+            );
+        }
     }
     Ok(())
 }
