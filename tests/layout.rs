@@ -47,7 +47,7 @@ fn the_walk_to_work_working_pose_reaches_the_landing() {
     let tip = tip_in_world(&model, &q);
     common::assert_abs(
         "tip height above the waterline",
-        tip.z + hull.cog_above_waterline_m(),
+        tip.z + hull.form.cog_above_waterline_m(),
         layout.landing_height_m,
         1e-6,
         "m",
@@ -71,11 +71,11 @@ fn the_walk_to_work_working_pose_reaches_the_landing() {
     common::assert_abs("telescope", q.telescope_extension_m + 0.7, 5.0, 0.05, "m");
     common::assert_abs("luff", q.luff_angle_rad.to_degrees(), -1.1, 0.05, "deg");
     // The ship's side is 10 m from the centre line; the turbine's surface 24.1 m beyond it.
-    let water = hull.signed_distance_m(ax, ay) - p.turbine.radius_m;
+    let water = hull.form.signed_distance_m(ax, ay) - p.turbine.radius_m;
     common::assert_abs(
         "water between the side and the turbine",
         water,
-        -ay - 0.5 * hull.beam_m - p.turbine.radius_m,
+        -ay - 0.5 * hull.form.beam_m - p.turbine.radius_m,
         1e-9,
         "m",
     );
@@ -95,28 +95,28 @@ fn the_hulls_outline_gives_signed_distances() {
     let hull = gangway::model::hull::Hull::built_in();
     common::assert_abs(
         "amidships, centre",
-        hull.signed_distance_m(0.0, 0.0),
+        hull.form.signed_distance_m(0.0, 0.0),
         -10.0,
         1e-9,
         "m",
     );
     common::assert_abs(
         "2 m off the side",
-        hull.signed_distance_m(0.0, -12.0),
+        hull.form.signed_distance_m(0.0, -12.0),
         2.0,
         1e-9,
         "m",
     );
     common::assert_abs(
         "ahead of the stem",
-        hull.signed_distance_m(hull.bow_x_m + 5.0, 0.0),
+        hull.form.signed_distance_m(hull.form.bow_x_m + 5.0, 0.0),
         5.0,
         1e-9,
         "m",
     );
     // Half the beam at the fore shoulder, none at the stem (the parabola).
-    assert_eq!(hull.half_breadth_m(hull.fore_shoulder_x_m), 10.0);
-    assert_eq!(hull.half_breadth_m(hull.bow_x_m), 0.0);
+    assert_eq!(hull.form.half_breadth_m(hull.form.fore_shoulder_x_m), 10.0);
+    assert_eq!(hull.form.half_breadth_m(hull.form.bow_x_m), 0.0);
 }
 
 fn layout_file(name: &str, edit: &dyn Fn(String) -> String) -> std::path::PathBuf {
@@ -163,5 +163,44 @@ fn a_layout_the_vessel_or_the_gangway_cannot_have_is_one_error_line() {
             "{name}: {err}"
         );
         assert!(!err.contains("panicked"), "{err}");
+    }
+}
+
+/// A hull file that cannot be a hull is one line naming the file, the field and the value:
+/// a length out of range or not a number, stations out of order, a deck under the
+/// waterline, an unknown field.
+#[test]
+fn a_hull_that_cannot_float_is_one_line_naming_its_field() {
+    use gangway::model::hull::{Hull, BUILT_IN};
+    for (from, to, says) in [
+        (
+            "beam_m = 20.0",
+            "beam_m = 0.0",
+            "beam_m = 0: must be within [0.001, 10000]",
+        ),
+        (
+            "draft_m = 6.0",
+            "draft_m = nan",
+            "draft_m = NaN: must be within",
+        ),
+        (
+            "bow_x_m = 46.55",
+            "bow_x_m = 5.0",
+            "fore_shoulder_x_m = 10.55: must be smaller than bow_x_m = 5",
+        ),
+        (
+            "depth_m = 9.0",
+            "depth_m = 5.0",
+            "draft_m = 6: must be smaller than depth_m = 5",
+        ),
+        ("kg_m = 6.65", "kg_m = 6.65\nkb_m = 3.0", "kb_m"),
+    ] {
+        let text = BUILT_IN.replacen(from, to, 1);
+        assert_ne!(text, BUILT_IN, "{from}");
+        let e = Hull::parse("my-hull.toml", &text).unwrap_err().to_string();
+        assert!(
+            e.starts_with("my-hull.toml") && e.contains(says) && e.lines().count() == 1,
+            "{from} → {to}: {e}"
+        );
     }
 }

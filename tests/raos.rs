@@ -3,7 +3,7 @@
 
 mod common;
 
-use gangway::model::hull::Hull;
+use gangway::model::hull::{Hull, HullForm};
 use gangway::sim::waves::rao::{Raos, BUILT_IN};
 
 const HEAVE: usize = 2;
@@ -346,7 +346,7 @@ struct Hydrostatics {
     gm_m: f64,
 }
 
-fn hand_hydrostatics(h: &Hull) -> Hydrostatics {
+fn hand_hydrostatics(h: &HullForm) -> Hydrostatics {
     let corner = 1.0 - std::f64::consts::FRAC_PI_4;
     let corner_centroid = (5.0 / 6.0 - std::f64::consts::FRAC_PI_4) / corner;
     let section = |x: f64| {
@@ -387,7 +387,7 @@ fn hand_hydrostatics(h: &Hull) -> Hydrostatics {
 #[test]
 fn the_hulls_hydrostatics_match_a_hand_integration() {
     let hull = Hull::built_in();
-    let hand = hand_hydrostatics(&hull);
+    let hand = hand_hydrostatics(&hull.form);
     // The chords cut 0.02 r² from each bilge: 0.5 % of the section.
     common::assert_rel(
         "displacement volume",
@@ -410,7 +410,7 @@ fn the_hulls_hydrostatics_match_a_hand_integration() {
     common::assert_rel("README's displacement", hand.volume_m3, 7842.0, 0.01);
     common::assert_abs(
         "README's KB",
-        hull.draft_m - hand.kb_below_waterline_m,
+        hull.form.draft_m - hand.kb_below_waterline_m,
         3.26,
         0.03,
         "m",
@@ -420,7 +420,7 @@ fn the_hulls_hydrostatics_match_a_hand_integration() {
     common::assert_rel(
         "C44",
         header_value("c44_n_m"),
-        hull.water_density_kg_m3 * 9.81 * hand.volume_m3 * hand.gm_m,
+        hull.form.water_density_kg_m3 * 9.81 * hand.volume_m3 * hand.gm_m,
         0.02,
     );
 }
@@ -431,7 +431,7 @@ fn the_hulls_hydrostatics_match_a_hand_integration() {
 #[test]
 fn the_roll_resonance_lies_between_8_and_14_s_and_the_grid_resolves_it() {
     let hull = Hull::built_in();
-    let gm = hand_hydrostatics(&hull).gm_m;
+    let gm = hand_hydrostatics(&hull.form).gm_m;
     let r = Raos::built_in();
     let roll: Vec<f64> = r
         .omega_rad_s
@@ -448,7 +448,8 @@ fn the_roll_resonance_lies_between_8_and_14_s_and_the_grid_resolves_it() {
     let num = (w1 - w0).powi(2) * (y1 - y2) - (w1 - w2).powi(2) * (y1 - y0);
     let den = (w1 - w0) * (y1 - y2) - (w1 - w2) * (y1 - y0);
     let peak_period_s = 2.0 * std::f64::consts::PI / (w1 - 0.5 * num / den);
-    let dry_s = 2.0 * std::f64::consts::PI * hull.roll_radius_of_gyration_m / (9.81 * gm).sqrt();
+    let dry_s =
+        2.0 * std::f64::consts::PI * hull.form.roll_radius_of_gyration_m / (9.81 * gm).sqrt();
     let added = header_value("a44_kg_m2") / header_value("i44_kg_m2");
     assert!((0.05..0.4).contains(&added), "A44/I44 = {added}");
     common::assert_rel(

@@ -660,12 +660,18 @@ fn a_recording_draws_the_layout() {
     });
     assert_eq!(
         (lo as f64, hi as f64),
-        (hull.stern_x_m as f32 as f64, hull.bow_x_m as f32 as f64)
+        (
+            hull.form.stern_x_m as f32 as f64,
+            hull.form.bow_x_m as f32 as f64
+        )
     );
     let widest = points.iter().map(|p| p[1].abs()).fold(0.0f32, f32::max);
-    assert_eq!(widest as f64, 0.5 * hull.beam_m);
+    assert_eq!(widest as f64, 0.5 * hull.form.beam_m);
     for p in &points {
-        assert_eq!(p[2] as f64, -hull.cog_above_waterline_m() as f32 as f64);
+        assert_eq!(
+            p[2] as f64,
+            -hull.form.cog_above_waterline_m() as f32 as f64
+        );
     }
     assert!(r.entities().contains("/world/vessel/mesh"));
     let tower = r.rows::<rerun::components::Translation3D>("/world/vessel/tower", "translation");

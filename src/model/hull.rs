@@ -12,8 +12,6 @@
 //! The vessel frame's origin is the centre of gravity, `kg_m` above the keel, on the centre
 //! plane, at x = 0 (the centre of buoyancy's x: the stations are placed for it).
 
-use serde::Deserialize;
-
 use crate::base::error::{Error, Result};
 
 /// The built-in hull.
@@ -21,30 +19,58 @@ pub const BUILT_IN: &str = include_str!("../../model/vessel/sov88.toml");
 pub const BUILT_IN_FILE: &str = "model/vessel/sov88.toml (embedded)";
 pub const BUILT_IN_NAME: &str = "sov88";
 
-/// A hull form and its mass properties, as `sov88.toml` gives them (SI).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+hydraulics::parameters! {
+    /// A hull form and its mass properties, as `sov88.toml` gives them (SI).
+    pub struct HullForm where ordered {
+        beam_m = "beam_m" in Si, Within(0.001, 10000.0);
+        draft_m = "draft_m" in Si, Within(0.001, 10000.0);
+        /// Keel to the main deck.
+        depth_m = "depth_m" in Si, Within(0.001, 10000.0);
+        bilge_radius_m = "bilge_radius_m" in Si, Within(0.001, 10000.0);
+        /// The transom.
+        stern_x_m = "stern_x_m" in Si, Within(-10000.0, 10000.0);
+        /// Where the stern's narrowing starts.
+        aft_shoulder_x_m = "aft_shoulder_x_m" in Si, Within(-10000.0, 10000.0);
+        /// Where the bow's starts.
+        fore_shoulder_x_m = "fore_shoulder_x_m" in Si, Within(-10000.0, 10000.0);
+        /// The stem.
+        bow_x_m = "bow_x_m" in Si, Within(-10000.0, 10000.0);
+        transom_half_breadth_fraction = "transom_half_breadth_fraction" in Si, Within(0.0, 1.0);
+        transom_draft_fraction = "transom_draft_fraction" in Si, Within(0.0, 1.0);
+        /// The centre of gravity above the keel.
+        kg_m = "kg_m" in Si, Within(0.001, 10000.0);
+        roll_radius_of_gyration_m = "roll_radius_of_gyration_m" in Si, Within(0.001, 10000.0);
+        pitch_radius_of_gyration_m = "pitch_radius_of_gyration_m" in Si, Within(0.001, 10000.0);
+        yaw_radius_of_gyration_m = "yaw_radius_of_gyration_m" in Si, Within(0.001, 10000.0);
+        /// Roll damping, as a fraction of critical.
+        roll_damping_fraction = "roll_damping_fraction" in Si, Within(0.0, 1.0);
+        water_density_kg_m3 = "water_density_kg_m3" in Si, Within(0.001, 10000.0);
+    }
+}
+
+impl HullForm {
+    /// The stations run from the stern forward, and the deck is above the waterline.
+    fn ordered(&self, table: &str) -> std::result::Result<(), hydraulics::ParamError> {
+        let xs = [
+            ("stern_x_m", self.stern_x_m),
+            ("aft_shoulder_x_m", self.aft_shoulder_x_m),
+            ("fore_shoulder_x_m", self.fore_shoulder_x_m),
+            ("bow_x_m", self.bow_x_m),
+        ];
+        for w in xs.windows(2) {
+            crate::params::smaller(table, w[0], w[1])?;
+        }
+        crate::params::smaller(table, ("draft_m", self.draft_m), ("depth_m", self.depth_m))
+    }
+}
+
+/// A hull: its name, the file it came from and its form.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Hull {
     pub name: String,
     /// The file it was read from, for messages.
-    #[serde(skip)]
     pub file: String,
-    pub beam_m: f64,
-    pub draft_m: f64,
-    pub depth_m: f64,
-    pub bilge_radius_m: f64,
-    pub stern_x_m: f64,
-    pub aft_shoulder_x_m: f64,
-    pub fore_shoulder_x_m: f64,
-    pub bow_x_m: f64,
-    pub transom_half_breadth_fraction: f64,
-    pub transom_draft_fraction: f64,
-    pub kg_m: f64,
-    pub roll_radius_of_gyration_m: f64,
-    pub pitch_radius_of_gyration_m: f64,
-    pub yaw_radius_of_gyration_m: f64,
-    pub roll_damping_fraction: f64,
-    pub water_density_kg_m3: f64,
+    pub form: HullForm,
 }
 
 impl Hull {
@@ -55,75 +81,43 @@ impl Hull {
 
     /// Reads and checks a hull file's text; `file` names it in errors.
     pub fn parse(file: &str, text: &str) -> Result<Hull> {
-        let mut hull: Hull = toml::from_str(text).map_err(|e| Error::toml(file, text, &e))?;
-        hull.file = file.to_string();
-        hull.check(file)?;
-        Ok(hull)
-    }
-
-    fn check(&self, file: &str) -> Result<()> {
-        let positive = [
-            ("beam_m", self.beam_m),
-            ("draft_m", self.draft_m),
-            ("depth_m", self.depth_m),
-            ("bilge_radius_m", self.bilge_radius_m),
-            ("kg_m", self.kg_m),
-            ("roll_radius_of_gyration_m", self.roll_radius_of_gyration_m),
-            (
-                "pitch_radius_of_gyration_m",
-                self.pitch_radius_of_gyration_m,
-            ),
-            ("yaw_radius_of_gyration_m", self.yaw_radius_of_gyration_m),
-            ("water_density_kg_m3", self.water_density_kg_m3),
-        ];
-        for (field, v) in positive {
-            if !(v.is_finite() && v > 0.0 && v < 1e4) {
-                return Err(Error::invalid(file, field, v, "must be within (0, 1e4)"));
-            }
-        }
-        for (field, v) in [
-            (
-                "transom_half_breadth_fraction",
-                self.transom_half_breadth_fraction,
-            ),
-            ("transom_draft_fraction", self.transom_draft_fraction),
-            ("roll_damping_fraction", self.roll_damping_fraction),
-        ] {
-            if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
-                return Err(Error::invalid(file, field, v, "must be within [0, 1]"));
-            }
-        }
-        let xs = [
-            ("stern_x_m", self.stern_x_m),
-            ("aft_shoulder_x_m", self.aft_shoulder_x_m),
-            ("fore_shoulder_x_m", self.fore_shoulder_x_m),
-            ("bow_x_m", self.bow_x_m),
-        ];
-        for w in xs.windows(2) {
-            let ((a, xa), (b, xb)) = (w[0], w[1]);
-            if !(xa.is_finite() && xb.is_finite() && xa < xb && xa.abs() < 1e4 && xb.abs() < 1e4) {
+        let mut table: toml::Table =
+            toml::from_str(text).map_err(|e| Error::toml(file, text, &e))?;
+        let name = match table.remove("name") {
+            Some(toml::Value::String(name)) => name,
+            other => {
+                let shown = other.map_or_else(|| "(none)".to_string(), |v| v.to_string());
                 return Err(Error::invalid(
                     file,
-                    b,
-                    xb,
-                    format!("must be finite and forward of {a} = {xa}"),
+                    "name",
+                    shown,
+                    "must be the hull's name",
                 ));
             }
-        }
-        if self.depth_m <= self.draft_m {
-            return Err(Error::invalid(
-                file,
-                "depth_m",
-                self.depth_m,
-                format!(
-                    "the deck must be above the waterline (draft_m = {})",
-                    self.draft_m
-                ),
-            ));
-        }
-        Ok(())
+        };
+        // The form without the name: its own unknown fields refused, by the line they are on.
+        let form: HullForm = table.try_into().map_err(|e: toml::de::Error| {
+            let key = e.message().split('`').nth(1).unwrap_or_default();
+            let line = text
+                .lines()
+                .position(|l| !key.is_empty() && l.trim_start().starts_with(key))
+                .map_or(1, |k| k + 1);
+            Error::Syntax {
+                file: file.to_string(),
+                line,
+                message: crate::base::error::one_line(e.message()),
+            }
+        })?;
+        form.check("").map_err(|e| Error::parameter(file, e))?;
+        Ok(Hull {
+            name,
+            file: file.to_string(),
+            form,
+        })
     }
+}
 
+impl HullForm {
     /// The waterline's (and the deck's: the sides are vertical) half-breadth at x, in m; 0
     /// outside the hull.
     pub fn half_breadth_m(&self, x: f64) -> f64 {
@@ -207,7 +201,7 @@ impl Hull {
     }
 }
 
-impl Hull {
+impl HullForm {
     /// The hull's surface from the keel to the deck in the vessel frame, as triangles with
     /// outward (or, on the deck, upward) winding: for drawing. `stations` along the length.
     pub fn surface_triangles(&self, stations: usize) -> Vec<[[f64; 3]; 3]> {

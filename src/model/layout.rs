@@ -211,7 +211,9 @@ impl Layout {
     /// The vessel frame's origin above the still waterline, in m: the hull's centre of
     /// gravity, or the waterline itself without a hull (the URDF's vessel frame).
     pub fn reference_above_waterline_m(&self) -> f64 {
-        self.hull.as_ref().map_or(0.0, Hull::cog_above_waterline_m)
+        self.hull
+            .as_ref()
+            .map_or(0.0, |h| h.form.cog_above_waterline_m())
     }
 
     /// The landing's height in the world frame, in m.

@@ -181,7 +181,9 @@ impl Model {
                 UnitQuaternion::from_axis_angle(&Vector3::z_axis(), tower.parked_heading_rad),
             );
             if let Some(hull) = &layout.hull {
-                let d = hull.signed_distance_m(tower.position_m.x, tower.position_m.y);
+                let d = hull
+                    .form
+                    .signed_distance_m(tower.position_m.x, tower.position_m.y);
                 if d >= 0.0 {
                     return Err(Error::invalid(
                         file,
@@ -201,7 +203,7 @@ impl Model {
         let turbine = &model.params.turbine;
         let [ax, ay] = layout.turbine_axis_m();
         if let Some(hull) = &layout.hull {
-            let clearance = hull.signed_distance_m(ax, ay) - turbine.radius_m;
+            let clearance = hull.form.signed_distance_m(ax, ay) - turbine.radius_m;
             if clearance <= 0.0 {
                 return Err(Error::invalid(
                     file,

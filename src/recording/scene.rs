@@ -60,7 +60,7 @@ fn parts(pose: &Isometry3<f64>) -> ([f32; 3], [f32; 4]) {
 
 /// A hull's surface as a mesh, flat-shaded (each triangle its own vertices and normal).
 fn hull_mesh(hull: &crate::model::hull::Hull) -> rerun::Mesh3D {
-    let tris = hull.surface_triangles(60);
+    let tris = hull.form.surface_triangles(60);
     let mut positions = Vec::with_capacity(3 * tris.len());
     let mut normals = Vec::with_capacity(3 * tris.len());
     for t in &tris {
@@ -149,8 +149,9 @@ impl SceneColumns {
                             rerun::datatypes::Rgba32::from_unmultiplied_rgba(r, g, b, alpha),
                         ),
                     )?;
-                    let z = -hull.cog_above_waterline_m() as f32;
+                    let z = -hull.form.cog_above_waterline_m() as f32;
                     let mut outline: Vec<[f32; 3]> = hull
+                        .form
                         .outline_m(96)
                         .iter()
                         .map(|&[x, y]| [x as f32, y as f32, z])
