@@ -63,6 +63,23 @@ fn run_args(dir: &Path, scenario: &str) -> Vec<String> {
     .to_vec()
 }
 
+/// `gangway hil` with the HIL layout `file` against a port where no PLC listens: a layout
+/// the twin accepts ends in "cannot connect".
+fn hil_args(dir: &Path, file: &str) -> Vec<String> {
+    [
+        "hil",
+        "--plc",
+        "127.0.0.1.1.1@127.0.0.1:9",
+        "--scenario",
+        "luff-step",
+        "--no-record",
+        "--layout",
+        &s(dir, file),
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
 /// The AMC operability template in a layout, for 2 s.
 fn layout_args(layout: &str) -> Vec<String> {
     let template = root().join("model/operability/amc.toml");
@@ -101,39 +118,12 @@ fn targets() -> Vec<Target> {
         Target {
             file: "hil-twin.toml",
             text: read("model/hil/twin.toml"),
-            // No PLC listens: a HIL layout the twin accepts ends in "cannot connect".
-            args: |d| {
-                [
-                    "hil",
-                    "--plc",
-                    "127.0.0.1.1.1@127.0.0.1:9",
-                    "--scenario",
-                    "luff-step",
-                    "--no-record",
-                    "--layout",
-                    &s(d, "hil-twin.toml"),
-                ]
-                .map(String::from)
-                .to_vec()
-            },
+            args: |d| hil_args(d, "hil-twin.toml"),
         },
         Target {
             file: "hil-spec.toml",
             text: read("model/hil/spec.toml"),
-            args: |d| {
-                [
-                    "hil",
-                    "--plc",
-                    "127.0.0.1.1.1@127.0.0.1:9",
-                    "--scenario",
-                    "luff-step",
-                    "--no-record",
-                    "--layout",
-                    &s(d, "hil-spec.toml"),
-                ]
-                .map(String::from)
-                .to_vec()
-            },
+            args: |d| hil_args(d, "hil-spec.toml"),
         },
         Target {
             file: "motion.csv",

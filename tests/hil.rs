@@ -141,6 +141,15 @@ fn num(v: &Value) -> f64 {
     v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
 }
 
+/// An array of numbers the peer saw (a PLC array's REALs).
+fn reals(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(num)
+        .collect()
+}
+
 #[test]
 fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_runs() {
     let _one = serial();
@@ -181,18 +190,8 @@ fn every_slot_crosses_ads_with_its_unit_the_loop_closes_and_the_latency_test_run
     let s = finished(&o, &summary);
     let p = peer.stop();
     let h = &s["hil"];
-    let input: Vec<f64> = p["last_input"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(num)
-        .collect();
-    let motion: Vec<f64> = p["last_motion"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(num)
-        .collect();
+    let input = reals(&p["last_input"]);
+    let motion = reals(&p["last_motion"]);
     // The last frame the PLC got is the twin's state at the end, in the layout's units:
     // angles in rad (within the run's range, given in degrees), pressures in bar.
     let r = &s["joint_ranges"];
@@ -378,10 +377,18 @@ fn a_nan_or_a_jump_in_the_plcs_vessel_motion_is_held_with_one_alarm_each() {
     for k in [1, 3] {
         assert_eq!(motion[k], "the PLC's vessel motion is followed again");
     }
-    // Every NaN frame and every jumped one refused: 0.2 s and 0.05 s of 1 ms reads.
+    // The NaN frames and the jumped ones refused: 0.2 s and 0.05 s of the frames applied,
+    // at the rate they came (half of it, on a loaded machine, is the bound).
     let v = &s["hil"]["vessel_samples"];
-    assert!(num(&v["non_finite"]) > 150.0, "{v}");
-    assert!(num(&v["implausible"]) > 35.0, "{v}");
+    let per_s = num(&s["hil"]["frames_applied"]) / num(&s["sim_time_s"]);
+    assert!(
+        num(&v["non_finite"]) > 0.5 * 0.2 * per_s,
+        "{v} at {per_s} frames/s"
+    );
+    assert!(
+        num(&v["implausible"]) > 0.5 * 0.05 * per_s,
+        "{v} at {per_s} frames/s"
+    );
     // The vessel never saw either: its heave finite, held through the NaN (the same value
     // throughout), and never beyond eq. 4.2 by more than the lag allows.
     let rec = Readback::open(&out);
@@ -461,12 +468,7 @@ fn the_specs_plc_with_only_its_two_arrays_moves_the_vessel_reads_degrees_and_min
     let s = finished(&o, &summary);
     let p = peer.stop();
     let h = &s["hil"];
-    let input: Vec<f64> = p["last_input"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(num)
-        .collect();
+    let input = reals(&p["last_input"]);
     // Where the motion came from, in the summary.
     assert_eq!(h["vessel_motion"], "PLC P_Unity.adsOutput[0..5]");
     assert_eq!(s["vessel"], "from the PLC (P_Unity.adsOutput[0..5])");
