@@ -169,21 +169,17 @@ impl Connection {
         };
         for (i, s) in cfg.layout.symbols.iter().enumerate() {
             let dev = c.client.device(c.target);
-            let answered: Vec<&str> = cfg.layout.symbols[..i]
-                .iter()
-                .map(|s| s.name.as_str())
-                .collect();
-            let symbol_error = |e: ads::Error| {
-                match e {
+            // The PLC answered the lookups of the symbols before this one: it is up and
+            // routed, so silence here is most likely a symbol it lacks (a TwinCAT runtime
+            // answers 0x710; some servers do not answer at all).
+            let answered = &cfg.layout.symbols[..i];
+            let symbol_error = |e: ads::Error| match e {
                 ads::Error::Ads(_, _, 0x710) => Error::invalid(
                     &cfg.layout.file,
                     format!("symbol[{i}].name"),
                     &s.name,
                     format!("the {peer} has no such symbol (ADS error 0x710)"),
                 ),
-                // The PLC answered the lookups of the symbols before this one: it is up and
-                // routed, so silence here is most likely a symbol it lacks (a TwinCAT
-                // runtime answers 0x710; some servers do not answer at all).
                 ads::Error::Io(_, io)
                     if !answered.is_empty()
                         && matches!(
@@ -191,13 +187,18 @@ impl Connection {
                             std::io::ErrorKind::TimedOut | std::io::ErrorKind::WouldBlock
                         ) =>
                 {
+                    let names: Vec<String> =
+                        answered.iter().map(|a| format!("`{}`", a.name)).collect();
                     Error::invalid(
                         &cfg.layout.file,
                         format!("symbol[{i}].name"),
                         &s.name,
                         format!(
-                            "the {peer} answered the lookup of {} but not this one within {:.1} s: it most likely does not declare it (a TwinCAT PLC answers ADS error 0x710, symbol not found; this one did not answer)",
-                            answered.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", "),
+                            "the {peer} answered the lookup of {} but not this one within \
+                             {:.1} s: it most likely does not declare it (a TwinCAT PLC \
+                             answers ADS error 0x710, symbol not found; this one did not \
+                             answer)",
+                            names.join(", "),
                             cfg.timeout.as_secs_f64()
                         ),
                     )
@@ -206,7 +207,6 @@ impl Connection {
                     peer: peer.clone(),
                     message: format!("cannot look up `{}`: {e}", s.name),
                 },
-            }
             };
             let mut info = [0u8; 512];
             let got = dev

@@ -80,8 +80,6 @@ pub struct RemotePlc {
     bad: PerAxis<bool>,
     /// Where the PLC's vessel poses go, if its layout sends them.
     vessel: Option<MotionFeed>,
-    /// The last pose offered was refused (for its alarm at the onset only).
-    vessel_held: bool,
     alarms: Vec<Alarm>,
     stats: PacingStats,
     /// Where the measurements go when the controller is dropped (at the run's end).
@@ -123,7 +121,6 @@ impl RemotePlc {
             neutral_alarmed: false,
             bad: PerAxis::default(),
             vessel,
-            vessel_held: false,
             alarms: Vec::new(),
             stats: PacingStats {
                 lateness_us: histogram(),
@@ -240,6 +237,7 @@ impl RemotePlc {
         let Some(feed) = &self.vessel else {
             return;
         };
+        let was_holding = feed.holding();
         let refused = match feed.offer(time_s, pose) {
             Offer::Taken | Offer::Repeated => None,
             Offer::NonFinite { dof, value } => Some(format!(
@@ -253,12 +251,10 @@ impl RemotePlc {
             )),
         };
         match refused {
-            Some(message) if !self.vessel_held => {
-                self.vessel_held = true;
+            Some(message) if !was_holding => {
                 self.alarm(time_s, Severity::Alarm, "hil.motion", message);
             }
-            None if self.vessel_held => {
-                self.vessel_held = false;
+            None if was_holding => {
                 self.alarm(
                     time_s,
                     Severity::Info,

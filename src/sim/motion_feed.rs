@@ -92,8 +92,8 @@ struct Feed {
     motion: Motion6,
     /// The last good sample's time, in s (`None`: none yet).
     last_good_s: Option<f64>,
-    /// The last sample taken, until another is offered (repeats are told by it).
-    last_taken: Option<[f64; 6]>,
+    /// The last sample offered was refused: the vessel holds its last good motion.
+    holding: bool,
     /// The good samples within the fit window: (arrival time in s, pose).
     window: VecDeque<(f64, [f64; 6])>,
     stats: FeedStats,
@@ -106,7 +106,7 @@ impl MotionFeed {
             params,
             motion: Motion6::default(),
             last_good_s: None,
-            last_taken: None,
+            holding: false,
             window: VecDeque::new(),
             stats: FeedStats::default(),
         })))
@@ -120,9 +120,10 @@ impl MotionFeed {
     /// Offers the pose `pose` (m, rad) that arrived at simulated time `t_s`.
     pub fn offer(&self, t_s: f64, pose: [f64; 6]) -> Offer {
         let mut f = self.lock();
-        // A repeat of a refused sample is judged again: its allowance has grown.
-        let repeated = f.last_taken == Some(pose);
-        f.last_taken = None;
+        // A repeat of the last sample taken; a repeat of a refused one is judged again (its
+        // allowance has grown).
+        let repeated = !f.holding && f.last_good_s.is_some() && f.motion.value == pose;
+        f.holding = true;
         if let Some(dof) = pose.iter().position(|v| !v.is_finite()) {
             f.stats.non_finite += 1;
             return Offer::NonFinite {
@@ -132,7 +133,7 @@ impl MotionFeed {
         }
         if repeated {
             f.stats.repeated += 1;
-            f.last_taken = Some(pose);
+            f.holding = false;
             return Offer::Repeated;
         }
         if let Some(last_s) = f.last_good_s {
@@ -156,7 +157,7 @@ impl MotionFeed {
             }
         }
         f.stats.taken += 1;
-        f.last_taken = Some(pose);
+        f.holding = false;
         f.last_good_s = Some(t_s);
         let window_s = f.params.fit_window_s;
         f.window.push_back((t_s, pose));
@@ -183,6 +184,11 @@ impl MotionFeed {
             },
             _ => f.motion,
         }
+    }
+
+    /// Whether the last sample offered was refused (the vessel holds its last good motion).
+    pub fn holding(&self) -> bool {
+        self.lock().holding
     }
 
     pub fn stats(&self) -> FeedStats {

@@ -39,13 +39,13 @@ pub fn run(model: &Model, scenario: &Scenario, opts: HilOptions) -> Result<HilRu
     let link = opts.link;
     // A layout with vessel slots: the PLC owns the waves, and the scenario's sea is not run.
     let feed = link.layout.vessel_motion.map(MotionFeed::new);
-    let moved = match (&feed, link.layout.vessel_slots()) {
-        (Some(feed), Some(slots)) => Some(scenario.moved_by(
+    let moved = feed.as_ref().map(|feed| {
+        let slots = link.layout.vessel_slots().unwrap_or_default();
+        scenario.moved_by(
             MotionSource::Fed(feed.clone()),
             format!("from the PLC ({slots})"),
-        )),
-        _ => None,
-    };
+        )
+    });
     let scenario = moved.as_ref().unwrap_or(scenario);
     let (plc, report) = RemotePlc::new(
         opts.exchange,
