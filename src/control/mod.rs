@@ -47,4 +47,9 @@ pub trait Controller: Send {
     fn silent(&self) -> bool {
         false
     }
+    /// The same controller, to go on from here as this one would (a clone of the run);
+    /// `None` for one whose state is not all in the process (a PLC over a link).
+    fn boxed_clone(&self) -> Option<Box<dyn Controller>> {
+        None
+    }
 }

@@ -66,4 +66,8 @@ impl Controller for ValveTimeline {
     fn cycle(&mut self, frame: &SensorFrame) -> Result<CommandFrame> {
         Ok(CommandFrame::valves(self.at(frame.time_s)))
     }
+
+    fn boxed_clone(&self) -> Option<Box<dyn Controller>> {
+        Some(Box::new(self.clone()))
+    }
 }

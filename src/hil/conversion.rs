@@ -93,9 +93,4 @@ impl Conversion {
     pub fn from_wire(&self, w: f64) -> f64 {
         (w - self.offset) / (self.sign * self.scale) / self.per_unit
     }
-
-    /// True when it changes nothing.
-    pub fn is_none(&self) -> bool {
-        self.per_unit == 1.0 && self.scale == 1.0 && self.offset == 0.0 && self.sign == 1.0
-    }
 }

@@ -366,6 +366,34 @@ impl Runner {
         Self::from_plant(Plant::new(sim), controller, Link::direct())
     }
 
+    /// The same run, to go on from here as this one would, bit for bit (an FMU's rollback);
+    /// `None` when the controller's state is not all in the process (a PLC over a link).
+    pub fn try_clone(&self) -> Option<Runner> {
+        let driver = match &self.driver {
+            Driver::Controller(c) => Driver::Controller(c.boxed_clone()?),
+            Driver::External { commands, cycle_s } => Driver::External {
+                commands: *commands,
+                cycle_s: *cycle_s,
+            },
+        };
+        Some(Runner {
+            sim: self.sim.clone(),
+            driver,
+            cycle_ticks: self.cycle_ticks,
+            link: self.link.clone(),
+            sensors: self.sensors,
+            operator: self.operator.clone(),
+            events: self.events.clone(),
+            alarms: self.alarms.clone(),
+            controller_wall: self.controller_wall,
+            faults: self.faults.clone(),
+            plant_alarms: self.plant_alarms.clone(),
+            guard: self.guard.clone(),
+            silent: self.silent,
+            operator_set: self.operator_set,
+        })
+    }
+
     /// The twin's alarm word (the raised plant alarms as bits).
     pub fn plant_alarm_word(&self) -> u32 {
         self.plant_alarms.as_ref().map_or(0, PlantAlarms::word)
@@ -443,6 +471,17 @@ impl Runner {
                 "this runner's controller sets the commands; build it with Rig::external",
             )),
         }
+    }
+
+    /// The commands the plant steps under now: the last frame to arrive, as the valve guard
+    /// passed it (neutral and braked when it went fail-safe).
+    pub fn applied_commands(&self) -> &CommandFrame {
+        self.guard.applied()
+    }
+
+    /// The vessel's motion now, set from outside (see [`Simulation::set_vessel_motion`]).
+    pub fn set_vessel_motion(&mut self, value: [f64; 6], rate: [f64; 6]) -> Result<()> {
+        self.sim.set_vessel_motion(value, rate)
     }
 
     /// The operator's joystick and buttons from now on, in place of the scenario's timeline.

@@ -7,6 +7,7 @@ pub mod contact;
 pub mod hydraulic_circuits;
 pub mod motion6;
 pub mod motion_feed;
+pub mod motion_inputs;
 pub mod motion_sampler;
 pub mod plant;
 pub mod simulation;

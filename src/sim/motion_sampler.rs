@@ -66,6 +66,18 @@ impl MotionSampler {
         &self.source
     }
 
+    /// Sets the motion at `t_s` from outside (positions in m, rad; rates in m/s, rad/s);
+    /// false when the source is not [`MotionSource::Inputs`].
+    pub fn set_inputs(&mut self, t_s: f64, value: [f64; 6], rate: [f64; 6]) -> bool {
+        match &mut self.source {
+            MotionSource::Inputs(inputs) => {
+                inputs.set(t_s, value, rate);
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// The vessel at tick `tick`: by the phasors at a plant step's first tick, exactly at
     /// any other.
     pub fn state(&mut self, tick: u64) -> VesselState {

@@ -14,7 +14,7 @@ use hydraulics::{ActuatorMotion, Circuit, CircuitSnapshot, PowerUnit};
 use nalgebra::Vector3;
 
 use crate::base::axis::{Axis, PerAxis};
-use crate::base::error::{Result, SimulationError};
+use crate::base::error::{Error, Result, SimulationError};
 use crate::model::joint_space_dynamics::{
     gravity_load, mass_matrix, vessel_gravity, STANDARD_GRAVITY_M_S2,
 };
@@ -34,7 +34,9 @@ use crate::sim::vessel_motion::{MotionSource, VesselState};
 
 pub use crate::params::Stepping;
 
-/// A running simulation.
+/// A running simulation. A clone is the same run from here on, bit for bit (an FMU's
+/// rollback).
+#[derive(Clone)]
 pub struct Simulation {
     /// Ticks done.
     tick: u64,
@@ -371,6 +373,57 @@ impl Simulation {
             self.check_finite()?;
         }
         self.check_work()
+    }
+
+    /// The vessel's motion now, set from outside: positions (surge, sway, heave in m; roll,
+    /// pitch, yaw in rad) and their rates, for a simulation moved by
+    /// [`MotionSource::Inputs`](crate::sim::vessel_motion::MotionSource::Inputs). The next
+    /// plant step starts from it. Refused between plant steps, with a non-finite value, or
+    /// for another motion source.
+    pub fn set_vessel_motion(&mut self, value: [f64; 6], rate: [f64; 6]) -> Result<()> {
+        const NAMES: [&str; 6] = [
+            "surge_m",
+            "sway_m",
+            "heave_m",
+            "roll_rad",
+            "pitch_rad",
+            "yaw_rad",
+        ];
+        for (i, name) in NAMES.iter().enumerate() {
+            if !value[i].is_finite() {
+                return Err(Error::argument(
+                    format!("vessel_{name}"),
+                    value[i],
+                    "must be finite",
+                ));
+            }
+            if !rate[i].is_finite() {
+                return Err(Error::argument(
+                    format!("vessel_{name}_rate"),
+                    rate[i],
+                    "must be finite",
+                ));
+            }
+        }
+        if !self
+            .tick
+            .is_multiple_of(self.stepping.ticks_per_plant_step())
+        {
+            return Err(Error::argument(
+                "the vessel motion's time",
+                self.time_s(),
+                "must fall on a plant step",
+            ));
+        }
+        if !self.motion.set_inputs(self.time_s(), value, rate) {
+            return Err(Error::argument(
+                "the vessel motion",
+                "set from outside",
+                "needs a simulation moved by its inputs (MotionSource::Inputs)",
+            ));
+        }
+        self.vessel = self.motion.state(self.tick);
+        Ok(())
     }
 
     /// Advances one plant step (its ticks) under the valve efforts.

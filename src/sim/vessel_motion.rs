@@ -14,6 +14,7 @@ use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 use crate::base::error::{Error, Result};
 use crate::params::SeaState;
 use crate::sim::motion_feed::MotionFeed;
+use crate::sim::motion_inputs::MotionInputs;
 
 pub use crate::sim::motion6::Motion6;
 
@@ -129,6 +130,8 @@ pub enum MotionSource {
     /// Sent from outside, once per exchange: a PLC over ADS that owns the waves, as the
     /// spec's did ([`MotionFeed`]).
     Fed(MotionFeed),
+    /// Set from outside at each communication point: an FMU's inputs ([`MotionInputs`]).
+    Inputs(MotionInputs),
 }
 
 /// One wave component's motion of the six degrees of freedom:
@@ -313,6 +316,7 @@ impl MotionSource {
             }
             MotionSource::TimeSeries(ts) => ts.sample(t_s),
             MotionSource::Fed(feed) => feed.motion(t_s),
+            MotionSource::Inputs(inputs) => inputs.sample(t_s),
             MotionSource::Irregular { offset, components } => {
                 let mut m = Motion6 {
                     value: *offset,

@@ -16,8 +16,15 @@ use std::process::Command;
 /// The opt-out variable.
 pub const SKIP_VARIABLE: &str = "GANGWAY_SKIP_PEERS";
 
+/// The workspace's pinned list (the FMU crate's tests include this module from `fmu/`).
 fn requirements() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/peers/requirements.txt")
+    let here = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let own = here.join("tests/peers/requirements.txt");
+    if own.exists() {
+        own
+    } else {
+        here.join("../tests/peers/requirements.txt")
+    }
 }
 
 /// The environment's folder: `target/tmp/python-peers`.

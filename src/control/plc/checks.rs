@@ -12,6 +12,7 @@ use crate::model::joints::JointPositions;
 use crate::params::SupervisionParams;
 
 /// The checks' limits and their state.
+#[derive(Clone)]
 pub(super) struct Checks {
     sv: SupervisionParams,
     /// The valves' no-load joint speeds, by the command's sign.

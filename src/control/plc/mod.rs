@@ -43,6 +43,7 @@ use amc::Reckoning;
 use checks::Checks;
 
 /// The in-process PLC.
+#[derive(Clone)]
 pub struct Plc {
     p: ControlParams,
     design: PlcDesign,
@@ -159,6 +160,10 @@ pub fn load_pressure_pa(p_a_pa: f64, p_b_pa: f64, area_ratio: f64) -> f64 {
 impl Controller for Plc {
     fn name(&self) -> &str {
         "plc"
+    }
+
+    fn boxed_clone(&self) -> Option<Box<dyn Controller>> {
+        Some(Box::new(self.clone()))
     }
 
     fn cycle_s(&self) -> f64 {

@@ -28,6 +28,7 @@ use crate::model::Model;
 use crate::sim::vessel_motion::VesselState;
 use hydraulics::ActuatorMotion;
 
+#[derive(Clone)]
 pub struct EquivalentPlant {
     hand: HandModel,
     dh: DhChain,
@@ -65,6 +66,10 @@ impl EquivalentPlant {
 }
 
 impl Plant for EquivalentPlant {
+    fn boxed_clone(&self) -> Box<dyn Plant> {
+        Box::new(self.clone())
+    }
+
     fn backend(&self) -> Backend {
         Backend::Equivalent
     }

@@ -74,4 +74,12 @@ pub trait Plant: Send {
         vessel: &VesselState,
         dt: f64,
     );
+    /// The same plant, to go on from here as this one would (a clone of the run).
+    fn boxed_clone(&self) -> Box<dyn Plant>;
+}
+
+impl Clone for Box<dyn Plant> {
+    fn clone(&self) -> Box<dyn Plant> {
+        self.boxed_clone()
+    }
 }

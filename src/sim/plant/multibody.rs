@@ -78,9 +78,48 @@ impl JointMotion {
     }
 }
 
+/// rapier's world, cloneable: its sets and islands are copied, its pipelines (workspace
+/// only, rapier's docs say: "you can create a new one anytime") and CCD solver made anew.
+/// `fmu/tests/fmu.rs` checks that a clone steps on bit for bit as the original does (an
+/// FMU's rollback).
+struct World(PhysicsWorld);
+
+impl Clone for World {
+    fn clone(&self) -> World {
+        let w = &self.0;
+        World(PhysicsWorld {
+            gravity: w.gravity,
+            integration_parameters: w.integration_parameters,
+            islands: w.islands.clone(),
+            broad_phase: w.broad_phase.clone(),
+            narrow_phase: w.narrow_phase.clone(),
+            bodies: w.bodies.clone(),
+            colliders: w.colliders.clone(),
+            impulse_joints: w.impulse_joints.clone(),
+            multibody_joints: w.multibody_joints.clone(),
+            soft_bodies: w.soft_bodies.clone(),
+            ..PhysicsWorld::new()
+        })
+    }
+}
+
+impl std::ops::Deref for World {
+    type Target = PhysicsWorld;
+    fn deref(&self) -> &PhysicsWorld {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for World {
+    fn deref_mut(&mut self) -> &mut PhysicsWorld {
+        &mut self.0
+    }
+}
+
 /// The rapier multibody of king, boom and telescope on the vessel.
+#[derive(Clone)]
 pub struct MultibodyPlant {
-    world: PhysicsWorld,
+    world: World,
     /// King, boom, telescope.
     bodies: [Body; 3],
     /// Multibody link ids of the three joints.
@@ -248,7 +287,7 @@ impl MultibodyPlant {
             Ok(pose.translation.vector)
         };
         Ok(MultibodyPlant {
-            world,
+            world: World(world),
             bodies: [bodies[0], bodies[1], bodies[2]],
             links,
             multibody,
@@ -353,6 +392,10 @@ impl MultibodyPlant {
 }
 
 impl Plant for MultibodyPlant {
+    fn boxed_clone(&self) -> Box<dyn Plant> {
+        Box::new(self.clone())
+    }
+
     fn backend(&self) -> Backend {
         Backend::Multibody
     }
