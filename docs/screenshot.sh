@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Remakes the README's pictures in a headless rerun viewer that renders in software:
-# docs/landing.png (the landing scenario at 20 s), docs/crosscheck.png (the luff step on
+# Remakes the README's and the manual's pictures in a headless rerun viewer that renders in
+# software: docs/operation-normal.png (the main job at 90 s, the bumper held against the
+# turbine), docs/landing.png (the landing scenario at 20 s), docs/crosscheck.png (the luff step on
 # both backends, overlaid) and docs/walk-to-work.png (an operability case's AMC hold in the
 # walk-to-work layout). Needs: apt install mesa-vulkan-drivers;
 # pip install rerun-sdk==0.36.3 pillow.
@@ -10,6 +11,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cargo build --release
 gangway=target/release/gangway
+"$gangway" run --scenario operation-normal --duration 90 --out "$tmp/operation-normal.rrd" > /dev/null
 "$gangway" run --scenario landing --duration 20 --out "$tmp/landing.rrd"
 "$gangway" crosscheck --scenario luff-step --out "$tmp/crosscheck.rrd" > /dev/null
 "$gangway" run --scenario model/operability/amc.toml --layout walk-to-work --duration 40 \
@@ -45,6 +47,7 @@ PY
     echo "wrote $2"
 }
 
+shoot "$tmp/operation-normal.rrd" docs/operation-normal.png
 shoot "$tmp/landing.rrd" docs/landing.png
 shoot "$tmp/crosscheck.rrd" docs/crosscheck.png
 shoot "$tmp/walk-to-work.rrd" docs/walk-to-work.png

@@ -45,7 +45,7 @@ fn sizing_json_has_the_documented_keys() {
     }
     assert!(v["telescope"]["delta_p_bar"].is_f64() && v["telescope"]["linear_speed_m_s"].is_f64());
     assert!(v["assumptions"]["heel_deg"].is_f64());
-    // Table 3.4 within the README's 1 % (tests/sizing.rs checks every axis).
+    // Table 3.4 within the manual's 1 % (tests/sizing.rs checks every axis).
     assert!((v["luffing"]["delta_p_bar"].as_f64().unwrap() - 235.0).abs() < 2.35);
 }
 
@@ -220,7 +220,7 @@ fn static_json_has_the_documented_keys_and_the_parked_load_pressure() {
         }
         assert_eq!(v["settled"], true);
         // Eq. 2.78 at the parked pose: 717 297.5 N·m / 2.1252 m / (π/4 · 0.25²) = 68.76 bar.
-        // 68.759 bar by hand (tests/plant.rs), to 1e-5 as the README claims.
+        // 68.759 bar by hand (tests/plant.rs), to 1e-5 as the manual claims.
         let p = v["luff"]["load_pressure_bar"].as_f64().unwrap();
         assert!((p - 68.759).abs() < 1e-3, "{dynamics}: {p}");
     }
@@ -540,4 +540,79 @@ fn stepping_out_of_range_names_the_file_actually_read() {
     });
     let e = refused(&["--model", dir.to_str().unwrap(), "sizing"]);
     assert!(e.contains("simulation.mechanics_step_s = 0.5"), "{e}");
+}
+
+/// The files below `dir`, by their path relative to it, with their text.
+fn tree(dir: &Path) -> Vec<(PathBuf, String)> {
+    let mut files = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                stack.push(path);
+            } else {
+                let text = std::fs::read_to_string(&path).unwrap();
+                files.push((path.strip_prefix(dir).unwrap().to_path_buf(), text));
+            }
+        }
+    }
+    files.sort();
+    files
+}
+
+#[test]
+fn the_committed_cli_reference_and_man_pages_are_what_the_code_generates() {
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("docs-generated");
+    let _ = std::fs::remove_dir_all(&out);
+    let run = gangway(&["docs", "--out", out.to_str().unwrap()]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let docs = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
+    let generated = tree(&out);
+    let mut committed: Vec<(PathBuf, String)> = tree(&docs.join("man"))
+        .into_iter()
+        .map(|(p, t)| (Path::new("man").join(p), t))
+        .collect();
+    committed.push((
+        PathBuf::from("cli.md"),
+        std::fs::read_to_string(docs.join("cli.md")).unwrap(),
+    ));
+    committed.sort();
+    let names = |v: &[(PathBuf, String)]| v.iter().map(|(p, _)| p.clone()).collect::<Vec<_>>();
+    assert_eq!(
+        names(&generated),
+        names(&committed),
+        "docs/man and docs/cli.md: other files"
+    );
+    for ((path, new), (_, old)) in generated.iter().zip(&committed) {
+        assert!(
+            new == old,
+            "docs/{} differs from what `gangway docs --out docs` writes: run it and commit",
+            path.display()
+        );
+    }
+    // Every subcommand is in the reference, and its help text is clap's.
+    let reference = &committed
+        .iter()
+        .find(|(p, _)| p == Path::new("cli.md"))
+        .unwrap()
+        .1;
+    for sub in [
+        "run",
+        "crosscheck",
+        "hil",
+        "operability",
+        "operability merge",
+        "bench",
+        "static",
+    ] {
+        assert!(reference.contains(&format!("## `gangway {sub}`")), "{sub}");
+    }
+    let help = String::from_utf8(gangway(&["run", "--help"]).stdout).unwrap();
+    let first = help.lines().next().unwrap();
+    assert!(reference.contains(first), "{first}");
 }

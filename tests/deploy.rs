@@ -1,6 +1,6 @@
 //! The cluster jobs as their schedulers read them. The Slurm array runs on a real Slurm in
 //! tests/slurm.rs; no Kubernetes runs here, so its manifest is read as YAML and held to what
-//! the README says it does: an Indexed Job whose pods each run shard index + 1 of
+//! the manual says it does: an Indexed Job whose pods each run shard index + 1 of
 //! `completions` into one shared volume.
 
 use yaml_rust2::{Yaml, YamlLoader};

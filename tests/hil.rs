@@ -616,7 +616,7 @@ const NEUTRAL_BOUND_S: f64 = 0.001 + 0.050 + 0.001 + 0.002;
 /// [`NEUTRAL_BOUND_S`] plus the latest the twin's controller cycles started against the
 /// wall clock in this run (its summary's `step_lateness_us.max`): neutral cannot come before
 /// the cycle that applies it runs. The machine must pace the twin (99 % of its cycles within
-/// 10 ms of their time); its worst single stall is the scheduler's (18 ms in the README's
+/// 10 ms of their time); its worst single stall is the scheduler's (18 ms in the manual's
 /// 10-minute run on this 2-core machine), and it is in the bound.
 fn neutral_bound_s(summary: &Value) -> f64 {
     NEUTRAL_BOUND_S + twin_lateness_s(summary)

@@ -67,7 +67,7 @@ fn the_walk_to_work_working_pose_reaches_the_landing() {
         let v = q.as_vector()[k];
         assert!(v > j.lower && v < j.upper, "{} at {v}", j.name);
     }
-    // Mid-stroke after the AMC template's 0.7 m approach; the README's luff −1.1°.
+    // Mid-stroke after the AMC template's 0.7 m approach; the manual's luff −1.1°.
     common::assert_abs("telescope", q.telescope_extension_m + 0.7, 5.0, 0.05, "m");
     common::assert_abs("luff", q.luff_angle_rad.to_degrees(), -1.1, 0.05, "deg");
     // The ship's side is 10 m from the centre line; the turbine's surface 24.1 m beyond it.
@@ -79,7 +79,7 @@ fn the_walk_to_work_working_pose_reaches_the_landing() {
         1e-9,
         "m",
     );
-    common::assert_abs("the README's 24.1 m of water", water, 24.1, 1e-9, "m");
+    common::assert_abs("the manual's 24.1 m of water", water, 24.1, 1e-9, "m");
     // The tower's foot is the model's mount: the king stands at the layout's x, y.
     let poses = model.mechanism.link_poses(&JointPositions::default());
     let king = model

@@ -1,5 +1,5 @@
 //! The main job's figures: the spec's operational cycle (section 4.4) in normal, severe and
-//! local waves, as the README's hover and bumper table states them, at 0 and 10 ms of link
+//! local waves, as the hover and bumper table of docs/control.md states them, at 0 and 10 ms of link
 //! delay each way.
 //!
 //! Measured here, independently of the PLC's own error signal and of the run's summary: the
@@ -11,7 +11,7 @@
 //! telescope, from the same forward kinematics. The windows come from the scenario's
 //! operator timeline, not from the controller's modes.
 //!
-//! Each figure is read from the README's table and must hold within a stated margin of at
+//! Each figure is read from docs/control.md's table and must hold within a stated margin of at
 //! most 1.5×, both ways: a figure that stops being true fails here.
 
 mod common;
@@ -171,7 +171,7 @@ fn amc_from_s(name: &str) -> f64 {
         .unwrap()
 }
 
-/// What the README's table states for a scenario at a delay: hold max and RMS, AMC max (mm),
+/// What docs/control.md's table states for a scenario at a delay: hold max and RMS, AMC max (mm),
 /// the settled bumper's min / mean / max (N).
 #[derive(Debug)]
 struct Stated {
@@ -182,14 +182,16 @@ struct Stated {
 }
 
 fn stated(scenario: &str, delay_ms: u32) -> Stated {
-    let readme = include_str!("../README.md");
+    let readme = include_str!("../docs/control.md");
     let row = readme
         .lines()
         .find(|l| {
             let cells: Vec<&str> = l.split('|').map(str::trim).collect();
             cells.len() == 8 && cells[1] == scenario && cells[2] == delay_ms.to_string()
         })
-        .unwrap_or_else(|| panic!("the README's hover table has no row {scenario} {delay_ms}"));
+        .unwrap_or_else(|| {
+            panic!("docs/control.md's hover table has no row {scenario} {delay_ms}")
+        });
     let cells: Vec<&str> = row.split('|').map(str::trim).collect();
     let n = |s: &str| s.parse::<f64>().unwrap();
     let band: Vec<f64> = cells[6].split('/').map(|x| n(x.trim())).collect();
@@ -207,7 +209,7 @@ const MARGIN: f64 = 1.5;
 fn within_margin(what: &str, measured: f64, figure: f64) {
     assert!(
         measured <= MARGIN * figure && measured >= figure / MARGIN,
-        "{what}: measured {measured:.2}, the README states {figure} (margin {MARGIN}x)"
+        "{what}: measured {measured:.2}, docs/control.md states {figure} (margin {MARGIN}x)"
     );
 }
 
@@ -301,7 +303,7 @@ fn check_row(truth: &Truth, name: &str, delay_ms: u32) {
 }
 
 #[test]
-fn the_operational_cycle_in_normal_waves_holds_the_readmes_hover_and_bumper_figures() {
+fn the_operational_cycle_in_normal_waves_holds_the_manuals_hover_and_bumper_figures() {
     let truth = Truth::new();
     for delay in [0, 10] {
         check_row(&truth, "operation-normal", delay);
@@ -309,7 +311,7 @@ fn the_operational_cycle_in_normal_waves_holds_the_readmes_hover_and_bumper_figu
 }
 
 #[test]
-fn the_operational_cycle_in_severe_waves_holds_the_readmes_hover_and_bumper_figures() {
+fn the_operational_cycle_in_severe_waves_holds_the_manuals_hover_and_bumper_figures() {
     let truth = Truth::new();
     for delay in [0, 10] {
         check_row(&truth, "operation-severe", delay);
@@ -317,7 +319,7 @@ fn the_operational_cycle_in_severe_waves_holds_the_readmes_hover_and_bumper_figu
 }
 
 #[test]
-fn the_operational_cycle_in_local_waves_holds_the_readmes_hover_and_bumper_figures() {
+fn the_operational_cycle_in_local_waves_holds_the_manuals_hover_and_bumper_figures() {
     let truth = Truth::new();
     for delay in [0, 10] {
         check_row(&truth, "operation-local", delay);

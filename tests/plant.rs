@@ -62,7 +62,7 @@ fn parked_luff_pressure_matches_hand_calculation_on_both_backends() {
     let mut model = common::model();
     no_friction(&mut model);
     let hand = parked_hand_value_bar();
-    assert!((hand - 68.76).abs() < 0.005, "{hand}"); // the README's figure, to its rounding
+    assert!((hand - 68.76).abs() < 0.005, "{hand}"); // the manual's figure, to its rounding
     for backend in [Backend::Multibody, Backend::Equivalent] {
         let mut s = sim(
             &model,
@@ -78,7 +78,7 @@ fn parked_luff_pressure_matches_hand_calculation_on_both_backends() {
         let p = load_pressure_bar(&model.params, &s);
         // The hand value's arms a and b are given to six figures (2.12695, 3.65134 m): a
         // relative error of 2e-6 in the lever, which is what both backends show (2.08e-6,
-        // the README's figure); allowed 5e-6.
+        // the manual's figure); allowed 5e-6.
         assert_rel(&format!("{backend:?} load pressure"), p, hand, 5e-6);
         // The fig. 4.5 start is about 70 bar, as far as a plot can be read (±2 bar).
         assert!((p - 70.0).abs() < 2.0);
@@ -144,7 +144,7 @@ fn heave_acceleration_changes_the_luff_force_on_the_multibody_only() {
         let p = load_pressure_bar(&model.params, &s);
         match backend {
             // Quasi-static (0.05 Hz against the 3 Hz luff mode): weight scales by (g + a)/g,
-            // up to the dynamic amplification (ω/ω_n)² ≈ 3e-4; measured 4.7e-5 (the README's
+            // up to the dynamic amplification (ω/ω_n)² ≈ 3e-4; measured 4.7e-5 (the manual's
             // 5e-5), allowed 1.5e-4.
             Backend::Multibody => {
                 assert_rel("heaving", p, hand * (9.81 - a * w * w) / 9.81, 1.5e-4)

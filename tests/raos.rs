@@ -407,15 +407,15 @@ fn the_hulls_hydrostatics_match_a_hand_integration() {
     assert!((1.5..=2.5).contains(&hand.gm_m), "GM {} m", hand.gm_m);
     // The README's table: 7842 m³, KB 3.26 m, GM 2.00 m (by hand, to its rounding and the
     // panels' 1 %).
-    common::assert_rel("README's displacement", hand.volume_m3, 7842.0, 0.01);
+    common::assert_rel("the manual's displacement", hand.volume_m3, 7842.0, 0.01);
     common::assert_abs(
-        "README's KB",
+        "the manual's KB",
         hull.form.draft_m - hand.kb_below_waterline_m,
         3.26,
         0.03,
         "m",
     );
-    common::assert_abs("README's GM", hand.gm_m, 2.00, 0.05, "m");
+    common::assert_abs("the manual's GM", hand.gm_m, 2.00, 0.05, "m");
     // C44 = ρ g ∇ GM.
     common::assert_rel(
         "C44",
@@ -466,12 +466,12 @@ fn the_roll_resonance_lies_between_8_and_14_s_and_the_grid_resolves_it() {
     let inside = roll.iter().filter(|&&x| x * x >= 0.5 * peak2).count();
     assert!(inside >= 3, "{inside} frequencies in the half-power band");
     // The README's figures: the peak at 11.6 s, 10.8 s dry, A44/I44 0.168, 5 grid points.
-    common::assert_abs("README's roll peak", peak_period_s, 11.6, 0.05, "s");
-    common::assert_abs("README's dry roll period", dry_s, 10.8, 0.05, "s");
-    common::assert_abs("README's A44/I44", added, 0.168, 0.0005, "");
+    common::assert_abs("the manual's roll peak", peak_period_s, 11.6, 0.05, "s");
+    common::assert_abs("the manual's dry roll period", dry_s, 10.8, 0.05, "s");
+    common::assert_abs("the manual's A44/I44", added, 0.168, 0.0005, "");
     assert_eq!(
         inside, 5,
-        "the README's 5 frequencies in the half-power band"
+        "the manual's 5 frequencies in the half-power band"
     );
 }
 
@@ -528,7 +528,7 @@ fn mirrored_headings_match_the_solver_at_those_headings() {
 }
 
 /// Beam seas of Hs 3 m, Tp 9 s (JONSWAP, DNV's γ = 1 there) roll the built-in vessel about
-/// 2.1° RMS, √∫|RAO|²S dω over the file's frequencies (the README's figure; the box of
+/// 2.1° RMS, √∫|RAO|²S dω over the file's frequencies (the manual's figure; the box of
 /// before rolled 0.25°, the measurement).
 #[test]
 fn beam_seas_of_hs_3_m_roll_the_sov_about_2_degrees_rms() {

@@ -613,7 +613,7 @@ fn the_blueprint_puts_each_legend_in_a_corner_and_keys_the_backends_colours() {
         .filter(|e| e.ends_with("/TimeAxis"))
         .count();
     assert_eq!(windows, legends.len());
-    // Each scrolls through the last 60 s of simulated time (the README's figure), up to
+    // Each scrolls through the last 60 s of simulated time (the manual's figure), up to
     // the time cursor.
     use rerun::external::re_sdk_types::datatypes::{TimeInt, TimeRangeBoundary};
     let ranges: Vec<rerun::blueprint::components::TimeRange> =

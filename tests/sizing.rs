@@ -8,7 +8,7 @@ use gangway::studies::sizing::size;
 #[test]
 fn sizing_reproduces_table_3_4_within_one_percent() {
     let s = size(&common::model()).unwrap();
-    // Table 3.4 of the spec, given to three figures; 1 % is the README's claim for a
+    // Table 3.4 of the spec, given to three figures; 1 % is the manual's claim for a
     // reconstruction of appendix D's partial script (measured: 0.46 % at most, slew dp).
     assert_rel("slew dp", s.slew.delta_p_bar, 244.0, 0.01);
     assert_rel("slew speed", s.slew.angular_speed_rad_s, 0.113, 0.01);

@@ -7,7 +7,7 @@
 //! pid, even when the test fails.
 //!
 //! It needs what only root can install (Debian's slurm-wlm and munge) and runs the daemons
-//! as root, so it is a named group that the README's test command leaves out (`ignored`):
+//! as root, so it is a named group that the manual's test command leaves out (`ignored`):
 //! `.ci/run` installs Slurm and runs it with `cargo test --release --test slurm --
 //! --ignored`. Without Slurm it fails with one line that says how to get it.
 

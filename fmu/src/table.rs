@@ -1,4 +1,4 @@
-//! The FMUs' variables as one Markdown table for the README, from their declaration
+//! The FMUs' variables as one Markdown table for docs/fmu.md, from their declaration
 //! ([`crate::variables`]): each variable once, with what it is in each FMU.
 
 use crate::kind::Kind;

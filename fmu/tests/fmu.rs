@@ -520,23 +520,23 @@ fn the_python_example_drives_the_plant_fmu_and_its_loop_holds_the_tip() {
 }
 
 #[test]
-fn the_readmes_variable_table_is_the_declarations() {
+fn the_manuals_variable_table_is_the_declarations() {
     let readme =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md"))
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/fmu.md"))
             .unwrap();
     let (start, end) = ("<!-- fmu-variables -->\n", "<!-- /fmu-variables -->");
     let from = readme
         .find(start)
-        .expect("README: the fmu-variables marker")
+        .expect("docs/fmu.md: the fmu-variables marker")
         + start.len();
     let to = readme[from..]
         .find(end)
-        .expect("README: the closing marker")
+        .expect("docs/fmu.md: the closing marker")
         + from;
     assert_eq!(
         &readme[from..to],
         gangway_fmu::table::variables_table(),
-        "README's FMU variables differ from the declaration: paste \
+        "docs/fmu.md's FMU variables differ from the declaration: paste \
          `cargo run --release -p gangway-fmu -- --variables-table` between the markers"
     );
 }

@@ -18,7 +18,7 @@ struct Args {
     /// missing.
     #[arg(long, value_name = "DIR", required_unless_present = "variables_table")]
     out: Option<PathBuf>,
-    /// Print the FMUs' variables as a Markdown table (the README's) and write nothing.
+    /// Print the FMUs' variables as a Markdown table (docs/fmu.md's) and write nothing.
     #[arg(long)]
     variables_table: bool,
     /// The model to ship in the FMUs' resources/model (default: the embedded one): a

@@ -5,6 +5,7 @@ mod args;
 mod bench;
 mod crosscheck;
 mod differentiation;
+mod docs;
 mod hil;
 mod inertia;
 mod operability;
@@ -58,6 +59,9 @@ enum Command {
     PressureFeedback(pressure_feedback::PressureFeedbackArgs),
     /// Fig. 4.4: a position through the link differentiated the naive way and the spec's.
     Differentiation(differentiation::DifferentiationArgs),
+    /// Write the command line's reference (cli.md) and man pages from these definitions.
+    #[command(hide = true)]
+    Docs(docs::DocsArgs),
 }
 
 /// The command line, with the shipped scenarios listed from the embedded table, so that
@@ -97,11 +101,16 @@ fn main() -> ExitCode {
 }
 
 fn dispatch(cli: Cli) -> Result<()> {
+    // The reference needs no model.
+    let command = match cli.command {
+        Command::Docs(a) => return docs::main(a),
+        other => other,
+    };
     let model = match &cli.model {
         Some(dir) => Model::load_dir(dir)?,
         None => Model::embedded()?,
     };
-    match cli.command {
+    match command {
         Command::Sizing(a) => sizing::main(&model, a),
         Command::Inertia(a) => inertia::main(&model, a),
         Command::Run(a) => run::main(&model, a),
@@ -112,6 +121,7 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::Hil(a) => hil::main(&model, a),
         Command::Operability(a) => operability::main(&model, a),
         Command::Differentiation(a) => differentiation::main(&model, a),
+        Command::Docs(_) => unreachable!("handled before the model is loaded"),
     }
 }
 
