@@ -577,16 +577,18 @@ fn the_committed_cli_reference_and_man_pages_are_what_the_code_generates() {
         .into_iter()
         .map(|(p, t)| (Path::new("man").join(p), t))
         .collect();
-    committed.push((
-        PathBuf::from("cli.md"),
-        std::fs::read_to_string(docs.join("cli.md")).unwrap(),
-    ));
+    for file in ["cli.md", "parameters.md"] {
+        committed.push((
+            PathBuf::from(file),
+            std::fs::read_to_string(docs.join(file)).unwrap(),
+        ));
+    }
     committed.sort();
     let names = |v: &[(PathBuf, String)]| v.iter().map(|(p, _)| p.clone()).collect::<Vec<_>>();
     assert_eq!(
         names(&generated),
         names(&committed),
-        "docs/man and docs/cli.md: other files"
+        "docs/man, docs/cli.md and docs/parameters.md: other files"
     );
     for ((path, new), (_, old)) in generated.iter().zip(&committed) {
         assert!(
@@ -615,4 +617,59 @@ fn the_committed_cli_reference_and_man_pages_are_what_the_code_generates() {
     let help = String::from_utf8(gangway(&["run", "--help"]).stdout).unwrap();
     let first = help.lines().next().unwrap();
     assert!(reference.contains(first), "{first}");
+}
+
+/// The dotted keys of every value (not table) in `t`, arrays of tables left whole.
+fn keys(prefix: &str, t: &toml::Table, out: &mut Vec<String>) {
+    for (k, v) in t {
+        let key = format!("{prefix}{k}");
+        match v {
+            toml::Value::Table(sub) => keys(&format!("{key}."), sub, out),
+            _ => out.push(key),
+        }
+    }
+}
+
+#[test]
+fn the_parameter_reference_lists_every_field_of_the_shipped_files() {
+    // The reference is generated from the declarations; the shipped files are read by
+    // them too, so every key the files hold must be in it, and every table of the
+    // reference must be one of theirs (gangway.toml's top level is listed by hand).
+    let model = gangway::Model::embedded().unwrap();
+    for (name, text, reference) in [
+        (
+            "gangway.toml",
+            model.params_text(),
+            gangway::params::Params::reference(),
+        ),
+        (
+            "control.toml",
+            model.control_text(),
+            gangway::params::ControlParams::reference(""),
+        ),
+    ] {
+        let table: toml::Table = toml::from_str(text).unwrap();
+        let mut shipped = Vec::new();
+        keys("", &table, &mut shipped);
+        let documented: Vec<&str> = reference.iter().map(|f| f.key.as_str()).collect();
+        for key in shipped.iter().filter(|k| !k.starts_with("sea_states.")) {
+            assert!(
+                documented.contains(&key.as_str()),
+                "{name}: {key} is not in the reference"
+            );
+        }
+        for f in &reference {
+            let top = f.key.split('.').next().unwrap();
+            assert!(
+                !f.key.contains('.') || table.contains_key(top),
+                "{name}: the reference's table {top} is not the file's"
+            );
+            assert!(
+                !f.doc.is_empty() || f.kind != "number",
+                "{name}: {} has no doc",
+                f.key
+            );
+        }
+        assert!(reference.len() > 20, "{name}: {} fields", reference.len());
+    }
 }

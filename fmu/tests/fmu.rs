@@ -587,3 +587,70 @@ fn the_sea_parameter_takes_an_irregular_sea_and_names_a_bad_one() {
         "{e}"
     );
 }
+
+#[test]
+fn the_c_functions_refuse_what_the_standard_lets_them_refuse() {
+    // The exported functions called as an importer calls them, without a logger (the
+    // statuses are what FMPy's interface check cannot reach without its own logger).
+    use gangway_fmu::ffi::*;
+    use std::ffi::CString;
+    let name = CString::new("t").unwrap();
+    let guid = CString::new(Kind::Plant.guid()).unwrap();
+    let other = CString::new("not-ours").unwrap();
+    let none = CString::new("").unwrap();
+    unsafe {
+        let no = fmi2Instantiate(
+            name.as_ptr(),
+            1,
+            other.as_ptr(),
+            none.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+        );
+        assert!(no.is_null(), "a GUID of another FMU was instantiated");
+        let me = fmi2Instantiate(
+            name.as_ptr(),
+            0,
+            guid.as_ptr(),
+            none.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+        );
+        assert!(me.is_null(), "model exchange was instantiated");
+        let c = fmi2Instantiate(
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            none.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        // The run starts at 0 s.
+        assert_eq!(
+            fmi2SetupExperiment(c, 0, 0.0, 1.0, 0, 0.0),
+            Fmi2Status::Error
+        );
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+        assert_eq!(fmi2ExitInitializationMode(c), Fmi2Status::Ok);
+        // A parameter after initialization, an unknown value reference, no serialization.
+        let scenario = 0u32;
+        let value = CString::new("landing").unwrap();
+        let ptr = value.as_ptr();
+        assert_eq!(fmi2SetString(c, &scenario, 1, &ptr), Fmi2Status::Error);
+        let mut x = 0.0;
+        assert_eq!(fmi2GetReal(c, &9999, 1, &mut x), Fmi2Status::Error);
+        let mut size = 0usize;
+        assert_eq!(
+            fmi2SerializedFMUstateSize(c, std::ptr::null_mut(), &mut size),
+            Fmi2Status::Error
+        );
+        assert_eq!(fmi2DoStep(c, 0.0, 0.002, 1), Fmi2Status::Ok);
+        assert_eq!(fmi2Reset(c), Fmi2Status::Ok);
+        fmi2FreeInstance(c);
+    }
+}

@@ -22,7 +22,9 @@ use crate::orifice::Orifice;
 crate::parameters! {
     /// `[<circuit>.counterbalance]`: the valve and its free-flow check.
     pub struct CounterbalanceParams {
+        /// Flow at the nominal pressure drop, fully open, in m³/s (eq. 2.50).
         nominal_flow_m3_s = "nominal_flow_l_min" in LitrePerMinute, Within(0.001, 100000.0);
+        /// Pressure drop at the nominal flow, in Pa.
         nominal_pressure_drop_pa = "nominal_pressure_drop_bar" in Bar, Within(0.001, 1000.0);
         /// Opening pressure p_cr, in Pa.
         cracking_pressure_pa = "cracking_pressure_bar" in Bar, Within(0.001, 1000.0);

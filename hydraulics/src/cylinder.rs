@@ -33,9 +33,11 @@ pub struct Cylinder {
 crate::parameters! {
     /// `[<circuit>.cylinder]`, eq. 2.67-2.75.
     pub struct CylinderParams where rod_thinner_than_bore {
+        /// Bore (piston) diameter, in m.
         bore_diameter_m = "bore_diameter_m" in Si, Within(0.001, 10.0);
         /// Smaller than the bore.
         rod_diameter_m = "rod_diameter_m" in Si, Within(0.001, 10.0);
+        /// Stroke, from retracted to extended, in m.
         stroke_m = "stroke_m" in Si, Within(0.001, 100.0);
         /// Anchor-to-anchor length at zero stroke (for the mechanism), in m.
         retracted_length_m = "retracted_length_m" in Si, Within(0.001, 100.0);

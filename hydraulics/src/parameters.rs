@@ -25,6 +25,18 @@ pub enum Unit {
 }
 
 impl Unit {
+    /// The unit as the reference writes it; `Si` is the unit the field's name carries.
+    pub fn name(self) -> &'static str {
+        match self {
+            Unit::Si => "SI (as named)",
+            Unit::Bar => "bar",
+            Unit::LitrePerMinute => "l/min",
+            Unit::Litre => "l",
+            Unit::Cm3PerRev => "cm³/rev",
+            Unit::LitrePerMinutePerBar => "l/min/bar",
+        }
+    }
+
     #[inline]
     pub fn to_si(self, v: f64) -> f64 {
         match self {
@@ -96,6 +108,12 @@ impl Range {
             }
     }
 
+    /// The range as an interval in the file's unit, for the reference.
+    pub fn bounds(self) -> String {
+        let d = self.describe();
+        d.strip_prefix("must be ").unwrap_or(&d).to_string()
+    }
+
     pub fn describe(self) -> String {
         match self {
             Range::Fraction => "must be within [0.01, 1]".into(),
@@ -139,6 +157,72 @@ pub fn sub_table(table: &str, name: &str) -> String {
     }
 }
 
+/// One field of a parameter file, for the generated reference (`reference()` of a struct
+/// declared with [`parameters!`](crate::parameters)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldDoc {
+    /// The dotted key, as the file names it (`slew.node_volume_l`).
+    pub key: String,
+    /// What the value is: "number", "number, optional", an array, or a Rust type.
+    pub kind: String,
+    /// The unit in the file.
+    pub unit: Option<&'static str>,
+    /// The range, in the file's unit.
+    pub range: Option<String>,
+    /// The field's doc comment.
+    pub doc: String,
+}
+
+impl FieldDoc {
+    #[doc(hidden)]
+    pub fn number(
+        prefix: &str,
+        name: &str,
+        kind: &str,
+        unit: Unit,
+        range: Range,
+        doc: String,
+    ) -> FieldDoc {
+        FieldDoc {
+            key: format!("{prefix}{name}"),
+            kind: kind.to_string(),
+            unit: Some(unit.name()),
+            range: Some(range.bounds()),
+            doc,
+        }
+    }
+
+    #[doc(hidden)]
+    pub fn plain(prefix: &str, name: &str, ty: &str, doc: String) -> FieldDoc {
+        FieldDoc {
+            key: format!("{prefix}{name}"),
+            kind: ty.replace(' ', ""),
+            unit: None,
+            range: None,
+            doc,
+        }
+    }
+}
+
+/// A field's doc comment from its attributes as `stringify!` writes them
+/// (`doc = " The cycle, in s."` or `doc = r" …"`); other attributes are left out.
+pub fn doc_text(attributes: &[&str]) -> String {
+    let mut lines = Vec::new();
+    for a in attributes {
+        let Some(rest) = a.trim().strip_prefix("doc") else {
+            continue;
+        };
+        let rest = rest.trim_start().trim_start_matches('=').trim();
+        let rest = rest.trim_start_matches('r').trim_matches('#');
+        let text = rest
+            .strip_prefix('"')
+            .and_then(|r| r.strip_suffix('"'))
+            .unwrap_or(rest);
+        lines.push(text.replace("\\\"", "\"").trim().to_string());
+    }
+    lines.join(" ").trim().to_string()
+}
+
 /// Declares a parameter struct once. Each line is one field:
 ///
 /// - `name = "file_name" in Unit, Range;`: an `f64`, SI inside, `Unit` in the file;
@@ -175,7 +259,7 @@ macro_rules! __parameters_munch {
         $crate::__parameters_munch! {
             [$($m)*] $name [$($rule)?]
             [$($fields)* $(#[$fm])* pub $field: f64,]
-            [$($entries)* (scalar $field $fname f64 ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
+            [$($entries)* (scalar $field $fname f64 [$($fm),*] ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
             $($tail)*
         }
     };
@@ -186,7 +270,7 @@ macro_rules! __parameters_munch {
         $crate::__parameters_munch! {
             [$($m)*] $name [$($rule)?]
             [$($fields)* $(#[$fm])* pub $field: Option<f64>,]
-            [$($entries)* (optional $field $fname Option<f64> ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
+            [$($entries)* (optional $field $fname Option<f64> [$($fm),*] ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
             $($tail)*
         }
     };
@@ -197,7 +281,7 @@ macro_rules! __parameters_munch {
         $crate::__parameters_munch! {
             [$($m)*] $name [$($rule)?]
             [$($fields)* $(#[$fm])* pub $field: [f64; $n],]
-            [$($entries)* (array $field $fname [f64; $n] ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
+            [$($entries)* (array $field $fname [f64; $n] [$($fm),*] ; , $unit, $crate::parameters::Range::$range $(($($arg),+))?)]
             $($tail)*
         }
     };
@@ -208,7 +292,7 @@ macro_rules! __parameters_munch {
         $crate::__parameters_munch! {
             [$($m)*] $name [$($rule)?]
             [$($fields)* $(#[$fm])* pub $field: $ty,]
-            [$($entries)* (plain $field $fname $ty ;)]
+            [$($entries)* (plain $field $fname $ty [$($fm),*] ;)]
             $($tail)*
         }
     };
@@ -219,7 +303,7 @@ macro_rules! __parameters_munch {
         $crate::__parameters_munch! {
             [$($m)*] $name [$($rule)?]
             [$($fields)* $(#[$fm])* pub $field: $ty,]
-            [$($entries)* (table $field $fname $ty ;)]
+            [$($entries)* (table $field $fname $ty [$($fm),*] ;)]
             $($tail)*
         }
     };
@@ -230,13 +314,13 @@ macro_rules! __parameters_munch {
         $crate::__parameters_munch! {
             [$($m)*] $name [$($rule)?]
             [$($fields)* $(#[$fm])* pub $field: Option<$ty>,]
-            [$($entries)* (optional_table $field $fname Option<$ty> ;)]
+            [$($entries)* (optional_table $field $fname Option<$ty> [$($fm),*] ; , $ty)]
             $($tail)*
         }
     };
     // Done.
     ([$($m:tt)*] $name:ident [$($rule:ident)?] [$($fields:tt)*]
-     [$(($kind:ident $field:ident $fname:literal $fty:ty ; $($extra:tt)*))*]) => {
+     [$(($kind:ident $field:ident $fname:literal $fty:ty [$($doc:meta),*] ; $($extra:tt)*))*]) => {
         $($m)*
         #[derive(Debug, Clone, Copy, PartialEq)]
         pub struct $name {
@@ -265,8 +349,72 @@ macro_rules! __parameters_munch {
                 $( self.$rule(table)?; )?
                 Ok(())
             }
+
+            /// Every field as the file names it (`prefix` before each key), with its
+            /// unit, range and doc comment, sub-tables' fields included: the generated
+            /// reference of the parameter files.
+            pub fn reference(prefix: &str) -> ::std::vec::Vec<$crate::parameters::FieldDoc> {
+                let mut fields = ::std::vec::Vec::new();
+                $(
+                    let doc = $crate::parameters::doc_text(&[$(stringify!($doc)),*]);
+                    $crate::__parameter_doc!(fields, prefix, doc, $kind, $fname, $fty $($extra)*);
+                )*
+                fields
+            }
         }
     };
+}
+
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __parameter_doc {
+    ($v:ident, $prefix:expr, $doc:expr, scalar, $fname:literal, $fty:ty, $unit:ident, $range:expr) => {
+        $v.push($crate::parameters::FieldDoc::number(
+            $prefix,
+            $fname,
+            "number",
+            $crate::parameters::Unit::$unit,
+            $range,
+            $doc,
+        ))
+    };
+    ($v:ident, $prefix:expr, $doc:expr, optional, $fname:literal, $fty:ty, $unit:ident, $range:expr) => {
+        $v.push($crate::parameters::FieldDoc::number(
+            $prefix,
+            $fname,
+            "number, optional",
+            $crate::parameters::Unit::$unit,
+            $range,
+            $doc,
+        ))
+    };
+    ($v:ident, $prefix:expr, $doc:expr, array, $fname:literal, $fty:ty, $unit:ident, $range:expr) => {
+        $v.push($crate::parameters::FieldDoc::number(
+            $prefix,
+            $fname,
+            stringify!($fty),
+            $crate::parameters::Unit::$unit,
+            $range,
+            $doc,
+        ))
+    };
+    ($v:ident, $prefix:expr, $doc:expr, plain, $fname:literal, $fty:ty) => {
+        $v.push($crate::parameters::FieldDoc::plain(
+            $prefix,
+            $fname,
+            stringify!($fty),
+            $doc,
+        ))
+    };
+    // A sub-table's own doc comment is its struct's; its fields carry theirs.
+    ($v:ident, $prefix:expr, $doc:expr, table, $fname:literal, $fty:ty) => {{
+        let _ = $doc;
+        $v.extend(<$fty>::reference(&format!("{}{}.", $prefix, $fname)))
+    }};
+    ($v:ident, $prefix:expr, $doc:expr, optional_table, $fname:literal, $fty:ty, $inner:ty) => {{
+        let _ = $doc;
+        $v.extend(<$inner>::reference(&format!("{}{}.", $prefix, $fname)))
+    }};
 }
 
 #[doc(hidden)]
@@ -287,7 +435,7 @@ macro_rules! __parameter_to_si {
     (table, $v:expr) => {
         $v
     };
-    (optional_table, $v:expr) => {
+    (optional_table, $v:expr, $inner:ty) => {
         $v
     };
 }
@@ -320,7 +468,7 @@ macro_rules! __parameter_check {
     (table, $v:expr, $table:expr, $fname:literal) => {
         $v.check(&$crate::parameters::sub_table($table, $fname))
     };
-    (optional_table, $v:expr, $table:expr, $fname:literal) => {
+    (optional_table, $v:expr, $table:expr, $fname:literal, $inner:ty) => {
         match &$v {
             Some(t) => t.check(&$crate::parameters::sub_table($table, $fname)),
             None => Ok(()),

@@ -26,8 +26,11 @@ hydraulics::parameters! {
 hydraulics::parameters! {
     /// `[encoders]`: their resolution.
     pub struct EncoderParams {
+        /// The slew encoder's step, in rad: a reading is rounded to it.
         slew_resolution_rad = "slew_resolution_rad" in Si, Positive;
+        /// The luff encoder's step, in rad.
         luff_resolution_rad = "luff_resolution_rad" in Si, Positive;
+        /// The telescope encoder's step, in m.
         telescope_resolution_m = "telescope_resolution_m" in Si, Positive;
     }
 }
@@ -35,8 +38,11 @@ hydraulics::parameters! {
 hydraulics::parameters! {
     /// `[position]`: the position loops of AMC and what they compensate.
     pub struct PositionParams {
+        /// The slew's position gain: valve effort per rad of joint error.
         slew_gain_per_rad = "slew_gain_per_rad" in Si, Within(0.0, 1e4);
+        /// The luff's position gain: valve effort per rad of joint error.
         luff_gain_per_rad = "luff_gain_per_rad" in Si, Within(0.0, 1e4);
+        /// The telescope's position gain: valve effort per m of joint error.
         telescope_gain_per_m = "telescope_gain_per_m" in Si, Within(0.0, 1e4);
         /// Compensate the vessel's roll, pitch and yaw too (the spec: translations only).
         compensate_rotations = "compensate_rotations" as bool;
@@ -68,8 +74,11 @@ pub enum MruRates {
 hydraulics::parameters! {
     /// `[setpoint]`: how fast the operator moves the hover setpoint, and the AMC ramps.
     pub struct SetpointParams {
+        /// The setpoint's radial speed at full joystick, in m/s.
         radial_speed_m_s = "radial_speed_m_s" in Si, NonNegative;
+        /// The setpoint's slew speed at full joystick, in rad/s.
         slew_speed_rad_s = "slew_speed_rad_s" in Si, NonNegative;
+        /// The setpoint's vertical speed at full joystick, in m/s.
         vertical_speed_m_s = "vertical_speed_m_s" in Si, NonNegative;
         /// On entering AMC the compensation ramps in over this time, in s.
         entry_ramp_s = "entry_ramp_s" in Si, Within(0.0, 60.0);
@@ -85,6 +94,7 @@ hydraulics::parameters! {
         force_setpoint_n = "force_setpoint_n" in Si, Positive;
         /// Radial speed per newton of force error, in m/s per N.
         gain_m_s_per_n = "gain_m_s_per_n" in Si, Within(0.0, 1e-2);
+        /// The force loop's largest radial speed, in m/s.
         max_radial_speed_m_s = "max_radial_speed_m_s" in Si, NonNegative;
         /// Below this force the bumper is not in contact, in N.
         min_contact_force_n = "min_contact_force_n" in Si, NonNegative;
@@ -94,6 +104,7 @@ hydraulics::parameters! {
 hydraulics::parameters! {
     /// `[pressure_feedback]`: eq. 2.79.
     pub struct PressureFeedbackParams {
+        /// Pressure feedback on (eq. 2.79).
         enabled = "enabled" as bool;
         /// K_pf of eq. 2.79: valve command per bar of high-passed load pressure. The spec's
         /// PLC filters the load pressure in bar, and so does ours: the gain stays per bar.

@@ -241,6 +241,7 @@ hydraulics::parameters! {
 hydraulics::parameters! {
     /// A set of identical cylinders acting in parallel.
     pub struct PhysicalCylinders where one_or_more_with_a_rod_inside_the_bore {
+        /// How many cylinders (at least one).
         count = "count" as u32;
         /// Bore diameter of each cylinder, in m.
         bore_diameter_m = "bore_diameter_m" in Si, Positive;
@@ -295,6 +296,38 @@ impl PhysicalCylinders {
 }
 
 impl Params {
+    /// Every field of `gangway.toml`, each table's from its declaration (the generated
+    /// reference, `docs/parameters.md`); the sea states, lists of sinusoids, are the one
+    /// table the reference describes by hand. `tests/cli.rs` checks that these tables are
+    /// the shipped file's.
+    pub fn reference() -> Vec<hydraulics::parameters::FieldDoc> {
+        let mut f = Vec::new();
+        f.extend(DhLengths::reference("kinematics."));
+        f.extend(LuffCylinderAnchors::reference("luff_cylinder_geometry."));
+        f.extend(FluidParams::reference("fluid."));
+        f.extend(ValveDynamics::reference("directional_valve."));
+        f.extend(SlewCircuit::reference("slew."));
+        f.extend(LuffingCircuit::reference("luffing."));
+        f.extend(TelescopeCircuit::reference("telescope."));
+        f.extend(JointStops::reference("joint_stops."));
+        f.extend(BrakeParams::reference("brakes."));
+        f.extend(PlantAlarmParams::reference("plant_alarms."));
+        f.extend(Turbine::reference("turbine."));
+        f.extend(Contact::reference("contact."));
+        f.extend(Simulation::reference("simulation."));
+        f.extend(SizingRequirements::reference("sizing."));
+        f.push(hydraulics::parameters::FieldDoc {
+            key: "sea_states.NAME.{surge_m, sway_m, heave_m, roll_deg, pitch_deg, yaw_deg}".into(),
+            kind: "list of { amplitude, frequency_rad_s, phase_rad }".into(),
+            unit: Some("m or deg; rad/s; rad"),
+            range: None,
+            doc: "A named vessel motion: per degree of freedom, a sum of sinusoids \
+                  amplitude · sin(frequency · t + phase)."
+                .into(),
+        });
+        f
+    }
+
     /// The telescope winch's drum radius, in m (present: checked when the model loads).
     pub fn telescope_drum_radius_m(&self) -> f64 {
         self.telescope.drum_radius_m.unwrap_or(1.0)
