@@ -268,7 +268,8 @@ impl Instance {
         let base = self.model()?;
         let overrides = self.overrides()?;
         let model: Cow<Model> = overrides.model(&base)?;
-        let scenario = Scenario::load_with(&model, text(&self.params.scenario), &overrides)?;
+        let scenario =
+            Scenario::load_named(&model, text(&self.params.scenario), &overrides, "scenario")?;
         let run = match self.kind {
             Kind::Plant => {
                 let scenario = if self.params.vessel_motion_from_inputs {

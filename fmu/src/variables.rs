@@ -189,7 +189,7 @@ fn common_parameters() -> Vec<Variable> {
         ),
         string_param(
             "overrides",
-            "KEY=VALUE assignments separated by ';', as gangway run --set takes them (SI, TOML values)",
+            "KEY=VALUE assignments separated by ';', as gangway run --set takes them (in the files' own units; TOML values)",
             |i| &i.params.overrides,
             |i, v| i.params.overrides = cstring(v),
         ),

@@ -171,7 +171,7 @@ def interface(path):
         if e.status != 3:
             fail(f"a bad parameter gave status {e.status}")
     errors = [m for (s, c, m) in g.lines if s == 3]
-    if len(errors) != 1 or "no-such-scenario" not in errors[0] or "\n" in errors[0]:
+    if len(errors) != 1 or "scenario = no-such-scenario" not in errors[0] or "--scenario" in errors[0] or "\n" in errors[0]:
         fail(f"a bad parameter's message: {errors}")
     g.fmu.freeInstance()
     print(json.dumps({"reset": "equal", "rollback": "equal", "bad_step": step_line, "nan_input": nan_line, "bad_parameter": errors[0]}))

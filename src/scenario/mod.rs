@@ -259,12 +259,24 @@ impl Scenario {
 
     /// A shipped scenario by name, or a file by path, with `overrides`' scenario entries.
     pub fn load_with(model: &Model, name_or_file: &str, overrides: &Overrides) -> Result<Scenario> {
+        Self::load_named(model, name_or_file, overrides, "--scenario")
+    }
+
+    /// [`Scenario::load_with`], a name that is neither a shipped scenario nor a file
+    /// refused as the value of `field` (the command line's `--scenario`, an FMU's
+    /// `scenario`).
+    pub fn load_named(
+        model: &Model,
+        name_or_file: &str,
+        overrides: &Overrides,
+        field: &str,
+    ) -> Result<Scenario> {
         let s = crate::base::shipped::shipped_or_file(
             name_or_file,
             EMBEDDED,
             SCENARIO_DIR,
             "scenario",
-            "--scenario",
+            field,
         )?;
         Self::parse_with(model, &s.name, &s.file, &s.text, s.dir, overrides)
     }
