@@ -64,7 +64,6 @@ struct Component {
     instance: Instance,
     name: CString,
     callbacks: CallbackFunctions,
-    logging_on: bool,
     /// A step failed: only reset, terminate, free or a state restore may follow.
     failed: bool,
     /// Strings handed out by fmi2GetString, alive until the next call.
@@ -221,16 +220,12 @@ pub extern "C" fn fmi2GetVersion() -> Fmi2String {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetDebugLogging(
     c: Fmi2Component,
-    logging_on: Fmi2Boolean,
+    _logging_on: Fmi2Boolean,
     _n: usize,
     _categories: *const Fmi2String,
 ) -> Fmi2Status {
-    unsafe {
-        with(c, "fmi2SetDebugLogging", |comp| {
-            comp.logging_on = logging_on != 0;
-            Fmi2Status::Ok
-        })
-    }
+    // Nothing to switch: the FMU logs only its errors, which FMI 2.0 lets through either way.
+    unsafe { with(c, "fmi2SetDebugLogging", |_| Fmi2Status::Ok) }
 }
 
 #[unsafe(no_mangle)]
@@ -241,7 +236,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     resource_location: Fmi2String,
     functions: *const CallbackFunctions,
     _visible: Fmi2Boolean,
-    logging_on: Fmi2Boolean,
+    _logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
     let made = catch_unwind(|| {
         // SAFETY: the importer's strings and callbacks, valid for this call.
@@ -269,7 +264,6 @@ pub unsafe extern "C" fn fmi2Instantiate(
             instance: Instance::new(Kind::Plant, resource_path(resources)),
             name: CString::new(name).unwrap_or_default(),
             callbacks,
-            logging_on: logging_on != 0,
             failed: false,
             strings: Vec::new(),
         };

@@ -21,7 +21,7 @@ use gangway::scenario::{Overrides, Scenario};
 use gangway::sim::motion_inputs::MotionInputs;
 use gangway::sim::plant::Backend;
 use gangway::sim::vessel_motion::MotionSource;
-use gangway::{Error, Model, PerAxis, Result};
+use gangway::{Error, Model, Result};
 
 use crate::kind::Kind;
 
@@ -452,10 +452,5 @@ impl Instance {
             run: None,
             locked: self.locked,
         }
-    }
-
-    /// The valve efforts the plant is under (per axis), for tests.
-    pub fn valves(&self) -> PerAxis<f64> {
-        self.outputs.commands.valves
     }
 }
