@@ -577,7 +577,7 @@ fn the_committed_cli_reference_and_man_pages_are_what_the_code_generates() {
         .into_iter()
         .map(|(p, t)| (Path::new("man").join(p), t))
         .collect();
-    for file in ["cli.md", "parameters.md"] {
+    for file in ["cli.md", "parameters.md", "scenario-file.md"] {
         committed.push((
             PathBuf::from(file),
             std::fs::read_to_string(docs.join(file)).unwrap(),
@@ -588,7 +588,7 @@ fn the_committed_cli_reference_and_man_pages_are_what_the_code_generates() {
     assert_eq!(
         names(&generated),
         names(&committed),
-        "docs/man, docs/cli.md and docs/parameters.md: other files"
+        "docs/man, docs/cli.md, docs/parameters.md and docs/scenario-file.md: other files"
     );
     for ((path, new), (_, old)) in generated.iter().zip(&committed) {
         assert!(
@@ -628,6 +628,54 @@ fn keys(prefix: &str, t: &toml::Table, out: &mut Vec<String>) {
             _ => out.push(key),
         }
     }
+}
+
+#[test]
+fn the_scenario_reference_lists_every_field_of_the_shipped_scenarios() {
+    // Every key a shipped scenario holds (arrays of tables entry by entry) is a row of
+    // docs/scenario-file.md, under its table's heading.
+    let reference = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenario-file.md"),
+    )
+    .unwrap();
+    let row = |table: &str, key: &str| {
+        let heading = match table {
+            "" => "## The top level".to_string(),
+            "vessel.sea" => "## `[vessel] sea = { … }`".to_string(),
+            "operator" | "faults" => format!("## `[[{table}]]`"),
+            t => format!("## `[{t}]`"),
+        };
+        let section = reference
+            .split("\n## ")
+            .find(|s| format!("## {s}").starts_with(&heading))
+            .unwrap_or_else(|| panic!("no section {heading}"));
+        section.contains(&format!("\n| `{key}` |"))
+    };
+    let mut seen = 0;
+    for (name, text) in gangway::scenario::EMBEDDED {
+        let file: toml::Table = toml::from_str(text).unwrap();
+        let mut found = Vec::new();
+        for (k, v) in &file {
+            match v {
+                toml::Value::Array(entries) if entries.iter().all(toml::Value::is_table) => {
+                    for e in entries {
+                        keys(&format!("{k}."), e.as_table().unwrap(), &mut found);
+                    }
+                }
+                toml::Value::Table(t) => keys(&format!("{k}."), t, &mut found),
+                _ => found.push(k.clone()),
+            }
+        }
+        for key in found {
+            let (table, field) = key.rsplit_once('.').unwrap_or(("", &key));
+            assert!(
+                row(table, field),
+                "{name}: {key} is not in docs/scenario-file.md"
+            );
+            seen += 1;
+        }
+    }
+    assert!(seen > 100, "{seen} keys");
 }
 
 #[test]

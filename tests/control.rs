@@ -317,7 +317,7 @@ fn bad_control_input_is_one_line_naming_file_field_and_value() {
         .to_string();
     assert!(
         e.starts_with("bad.toml:")
-            && e.contains("operator entry 2: time_s = 0.5: times must be finite"),
+            && e.contains("operator entry 2: time_s = 0.5: must not be before the entry before it"),
         "{e}"
     );
     let bad = hold(

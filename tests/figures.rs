@@ -1,6 +1,7 @@
 //! docs/figures.md against the pages it indexes: every table of the README and of docs/ is
 //! listed there with what its figures are; every number of a table listed as tested appears
-//! there; every test it names exists.
+//! there; every figure stated in the prose of a page indexed in full is quoted there, each
+//! quote still on its page; every test it names exists.
 
 use std::path::{Path, PathBuf};
 
@@ -208,4 +209,215 @@ fn the_index_reader_finds_tables_and_numbers() {
     assert!(
         stated("at 3.20 Hz", "3.20") && !stated("at 13.20 Hz", "3.20") && !stated("3.205", "3.20")
     );
+}
+
+/// A page's text with its lines joined, whitespace collapsed: where a quote is looked for.
+fn flat(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// A page's prose, flat: its lines outside code blocks and tables.
+fn prose(text: &str) -> String {
+    let mut in_code = false;
+    let mut kept = Vec::new();
+    for line in text.lines() {
+        if line.starts_with("```") {
+            in_code = !in_code;
+            continue;
+        }
+        if !in_code && !line.starts_with('|') {
+            kept.push(line);
+        }
+    }
+    flat(&kept.join("\n"))
+}
+
+/// The units a figure is stated in, longest first.
+const UNITS: &[&str] = &[
+    "minutes", "kN·m", "MN·m", "l/min", "bar", "kHz", "kN", "mm", "ms", "µs", "Hz", "MB", "kg",
+    "deg", "min", "m/s", "m", "s", "N", "%", "×", "°",
+];
+
+/// The figures of `text`: a number (digits, with `.`, `,`, `–` or `-` between digits) and
+/// the unit after it, with at most one space between; each with its byte range.
+fn figures(text: &str) -> Vec<(usize, usize, String)> {
+    let mut out = Vec::new();
+    let chars: Vec<(usize, char)> = text.char_indices().collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let (start, c) = chars[i];
+        let after_word = i > 0 && (chars[i - 1].1.is_alphanumeric() || chars[i - 1].1 == '.');
+        if !c.is_ascii_digit() || after_word {
+            i += 1;
+            continue;
+        }
+        let mut j = i;
+        while j < chars.len()
+            && (chars[j].1.is_ascii_digit()
+                || (matches!(chars[j].1, '.' | ',' | '–' | '-')
+                    && chars.get(j + 1).is_some_and(|n| n.1.is_ascii_digit())))
+        {
+            j += 1;
+        }
+        let mut k = j;
+        if chars.get(k).is_some_and(|c| c.1 == ' ') {
+            k += 1;
+        }
+        let at = chars.get(k).map_or(text.len(), |c| c.0);
+        let rest = &text[at..];
+        let unit = UNITS.iter().find(|u| {
+            rest.starts_with(*u)
+                && !rest[u.len()..]
+                    .chars()
+                    .next()
+                    .is_some_and(|n| n.is_alphanumeric() && u.chars().all(char::is_alphabetic))
+        });
+        match unit {
+            Some(u) => {
+                let end = at + u.len();
+                out.push((start, end, text[start..end].to_string()));
+                i = k + u.chars().count();
+            }
+            None => i = j.max(i + 1),
+        }
+    }
+    out
+}
+
+/// A page's entries in the index's prose section.
+struct ProsePage {
+    page: String,
+    /// Whether every figure of its prose must be quoted.
+    full: bool,
+    /// (quote, status).
+    quotes: Vec<(String, String)>,
+}
+
+/// Ends the entry being read (`- "quote": status`, over one or more lines) into its page.
+fn flush(entry: &mut String, out: &mut [ProsePage]) {
+    if let Some(e) = entry.strip_prefix("- \"") {
+        let (quote, status) = e
+            .split_once("\": ")
+            .unwrap_or_else(|| panic!("an entry without a status: {e}"));
+        out.last_mut()
+            .expect("an entry before its page's heading")
+            .quotes
+            .push((quote.replace("\\\"", "\""), status.to_string()));
+    }
+    entry.clear();
+}
+
+/// The index's prose section, page by page.
+fn prose_listing(index: &str) -> Vec<ProsePage> {
+    let section = index
+        .split("\n## Figures stated in prose\n")
+        .nth(1)
+        .expect("docs/figures.md has a section \"Figures stated in prose\"");
+    let section = section.split("\n## ").next().unwrap();
+    let mut out: Vec<ProsePage> = Vec::new();
+    let mut entry = String::new();
+    for line in section.lines() {
+        if let Some(h) = line.strip_prefix("### ") {
+            flush(&mut entry, &mut out);
+            out.push(ProsePage {
+                page: h.trim_end_matches(", in full").to_string(),
+                full: h.ends_with(", in full"),
+                quotes: Vec::new(),
+            });
+        } else if line.starts_with("- ") {
+            flush(&mut entry, &mut out);
+            entry.push_str(line);
+        } else if !entry.is_empty() && !line.trim().is_empty() {
+            entry.push(' ');
+            entry.push_str(line.trim());
+        } else {
+            flush(&mut entry, &mut out);
+        }
+    }
+    flush(&mut entry, &mut out);
+    out
+}
+
+#[test]
+fn every_figure_in_the_prose_of_a_page_indexed_in_full_is_quoted_and_each_quote_is_on_its_page() {
+    let index = read(&root().join("docs/figures.md"));
+    let listing = prose_listing(&index);
+    assert!(listing.iter().any(|p| p.full), "no page indexed in full");
+    let pages = pages();
+    let mut unquoted = Vec::new();
+    for ProsePage { page, full, quotes } in &listing {
+        let text = &pages
+            .iter()
+            .find(|(p, _)| p == page)
+            .unwrap_or_else(|| panic!("docs/figures.md quotes {page}, which is not a page"))
+            .1;
+        let whole = flat(text);
+        for (quote, status) in quotes {
+            assert!(
+                whole.contains(quote.as_str()),
+                "{page} no longer says \"{quote}\""
+            );
+            let known = [
+                "tested",
+                "measured",
+                "input",
+                "spec",
+                "published",
+                "closed form",
+            ];
+            assert!(
+                known.iter().any(|k| status.starts_with(k)),
+                "{page}, \"{quote}\": status {status}"
+            );
+            assert!(
+                !status.starts_with("tested") || status.contains("::"),
+                "{page}, \"{quote}\": tested by what?"
+            );
+        }
+        if !full {
+            continue;
+        }
+        let prose = prose(text);
+        // The byte ranges the quotes cover in the prose.
+        let mut covered = vec![false; prose.len()];
+        for (quote, _) in quotes {
+            for (at, _) in prose.match_indices(quote.as_str()) {
+                covered[at..at + quote.len()]
+                    .iter_mut()
+                    .for_each(|c| *c = true);
+            }
+        }
+        for (start, end, figure) in figures(&prose) {
+            if !covered[start..end].iter().all(|c| *c) {
+                let context = &prose[start.saturating_sub(40)..(end + 20).min(prose.len())];
+                unquoted.push(format!("{page}: {figure} (…{context}…)"));
+            }
+        }
+    }
+    assert!(
+        unquoted.is_empty(),
+        "figures in the prose that docs/figures.md does not quote:\n{}",
+        unquoted.join("\n")
+    );
+}
+
+#[test]
+fn the_prose_reader_finds_figures_with_their_units() {
+    let found: Vec<String> =
+        figures("at 4.25 Hz, 72–102 bar and 200× in 13–19 minutes; eq. 2.80, L3 5 m, 1,5 ms")
+            .into_iter()
+            .map(|f| f.2)
+            .collect();
+    assert_eq!(
+        found,
+        [
+            "4.25 Hz",
+            "72–102 bar",
+            "200×",
+            "13–19 minutes",
+            "5 m",
+            "1,5 ms"
+        ]
+    );
+    assert!(figures("mass 2.80 kgs, the 3 mode").is_empty());
 }

@@ -50,12 +50,12 @@ fn an_override_out_of_range_is_refused_by_the_files_check_in_its_callers_words()
     // The library's key …
     assert_eq!(
         e(Overrides::new().heel_deg(90.0)),
-        "vessel.heel_deg = 90: must be a finite angle within [-45, 45] degrees"
+        "vessel.heel_deg = 90: must be within [-45, 45] deg"
     );
     // … or the flag and the text it was given.
     assert_eq!(
         e(Overrides::new().heel_deg(90.0).named("--heel-deg", "90")),
-        "--heel-deg = 90: must be a finite angle within [-45, 45] degrees"
+        "--heel-deg = 90: must be within [-45, 45] deg"
     );
     let unknown = e(Overrides::new().sea_state("stormy"));
     assert!(

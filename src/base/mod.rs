@@ -3,5 +3,6 @@
 
 pub mod axis;
 pub mod error;
+pub mod field;
 pub mod shipped;
 pub mod units;

@@ -16,6 +16,22 @@ use serde::Deserialize;
 
 use super::status::{BUTTON_AMC, BUTTON_BUMPER, BUTTON_DISCONNECT, BUTTON_PARK, BUTTON_RESET};
 use super::Operator;
+use crate::base::field::{Bounds, Kind};
+
+/// The operator's buttons by name, in the order of their bits.
+pub const BUTTONS: &[&str] = &["amc", "bumper", "disconnect", "reset", "park"];
+
+crate::fields! {
+    OPERATOR_FIELDS;
+    OPERATOR_TIME_S = { table: "operator", name: "time_s", unit: "s", bounds: Some(Bounds::NonNegative),
+        doc: "When the entry's settings take hold; entries in time order.", };
+    OPERATOR_JOYSTICK = { table: "operator", name: "joystick", kind: Kind::Array("[radius, slew, height, unused]"), default: "held",
+        bounds: Some(Bounds::Within(-1.0, 1.0)),
+        doc: "The joystick's four axes: radius (telescope), slew, height (luff), unused; held until an entry sets it.", };
+    OPERATOR_BUTTONS = { table: "operator", name: "buttons", kind: Kind::Choice(BUTTONS), default: "held",
+        doc: "The buttons pressed, as a list; held until an entry sets others, `[]` releases all.", };
+
+}
 
 /// One entry as written.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -53,19 +69,24 @@ impl OperatorTimeline {
         let mut last = 0.0;
         for (k, e) in entries.iter().enumerate() {
             let n = k + 1;
-            if !(e.time_s.is_finite() && e.time_s >= last) {
+            OPERATOR_TIME_S
+                .check_named(e.time_s)
+                .map_err(|why| (n, why))?;
+            if e.time_s < last {
                 return Err((
                     n,
                     format!(
-                        "time_s = {}: times must be finite, non-negative and in order",
+                        "time_s = {}: must not be before the entry before it ({last} s)",
                         e.time_s
                     ),
                 ));
             }
             last = e.time_s;
             if let Some(j) = e.joystick {
-                if let Some(v) = j.iter().find(|v| !(v.is_finite() && v.abs() <= 1.0)) {
-                    return Err((n, format!("joystick = {j:?}: {v} is outside [-1, 1]")));
+                for v in j {
+                    if let Err(why) = OPERATOR_JOYSTICK.check(v) {
+                        return Err((n, format!("joystick = {j:?}: {v}: each axis {why}")));
+                    }
                 }
             }
             let buttons = match &e.buttons {
@@ -77,7 +98,8 @@ impl OperatorTimeline {
                             (
                                 n,
                                 format!(
-                                    "buttons = {names:?}: unknown button {name:?}; use amc, bumper, disconnect, reset"
+                                    "buttons = {names:?}: unknown button {name:?}; use {}",
+                                    BUTTONS.join(", ")
                                 ),
                             )
                         })?;

@@ -5,9 +5,11 @@ use std::path::{Path, PathBuf};
 
 use crate::base::axis::PerAxis;
 use crate::base::error::{Error, Result};
+use crate::base::field::Field;
 use crate::control::{OperatorTimeline, ValveTimeline};
 use crate::model::Model;
 use crate::params::ControlParams;
+use crate::scenario::fields;
 use crate::scenario::file::ScenarioFile;
 use crate::scenario::overrides::{Layer, Overrides};
 use crate::scenario::plot_groups::{PlotOptions, GROUP_PATHS};
@@ -111,29 +113,20 @@ impl Source<'_> {
         }
     }
 
+    /// `v` of `field` checked against the field's declared bounds.
+    pub(super) fn check(&self, field: &Field, v: f64) -> Result<()> {
+        field
+            .check(v)
+            .map_err(|why| self.bad(field.table, field.name, &v, &why))
+    }
+
     /// The duration and `[vessel]`: the vessel's motion and its label.
     fn vessel(&self, f: &ScenarioFile) -> Result<(MotionSource, String)> {
-        if !(f.duration_s.is_finite() && f.duration_s > 0.0 && f.duration_s <= 86_400.0) {
-            return Err(self.bad(
-                "",
-                "duration_s",
-                &f.duration_s,
-                "must be within (0, 86400] s",
-            ));
-        }
-        for (key, v) in [
-            ("heel_deg", f.vessel.heel_deg),
-            ("trim_deg", f.vessel.trim_deg),
-            ("heel_end_deg", f.vessel.heel_end_deg.unwrap_or(0.0)),
-        ] {
-            if !(v.is_finite() && v.abs() <= 45.0) {
-                return Err(self.bad(
-                    "vessel",
-                    key,
-                    &v,
-                    "must be a finite angle within [-45, 45] degrees",
-                ));
-            }
+        self.check(&fields::DURATION_S, f.duration_s)?;
+        self.check(&fields::VESSEL_HEEL_DEG, f.vessel.heel_deg)?;
+        self.check(&fields::VESSEL_TRIM_DEG, f.vessel.trim_deg)?;
+        if let Some(end) = f.vessel.heel_end_deg {
+            self.check(&fields::VESSEL_HEEL_END_DEG, end)?;
         }
         if f.vessel.csv.is_some() {
             // A time series carries its own roll and pitch: a static attitude on top of it
@@ -225,13 +218,14 @@ impl Source<'_> {
         Ok((motion, label))
     }
 
-    /// `[commands]`: times in order, efforts within [−1, 1].
+    /// `[commands]`: times in order, efforts within their declared bounds.
     fn commands(&self, c: &crate::scenario::file::CommandsSection) -> Result<()> {
-        for (key, points) in [
-            ("slew", &c.slew),
-            ("luff", &c.luff),
-            ("telescope", &c.telescope),
+        for (field, points) in [
+            (&fields::COMMANDS_SLEW, &c.slew),
+            (&fields::COMMANDS_LUFF, &c.luff),
+            (&fields::COMMANDS_TELESCOPE, &c.telescope),
         ] {
+            let key = field.name;
             let mut last = f64::NEG_INFINITY;
             for [t, u] in points {
                 if !(t.is_finite() && *t >= 0.0 && *t >= last) {
@@ -242,12 +236,12 @@ impl Source<'_> {
                         "times must be finite, non-negative and in order",
                     ));
                 }
-                if !(u.is_finite() && (-1.0..=1.0).contains(u)) {
+                if let Err(why) = field.check(*u) {
                     return Err(self.bad(
                         "commands",
                         key,
                         &format!("[{t}, {u}]"),
-                        "efforts must be within [-1, 1]",
+                        &format!("efforts {why}"),
                     ));
                 }
                 last = *t;
@@ -278,14 +272,7 @@ impl Source<'_> {
     /// `[record]`: the 3D frames' rate and the plots' groups and rate.
     fn record(&self, f: &ScenarioFile, stepping: &Stepping) -> Result<(f64, PlotOptions)> {
         let hz = f.record.transforms_hz;
-        if !(hz.is_finite() && (1.0..=1000.0).contains(&hz)) {
-            return Err(self.bad(
-                "record",
-                "transforms_hz",
-                &hz,
-                "must be within [1, 1000] Hz",
-            ));
-        }
+        self.check(&fields::RECORD_TRANSFORMS_HZ, hz)?;
         let every_steps = match f.record.plots_hz {
             None => 1,
             Some(hz) => Scenario::plot_interval(hz, stepping.mechanics_step_s)

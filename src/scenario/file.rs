@@ -105,7 +105,18 @@ impl SeaSpec {
         heel_rad: f64,
         trim_rad: f64,
     ) -> std::result::Result<MotionSource, String> {
+        use crate::scenario::fields::*;
         use crate::sim::waves::{Jonswap, Raos, WaveRecord};
+        SEA_HS_M.check_named(self.hs_m)?;
+        SEA_TP_S.check_named(self.tp_s)?;
+        SEA_HEADING_DEG.check_named(self.heading_deg)?;
+        SEA_COMPONENTS.check_named(self.components as f64)?;
+        if let Some(g) = self.gamma {
+            SEA_GAMMA.check_named(g)?;
+        }
+        if let Some(s) = self.spreading_s {
+            SEA_SPREADING_S.check_named(s)?;
+        }
         let gamma = match (self.spectrum, self.gamma) {
             (SpectrumKind::PiersonMoskowitz, None) => 1.0,
             (SpectrumKind::PiersonMoskowitz, Some(g)) => {
@@ -115,18 +126,6 @@ impl SeaSpec {
             (SpectrumKind::Jonswap, None) => Jonswap::default_gamma(self.hs_m, self.tp_s),
         };
         let spectrum = Jonswap::new(self.hs_m, self.tp_s, gamma)?;
-        if !self.heading_deg.is_finite() {
-            return Err(format!(
-                "heading_deg = {}: must be finite",
-                self.heading_deg
-            ));
-        }
-        if !(1..=5000).contains(&self.components) {
-            return Err(format!(
-                "components = {}: must be within [1, 5000]",
-                self.components
-            ));
-        }
         let raos = if self.raos == "built-in" {
             Raos::built_in()
         } else {

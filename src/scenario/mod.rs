@@ -38,6 +38,7 @@
 
 mod assembly;
 mod check;
+pub mod fields;
 pub mod file;
 mod initial;
 pub mod overrides;

@@ -69,14 +69,14 @@ impl PoseArgs {
             &q,
             [("--slew-deg", deg), ("--luff-deg", deg), ("--tele-m", 1.0)],
         )?;
-        for (name, v) in [("--heel-deg", self.heel_deg), ("--trim-deg", self.trim_deg)] {
-            if !v.is_finite() || v.abs() > 45.0 {
-                return Err(Error::argument(
-                    name,
-                    v,
-                    "must be a finite angle within [-45, 45]",
-                ));
-            }
+        use gangway::scenario::fields::{VESSEL_HEEL_DEG, VESSEL_TRIM_DEG};
+        for (name, field, v) in [
+            ("--heel-deg", VESSEL_HEEL_DEG, self.heel_deg),
+            ("--trim-deg", VESSEL_TRIM_DEG, self.trim_deg),
+        ] {
+            field
+                .check(v)
+                .map_err(|why| Error::argument(name, v, why))?;
         }
         Ok((q, self.heel_deg.to_radians(), self.trim_deg.to_radians()))
     }

@@ -28,6 +28,7 @@
 //! which of two would win is not something a scenario should leave to an ordering rule.
 //! Faults on different components combine freely.
 
+pub mod fields;
 mod player;
 
 pub use player::FaultPlayer;
@@ -35,6 +36,7 @@ pub use player::FaultPlayer;
 use serde::Deserialize;
 
 use crate::base::axis::Axis;
+use crate::base::field::Field;
 use crate::control::Channel;
 
 /// An axis as a fault names it.
@@ -171,43 +173,22 @@ impl FaultKind {
         }
     }
 
-    /// Its parameters checked: the offending field and why.
+    /// Its parameters checked against their declarations ([`fields`]): the
+    /// offending field and why.
     fn check(&self) -> std::result::Result<(), (&'static str, f64, String)> {
-        let positive = |field, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err((field, v, "must be finite and positive".to_string()))
-            }
-        };
+        use fields::*;
+        let declared = |field: &Field, v: f64| field.check(v).map_err(|why| (field.name, v, why));
         match self {
             FaultKind::SupplyLoss { time_constant_s } => {
-                positive("time_constant_s", *time_constant_s)
+                declared(&FAULT_TIME_CONSTANT_S, *time_constant_s)
             }
             FaultKind::HoseBurst {
                 diameter_mm,
                 discharge_coefficient,
                 ..
             } => {
-                positive("diameter_mm", *diameter_mm)?;
-                if !(diameter_mm.is_finite() && *diameter_mm <= 50.0) {
-                    return Err((
-                        "diameter_mm",
-                        *diameter_mm,
-                        "must be at most 50 mm".into(),
-                    ));
-                }
-                if !(discharge_coefficient.is_finite()
-                    && *discharge_coefficient > 0.0
-                    && *discharge_coefficient <= 1.0)
-                {
-                    return Err((
-                        "discharge_coefficient",
-                        *discharge_coefficient,
-                        "must be within (0, 1]".into(),
-                    ));
-                }
-                Ok(())
+                declared(&FAULT_HOSE_DIAMETER_MM, *diameter_mm)?;
+                declared(&FAULT_HOSE_DISCHARGE_COEFFICIENT, *discharge_coefficient)
             }
             FaultKind::Sensor {
                 mode,
@@ -215,16 +196,13 @@ impl FaultKind {
                 noise_std,
                 ..
             } => match (mode, drift_per_s, noise_std) {
-                (SensorMode::Drift, Some(d), None) if d.is_finite() => Ok(()),
-                (SensorMode::Drift, Some(d), None) => {
-                    Err(("drift_per_s", *d, "must be finite".into()))
-                }
+                (SensorMode::Drift, Some(d), None) => declared(&FAULT_SENSOR_DRIFT_PER_S, *d),
                 (SensorMode::Drift, _, _) => Err((
                     "drift_per_s",
                     f64::NAN,
                     "mode drift needs drift_per_s (and no noise_std)".into(),
                 )),
-                (SensorMode::Noise, None, Some(s)) => positive("noise_std", *s),
+                (SensorMode::Noise, None, Some(s)) => declared(&FAULT_SENSOR_NOISE_STD, *s),
                 (SensorMode::Noise, _, _) => Err((
                     "noise_std",
                     f64::NAN,

@@ -52,6 +52,9 @@ fn integrate_log(f: impl Fn(f64) -> f64, lo: f64, hi: f64, n: usize) -> f64 {
 
 impl Jonswap {
     /// A JONSWAP spectrum with peak enhancement `gamma` (1: Pierson–Moskowitz), or why not.
+    /// The peak enhancement's range: 1 is Pierson-Moskowitz, DNV's γ reaches 5.
+    pub const GAMMA_RANGE: (f64, f64) = (1.0, 10.0);
+
     pub fn new(hs_m: f64, tp_s: f64, gamma: f64) -> Result<Jonswap, String> {
         if !(hs_m.is_finite() && hs_m > 0.0) {
             return Err(format!("hs_m = {hs_m}: must be positive"));
@@ -59,8 +62,9 @@ impl Jonswap {
         if !(tp_s.is_finite() && tp_s > 0.0) {
             return Err(format!("tp_s = {tp_s}: must be positive"));
         }
-        if !(gamma.is_finite() && (1.0..=10.0).contains(&gamma)) {
-            return Err(format!("gamma = {gamma}: must be within [1, 10]"));
+        let (lo, hi) = Self::GAMMA_RANGE;
+        if !(gamma.is_finite() && (lo..=hi).contains(&gamma)) {
+            return Err(format!("gamma = {gamma}: must be within [{lo}, {hi}]"));
         }
         let mut s = Jonswap {
             hs_m,

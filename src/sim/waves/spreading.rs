@@ -22,10 +22,14 @@ pub struct Spreading {
 const GRID: usize = 4000;
 
 impl Spreading {
-    /// The law with exponent `s` (within [0.5, 100]), or why not.
+    /// The exponent's range: from nearly omnidirectional to nearly long-crested.
+    pub const S_RANGE: (f64, f64) = (0.5, 100.0);
+
+    /// The law with exponent `s` (within [`Self::S_RANGE`]), or why not.
     pub fn new(s: f64) -> Result<Spreading, String> {
-        if !(s.is_finite() && (0.5..=100.0).contains(&s)) {
-            return Err(format!("spreading_s = {s}: must be within [0.5, 100]"));
+        let (lo, hi) = Self::S_RANGE;
+        if !(s.is_finite() && (lo..=hi).contains(&s)) {
+            return Err(format!("spreading_s = {s}: must be within [{lo}, {hi}]"));
         }
         let shape = |t: f64| (0.5 * t).cos().max(0.0).powf(2.0 * s);
         let h = std::f64::consts::TAU / GRID as f64;
