@@ -41,6 +41,8 @@ fn tables(text: &str) -> Vec<Table> {
     let mut out = Vec::new();
     let mut in_code = false;
     let mut i = 0;
+    // A table may stand indented in a list item.
+    let lines: Vec<&str> = lines.iter().map(|l| l.trim_start()).collect();
     while i < lines.len() {
         if lines[i].starts_with("```") {
             in_code = !in_code;
@@ -225,7 +227,7 @@ fn prose(text: &str) -> String {
             in_code = !in_code;
             continue;
         }
-        if !in_code && !line.starts_with('|') {
+        if !in_code && !line.trim_start().starts_with('|') {
             kept.push(line);
         }
     }
@@ -246,7 +248,11 @@ fn figures(text: &str) -> Vec<(usize, usize, String)> {
     let mut i = 0;
     while i < chars.len() {
         let (start, c) = chars[i];
-        let after_word = i > 0 && (chars[i - 1].1.is_alphanumeric() || chars[i - 1].1 == '.');
+        // Inside a word or a name: `L3`, `v0.36`, `cos-2s`, `1e-5`.
+        let after_word = i > 0
+            && (chars[i - 1].1.is_alphanumeric()
+                || chars[i - 1].1 == '.'
+                || (chars[i - 1].1 == '-' && i > 1 && chars[i - 2].1.is_alphabetic()));
         if !c.is_ascii_digit() || after_word {
             i += 1;
             continue;
@@ -342,8 +348,13 @@ fn prose_listing(index: &str) -> Vec<ProsePage> {
 fn every_figure_in_the_prose_of_a_page_indexed_in_full_is_quoted_and_each_quote_is_on_its_page() {
     let index = read(&root().join("docs/figures.md"));
     let listing = prose_listing(&index);
-    assert!(listing.iter().any(|p| p.full), "no page indexed in full");
     let pages = pages();
+    for (page, _) in &pages {
+        assert!(
+            listing.iter().any(|p| p.page == *page && p.full),
+            "docs/figures.md does not index {page}'s prose in full"
+        );
+    }
     let mut unquoted = Vec::new();
     for ProsePage { page, full, quotes } in &listing {
         let text = &pages
@@ -389,7 +400,14 @@ fn every_figure_in_the_prose_of_a_page_indexed_in_full_is_quoted_and_each_quote_
         }
         for (start, end, figure) in figures(&prose) {
             if !covered[start..end].iter().all(|c| *c) {
-                let context = &prose[start.saturating_sub(40)..(end + 20).min(prose.len())];
+                let (mut from, mut to) = (start.saturating_sub(40), (end + 20).min(prose.len()));
+                while !prose.is_char_boundary(from) {
+                    from -= 1;
+                }
+                while !prose.is_char_boundary(to) {
+                    to += 1;
+                }
+                let context = &prose[from..to];
                 unquoted.push(format!("{page}: {figure} (…{context}…)"));
             }
         }
@@ -419,5 +437,5 @@ fn the_prose_reader_finds_figures_with_their_units() {
             "1,5 ms"
         ]
     );
-    assert!(figures("mass 2.80 kgs, the 3 mode").is_empty());
+    assert!(figures("mass 2.80 kgs, the 3 mode, cos-2s spreading, 1e-5 s").is_empty());
 }
