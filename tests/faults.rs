@@ -272,19 +272,11 @@ const EXPECTED: &[Expect] = &[
 #[test]
 fn every_fault_scenario_raises_its_alarms_in_order_and_ends_in_its_safe_state() {
     let shipped: Vec<&str> = EMBEDDED.iter().map(|(n, _)| *n).collect();
-    for kind in [
-        "supply_loss",
-        "hose_burst",
-        "valve_stuck",
-        "sensor",
-        "telescope_jam",
-        "link_loss",
-        "brake_fail",
-    ] {
+    for kind in gangway::runtime::faults::fields::FAULT_KINDS {
         assert!(
             EXPECTED.iter().any(|e| {
                 let s = scenario(e.name);
-                s.faults().iter().any(|f| f.kind.name() == kind)
+                s.faults().iter().any(|f| f.kind.name() == *kind)
             }),
             "no shipped scenario for fault kind {kind}"
         );

@@ -181,8 +181,8 @@ fn every_test_the_index_names_exists() {
         let Some((file, function)) = part.split_once("::") else {
             continue;
         };
-        if !(file.starts_with("tests/") || file.starts_with("fmu/tests/")) || !file.ends_with(".rs")
-        {
+        let test_dirs = ["tests/", "fmu/tests/", "python/tests/"];
+        if !test_dirs.iter().any(|d| file.starts_with(d)) || !file.ends_with(".rs") {
             continue;
         }
         named += 1;

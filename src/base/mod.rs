@@ -2,6 +2,7 @@
 //! and the inputs that ship compiled in.
 
 pub mod axis;
+pub mod declare_fields;
 pub mod error;
 pub mod field;
 pub mod shipped;

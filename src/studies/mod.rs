@@ -8,6 +8,7 @@ pub mod differentiation;
 pub mod hil;
 pub mod inertia_report;
 pub mod operability;
+pub mod pose;
 pub mod pressure_feedback;
 pub mod run;
 pub mod sizing;

@@ -57,28 +57,25 @@ pub struct PoseArgs {
 }
 
 impl PoseArgs {
-    /// The pose and heel/trim in SI, checked against the URDF limits.
+    /// The pose and heel/trim in SI, checked against the URDF limits and the heel's range.
     pub fn checked(&self, model: &Model) -> Result<(JointPositions, f64, f64)> {
-        let q = JointPositions::new(
-            self.slew_deg.to_radians(),
-            self.luff_deg.to_radians(),
-            self.tele_m,
-        );
-        let deg = 180.0 / std::f64::consts::PI;
-        model.mechanism.check_limits(
-            &q,
-            [("--slew-deg", deg), ("--luff-deg", deg), ("--tele-m", 1.0)],
-        )?;
-        use gangway::scenario::fields::{VESSEL_HEEL_DEG, VESSEL_TRIM_DEG};
-        for (name, field, v) in [
-            ("--heel-deg", VESSEL_HEEL_DEG, self.heel_deg),
-            ("--trim-deg", VESSEL_TRIM_DEG, self.trim_deg),
-        ] {
-            field
-                .check(v)
-                .map_err(|why| Error::argument(name, v, why))?;
+        gangway::studies::pose::AskedPose {
+            slew_deg: self.slew_deg,
+            luff_deg: self.luff_deg,
+            telescope_m: self.tele_m,
+            heel_deg: self.heel_deg,
+            trim_deg: self.trim_deg,
         }
-        Ok((q, self.heel_deg.to_radians(), self.trim_deg.to_radians()))
+        .checked(
+            model,
+            [
+                "--slew-deg",
+                "--luff-deg",
+                "--tele-m",
+                "--heel-deg",
+                "--trim-deg",
+            ],
+        )
     }
 }
 

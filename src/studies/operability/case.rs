@@ -36,8 +36,8 @@ impl CaseMode {
         }
     }
 
-    /// The template scenario.
-    fn template(self) -> (&'static str, &'static str) {
+    /// The template scenario: its file's name and its text (embedded).
+    pub fn template(self) -> (&'static str, &'static str) {
         match self {
             CaseMode::Amc => (
                 "model/operability/amc.toml (embedded)",
