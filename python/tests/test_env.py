@@ -81,7 +81,9 @@ def test_an_episode_truncates_at_its_length_and_terminates_in_the_safe_state():
         if term or trunc:
             break
     assert term, info
-    assert info["mode"] == "safe" or any(a["source"] in gangway.envs.TERMINAL_SOURCES for a in info["alarms"])
+    assert info["mode"] != "amc" or any(
+        a["source"] in gangway.envs.TERMINAL_SOURCES for a in info["alarms"]
+    )
 
 
 def test_the_environment_is_registered():

@@ -20,8 +20,10 @@ system's valve efforts (``mode="residual"``, the default) or sets the efforts it
   the distance of the tip from where it was at reset), in units of the 100 mm criterion: a
   step held within the criterion earns up to one, so that ending an episode early (a safe
   state, a stop) forfeits what the rest of it would have earned.
-- **Termination.** The control system's safe state, or a plant alarm of an end stop loaded
-  or a relief valve passing flow. **Truncation** after ``episode_s``.
+- **Termination.** In residual mode, the control system leaving AMC (its safe state, or a
+  setpoint out of reach): the hover it is measured by has ended. In either mode, a plant
+  alarm of an end stop loaded or a relief valve passing flow. **Truncation** after
+  ``episode_s``.
 - **Info.** ``hover_error_m``, ``time_s``, ``mode`` and the ``alarms`` raised in the step.
 
 The same seed gives the same episode, bit for bit.
@@ -111,9 +113,11 @@ class HoverEnv(gym.Env):
         return np.clip(x, -100.0, 100.0).astype(np.float32)
 
     def _hover_error_m(self, out: dict) -> float:
-        if self.mode == "residual":
-            e = out["hover_error_m"]
-            return float(e) if e is not None else 0.0
+        e = out["hover_error_m"] if self.mode == "residual" else None
+        if e is not None:
+            return float(e)
+        # Efforts mode, or the control system out of AMC (which ends the episode): from
+        # where the tip was at reset.
         return float(np.linalg.norm(np.asarray(out["tip_m"]) - self._setpoint))
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
@@ -152,7 +156,8 @@ class HoverEnv(gym.Env):
         out = self.sim.outputs()
         error = self._hover_error_m(out)
         reward = 1.0 - (error / HOVER_CRITERION_M) ** 2 - self.effort_weight * float(np.sum(a * a))
-        terminated = out["mode"] == "safe" or any(
+        left_amc = self.mode == "residual" and out["mode"] != "amc"
+        terminated = left_amc or any(
             x["source"] in TERMINAL_SOURCES and x["severity"] != "INFO" for x in alarms
         )
         truncated = (not terminated) and self.sim.time >= self._end_s - 1e-9
