@@ -88,18 +88,9 @@ pub fn backend(name: &str) -> PyResult<gangway::sim::plant::Backend> {
     }
 }
 
-/// The operator's buttons by name, as a bit word.
+/// The operator's buttons by name, as a bit word (the scenario file's own reading).
 pub fn buttons(names: &[String]) -> PyResult<u32> {
-    let mut bits = 0;
-    for name in names {
-        bits |= gangway::control::operator_timeline::button(name).ok_or_else(|| {
-            Error::new_err(format!(
-                "buttons = {names:?}: unknown button {name:?}; use {}",
-                gangway::scenario::fields::BUTTONS.join(", ")
-            ))
-        })?;
-    }
-    Ok(bits)
+    gangway::control::operator_timeline::button_word(names).map_err(Error::new_err)
 }
 
 /// A run's signals, one row per plant step: the recording's plot signals (group/series, in

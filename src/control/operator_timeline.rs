@@ -61,6 +61,20 @@ pub fn button(name: &str) -> Option<u32> {
     }
 }
 
+/// The bit word of buttons by name, or why not (`buttons = [...]: unknown button ...`).
+pub fn button_word(names: &[String]) -> Result<u32, String> {
+    let mut bits = 0;
+    for name in names {
+        bits |= button(name).ok_or_else(|| {
+            format!(
+                "buttons = {names:?}: unknown button {name:?}; use {}",
+                BUTTONS.join(", ")
+            )
+        })?;
+    }
+    Ok(bits)
+}
+
 impl OperatorTimeline {
     /// Checks the entries: times finite, non-negative and in order, joystick axes in
     /// [−1, 1], buttons known. The error names the entry (1-based) and the field.
@@ -89,24 +103,12 @@ impl OperatorTimeline {
                     }
                 }
             }
-            let buttons = match &e.buttons {
-                None => None,
-                Some(names) => {
-                    let mut bits = 0;
-                    for name in names {
-                        bits |= button(name).ok_or_else(|| {
-                            (
-                                n,
-                                format!(
-                                    "buttons = {names:?}: unknown button {name:?}; use {}",
-                                    BUTTONS.join(", ")
-                                ),
-                            )
-                        })?;
-                    }
-                    Some(bits)
-                }
-            };
+            let buttons = e
+                .buttons
+                .as_deref()
+                .map(button_word)
+                .transpose()
+                .map_err(|why| (n, why))?;
             steps.push((e.time_s, e.joystick, buttons));
         }
         Ok(OperatorTimeline { steps })
