@@ -627,8 +627,15 @@ fn every_circuit_names_each_output_once_with_its_unit() {
     for (c, nodes) in [(&cs.slew, 5), (&cs.luff, 4), (&cs.telescope, 5)] {
         let mut names = vec![];
         let snapshot = c.snapshot(&hydraulics::ActuatorMotion::default());
-        snapshot.for_each_signal(|name, value| {
+        snapshot.for_each_signal(|name, quantity, value| {
             assert!(value.is_finite());
+            let suffix = match quantity {
+                hydraulics::circuit::Quantity::Pressure => "_pressure_pa",
+                hydraulics::circuit::Quantity::Flow => "_m3_s",
+                hydraulics::circuit::Quantity::Void => "_void_m3",
+                hydraulics::circuit::Quantity::Valve => "",
+            };
+            assert!(name.ends_with(suffix), "{name} is not a {quantity:?}");
             names.push(name);
         });
         let pressures = names.iter().filter(|n| n.ends_with("_pressure_pa")).count();
@@ -861,4 +868,75 @@ fn hydraulics_working_far_beyond_the_usual_stop_the_run_with_the_work_guard() {
     );
     // Bounded in wall time too: the guarded second, not hours.
     assert!(started.elapsed().as_secs_f64() < 60.0);
+}
+
+/// A circuit at rest skips its steps (the same inputs on a state the last step left as it
+/// found it), and that changes nothing: against the same circuit made to step in full every
+/// time (setting its integrator forgets the rest point), the pressures, the spool, the flows
+/// and the work counts are equal bit for bit. From rest, each of a valve
+/// command, an actuator motion, a burst hose, a supply drop and a stuck spool with a command
+/// ends the rest at 0.5 s and moves the circuit. The shortcut is taken: the test fails if the
+/// circuit does not rest before the change.
+#[test]
+fn a_circuit_at_rest_skips_its_steps_bit_for_bit() {
+    type Change = fn(&mut Circuit, &mut f64, &mut ActuatorMotion);
+    let changes: [(&str, Change); 5] = [
+        ("a command", |_, command, _| *command = 0.3),
+        ("a motion", |_, _, motion| motion.velocity = 0.01),
+        ("a burst hose", |c, _, _| {
+            let hole = hydraulics::orifice::Orifice::hole(2e-3, 0.6, 870.0);
+            c.set_leak(hydraulics::LinePoint::ActuatorA, Some(hole));
+        }),
+        ("a supply drop", |c, _, _| {
+            c.set_supply(hydraulics::power_unit::Outlet {
+                pressure_pa: 0.0,
+                check_closed: false,
+            })
+        }),
+        ("a stuck spool", |c, command, _| {
+            c.set_spool_stuck(true);
+            *command = 0.3;
+        }),
+    ];
+    let params = common::model().params;
+    let dt = 1e-3;
+    // A held load on the cylinder (100 kN). The motors' circuits do not rest: their
+    // leakage keeps the pressures moving, if ever more slowly.
+    let mut start = circuits(&params).luff;
+    start.preload(1e5);
+    for (what, change) in changes {
+        let (mut short, mut full) = (start.clone(), start.clone());
+        let mut command = 0.0;
+        let mut motion = ActuatorMotion::default();
+        let mut skipped = 0;
+        let mut rest = None;
+        for k in 0..1000 {
+            if k == 500 {
+                rest = Some(short.snapshot(&motion));
+                let (mut c, mut m) = (command, motion);
+                change(&mut short, &mut command, &mut motion);
+                change(&mut full, &mut c, &mut m);
+            }
+            full.set_integrator(Integrator::default());
+            skipped += usize::from(short.at_rest());
+            short.step(command, motion, dt).unwrap();
+            full.step(command, motion, dt).unwrap();
+            let (a, b) = (short.snapshot(&motion), full.snapshot(&motion));
+            assert!(
+                format!("{a:?}") == format!("{b:?}"),
+                "{} after {what}, step {k}: {a:?} against {b:?}",
+                short.name()
+            );
+        }
+        let name = short.name();
+        assert!(
+            skipped > 400,
+            "{name}: {skipped} steps skipped before {what}"
+        );
+        let moved = short.snapshot(&motion);
+        assert!(
+            format!("{:?}", rest.unwrap()) != format!("{moved:?}"),
+            "{name}: {what} changed nothing"
+        );
+    }
 }

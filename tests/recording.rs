@@ -102,6 +102,121 @@ fn a_recording_has_the_entities_the_timeline_and_the_simulated_values() {
     let _ = std::fs::remove_file(&out);
 }
 
+/// The recorder's buffering, batching and columns lose and reorder nothing: over three send
+/// periods, every series of every plot group reads back, at every plant step, as the plotted
+/// signals of the same simulation stepped alone and unrecorded, bit for bit.
+#[test]
+fn every_series_reads_back_as_the_simulation_stepped_alone_across_send_periods() {
+    let model = common::model();
+    let duration_s = 2.5 * recording::FILE_SEND_PERIOD_S;
+    let scenario = with_duration(&model, "luff-step", duration_s);
+    let out = temp("periods.rrd");
+    let recorder = record(&scenario, &out);
+    let r = Readback::open(&out);
+
+    let mut sim = scenario.simulation(&model, scenario.backend()).unwrap();
+    let mut expected: Vec<Vec<(u64, u64)>> = vec![];
+    let mut row = |sim: &Simulation| {
+        let mut k = 0;
+        gangway::runtime::signals::for_each(&sim.outputs(), None, |_, v| {
+            if expected.len() == k {
+                expected.push(vec![]);
+            }
+            expected[k].push((sim.time_s().to_bits(), v.to_bits()));
+            k += 1;
+        });
+    };
+    row(&sim);
+    while sim.time_s() < duration_s - 1e-9 {
+        sim.step(&scenario.timeline().at(sim.time_s())).unwrap();
+        row(&sim);
+    }
+    let steps = expected[0].len();
+    assert_eq!(steps, (duration_s / 2e-3).round() as usize + 1);
+    let mut k = 0;
+    for g in recorder.groups() {
+        for (i, series) in g.series.iter().enumerate() {
+            let logged: Vec<(u64, u64)> = r
+                .series(&format!("/{}", g.path), i)
+                .into_iter()
+                .map(|(t, v)| ((t * 1e9).round() as u64, v.to_bits()))
+                .collect();
+            // rerun keeps time in whole nanoseconds: compare the times so.
+            let own: Vec<(u64, u64)> = expected[k]
+                .iter()
+                .map(|&(t, v)| ((f64::from_bits(t) * 1e9).round() as u64, v))
+                .collect();
+            assert!(
+                logged == own,
+                "{}/{series}: {} logged values against {} stepped",
+                g.path,
+                logged.len(),
+                own.len()
+            );
+            k += 1;
+        }
+    }
+    assert_eq!(k, expected.len(), "every plotted signal has its series");
+    let _ = std::fs::remove_file(&out);
+}
+
+/// A recording holds what it held before the recorder was made faster (send period,
+/// signal names resolved lazily, the hydraulics' rest points, the kinematics read once):
+/// `tests/data/operation-normal-2s-307872f.rrd` was written by `gangway run --scenario
+/// operation-normal --duration 2` at commit 307872f. The same run now has the same entities,
+/// the same blueprint entities, and every plot series and 3D transform equal bit for bit.
+#[test]
+fn a_recording_holds_the_same_series_as_before_the_speed_work() {
+    let before =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/operation-normal-2s-307872f.rrd");
+    let out = temp("after.rrd");
+    let run = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args([
+            "run",
+            "--scenario",
+            "operation-normal",
+            "--duration",
+            "2",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let (a, b) = (Readback::open(&before), Readback::open(&out));
+    assert_eq!(a.entities(), b.entities());
+    assert_eq!(
+        Readback::open_blueprint(&before).entities(),
+        Readback::open_blueprint(&out).entities()
+    );
+    let mut values = 0;
+    for e in a.entities() {
+        let bits = |r: &Readback| -> Vec<(u64, Vec<u64>)> {
+            r.rows::<rerun::components::Scalar>(&e, "scalars")
+                .into_iter()
+                .map(|(t, v)| (t.to_bits(), v.iter().map(|x| x.0 .0.to_bits()).collect()))
+                .collect()
+        };
+        let (x, y) = (bits(&a), bits(&b));
+        assert!(x == y, "{e}: the plot series differ");
+        values += x.iter().map(|r| r.1.len()).sum::<usize>();
+        let frames = |r: &Readback| {
+            format!(
+                "{:?}",
+                r.rows::<rerun::components::Translation3D>(&e, "translation")
+            )
+        };
+        assert_eq!(frames(&a), frames(&b), "{e}: the 3D frames differ");
+    }
+    // 2 s at the 2 ms plant step, over every plotted signal of a controlled run.
+    assert!(values > 1001 * 80, "{values} values compared");
+    let _ = std::fs::remove_file(&out);
+}
+
 #[test]
 fn the_drawn_luff_cylinder_is_as_long_as_the_geometry_says() {
     let model = common::model();
@@ -176,7 +291,8 @@ fn a_killed_run_leaves_a_readable_recording() {
     child.kill().unwrap();
     child.wait().unwrap();
     let values = luff_pressures(&out);
-    // Paced at real time for 4 s, sent and flushed once per simulated second.
+    // Paced at real time for 4 s, sent and flushed once per simulated second
+    // (`PACED_SEND_PERIOD_S`).
     let last = values.last().map_or(0.0, |v| v.0);
     assert!((2.0..4.5).contains(&last), "readable up to {last} s");
     let _ = std::fs::remove_file(&out);

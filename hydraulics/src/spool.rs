@@ -69,6 +69,11 @@ impl Spool {
         ]
     }
 
+    /// The step the transition matrix was last made for, in s.
+    pub(crate) fn transition_step_s(&self) -> f64 {
+        self.phi_dt
+    }
+
     /// Advances the spool by `dt` with the command `command` (clamped to [−1, 1]) held.
     #[inline]
     pub fn advance(&mut self, command: f64, dt: f64) {

@@ -121,13 +121,14 @@ impl Rows {
         let control = self.control.as_ref();
         if self.names.is_empty() {
             self.names.push("sim_time_s".into());
-            gangway::runtime::signals::for_each(out, control, |group, series, _| {
-                self.names.push(format!("{}/{}", group(), series()));
+            gangway::runtime::signals::for_each(out, control, |name, _| {
+                self.names
+                    .push(format!("{}/{}", name.group(), name.series()));
             });
         }
         self.values.push(out.time_s);
         let values = &mut self.values;
-        gangway::runtime::signals::for_each(out, control, |_, _, v| values.push(v));
+        gangway::runtime::signals::for_each(out, control, |_, v| values.push(v));
     }
 }
 

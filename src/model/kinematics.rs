@@ -78,6 +78,23 @@ impl From<DhLengths> for DhChain {
     }
 }
 
+/// The sines and cosines of the slew (1) and luff (2) angles.
+#[derive(Clone, Copy)]
+struct Trig {
+    s1: f64,
+    c1: f64,
+    s2: f64,
+    c2: f64,
+}
+
+impl Trig {
+    fn of(q: &JointPositions) -> Trig {
+        let (s1, c1) = q.slew_angle_rad.sin_cos();
+        let (s2, c2) = q.luff_angle_rad.sin_cos();
+        Trig { s1, c1, s2, c2 }
+    }
+}
+
 impl DhChain {
     /// T³₀ by multiplying the DH transforms of eq. 2.14-2.17.
     pub fn tip_transform(&self, q: &JointPositions) -> Matrix4<f64> {
@@ -92,21 +109,29 @@ impl DhChain {
     }
 
     /// Radial distance of the tip from the slew axis.
-    fn radius(&self, q: &JointPositions) -> f64 {
-        let (s2, c2) = q.luff_angle_rad.sin_cos();
-        self.l2_m - self.l4_m * s2 + (self.l3_m + q.telescope_extension_m) * c2
+    fn radius(&self, q: &JointPositions, t: &Trig) -> f64 {
+        self.l2_m - self.l4_m * t.s2 + (self.l3_m + q.telescope_extension_m) * t.c2
     }
 
     /// Tip position in the gangway frame: eq. 2.18 with its typo corrected (module docs).
     pub fn tip_position(&self, q: &JointPositions) -> Vector3<f64> {
-        let (s1, c1) = q.slew_angle_rad.sin_cos();
-        let (s2, c2) = q.luff_angle_rad.sin_cos();
-        let r = self.radius(q);
+        self.tip_at(q, &Trig::of(q))
+    }
+
+    fn tip_at(&self, q: &JointPositions, t: &Trig) -> Vector3<f64> {
+        let r = self.radius(q, t);
         Vector3::new(
-            r * c1,
-            r * s1,
-            self.l1_m + self.l4_m * c2 + (self.l3_m + q.telescope_extension_m) * s2,
+            r * t.c1,
+            r * t.s1,
+            self.l1_m + self.l4_m * t.c2 + (self.l3_m + q.telescope_extension_m) * t.s2,
         )
+    }
+
+    /// The tip's position and the Jacobian at one pose, its sines and cosines taken once:
+    /// the same values as [`DhChain::tip_position`] and [`DhChain::jacobian`].
+    pub fn tip_and_jacobian(&self, q: &JointPositions) -> (Vector3<f64>, Matrix3<f64>) {
+        let t = Trig::of(q);
+        (self.tip_at(q, &t), self.jacobian_at(q, &t))
     }
 
     /// Analytic inverse kinematics, eq. 2.19-2.24. Fails where no pose reaches `p`
@@ -138,10 +163,13 @@ impl DhChain {
 
     /// The Jacobian ∂(x, y, z)/∂(θ_slew, θ_boom, d_boom), eq. 2.27.
     pub fn jacobian(&self, q: &JointPositions) -> Matrix3<f64> {
-        let (s1, c1) = q.slew_angle_rad.sin_cos();
-        let (s2, c2) = q.luff_angle_rad.sin_cos();
+        self.jacobian_at(q, &Trig::of(q))
+    }
+
+    fn jacobian_at(&self, q: &JointPositions, t: &Trig) -> Matrix3<f64> {
+        let Trig { s1, c1, s2, c2 } = *t;
         let l3q = self.l3_m + q.telescope_extension_m;
-        let r = self.radius(q);
+        let r = self.radius(q, t);
         let h = self.l4_m * c2 + l3q * s2;
         Matrix3::new(
             -r * s1,

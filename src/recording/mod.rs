@@ -13,9 +13,9 @@
 //! - `alarms`: a text log, one entry per alarm at its simulated time, with its severity.
 //!
 //! One timeline, `sim_time`, in seconds. Plots (every step) and 3D frames (at the scenario's
-//! rate) are buffered and sent as columns once per send period (1 s of sim time for a file,
-//! 0.1 s with a live viewer), each send followed by a flush, so a killed run leaves a file
-//! readable up to about a second before the kill. The static scene is flushed at once.
+//! rate) are buffered and sent as columns once per send period (10 s of sim time for a file, 1 s
+//! for one paced at real time, 0.1 s with a live viewer), each send followed by a flush, so a killed run leaves a file
+//! readable up to about one period before the kill. The static scene is flushed at once.
 
 mod blueprint;
 mod hil;
@@ -39,10 +39,13 @@ use crate::sim::simulation::Outputs;
 
 /// Name of the simulation-time timeline.
 pub const TIMELINE: &str = "sim_time";
-/// Send period for a file: a killed run loses at most about this much sim time.
-pub const FILE_SEND_PERIOD_S: f64 = 1.0;
-/// Send period for a file whose plots are decimated (`plots_hz`).
-pub const DECIMATED_SEND_PERIOD_S: f64 = 10.0;
+/// Send period for a file: a killed run loses at most about this much sim time. Each send
+/// is one chunk per entity; at 1 s, rerun's per-chunk cost (its encoding, its index) came to
+/// more than the data's, and more than the physics on the equivalent backend.
+pub const FILE_SEND_PERIOD_S: f64 = 10.0;
+/// Send period for a file written at real time (`--realtime`), where rerun's cost does not
+/// matter and a kill loses about a second.
+pub const PACED_SEND_PERIOD_S: f64 = 1.0;
 /// Send period with a live viewer, short enough to look continuous.
 pub const LIVE_SEND_PERIOD_S: f64 = 0.1;
 
@@ -57,8 +60,9 @@ pub struct Recorder {
     scene: scene::SceneColumns,
     plots: Option<signals::PlotColumns>,
     send_period_s: f64,
-    /// The tick at which the next batch is due (0: not yet known).
+    /// The tick at which the next batch is due (0: not yet known), and the period in ticks.
     next_send_tick: u64,
+    send_period_ticks: u64,
     /// The stream also goes to a live viewer: losing it is reported, not fatal.
     live: bool,
     /// Started at the first `record`, after the static data is logged.
@@ -90,6 +94,7 @@ impl Recorder {
             plots: None,
             send_period_s,
             next_send_tick: 0,
+            send_period_ticks: 0,
             live: false,
             worker: None,
             control: None,
@@ -148,26 +153,15 @@ impl Recorder {
             .and_then(|c| c.status)
             .and_then(|st| st.setpoint_w);
         self.scene.push(s, setpoint);
-        let period = s.ticks(self.send_period());
         if self.next_send_tick == 0 {
-            self.next_send_tick = period;
+            self.send_period_ticks = s.ticks(self.send_period_s);
+            self.next_send_tick = self.send_period_ticks;
         }
         if s.tick >= self.next_send_tick {
-            self.next_send_tick += period;
+            self.next_send_tick += self.send_period_ticks;
             self.submit()?;
         }
         Ok(())
-    }
-
-    /// The send period: a decimated file's chunks would be mostly rerun's per-chunk
-    /// overhead at 1 s, so it sends every [`DECIMATED_SEND_PERIOD_S`] (a killed run loses
-    /// up to that much).
-    fn send_period(&self) -> f64 {
-        if self.plot_options.every_steps > 1 && !self.live {
-            self.send_period_s.max(DECIMATED_SEND_PERIOD_S)
-        } else {
-            self.send_period_s
-        }
     }
 
     fn submit(&mut self) -> Result<()> {

@@ -125,14 +125,14 @@ impl PlotColumns {
         if self.every_steps == 1 && self.all_selected {
             // The default, every signal at every step: straight into the batch.
             let p = &mut self.pending;
-            for_each(s, control, |_, _, v| p.values.push(v));
+            for_each(s, control, |_, v| p.values.push(v));
             p.times_s.push(s.time_s);
             return;
         }
         self.row.clear();
         let (row, selected) = (&mut self.row, &self.selected);
         let mut k = 0;
-        for_each(s, control, |_, _, v| {
+        for_each(s, control, |_, v| {
             if selected[k] {
                 row.push(v);
             }

@@ -241,6 +241,10 @@ impl Sink for Advanced {
     }
 }
 
+/// The controller's wall time is measured on one cycle in this many: a clock read costs
+/// about as much as a scripted timeline's whole cycle.
+pub const CONTROLLER_TIMING_EVERY: u64 = 16;
+
 /// The plant side of a run and what sets its valves: built by
 /// [`Rig::runner`](crate::runtime::rig::Rig::runner) with a controller, or by
 /// [`Rig::external`](crate::runtime::rig::Rig::external) for a caller that steps it.
@@ -255,8 +259,11 @@ pub struct Runner {
     operator: OperatorTimeline,
     events: Vec<ModeEvent>,
     alarms: Vec<Alarm>,
-    /// Wall time spent in the controller's cycles.
+    /// Wall time spent in the controller's cycles (estimated from every
+    /// [`CONTROLLER_TIMING_EVERY`]th cycle).
     controller_wall: std::time::Duration,
+    /// Controller cycles run.
+    cycles: u64,
     /// The scenario's faults.
     faults: FaultPlayer,
     /// The twin's own alarms (None: not watched).
@@ -352,6 +359,7 @@ impl Runner {
             events: Vec::new(),
             alarms: Vec::new(),
             controller_wall: std::time::Duration::ZERO,
+            cycles: 0,
             faults: plant.faults,
             plant_alarms: plant.plant_alarms,
             guard: ValveGuard::new(bound_ticks),
@@ -386,6 +394,7 @@ impl Runner {
             events: self.events.clone(),
             alarms: self.alarms.clone(),
             controller_wall: self.controller_wall,
+            cycles: self.cycles,
             faults: self.faults.clone(),
             plant_alarms: self.plant_alarms.clone(),
             guard: self.guard.clone(),
@@ -546,15 +555,22 @@ impl Runner {
                 s.start(&out)?;
             }
         }
-        let plant_ticks = self.sim.stepping().ticks_per_plant_step();
         let mut end = RunEnd {
             ticks: self.sim.tick_count(),
             interrupted: false,
             stopped: false,
         };
+        // The tick within the controller's cycle, counted rather than divided out each tick.
+        let mut cycle_phase = self.sim.tick_count() % self.cycle_ticks;
         while self.sim.tick_count() < end_tick {
             let tick = self.sim.tick_count();
-            if tick.is_multiple_of(plant_ticks) && stop.load(Ordering::Relaxed) {
+            let cycle_starts = cycle_phase == 0;
+            cycle_phase = if cycle_phase + 1 == self.cycle_ticks {
+                0
+            } else {
+                cycle_phase + 1
+            };
+            if self.sim.at_plant_step() && stop.load(Ordering::Relaxed) {
                 end.interrupted = true;
                 break;
             }
@@ -563,7 +579,7 @@ impl Runner {
             self.sim.step_supply();
             // A lost link passes no frame either way: each side keeps the newest it had.
             let link_up = !self.faults.link_lost(t);
-            if tick.is_multiple_of(self.cycle_ticks) {
+            if cycle_starts {
                 let out = self.sim.outputs();
                 let operator = self.operator_at(out.time_s);
                 let word = self.plant_alarm_word();
@@ -574,9 +590,17 @@ impl Runner {
                 if let Some(frame) = self.link.receive_up(tick) {
                     let commands = match &mut self.driver {
                         Driver::Controller(controller) => {
-                            let started = std::time::Instant::now();
+                            // One cycle in CONTROLLER_TIMING_EVERY is timed and counts for
+                            // all of them: two clock reads a cycle cost more than a scripted
+                            // timeline's cycle.
+                            let timed = self.cycles.is_multiple_of(CONTROLLER_TIMING_EVERY);
+                            self.cycles += 1;
+                            let started = timed.then(std::time::Instant::now);
                             let commands = controller.cycle(&frame)?;
-                            self.controller_wall += started.elapsed();
+                            if let Some(started) = started {
+                                self.controller_wall +=
+                                    started.elapsed() * CONTROLLER_TIMING_EVERY as u32;
+                            }
                             self.silent = controller.silent();
                             self.events.extend(controller.events());
                             self.alarms.extend(controller.alarms());
@@ -598,7 +622,7 @@ impl Runner {
                 self.sim.command_brakes(&self.guard.applied().brakes);
             }
             self.sim.tick(&self.guard.applied().valves)?;
-            if self.sim.tick_count().is_multiple_of(plant_ticks) {
+            if self.sim.at_plant_step() {
                 let out = self.sim.outputs();
                 if let Some(p) = &mut self.plant_alarms {
                     p.observe(&out, self.guard.applied(), &mut self.alarms);

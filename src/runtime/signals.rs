@@ -4,6 +4,7 @@
 use crate::base::axis::Axis;
 use crate::control::CommandFrame;
 use crate::sim::simulation::Outputs;
+use hydraulics::circuit::Quantity;
 
 /// One plot group: a recording's entity, whose series are instances of one `Scalars` row.
 #[derive(Debug, Clone, PartialEq)]
@@ -14,39 +15,92 @@ pub struct Group {
     pub series: Vec<String>,
 }
 
-/// Calls `f(group, series, value)` for every plotted signal of the step, in a fixed order and
-/// in plot units, with the control system's when `control` holds its commands. `group` and
-/// `series` are formatted only if `f` calls them.
-pub fn for_each(
-    s: &Outputs,
-    control: Option<&CommandFrame>,
-    mut f: impl FnMut(&dyn Fn() -> String, &dyn Fn() -> String, f64),
-) {
-    for (axis, c) in s.hydraulics().iter() {
-        let circuit = axis.circuit();
-        // The circuit reports pressures, then the valve, then flows: three groups.
-        c.for_each_signal(|name, v| {
-            if let Some(base) = name.strip_suffix("_pressure_pa") {
-                f(
-                    &|| format!("pressures/{circuit}"),
-                    &|| format!("{base}_bar"),
-                    v / 1e5,
-                );
-            } else if let Some(base) = name.strip_suffix("_void_m3") {
-                f(
-                    &|| format!("voids/{circuit}"),
-                    &|| format!("{base}_void_l"),
-                    v * 1e3,
-                );
-            } else if let Some(base) = name.strip_suffix("_m3_s") {
-                f(
-                    &|| format!("flows/{circuit}"),
-                    &|| format!("{base}_l_min"),
-                    v * 60_000.0,
-                );
-            } else {
-                f(&|| format!("valves/{circuit}"), &|| name.to_string(), v);
+/// A signal's name, cheap to pass at every step: its group's path and its series are
+/// formatted only when asked for.
+#[derive(Debug, Clone, Copy)]
+pub enum Name {
+    /// A circuit's signal: `<quantity's group>/<circuit>`, the series from its SI name.
+    Circuit {
+        circuit: &'static str,
+        quantity: Quantity,
+        name: &'static str,
+    },
+    /// A fixed group and series.
+    Fixed {
+        group: &'static str,
+        series: &'static str,
+    },
+    /// An axis's: `<group>`, series `<axis>_<suffix>` (`control/commands`).
+    AxisSeries {
+        group: &'static str,
+        axis: Axis,
+        suffix: &'static str,
+    },
+    /// An axis's group, `<prefix><axis>`, with a fixed series (`control/parts_<axis>`).
+    AxisGroup {
+        prefix: &'static str,
+        axis: Axis,
+        series: &'static str,
+    },
+}
+
+impl Name {
+    /// The group's entity path below the root, e.g. `pressures/luffing`.
+    pub fn group(&self) -> String {
+        match *self {
+            Name::Circuit {
+                circuit, quantity, ..
+            } => {
+                let group = match quantity {
+                    Quantity::Pressure => "pressures",
+                    Quantity::Void => "voids",
+                    Quantity::Flow => "flows",
+                    Quantity::Valve => "valves",
+                };
+                format!("{group}/{circuit}")
             }
+            Name::Fixed { group, .. } | Name::AxisSeries { group, .. } => group.to_string(),
+            Name::AxisGroup { prefix, axis, .. } => format!("{prefix}{}", axis.name()),
+        }
+    }
+
+    /// The series' name with its plot unit, e.g. `actuator_a_bar`.
+    pub fn series(&self) -> String {
+        match *self {
+            Name::Circuit { quantity, name, .. } => {
+                let (si, plot) = match quantity {
+                    Quantity::Pressure => ("_pressure_pa", "_bar"),
+                    Quantity::Void => ("_void_m3", "_void_l"),
+                    Quantity::Flow => ("_m3_s", "_l_min"),
+                    Quantity::Valve => ("", ""),
+                };
+                format!("{}{plot}", name.strip_suffix(si).unwrap_or(name))
+            }
+            Name::Fixed { series, .. } | Name::AxisGroup { series, .. } => series.to_string(),
+            Name::AxisSeries { axis, suffix, .. } => format!("{}_{suffix}", axis.name()),
+        }
+    }
+}
+
+/// Calls `f(name, value)` for every plotted signal of the step, in a fixed order and in plot
+/// units, with the control system's when `control` holds its commands.
+pub fn for_each(s: &Outputs, control: Option<&CommandFrame>, mut f: impl FnMut(Name, f64)) {
+    for axis in Axis::ALL {
+        let circuit = axis.circuit();
+        s.circuit(axis).for_each_signal(|name, quantity, v| {
+            // In plot units: bar, litres, l/min.
+            let v = match quantity {
+                Quantity::Pressure => v / 1e5,
+                Quantity::Void => v * 1e3,
+                Quantity::Flow => v * 60_000.0,
+                Quantity::Valve => v,
+            };
+            let name = Name::Circuit {
+                circuit,
+                quantity,
+                name,
+            };
+            f(name, v);
         });
     }
     let j = s.joints;
@@ -122,7 +176,7 @@ pub fn for_each(
         ("brakes", "telescope_jammed", bit(s.jammed.telescope)),
     ];
     for (group, series, v) in fixed {
-        f(&|| group.to_string(), &|| series.to_string(), v);
+        f(Name::Fixed { group, series }, v);
     }
     if let Some(c) = control {
         control_signals(s, c, &mut f);
@@ -132,11 +186,7 @@ pub fn for_each(
 /// The control system's signals: its mode, the hover error (eq. 2.34, against the plant's
 /// true tip), the contact force against its setpoint, the commands and their parts. NaN
 /// where the controller has none (no setpoint outside AMC, no force setpoint outside bumper).
-fn control_signals(
-    s: &Outputs,
-    c: &CommandFrame,
-    f: &mut impl FnMut(&dyn Fn() -> String, &dyn Fn() -> String, f64),
-) {
+fn control_signals(s: &Outputs, c: &CommandFrame, f: &mut impl FnMut(Name, f64)) {
     let status = c.status;
     let mode = status.map_or(f64::NAN, |st| st.mode as u8 as f64);
     let error_mm = crate::runtime::hover::hover_error_m(s, c).map_or(f64::NAN, |e| e * 1e3);
@@ -159,14 +209,15 @@ fn control_signals(
         ("control/alarms", "alarm_word", f64::from(c.alarms)),
     ];
     for (group, series, v) in fixed {
-        f(&|| group.to_string(), &|| series.to_string(), v);
+        f(Name::Fixed { group, series }, v);
     }
-    for a in Axis::ALL {
-        f(
-            &|| "control/commands".to_string(),
-            &|| format!("{}_valve", a.name()),
-            c.valves[a],
-        );
+    for axis in Axis::ALL {
+        let name = Name::AxisSeries {
+            group: "control/commands",
+            axis,
+            suffix: "valve",
+        };
+        f(name, c.valves[axis]);
     }
     for a in Axis::ALL {
         let p = status.map(|st| st.parts[a]);
@@ -178,11 +229,12 @@ fn control_signals(
             ("pressure_feedback", part(|p| p.pressure_feedback)),
             ("deadband", part(|p| p.deadband)),
         ] {
-            f(
-                &|| format!("control/parts_{}", a.name()),
-                &|| series.to_string(),
-                v,
-            );
+            let name = Name::AxisGroup {
+                prefix: "control/parts_",
+                axis: a,
+                series,
+            };
+            f(name, v);
         }
     }
 }
@@ -190,13 +242,13 @@ fn control_signals(
 /// The groups of `s`, in order: consecutive signals with the same group path form one.
 pub fn groups(s: &Outputs, control: Option<&CommandFrame>) -> Vec<Group> {
     let mut groups: Vec<Group> = Vec::new();
-    for_each(s, control, |group, series, _| {
-        let path = group();
+    for_each(s, control, |name, _| {
+        let path = name.group();
         match groups.last_mut() {
-            Some(g) if g.path == path => g.series.push(series()),
+            Some(g) if g.path == path => g.series.push(name.series()),
             _ => groups.push(Group {
                 path,
-                series: vec![series()],
+                series: vec![name.series()],
             }),
         }
     });

@@ -86,6 +86,13 @@ pub struct Simulation {
     work_mark: [u64; 3],
     /// Ticks in a simulated second (at least one), for the work guard.
     ticks_per_second: u64,
+    /// Where the tick counts are, kept as counters rather than found by dividing the tick
+    /// every tick (a 64-bit division costs as much as a hydraulic node's update): the tick
+    /// within its plant step, and the tick of the next work check.
+    plant_phase: u64,
+    next_work_tick: u64,
+    /// The tick's length, in s ([`Stepping::hydraulic_step_s`], one division once).
+    tick_s: f64,
 }
 
 /// The most Newton iterations a circuit's hydraulics takes in any one simulated second of
@@ -125,10 +132,11 @@ pub struct Outputs<'a> {
     pub brakes_engaged: PerAxis<bool>,
     /// The axes that are jammed.
     pub jammed: PerAxis<bool>,
-    /// The contact in the last plant step, in the world frame.
-    pub contact: ContactState,
+    /// The contact in the last plant step, in the world frame (borrowed, as the larger
+    /// parts are: the runner reads the outputs twice a plant step).
+    pub contact: &'a ContactState,
     /// The vessel now, at the end of the last plant step (where the joints are).
-    pub vessel: VesselState,
+    pub vessel: &'a VesselState,
     /// The power unit's supply pressure now, in Pa.
     pub supply_pressure_pa: f64,
     /// Each actuator's A and B port pressures now, in Pa (what the transmitters read).
@@ -243,6 +251,9 @@ impl Simulation {
             dh: model.dh(),
             work_mark: [0; 3],
             ticks_per_second: stepping.ticks(1.0).max(1),
+            plant_phase: 0,
+            next_work_tick: stepping.ticks(1.0).max(1),
+            tick_s: stepping.hydraulic_step_s(),
             gangway_in_vessel: {
                 let poses = model.mechanism.link_poses(&JointPositions::default());
                 model
@@ -351,12 +362,13 @@ impl Simulation {
             .into());
         }
         let n = self.stepping.ticks_per_plant_step();
-        let k = self.tick % n;
+        let k = self.plant_phase;
+        debug_assert_eq!(k, self.tick % n);
         if k == 0 {
             self.step_plant();
         }
         let s = (k + 1) as f64 / n as f64;
-        let h = self.stepping.hydraulic_step_s();
+        let h = self.tick_s;
         self.step_supply();
         for (axis, c) in self.circuits.iter_mut() {
             let (a, b) = (self.motions[axis], self.motions_after[axis]);
@@ -368,11 +380,19 @@ impl Simulation {
                 .map_err(SimulationError::Hydraulics)?;
         }
         self.tick += 1;
-        if self.tick.is_multiple_of(n) {
+        self.plant_phase = if k + 1 == n { 0 } else { k + 1 };
+        if self.plant_phase == 0 {
             self.motions = self.motions_after;
             self.check_finite()?;
         }
         self.check_work()
+    }
+
+    /// Whether the simulation stands at the start of a plant step (every tick count that is
+    /// a multiple of the ticks per plant step).
+    #[inline]
+    pub fn at_plant_step(&self) -> bool {
+        self.plant_phase == 0
     }
 
     /// The vessel's motion now, set from outside: positions (surge, sway, heave in m; roll,
@@ -405,10 +425,7 @@ impl Simulation {
                 ));
             }
         }
-        if !self
-            .tick
-            .is_multiple_of(self.stepping.ticks_per_plant_step())
-        {
+        if !self.at_plant_step() {
             return Err(Error::argument(
                 "the vessel motion's time",
                 self.time_s(),
@@ -514,9 +531,10 @@ impl Simulation {
     /// run (each step's iteration is bounded; this bounds their sum, so that no input makes
     /// a run crawl on for hours).
     fn check_work(&mut self) -> Result<()> {
-        if !self.tick.is_multiple_of(self.ticks_per_second) {
+        if self.tick < self.next_work_tick {
             return Ok(());
         }
+        self.next_work_tick += self.ticks_per_second;
         for (axis, c) in self.circuits.iter() {
             let done = c.work().iterations;
             let k = axis.index();
@@ -541,7 +559,7 @@ impl Simulation {
         Outputs {
             tick: self.tick,
             time_s: self.time_s(),
-            tick_s: self.stepping.hydraulic_step_s(),
+            tick_s: self.tick_s,
             backend: self.plant.backend(),
             joints: self.joints,
             motions: self.motions_after,
@@ -550,8 +568,8 @@ impl Simulation {
             hold_loads: self.hold_loads,
             brakes_engaged: self.holds.engaged(),
             jammed: self.holds.jammed(),
-            contact: self.contact_state,
-            vessel: self.vessel,
+            contact: &self.contact_state,
+            vessel: &self.vessel,
             supply_pressure_pa: self.power_unit.supply_pressure_pa(),
             port_pressures_pa: PerAxis::from_fn(|a| {
                 let c = &self.circuits[a];
@@ -570,7 +588,8 @@ impl Simulation {
 
     /// Simulated time, in s (ticks × the hydraulic step).
     pub fn time_s(&self) -> f64 {
-        self.stepping.time_s(self.tick)
+        // Stepping::time_s's product, with the tick's length taken once.
+        self.tick as f64 * self.tick_s
     }
 
     pub fn stepping(&self) -> &Stepping {
@@ -600,7 +619,7 @@ impl Simulation {
             return;
         }
         self.supply_tick = Some(self.tick);
-        if self.power_unit.step(self.stepping.hydraulic_step_s()) {
+        if self.power_unit.step(self.tick_s) {
             let outlet = self.power_unit.outlet();
             for (_, c) in self.circuits.iter_mut() {
                 c.set_supply(outlet);

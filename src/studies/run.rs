@@ -54,7 +54,9 @@ pub struct Summary {
     pub wall_time_s: f64,
     /// Simulated seconds per wall second.
     pub real_time_factor: f64,
-    /// Wall time spent in the controller's cycles, in s.
+    /// Wall time spent in the controller's cycles, in s (one cycle in
+    /// [`CONTROLLER_TIMING_EVERY`](crate::runtime::runner::CONTROLLER_TIMING_EVERY) timed,
+    /// standing for them all).
     pub controller_wall_time_s: f64,
     pub mechanics_step_s: f64,
     pub hydraulic_substeps: usize,

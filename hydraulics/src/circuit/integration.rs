@@ -7,7 +7,66 @@ use super::params::Integrator;
 use super::{Circuit, CAVITY_COMPLIANCE};
 use crate::error::StateError;
 use crate::fluid::CAVITATION_FLOOR_PA;
-use crate::network::{solve_shifted, MAX_NODES};
+use crate::network::{solve_shifted, Balance, MAX_NODES};
+
+/// Bit-for-bit equality: a rest point is reused only for exactly the same inputs (NaN
+/// and the zeros' signs included).
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+/// What a step reads besides the circuit's state: with these unchanged and a state the
+/// last step left as it found it, the next step leaves it so too.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct RestInputs {
+    values: [f64; 5],
+    check_closed: bool,
+}
+
+impl RestInputs {
+    fn new(c: &Circuit, dt: f64) -> RestInputs {
+        RestInputs {
+            values: [
+                c.command,
+                c.motion.position,
+                c.motion.velocity,
+                dt,
+                c.supply_pa,
+            ],
+            check_closed: c.supply_check_closed,
+        }
+    }
+
+    fn same(&self, other: &RestInputs) -> bool {
+        self.check_closed == other.check_closed && same_bits(&self.values, &other.values)
+    }
+}
+
+/// The state a step changes: pressures, voids, the predictor's rate, the spool (its
+/// transition matrix is a function of the step it was made for).
+struct RestState {
+    values: [f64; 3 * MAX_NODES + 3],
+}
+
+impl RestState {
+    fn of(c: &Circuit) -> RestState {
+        let mut values = [0.0; 3 * MAX_NODES + 3];
+        values[..MAX_NODES].copy_from_slice(&c.pressure);
+        values[MAX_NODES..2 * MAX_NODES].copy_from_slice(&c.cavity_m3);
+        values[2 * MAX_NODES..3 * MAX_NODES].copy_from_slice(&c.rate);
+        let spool = &c.valve.spool;
+        values[3 * MAX_NODES..].copy_from_slice(&[
+            spool.position,
+            spool.velocity,
+            spool.transition_step_s(),
+        ]);
+        RestState { values }
+    }
+
+    fn same(&self, other: &RestState) -> bool {
+        same_bits(&self.values, &other.values)
+    }
+}
 
 impl Circuit {
     /// Advances the circuit by `dt` with valve command `command` ∈ [−1, 1] and the actuator
@@ -47,7 +106,26 @@ impl Circuit {
                 tolerance_pa,
                 max_splits,
             } => {
+                let inputs = RestInputs::new(self, dt);
+                if self.at_rest.is_some_and(|r| r.same(&inputs)) {
+                    // At rest under the same inputs: the step is the last one again, bit
+                    // for bit (one quiescent Newton iteration that changed nothing).
+                    self.work.iterations += 1;
+                    self.time_s += dt;
+                    return Ok(());
+                }
+                // A state can come back to itself only if its pressures are not moving: the
+                // full comparison is made for those steps alone.
+                let before = (self.rate == [0.0; MAX_NODES]).then(|| RestState::of(self));
+                let work = self.work;
                 self.implicit_step(command, dt, max_iterations, tolerance_pa, max_splits)?;
+                let settled = before.is_some_and(|before| {
+                    self.work.iterations == work.iterations + 1
+                        && self.work.splits == work.splits
+                        && self.work.rescues == work.rescues
+                        && RestState::of(self).same(&before)
+                });
+                self.at_rest = settled.then_some(inputs);
             }
         }
         Ok(())
@@ -119,10 +197,12 @@ impl Circuit {
         }
         let mut flows = Flows::default();
         let mut previous = f64::INFINITY;
+        let mut bal = Balance::new(n);
         for it in 0..iterations.max(1) {
             self.work.iterations += 1;
             let mut scratch = Flows::default();
-            let bal = self.balance(&p, if it == 0 { &mut flows } else { &mut scratch });
+            let flows_now = if it == 0 { &mut flows } else { &mut scratch };
+            self.balance_into(&p, flows_now, &mut bal);
             if let Some(i) = (0..n).find(|&i| !bal.net[i].is_finite()) {
                 return Err(self.state_error(i, p[i], dt, "its net inflow is not finite (m³/s)"));
             }

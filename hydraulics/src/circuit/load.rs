@@ -91,6 +91,7 @@ impl Circuit {
     /// Sets the actuator port pressures so that the pressure effort at rest is `effort`
     /// (N or N·m at the output), the other side at tank: a held load's initial state.
     pub fn preload(&mut self, effort: f64) {
+        self.at_rest = None;
         let t = self.tank_pa;
         let (a, b) = match &self.actuator {
             Actuator::Cylinder(c) => {

@@ -27,7 +27,7 @@ pub use params::{
     CircuitLayout, CircuitParams, CylinderCircuitParams, Integrator, MotorCircuitParams,
 };
 pub use power::{Power, Work};
-pub use snapshot::CircuitSnapshot;
+pub use snapshot::{CircuitSnapshot, Quantity};
 
 use crate::counterbalance_valve::CounterbalanceValve;
 use crate::cylinder::Cylinder;
@@ -91,6 +91,9 @@ pub struct Circuit {
     leaks: Vec<(usize, Orifice)>,
     /// The spool is stuck where it is: commands do not move it.
     spool_stuck: bool,
+    /// The inputs under which the last step left the state as it found it: the same inputs
+    /// again step nothing. Cleared by whatever else changes the circuit.
+    at_rest: Option<integration::RestInputs>,
 }
 
 /// A place in the circuit a fault can act on: a line (A or B) on the valve's side of its
@@ -219,6 +222,7 @@ impl Circuit {
             last_failure: None,
             leaks: Vec::new(),
             spool_stuck: false,
+            at_rest: None,
         })
     }
 
@@ -251,6 +255,7 @@ impl Circuit {
     /// Opens (`Some`) or closes (`None`) a hole to tank at `point`: a burst hose. The
     /// orifice law is the circuit's own (eq. 2.48-2.50, laminar near Δp = 0).
     pub fn set_leak(&mut self, point: LinePoint, hole: Option<Orifice>) {
+        self.at_rest = None;
         let node = self.node_of(point);
         self.leaks.retain(|(n, _)| *n != node);
         if let Some(o) = hole {
@@ -276,6 +281,7 @@ impl Circuit {
 
     /// Sticks the spool where it is (`true`) or frees it.
     pub fn set_spool_stuck(&mut self, stuck: bool) {
+        self.at_rest = None;
         self.spool_stuck = stuck;
     }
 
@@ -291,7 +297,14 @@ impl Circuit {
     }
 
     pub fn set_integrator(&mut self, integrator: Integrator) {
+        self.at_rest = None;
         self.integrator = integrator;
+    }
+
+    /// Whether the last step left the circuit as it found it, so that a step under the same
+    /// inputs is skipped (it would change nothing, bit for bit).
+    pub fn at_rest(&self) -> bool {
+        self.at_rest.is_some()
     }
 
     /// Simulated time of this circuit, in s.
@@ -322,6 +335,7 @@ impl Circuit {
 
     /// Sets every node to `p_pa`.
     pub fn set_all_pressures(&mut self, p_pa: f64) {
+        self.at_rest = None;
         self.pressure = [p_pa; MAX_NODES];
         self.cavity_m3 = [0.0; MAX_NODES];
     }

@@ -37,6 +37,19 @@ pub struct CircuitSnapshot {
     pub leak_flows_m3_s: [f64; 4],
 }
 
+/// What a signal of [`CircuitSnapshot::for_each_signal`] measures, and so its SI unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// A node pressure, in Pa (the name ends in `_pressure_pa`).
+    Pressure,
+    /// The valve's command or spool position, in [−1, 1].
+    Valve,
+    /// A flow, in m³/s (`_m3_s`).
+    Flow,
+    /// A node's void, in m³ (`_void_m3`).
+    Void,
+}
+
 impl Circuit {
     /// The state now, the end stops' force at `motion` (inlined: a caller that reads a few
     /// fields pays for those).
@@ -103,9 +116,9 @@ impl CircuitSnapshot {
         self.has_relief && self.flows.relief_a_to_b.abs() > threshold_m3_s
     }
 
-    /// Every value with its name (SI units in the name), for plots and logs: the node
-    /// pressures (each node once), the valve, the flows, the voids.
-    pub fn for_each_signal(&self, mut f: impl FnMut(&'static str, f64)) {
+    /// Every value with its name (SI units in the name) and quantity, for plots and logs:
+    /// the node pressures (each node once), the valve, the flows, the voids.
+    pub fn for_each_signal(&self, mut f: impl FnMut(&'static str, Quantity, f64)) {
         const PRESSURES: [&str; 5] = [
             "compensator_outlet_pressure_pa",
             "valve_a_pressure_pa",
@@ -122,25 +135,26 @@ impl CircuitSnapshot {
         ];
         for (r, name) in PRESSURES.iter().enumerate() {
             if self.own_node[r] {
-                f(name, self.pressures_pa[r]);
+                f(name, Quantity::Pressure, self.pressures_pa[r]);
             }
         }
-        f("valve_command", self.valve_command);
-        f("spool_position", self.spool_position);
+        f("valve_command", Quantity::Valve, self.valve_command);
+        f("spool_position", Quantity::Valve, self.spool_position);
         let fl = &self.flows;
-        f("supply_flow_m3_s", fl.supply);
-        f("valve_a_flow_m3_s", fl.valve_a);
-        f("valve_b_flow_m3_s", fl.valve_b);
-        f("actuator_a_flow_m3_s", fl.actuator_a);
-        f("actuator_b_flow_m3_s", fl.actuator_b);
+        let flow = Quantity::Flow;
+        f("supply_flow_m3_s", flow, fl.supply);
+        f("valve_a_flow_m3_s", flow, fl.valve_a);
+        f("valve_b_flow_m3_s", flow, fl.valve_b);
+        f("actuator_a_flow_m3_s", flow, fl.actuator_a);
+        f("actuator_b_flow_m3_s", flow, fl.actuator_b);
         if self.has_relief {
-            f("relief_a_to_b_flow_m3_s", fl.relief_a_to_b);
+            f("relief_a_to_b_flow_m3_s", flow, fl.relief_a_to_b);
         }
         // The void a cavitating node holds (zero otherwise): what the 0.05 bar floor stands
         // for, to be seen rather than inferred from a pressure plateau.
         for (r, name) in VOIDS.iter().enumerate() {
             if self.own_node[r] {
-                f(name, self.voids_m3[r]);
+                f(name, Quantity::Void, self.voids_m3[r]);
             }
         }
     }

@@ -92,7 +92,15 @@ fn file_recorder(_: &Model, _: &Scenario, _: &std::path::Path) -> Result<Box<dyn
     Err(crate::run::no_recording("bench"))
 }
 
-/// `gangway bench`: the severe-waves scenario (60 s, parked, all hydraulics on) per backend,
+/// How long each backend's severe-waves run is, in simulated s: long enough that the
+/// recording's start (its blueprint and meshes) and its end (the last batch written after
+/// the last step) weigh a few per cent, as in a run of minutes.
+pub const BENCH_DURATION_S: f64 = 300.0;
+
+/// The PLC's run: `operation-severe`'s first minute.
+pub const PLC_DURATION_S: f64 = 60.0;
+
+/// `gangway bench`: the severe-waves scenario (parked, all hydraulics on) per backend,
 /// unrecorded and recorded to a temporary file.
 pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
     let json = a.json;
@@ -105,7 +113,9 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
         let scenario = Scenario::load_with(
             model,
             "severe-waves",
-            Overrides::new().duration_s(60.0).backend(backend),
+            Overrides::new()
+                .duration_s(BENCH_DURATION_S)
+                .backend(backend),
         )?;
         let mut walls = [0.0; 2];
         for recording in [false, cfg!(feature = "recording")] {
@@ -150,18 +160,18 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
             );
             if !json {
                 println!(
-                    "{key:28} {:8.0}x real time ({:.3} s for 60 s)",
+                    "{key:28} {:8.0}x real time ({:.3} s for {BENCH_DURATION_S} s)",
                     summary.real_time_factor, summary.wall_time_s
                 );
             }
             results.insert(key, summary.real_time_factor.into());
             walls[usize::from(recording)] = summary.wall_time_s;
         }
-        // Recording's share of the recorded run's wall time.
-        let overhead = 100.0 * (1.0 - walls[0] / walls[1]);
+        // What recording adds, against the unrecorded run's wall time.
+        let overhead = 100.0 * (walls[1] / walls[0] - 1.0);
         if !json {
             println!(
-                "{:28} {overhead:8.1} % of the recorded run",
+                "{:28} {overhead:8.1} % of the unrecorded run",
                 format!("{}_recording_overhead", backend.name())
             );
         }
@@ -172,7 +182,11 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
     }
     // The control system's cost: the operational cycle in severe waves under the PLC at its
     // 1 ms cycle, the share of the wall time spent in its cycles (best of three).
-    let plc = Scenario::load_with(model, "operation-severe", Overrides::new().duration_s(60.0))?;
+    let plc = Scenario::load_with(
+        model,
+        "operation-severe",
+        Overrides::new().duration_s(PLC_DURATION_S),
+    )?;
     let mut best: Option<Summary> = None;
     for _ in 0..3 {
         let opts = RunOptions {
@@ -193,7 +207,7 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
     let share = 100.0 * summary.controller_wall_time_s / summary.wall_time_s.max(1e-9);
     if !json {
         println!(
-            "{:28} {:8.0}x real time ({:.3} s for 60 s of operation-severe)",
+            "{:28} {:8.0}x real time ({:.3} s for {PLC_DURATION_S} s of operation-severe)",
             "multibody_rtf_plc", summary.real_time_factor, summary.wall_time_s
         );
         println!(
@@ -204,7 +218,8 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
     }
     results.insert("multibody_rtf_plc".into(), summary.real_time_factor.into());
     results.insert("plc_cost_percent".into(), share.into());
-    results.insert("duration_s".into(), 60.0.into());
+    results.insert("duration_s".into(), BENCH_DURATION_S.into());
+    results.insert("plc_duration_s".into(), PLC_DURATION_S.into());
     results.insert(
         "mechanics_step_s".into(),
         plc.stepping().mechanics_step_s.into(),

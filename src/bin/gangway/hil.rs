@@ -80,7 +80,7 @@ pub fn main(model: &Model, a: HilArgs) -> Result<()> {
     hil::cycle_ticks(&scenario, &link)?;
     // Connected before the recording is opened: an unreachable PLC leaves no empty file.
     let exchange = hil::connect(&link)?;
-    let mut recording = recorder(model, &scenario, &a.run.record, false)?;
+    let mut recording = recorder(model, &scenario, &a.run.record, false, true)?;
     let mut sinks: Vec<&mut dyn Sink> = Vec::new();
     if let Some(r) = recording.sink.as_deref_mut() {
         sinks.push(r);

@@ -44,7 +44,8 @@ enum Command {
     Inertia(inertia::InertiaArgs),
     /// Run a scenario and record it to a rerun .rrd file (the main job).
     Run(run::RunArgs),
-    /// Real-time factor of each backend on 60 s of severe waves, with and without recording.
+    /// Real-time factor of each backend on 300 s of severe waves, with and without recording,
+    /// and under the PLC on a minute of operation-severe.
     Bench(bench::BenchArgs),
     /// Settle at a pose with the valves centred; print the steady pressures and joint loads.
     Static(static_pose::StaticArgs),

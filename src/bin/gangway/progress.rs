@@ -7,6 +7,8 @@ use gangway::Result;
 
 pub struct Progress {
     bar: indicatif::ProgressBar,
+    /// The position last shown: the bar is told only when it moves (it reads the clock).
+    position: u64,
 }
 
 impl Progress {
@@ -34,13 +36,20 @@ impl Progress {
             .progress_chars("=> "),
         );
         b.set_message(name.to_string());
-        Progress { bar: b }
+        Progress {
+            bar: b,
+            position: 0,
+        }
     }
 }
 
 impl Sink for Progress {
     fn observe(&mut self, out: &Outputs) -> Result<Flow> {
-        self.bar.set_position((out.time_s * 10.0) as u64);
+        let position = (out.time_s * 10.0) as u64;
+        if position != self.position {
+            self.position = position;
+            self.bar.set_position(position);
+        }
         Ok(Flow::Continue)
     }
 

@@ -43,7 +43,7 @@ pub fn main(model: &Model, a: RunArgs) -> Result<()> {
     let stop = stop_on_ctrl_c();
     // The control system's plots for a scenario whose controller is one.
     let controlled = scenario.control() == gangway::scenario::Control::Plc;
-    let mut recording = recorder(model, &scenario, &a.run.record, controlled)?;
+    let mut recording = recorder(model, &scenario, &a.run.record, controlled, a.realtime)?;
     let mut progress = (scenario.duration_s() > 1.0)
         .then(|| Progress::new(scenario.name(), scenario.duration_s()));
     let mut sinks: Vec<&mut dyn Sink> = Vec::new();
@@ -192,13 +192,14 @@ impl Recording {
 }
 
 /// The recorder the arguments ask for, and the file it writes: a file by default; with a
-/// live viewer, a file only when --out names one.
+/// live viewer, a file only when --out names one. `paced`: the run keeps to wall time.
 #[cfg(feature = "recording")]
 pub fn recorder(
     model: &Model,
     scenario: &Scenario,
     a: &RecordArgs,
     controlled: bool,
+    paced: bool,
 ) -> Result<Recording> {
     use gangway::recording::{self, Live, Recorder};
     let live = if a.spawn {
@@ -218,6 +219,8 @@ pub fn recorder(
     let rec = recording::open("gangway", out.as_deref(), live.as_ref(), &[""])?;
     let period = if live.is_some() {
         recording::LIVE_SEND_PERIOD_S
+    } else if paced {
+        recording::PACED_SEND_PERIOD_S
     } else {
         recording::FILE_SEND_PERIOD_S
     };
@@ -241,7 +244,7 @@ pub fn recorder(
 }
 
 #[cfg(not(feature = "recording"))]
-pub fn recorder(_: &Model, _: &Scenario, a: &RecordArgs, _: bool) -> Result<Recording> {
+pub fn recorder(_: &Model, _: &Scenario, a: &RecordArgs, _: bool, _: bool) -> Result<Recording> {
     match (a.no_record, &a.out, a.spawn, &a.connect) {
         (true, ..) => Ok(Recording::none()),
         (false, Some(_), ..) => Err(no_recording("--out")),

@@ -15,7 +15,7 @@
 //!
 //! Each is integrated by symplectic Euler with its actuator friction implicit.
 
-use nalgebra::{Point3, Rotation3, Vector3};
+use nalgebra::{Matrix3, Point3, Rotation3, Vector3};
 
 use super::{ActuatorEfforts, ActuatorMotions, Backend, JointState, Plant, TipState};
 use crate::base::error::Result;
@@ -41,16 +41,43 @@ pub struct EquivalentPlant {
     /// Slew rate (rad/s), cylinder speed (m/s), telescope speed (m/s).
     rates: [f64; 3],
     gravity_m_s2: f64,
+    /// The kinematics at `q`, which the step, the tip and the joints all read.
+    pose: AtPose,
+}
+
+/// The kinematics at one pose, evaluated once per step rather than by each reader.
+#[derive(Clone, Copy)]
+struct AtPose {
+    /// The DH Jacobian (eq. 2.27) and the tip's position in the gangway frame.
+    jacobian: Matrix3<f64>,
+    tip_position_m: Vector3<f64>,
+    /// The cylinder's length and its rate per luff angle (eq. 2.29, 2.32).
+    cylinder_length_m: f64,
+    length_rate_per_angle_m: f64,
+}
+
+impl AtPose {
+    fn new(dh: &DhChain, luff: &LuffGeometry, q: &JointPositions) -> AtPose {
+        let (tip_position_m, jacobian) = dh.tip_and_jacobian(q);
+        AtPose {
+            jacobian,
+            tip_position_m,
+            cylinder_length_m: luff.length(q.luff_angle_rad),
+            length_rate_per_angle_m: luff.length_rate_per_angle(q.luff_angle_rad),
+        }
+    }
 }
 
 impl EquivalentPlant {
     pub fn new(model: &Model, q: &JointPositions) -> Result<EquivalentPlant> {
         let mech = &model.mechanism;
         let poses = mech.link_poses(&JointPositions::default());
+        let (dh, luff) = (model.dh(), model.luff_geometry());
         Ok(EquivalentPlant {
             hand: HandModel::from_mechanism(mech)?,
-            dh: model.dh(),
-            luff: model.luff_geometry(),
+            pose: AtPose::new(&dh, &luff, q),
+            dh,
+            luff,
             retracted_length_m: model.params.luffing.cylinder.retracted_length_m,
             drum_radius_m: model.params.telescope_drum_radius_m(),
             gangway_in_vessel: mech.joint_frame(mech.actuated[0], &poses),
@@ -61,7 +88,7 @@ impl EquivalentPlant {
     }
 
     fn luff_rate(&self) -> f64 {
-        self.rates[1] / self.luff.length_rate_per_angle(self.q.luff_angle_rad)
+        self.rates[1] / self.pose.length_rate_per_angle_m
     }
 }
 
@@ -88,7 +115,7 @@ impl Plant for EquivalentPlant {
                 velocity: self.rates[0],
             },
             luff: ActuatorMotion {
-                position: self.luff.length(self.q.luff_angle_rad) - self.retracted_length_m,
+                position: self.pose.cylinder_length_m - self.retracted_length_m,
                 velocity: self.rates[1],
             },
             telescope: ActuatorMotion {
@@ -100,10 +127,10 @@ impl Plant for EquivalentPlant {
 
     fn tip(&self) -> TipState {
         let qd = Vector3::new(self.rates[0], self.luff_rate(), self.rates[2]);
-        let p = self.gangway_in_vessel * Point3::from(self.dh.tip_position(&self.q));
+        let p = self.gangway_in_vessel * Point3::from(self.pose.tip_position_m);
         TipState {
             position_m: p.coords,
-            velocity_m_s: self.gangway_in_vessel.rotation * (self.dh.jacobian(&self.q) * qd),
+            velocity_m_s: self.gangway_in_vessel.rotation * (self.pose.jacobian * qd),
         }
     }
 
@@ -123,13 +150,13 @@ impl Plant for EquivalentPlant {
         let g_boom = Rotation3::from_axis_angle(&Vector3::y_axis(), q.luff_angle_rad) * g_king;
         let (b, t) = (&self.hand.boom, &self.hand.telescope);
         let moment = b.mass_kg * b.lever_m + t.mass_kg * (t.lever_m + q.telescope_extension_m);
-        let tip_load = self.dh.jacobian(&q).transpose()
+        let tip_load = self.pose.jacobian.transpose()
             * (self.gangway_in_vessel.rotation.inverse() * tip_force_n);
         let slew_load = moment * q.luff_angle_rad.cos() * g_king.y + tip_load[0];
         let luff_load = moment * g_boom.z + tip_load[1];
         let tele_load = t.mass_kg * g_boom.x + tip_load[2];
 
-        let lever = self.luff.length_rate_per_angle(q.luff_angle_rad);
+        let lever = self.pose.length_rate_per_angle_m;
         let v = [
             efforts
                 .slew
@@ -146,7 +173,7 @@ impl Plant for EquivalentPlant {
         ];
         // The joints stop at the URDF limits through the simulation's end stops.
         let slew = q.slew_angle_rad + v[0] * dt;
-        let length = self.luff.length(q.luff_angle_rad) + v[1] * dt;
+        let length = self.pose.cylinder_length_m + v[1] * dt;
         let tele = q.telescope_extension_m + v[2] * dt;
         self.rates = v;
         let luff = self
@@ -154,5 +181,6 @@ impl Plant for EquivalentPlant {
             .angle_from_length(length)
             .unwrap_or(q.luff_angle_rad);
         self.q = JointPositions::new(slew, luff, tele);
+        self.pose = AtPose::new(&self.dh, &self.luff, &self.q);
     }
 }
