@@ -45,16 +45,8 @@ impl Circuit {
 
     /// Steps 1, 3 and 4: every component's flow at pressures `p`, and the balance.
     pub(super) fn balance(&self, p: &[f64; MAX_NODES], flows: &mut Flows) -> Balance {
-        let mut bal = Balance::new(self.nodes.n);
-        self.balance_into(p, flows, &mut bal);
-        bal
-    }
-
-    /// [`Circuit::balance`] into `bal`, which the Newton iteration keeps from one iteration
-    /// to the next (returned, the balance was copied out at every evaluation).
-    pub(super) fn balance_into(&self, p: &[f64; MAX_NODES], flows: &mut Flows, bal: &mut Balance) {
         let nd = &self.nodes;
-        *bal = Balance::new(nd.n);
+        let mut bal = Balance::new(nd.n);
         let (pp, pva, pvb, paa, pab) = (
             p[nd.compensator_outlet],
             p[nd.valve_a],
@@ -152,5 +144,6 @@ impl Circuit {
             actuator_b: into_actuator[1],
             relief_a_to_b: relief_ab,
         };
+        bal
     }
 }

@@ -7,7 +7,7 @@ use super::params::Integrator;
 use super::{Circuit, CAVITY_COMPLIANCE};
 use crate::error::StateError;
 use crate::fluid::CAVITATION_FLOOR_PA;
-use crate::network::{solve_shifted, Balance, MAX_NODES};
+use crate::network::{solve_shifted, MAX_NODES};
 
 /// Bit-for-bit equality: a rest point is reused only for exactly the same inputs (NaN
 /// and the zeros' signs included).
@@ -197,12 +197,10 @@ impl Circuit {
         }
         let mut flows = Flows::default();
         let mut previous = f64::INFINITY;
-        let mut bal = Balance::new(n);
         for it in 0..iterations.max(1) {
             self.work.iterations += 1;
             let mut scratch = Flows::default();
-            let flows_now = if it == 0 { &mut flows } else { &mut scratch };
-            self.balance_into(&p, flows_now, &mut bal);
+            let bal = self.balance(&p, if it == 0 { &mut flows } else { &mut scratch });
             if let Some(i) = (0..n).find(|&i| !bal.net[i].is_finite()) {
                 return Err(self.state_error(i, p[i], dt, "its net inflow is not finite (m³/s)"));
             }
