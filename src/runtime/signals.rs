@@ -15,6 +15,45 @@ pub struct Group {
     pub series: Vec<String>,
 }
 
+/// How a circuit's quantity is plotted: its group, the suffix of its SI name and of its
+/// plotted series' name, and the conversion into the plot's unit.
+struct Plot {
+    group: &'static str,
+    si_suffix: &'static str,
+    plot_suffix: &'static str,
+    from_si: fn(f64) -> f64,
+}
+
+#[inline]
+fn plot_of(quantity: Quantity) -> Plot {
+    match quantity {
+        Quantity::Pressure => Plot {
+            group: "pressures",
+            si_suffix: "_pressure_pa",
+            plot_suffix: "_bar",
+            from_si: |pa| pa / 1e5,
+        },
+        Quantity::Void => Plot {
+            group: "voids",
+            si_suffix: "_void_m3",
+            plot_suffix: "_void_l",
+            from_si: |m3| m3 * 1e3,
+        },
+        Quantity::Flow => Plot {
+            group: "flows",
+            si_suffix: "_m3_s",
+            plot_suffix: "_l_min",
+            from_si: |m3_s| m3_s * 60_000.0,
+        },
+        Quantity::Valve => Plot {
+            group: "valves",
+            si_suffix: "",
+            plot_suffix: "",
+            from_si: |v| v,
+        },
+    }
+}
+
 /// A signal's name, cheap to pass at every step: its group's path and its series are
 /// formatted only when asked for.
 #[derive(Debug, Clone, Copy)]
@@ -50,15 +89,7 @@ impl Name {
         match *self {
             Name::Circuit {
                 circuit, quantity, ..
-            } => {
-                let group = match quantity {
-                    Quantity::Pressure => "pressures",
-                    Quantity::Void => "voids",
-                    Quantity::Flow => "flows",
-                    Quantity::Valve => "valves",
-                };
-                format!("{group}/{circuit}")
-            }
+            } => format!("{}/{circuit}", plot_of(quantity).group),
             Name::Fixed { group, .. } | Name::AxisSeries { group, .. } => group.to_string(),
             Name::AxisGroup { prefix, axis, .. } => format!("{prefix}{}", axis.name()),
         }
@@ -68,13 +99,9 @@ impl Name {
     pub fn series(&self) -> String {
         match *self {
             Name::Circuit { quantity, name, .. } => {
-                let (si, plot) = match quantity {
-                    Quantity::Pressure => ("_pressure_pa", "_bar"),
-                    Quantity::Void => ("_void_m3", "_void_l"),
-                    Quantity::Flow => ("_m3_s", "_l_min"),
-                    Quantity::Valve => ("", ""),
-                };
-                format!("{}{plot}", name.strip_suffix(si).unwrap_or(name))
+                let plot = plot_of(quantity);
+                let base = name.strip_suffix(plot.si_suffix).unwrap_or(name);
+                format!("{base}{}", plot.plot_suffix)
             }
             Name::Fixed { series, .. } | Name::AxisGroup { series, .. } => series.to_string(),
             Name::AxisSeries { axis, suffix, .. } => format!("{}_{suffix}", axis.name()),
@@ -88,13 +115,7 @@ pub fn for_each(s: &Outputs, control: Option<&CommandFrame>, mut f: impl FnMut(N
     for axis in Axis::ALL {
         let circuit = axis.circuit();
         s.circuit(axis).for_each_signal(|name, quantity, v| {
-            // In plot units: bar, litres, l/min.
-            let v = match quantity {
-                Quantity::Pressure => v / 1e5,
-                Quantity::Void => v * 1e3,
-                Quantity::Flow => v * 60_000.0,
-                Quantity::Valve => v,
-            };
+            let v = (plot_of(quantity).from_si)(v);
             let name = Name::Circuit {
                 circuit,
                 quantity,
