@@ -3,62 +3,13 @@
 //! moving steadily at half command, and the luffing step cycle of fig. 4.5.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use gangway::model::joint_space_dynamics::{gravity_load, mass_matrix, vessel_gravity};
-use gangway::sim::hydraulic_circuits::Circuits;
-use gangway::{JointPositions, Model};
+use gangway::studies::component_rates::{hydraulic_rigs, HydraulicRig};
+use gangway::Model;
 use hydraulics::mass_load::MassLoad;
-use hydraulics::{ActuatorMotion, Circuit};
+use hydraulics::ActuatorMotion;
 
-struct Rig {
-    circuit: Circuit,
-    mass: MassLoad,
-    external: f64,
-}
-
-impl Rig {
-    #[inline]
-    fn step(&mut self, command: f64, dt: f64) {
-        let motion = ActuatorMotion {
-            position: self.mass.position,
-            velocity: self.mass.velocity,
-        };
-        let load = self.circuit.actuator_load(&motion);
-        self.mass.step_with(&load, self.external, dt);
-        let motion = ActuatorMotion {
-            position: self.mass.position,
-            velocity: self.mass.velocity,
-        };
-        self.circuit.step(command, motion, dt).unwrap();
-    }
-}
-
-fn rigs(model: &Model) -> [Rig; 3] {
-    let q = JointPositions::default();
-    let mm = mass_matrix(&model.mechanism, &q);
-    let tau = gravity_load(&model.mechanism, &q, &vessel_gravity(0.0, 0.0, 9.81));
-    let luff = model.luff_geometry();
-    let cs = Circuits::from_params(&model.params, "gangway.toml").unwrap();
-    let f_g = luff.force_from_torque(tau[1], 0.0);
-    let mut luffing = cs.luff;
-    luffing.preload(f_g);
-    let stroke = luff.length(0.0) - model.params.luffing.cylinder.retracted_length_m;
-    [
-        Rig {
-            circuit: cs.slew,
-            mass: MassLoad::new(mm[(0, 0)], 0.0),
-            external: 0.0,
-        },
-        Rig {
-            circuit: luffing,
-            mass: MassLoad::new(luff.equivalent_mass(mm[(1, 1)], 0.0), stroke),
-            external: -f_g,
-        },
-        Rig {
-            circuit: cs.telescope,
-            mass: MassLoad::new(mm[(2, 2)], 1.0),
-            external: 0.0,
-        },
-    ]
+fn rigs(model: &Model) -> [HydraulicRig; 3] {
+    hydraulic_rigs(model).unwrap()
 }
 
 fn bench(c: &mut Criterion) {

@@ -428,6 +428,23 @@ fn run_refuses_bad_arguments_and_missing_peers_in_one_line() {
         "/nonexistent/x.rrd",
     ]);
     assert!(e.contains("/nonexistent/x.rrd: cannot write"), "{e}");
+    // A file that takes no data (a full disk): the writer's error ends the run, for either
+    // encoding, rather than being logged and lost.
+    for compression in ["lz4", "off"] {
+        let e = refused(&[
+            "run",
+            "--scenario",
+            "luff-step",
+            "--compression",
+            compression,
+            "--out",
+            "/dev/full",
+        ]);
+        assert!(
+            e.contains("/dev/full: cannot write") && e.contains("No space left"),
+            "{e}"
+        );
+    }
     let e = run(&["--summary", "/nonexistent/s.json"]);
     assert!(e.contains("/nonexistent/s.json: cannot write"), "{e}");
     let e = refused(&["run", "--scenario", "no-such-scenario"]);
@@ -449,8 +466,23 @@ fn bench_json_has_the_documented_keys() {
         "mechanics_step_s",
         "hydraulic_step_s",
         "hydraulic_substeps",
+        "multibody_recording_overhead_percent",
+        "equivalent_recording_overhead_percent",
+        "multibody_rtf_plc",
+        "plc_cost_percent",
+        "hydraulic_steps_per_s",
+        "multibody_mechanics_steps_per_s",
+        "equivalent_mechanics_steps_per_s",
+        "controller_cycles_per_s",
     ] {
-        assert!(v[key].as_f64().unwrap() > 0.0, "{key}: {v}");
+        // Recording's overhead is a difference of two wall times: any sign; the rest > 0.
+        let x = v[key].as_f64().unwrap_or(f64::NAN);
+        let ok = if key.ends_with("overhead_percent") {
+            x.is_finite()
+        } else {
+            x.is_finite() && x > 0.0
+        };
+        assert!(ok, "{key}: {v}");
     }
 }
 

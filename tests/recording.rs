@@ -165,33 +165,14 @@ fn every_series_reads_back_as_the_simulation_stepped_alone_across_send_periods()
 /// `tests/data/operation-normal-2s-307872f.rrd` was written by `gangway run --scenario
 /// operation-normal --duration 2` at commit 307872f. The same run now has the same entities,
 /// the same blueprint entities, and every plot series and 3D transform equal bit for bit.
-#[test]
-fn a_recording_holds_the_same_series_as_before_the_speed_work() {
-    let before =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/operation-normal-2s-307872f.rrd");
-    let out = temp("after.rrd");
-    let run = Command::new(env!("CARGO_BIN_EXE_gangway"))
-        .args([
-            "run",
-            "--scenario",
-            "operation-normal",
-            "--duration",
-            "2",
-            "--out",
-        ])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let (a, b) = (Readback::open(&before), Readback::open(&out));
+/// Asserts that two recordings hold the same entities, blueprint, plot series (bit for bit)
+/// and 3D frames; the number of plotted values compared.
+fn assert_same_recording(before: &Path, after: &Path) -> usize {
+    let (a, b) = (Readback::open(before), Readback::open(after));
     assert_eq!(a.entities(), b.entities());
     assert_eq!(
-        Readback::open_blueprint(&before).entities(),
-        Readback::open_blueprint(&out).entities()
+        Readback::open_blueprint(before).entities(),
+        Readback::open_blueprint(after).entities()
     );
     let mut values = 0;
     for e in a.entities() {
@@ -212,6 +193,69 @@ fn a_recording_holds_the_same_series_as_before_the_speed_work() {
         };
         assert_eq!(frames(&a), frames(&b), "{e}: the 3D frames differ");
     }
+    values
+}
+
+/// `gangway run` to `out` with `extra` arguments; panics with its stderr if it fails.
+fn run_to(out: &Path, extra: &[&str]) {
+    let run = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args(["run", "--out"])
+        .arg(out)
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+}
+
+#[test]
+fn an_uncompressed_recording_holds_what_a_compressed_one_does_and_auto_picks_by_backend() {
+    let size = |p: &Path| std::fs::metadata(p).unwrap().len() as f64;
+    for (backend, auto_is_lz4) in [("equivalent", false), ("multibody", true)] {
+        let base = [
+            "--scenario",
+            "severe-waves",
+            "--duration",
+            "10",
+            "--dynamics",
+            backend,
+        ];
+        let (auto, lz4, off) = (
+            temp(&format!("auto-{backend}.rrd")),
+            temp(&format!("lz4-{backend}.rrd")),
+            temp(&format!("off-{backend}.rrd")),
+        );
+        run_to(&auto, &base);
+        run_to(&lz4, &[&base[..], &["--compression", "lz4"]].concat());
+        run_to(&off, &[&base[..], &["--compression", "off"]].concat());
+        let values = assert_same_recording(&lz4, &off);
+        assert!(values > 5001 * 50, "{backend}: {values} values compared");
+        assert_same_recording(&lz4, &auto);
+        // Uncompressed is the larger (about 3.4 times in severe waves); auto is one of them.
+        let ratio = size(&off) / size(&lz4);
+        assert!(ratio > 1.5, "{backend}: off / lz4 = {ratio:.2}");
+        let auto_ratio = size(&auto) / size(&lz4);
+        let expected = if auto_is_lz4 { 1.0 } else { ratio };
+        assert!(
+            (auto_ratio / expected - 1.0).abs() < 0.05,
+            "{backend}: auto / lz4 = {auto_ratio:.2}, expected {expected:.2}"
+        );
+        for f in [auto, lz4, off] {
+            let _ = std::fs::remove_file(f);
+        }
+    }
+}
+
+#[test]
+fn a_recording_holds_the_same_series_as_before_the_speed_work() {
+    let before =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/operation-normal-2s-307872f.rrd");
+    let out = temp("after.rrd");
+    run_to(&out, &["--scenario", "operation-normal", "--duration", "2"]);
+    let values = assert_same_recording(&before, &out);
     // 2 s at the 2 ms plant step, over every plotted signal of a controlled run.
     assert!(values > 1001 * 80, "{values} values compared");
     let _ = std::fs::remove_file(&out);

@@ -18,6 +18,7 @@
 //! readable up to about one period before the kill. The static scene is flushed at once.
 
 mod blueprint;
+mod file_writer;
 mod hil;
 mod scene;
 pub mod signals;
@@ -25,6 +26,7 @@ mod sink;
 mod worker;
 
 pub use blueprint::{send as send_blueprint, LIVE_WINDOW_S};
+pub use file_writer::Compression;
 pub use hil::log_hil;
 pub use scene::{CHAIN, LUFF_CYLINDER};
 pub use sink::{open, to_file, Live};
@@ -51,6 +53,32 @@ pub const LIVE_SEND_PERIOD_S: f64 = 0.1;
 
 fn rerun_error(e: impl std::fmt::Display) -> Error {
     Error::Domain(format!("recording: {e}"))
+}
+
+/// `rec.send_columns(path, [time], columns)` for a time column in order (a run's steps): the
+/// same chunk, its row ids made as rerun makes them, without rerun's stable sort of the rows
+/// by time (its comparison looks the timeline up in a map), which took 38 % of the encoding
+/// thread's instructions on a recorded equivalent run.
+fn send_in_order(
+    rec: &RecordingStream,
+    path: impl Into<rerun::EntityPath>,
+    time: rerun::TimeColumn,
+    columns: impl IntoIterator<Item = rerun::SerializedComponentColumn>,
+) -> Result<()> {
+    use rerun::log::{Chunk, ChunkComponents, ChunkId, RowId};
+    debug_assert!(time.times_raw().is_sorted(), "a time column out of order");
+    let id = ChunkId::new();
+    let row_ids: Vec<RowId> =
+        std::iter::successors(Some(RowId::from_tuid((*id).next())), |r| Some(r.next()))
+            .take(time.num_rows())
+            .collect();
+    let timelines = std::iter::once((*time.timeline().name(), time)).collect();
+    let components: ChunkComponents = columns.into_iter().collect();
+    let chunk =
+        Chunk::from_native_row_ids(id, path.into(), Some(true), &row_ids, timelines, components)
+            .map_err(rerun_error)?;
+    rec.send_chunk(chunk);
+    Ok(())
 }
 
 /// One simulation's stream into a recording.

@@ -11,7 +11,7 @@ use crate::base::error::Result;
 use crate::model::{Model, BOOM_ANCHOR_LINK, KING_ANCHOR_LINK};
 use crate::sim::simulation::Outputs;
 
-use super::{rerun_error, TIMELINE};
+use super::{rerun_error, send_in_order, TIMELINE};
 
 /// The moving links in entity-path order (each the parent of the next), with their paths.
 pub const CHAIN: [(&str, &str); 5] = [
@@ -318,26 +318,22 @@ impl SceneBatch {
                 )
                 .columns_of_unit_batches()
                 .map_err(rerun_error)?;
-            rec.send_columns(self.path(path), [time.clone()], columns)
-                .map_err(rerun_error)?;
+            send_in_order(rec, self.path(path), time.clone(), columns)?;
         }
         let columns = rerun::LineStrips3D::new(self.cylinder.iter().copied())
             .columns_of_unit_batches()
             .map_err(rerun_error)?;
-        rec.send_columns(self.path(LUFF_CYLINDER), [time.clone()], columns)
-            .map_err(rerun_error)?;
+        send_in_order(rec, self.path(LUFF_CYLINDER), time.clone(), columns)?;
         let columns = rerun::Arrows3D::from_vectors(self.contact.iter().map(|c| c.1))
             .with_origins(self.contact.iter().map(|c| c.0))
             .columns_of_unit_batches()
             .map_err(rerun_error)?;
-        rec.send_columns(self.path("world/contact_force"), [time.clone()], columns)
-            .map_err(rerun_error)?;
+        send_in_order(rec, self.path("world/contact_force"), time.clone(), columns)?;
         if self.setpoints.iter().any(Option::is_some) {
             let columns = rerun::Points3D::new(self.setpoints.iter().flatten().copied())
                 .columns(self.setpoints.iter().map(|p| usize::from(p.is_some())))
                 .map_err(rerun_error)?;
-            rec.send_columns(self.path("world/setpoint"), [time], columns)
-                .map_err(rerun_error)?;
+            send_in_order(rec, self.path("world/setpoint"), time, columns)?;
         }
         if !self.trails.is_empty() {
             let time = TimeColumn::new_duration_secs(TIMELINE, self.trail_times_s.iter().copied());
@@ -345,8 +341,7 @@ impl SceneBatch {
             let columns = rerun::LineStrips3D::new(self.trails)
                 .columns_of_unit_batches()
                 .map_err(rerun_error)?;
-            rec.send_columns(path, [time], columns)
-                .map_err(rerun_error)?;
+            send_in_order(rec, path, time, columns)?;
         }
         Ok(())
     }

@@ -12,7 +12,7 @@ use crate::base::error::Result;
 use crate::control::CommandFrame;
 use crate::sim::simulation::Outputs;
 
-use super::{rerun_error, TIMELINE};
+use super::{rerun_error, send_in_order, TIMELINE};
 pub use crate::scenario::plot_groups::PlotOptions;
 
 pub use crate::runtime::signals::{for_each, groups, Group};
@@ -223,12 +223,12 @@ impl PlotBatch {
                 rerun::SerializedComponentBatch::new(array, rerun::Scalars::descriptor_scalars())
                     .partitioned(std::iter::repeat_n(n, steps))
                     .map_err(rerun_error)?;
-            rec.send_columns(
+            send_in_order(
+                rec,
                 format!("{}{}", self.root, g.path),
-                [time.clone()],
+                time.clone(),
                 [scalars],
-            )
-            .map_err(rerun_error)?;
+            )?;
             first += n;
         }
         Ok(())

@@ -3,11 +3,13 @@
 use std::path::Path;
 
 use rerun::external::re_uri::ProxyUri;
+use rerun::sink::{LogSink, MultiSink};
 use rerun::RecordingStream;
 
 use crate::base::error::{Error, Result};
 
 use super::blueprint;
+use super::file_writer::{Compression, FileWriter};
 
 /// Where a live copy of the stream goes.
 #[derive(Debug, Clone)]
@@ -59,11 +61,13 @@ fn live_uri(live: &Live) -> Result<ProxyUri> {
     }
 }
 
-/// A recording stream with the blueprint for `roots`, to the file `out`, to a live viewer,
-/// or to both (each gets everything). At least one of them must be given.
+/// A recording stream with the blueprint for `roots`, to the file `out` (encoded as
+/// `compression` says), to a live viewer, or to both (each gets everything). At least one
+/// of them must be given.
 pub fn open(
     app: &'static str,
     out: Option<&Path>,
+    compression: Compression,
     live: Option<&Live>,
     roots: &[&str],
 ) -> Result<RecordingStream> {
@@ -73,16 +77,25 @@ pub fn open(
     };
     let uri = live.map(live_uri).transpose()?;
     let builder = rerun::RecordingStreamBuilder::new(app);
+    let file = |path: &Path| -> Result<Box<dyn LogSink>> {
+        let writer = FileWriter::create(path, compression).map_err(|e| file_error(path, &e))?;
+        Ok(Box::new(writer))
+    };
     let rec = match (out, uri) {
-        (Some(path), None) => builder.save(path).map_err(|e| file_error(path, &e))?,
+        (Some(path), None) => {
+            let rec = builder.buffered().map_err(|e| file_error(path, &e))?;
+            rec.set_sink(file(path)?);
+            rec
+        }
         (None, Some(uri)) => builder
             .connect_grpc_opts(uri.to_string())
             .map_err(|e| Error::argument("--connect", uri, e.to_string()))?,
         (Some(path), Some(uri)) => {
-            let file = rerun::sink::FileSink::new(path).map_err(|e| file_error(path, &e))?;
-            builder
-                .set_sinks((file, rerun::sink::GrpcSink::new(uri)))
-                .map_err(|e| file_error(path, &e))?
+            let rec = builder.buffered().map_err(|e| file_error(path, &e))?;
+            let both: Vec<Box<dyn LogSink>> =
+                vec![file(path)?, Box::new(rerun::sink::GrpcSink::new(uri))];
+            rec.set_sink(Box::new(MultiSink::new(both)));
+            rec
         }
         (None, None) => {
             return Err(Error::Domain(
@@ -95,7 +108,7 @@ pub fn open(
     Ok(rec)
 }
 
-/// A recording stream to the `.rrd` file `out`, with the blueprint for `roots`.
+/// A recording stream to the `.rrd` file `out` (lz4), with the blueprint for `roots`.
 pub fn to_file(app: &'static str, out: &Path, roots: &[&str]) -> Result<RecordingStream> {
-    open(app, Some(out), None, roots)
+    open(app, Some(out), Compression::Lz4, None, roots)
 }

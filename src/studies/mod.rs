@@ -2,6 +2,7 @@
 //! backends, the static settling, the pressure-feedback cases, fig. 4.4's differentiation,
 //! sizing, the inertia report and the operability study.
 
+pub mod component_rates;
 pub mod control_summary;
 pub mod crosscheck;
 pub mod differentiation;

@@ -247,4 +247,20 @@ pub struct RecordArgs {
     /// Also stream to a running rerun viewer at this URL (rerun+http://127.0.0.1:9876/proxy).
     #[arg(long, value_name = "URL", conflicts_with = "spawn")]
     pub connect: Option<String>,
+    /// How the file is encoded: `auto` is lz4, except for an unpaced run on the equivalent
+    /// backend, which is written uncompressed (about twice the size) so that the writer keeps
+    /// pace with it.
+    #[arg(long, value_enum, default_value_t = CompressionArg::Auto)]
+    pub compression: CompressionArg,
+}
+
+/// The recording file's encoding, on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum CompressionArg {
+    /// lz4 where the writer keeps pace with it, uncompressed where it would not.
+    Auto,
+    /// lz4, as rerun's own file sink (about half the size).
+    Lz4,
+    /// Uncompressed.
+    Off,
 }

@@ -76,8 +76,10 @@ fn file_recorder(
     scenario: &Scenario,
     out: &std::path::Path,
 ) -> Result<Box<dyn Sink>> {
-    use gangway::recording::{self, Recorder};
-    let rec = recording::to_file("gangway-bench", out, &[""])?;
+    use gangway::recording::{self, Compression, Recorder};
+    // As `gangway run` writes it by default.
+    let compression = Compression::default_for(scenario.backend());
+    let rec = recording::open("gangway-bench", Some(out), compression, None, &[""])?;
     Ok(Box::new(Recorder::new(
         rec,
         model,
@@ -90,6 +92,17 @@ fn file_recorder(
 #[cfg(not(feature = "recording"))]
 fn file_recorder(_: &Model, _: &Scenario, _: &std::path::Path) -> Result<Box<dyn Sink>> {
     Err(crate::run::no_recording("bench"))
+}
+
+/// Files removed when dropped (at the end, or on an error).
+struct TempFiles(Vec<std::path::PathBuf>);
+
+impl Drop for TempFiles {
+    fn drop(&mut self) {
+        for f in &self.0 {
+            let _ = std::fs::remove_file(f);
+        }
+    }
 }
 
 /// How long each backend's severe-waves run is, in simulated s: long enough that the
@@ -109,6 +122,9 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
     }
     let stop = AtomicBool::new(false);
     let mut results = serde_json::Map::new();
+    // The recordings are removed at the end: removing a just-written file of 190 MB before
+    // the next run slowed that run by a third on this machine (the kernel freeing its pages).
+    let mut written = TempFiles(Vec::new());
     for backend in [Backend::Multibody, Backend::Equivalent] {
         let scenario = Scenario::load_with(
             model,
@@ -121,9 +137,9 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
         for recording in [false, cfg!(feature = "recording")] {
             // Best of three: the least disturbed run.
             let mut best: Option<Summary> = None;
-            for _ in 0..3 {
+            for k in 0..3 {
                 let out = std::env::temp_dir().join(format!(
-                    "gangway-bench-{}-{}.rrd",
+                    "gangway-bench-{}-{}-{k}.rrd",
                     backend.name(),
                     std::process::id()
                 ));
@@ -144,7 +160,7 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
                 };
                 let summary = run(model, &scenario, opts)?;
                 drop(recorder);
-                let _ = std::fs::remove_file(&out);
+                written.0.push(out);
                 if best
                     .as_ref()
                     .is_none_or(|b| summary.wall_time_s < b.wall_time_s)
@@ -180,6 +196,7 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
             overhead.into(),
         );
     }
+    drop(written);
     // The control system's cost: the operational cycle in severe waves under the PLC at its
     // 1 ms cycle, the share of the wall time spent in its cycles (best of three).
     let plc = Scenario::load_with(
@@ -217,6 +234,30 @@ pub fn main(model: &Model, a: BenchArgs) -> Result<()> {
         );
     }
     results.insert("multibody_rtf_plc".into(), summary.real_time_factor.into());
+    // Each part alone, in steps per wall second (figures to compare across machines).
+    use gangway::studies::component_rates::{hydraulic_steps_per_s, mechanics_steps_per_s};
+    let cycles = (PLC_DURATION_S / model.control.cycle_s).round();
+    let rates = [
+        ("hydraulic_steps_per_s", hydraulic_steps_per_s(model)?),
+        (
+            "multibody_mechanics_steps_per_s",
+            mechanics_steps_per_s(model, Backend::Multibody)?,
+        ),
+        (
+            "equivalent_mechanics_steps_per_s",
+            mechanics_steps_per_s(model, Backend::Equivalent)?,
+        ),
+        (
+            "controller_cycles_per_s",
+            cycles / summary.controller_wall_time_s.max(1e-9),
+        ),
+    ];
+    for (key, rate) in rates {
+        if !json {
+            println!("{key:32} {rate:12.0}");
+        }
+        results.insert(key.into(), rate.into());
+    }
     results.insert("plc_cost_percent".into(), share.into());
     results.insert("duration_s".into(), BENCH_DURATION_S.into());
     results.insert("plc_duration_s".into(), PLC_DURATION_S.into());

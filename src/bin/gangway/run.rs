@@ -201,7 +201,8 @@ pub fn recorder(
     controlled: bool,
     paced: bool,
 ) -> Result<Recording> {
-    use gangway::recording::{self, Live, Recorder};
+    use crate::args::CompressionArg;
+    use gangway::recording::{self, Compression, Live, Recorder};
     let live = if a.spawn {
         Some(Live::Spawn)
     } else {
@@ -216,7 +217,14 @@ pub fn recorder(
     if out.is_none() && live.is_none() {
         return Ok(Recording::none());
     }
-    let rec = recording::open("gangway", out.as_deref(), live.as_ref(), &[""])?;
+    let compression = match a.compression {
+        CompressionArg::Lz4 => Compression::Lz4,
+        CompressionArg::Off => Compression::Off,
+        // Paced or watched, the writer has time to spare.
+        CompressionArg::Auto if paced || live.is_some() => Compression::Lz4,
+        CompressionArg::Auto => Compression::default_for(scenario.backend()),
+    };
+    let rec = recording::open("gangway", out.as_deref(), compression, live.as_ref(), &[""])?;
     let period = if live.is_some() {
         recording::LIVE_SEND_PERIOD_S
     } else if paced {
