@@ -181,18 +181,29 @@ struct Stated {
     bumper_n: [f64; 3],
 }
 
-fn stated(scenario: &str, delay_ms: u32) -> Stated {
+fn stated(controller: &str, scenario: &str, delay_ms: u32) -> Stated {
     let readme = include_str!("../docs/control.md");
+    // The spec's table has no controller column; the others' tables name theirs first.
     let row = readme
         .lines()
         .find(|l| {
             let cells: Vec<&str> = l.split('|').map(str::trim).collect();
-            cells.len() == 8 && cells[1] == scenario && cells[2] == delay_ms.to_string()
+            if controller == "spec" {
+                cells.len() == 8 && cells[1] == scenario && cells[2] == delay_ms.to_string()
+            } else {
+                cells.len() == 9
+                    && cells[1] == controller
+                    && cells[2] == scenario
+                    && cells[3] == delay_ms.to_string()
+            }
         })
         .unwrap_or_else(|| {
-            panic!("docs/control.md's hover table has no row {scenario} {delay_ms}")
+            panic!("docs/control.md's hover tables have no row {controller} {scenario} {delay_ms}")
         });
-    let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+    let mut cells: Vec<&str> = row.split('|').map(str::trim).collect();
+    if controller != "spec" {
+        cells.remove(1);
+    }
     let n = |s: &str| s.parse::<f64>().unwrap();
     let band: Vec<f64> = cells[6].split('/').map(|x| n(x.trim())).collect();
     Stated {
@@ -213,19 +224,30 @@ fn within_margin(what: &str, measured: f64, figure: f64) {
     );
 }
 
-/// Checks one row of the table against an independent measurement of the run.
-fn check_row(truth: &Truth, name: &str, delay_ms: u32) {
-    let text = if delay_ms == 0 {
+/// What was measured of one row: hold max and RMS, AMC max (mm), the settled bumper's
+/// min / mean / max (N).
+struct Measured {
+    hold_max_mm: f64,
+    /// Over the spec's own hold, 42-58 s (issue 27's measure of its targets).
+    hold_42_58_max_mm: f64,
+    amc_max_mm: f64,
+    bumper_n: [f64; 3],
+}
+
+/// Checks one row of the tables (`controller` "spec" or "pi") against an independent
+/// measurement of the run; what it measured.
+fn check_row(truth: &Truth, controller: &str, name: &str, delay_ms: u32) -> Measured {
+    let text = if delay_ms == 0 && controller == "spec" {
         shipped(name).to_string()
     } else {
         let s = delay_ms as f64 * 1e-3;
         with_plc(
             name,
-            &format!("sensor_delay_s = {s}\ncommand_delay_s = {s}"),
+            &format!("controller = \"{controller}\"\nsensor_delay_s = {s}\ncommand_delay_s = {s}"),
         )
     };
     let (s, summary, rows) = trace(&truth.model, name, &text);
-    let want = stated(name, delay_ms);
+    let want = stated(controller, name, delay_ms);
     let amc_from = amc_from_s(name);
     let hold: Vec<f64> = rows
         .iter()
@@ -238,7 +260,7 @@ fn check_row(truth: &Truth, name: &str, delay_ms: u32) {
         .collect();
     assert!(hold.len() > 20_000, "{name}: {} hold steps", hold.len());
     let (max, rms) = max_rms(&hold);
-    let at = format!("{name} at {delay_ms} ms");
+    let at = format!("{controller} {name} at {delay_ms} ms");
     within_margin(&format!("{at}: hold max (mm)"), max, want.hold_max_mm);
     within_margin(&format!("{at}: hold RMS (mm)"), rms, want.hold_rms_mm);
     // All of AMC: from entry + its ramp to AMC off at 140 s, bumper mode included.
@@ -271,7 +293,7 @@ fn check_row(truth: &Truth, name: &str, delay_ms: u32) {
     );
     let mean = band.iter().sum::<f64>() / band.len() as f64;
     eprintln!(
-        "{name} {delay_ms} ms: hold max {max:.1} RMS {rms:.1} mm, AMC max {:.1} mm, bumper {lo:.0} / {mean:.0} / {hi:.0} N",
+        "{controller} {name} {delay_ms} ms: hold max {max:.1} RMS {rms:.1} mm, AMC max {:.1} mm, bumper {lo:.0} / {mean:.0} / {hi:.0} N",
         max_rms(&amc).0
     );
     within_margin(
@@ -300,13 +322,29 @@ fn check_row(truth: &Truth, name: &str, delay_ms: u32) {
         0.5,
         "mm",
     );
+    let spec_hold: Vec<f64> = rows
+        .iter()
+        .filter(|r| (42.0..58.0).contains(&r.t))
+        .filter_map(|r| truth.error_mm(&s, r))
+        .collect();
+    assert!(
+        spec_hold.len() > 7_900,
+        "{at}: {} steps in 42-58 s",
+        spec_hold.len()
+    );
+    Measured {
+        hold_max_mm: max,
+        hold_42_58_max_mm: max_rms(&spec_hold).0,
+        amc_max_mm: max_rms(&amc).0,
+        bumper_n: [lo, mean, hi],
+    }
 }
 
 #[test]
 fn the_operational_cycle_in_normal_waves_holds_the_manuals_hover_and_bumper_figures() {
     let truth = Truth::new();
     for delay in [0, 10] {
-        check_row(&truth, "operation-normal", delay);
+        check_row(&truth, "spec", "operation-normal", delay);
     }
 }
 
@@ -314,7 +352,7 @@ fn the_operational_cycle_in_normal_waves_holds_the_manuals_hover_and_bumper_figu
 fn the_operational_cycle_in_severe_waves_holds_the_manuals_hover_and_bumper_figures() {
     let truth = Truth::new();
     for delay in [0, 10] {
-        check_row(&truth, "operation-severe", delay);
+        check_row(&truth, "spec", "operation-severe", delay);
     }
 }
 
@@ -322,8 +360,61 @@ fn the_operational_cycle_in_severe_waves_holds_the_manuals_hover_and_bumper_figu
 fn the_operational_cycle_in_local_waves_holds_the_manuals_hover_and_bumper_figures() {
     let truth = Truth::new();
     for delay in [0, 10] {
-        check_row(&truth, "operation-local", delay);
+        check_row(&truth, "spec", "operation-local", delay);
     }
+}
+
+/// The `pi` controller's rows of docs/control.md at 0 and 10 ms, and issue 27's targets at
+/// 0 ms with the spec's 5 Hz valves: the hold (the spec's, 42-58 s) under 25 mm in severe
+/// waves and under 35 mm in local waves with rotations; the bumper within 4000 ± 1000 N from 2 s after contact in
+/// severe, normal and local waves.
+#[test]
+fn the_pi_controller_holds_its_figures_and_the_hover_and_bumper_targets() {
+    let truth = Truth::new();
+    for name in ["operation-normal", "operation-severe", "operation-local"] {
+        let m = check_row(&truth, "pi", name, 0);
+        let [lo, _, hi] = m.bumper_n;
+        assert!(
+            (3000.0..=5000.0).contains(&lo) && (3000.0..=5000.0).contains(&hi),
+            "{name}: bumper {lo:.0}-{hi:.0} N"
+        );
+        let target_mm = match name {
+            "operation-severe" => Some(25.0),
+            "operation-local" => Some(35.0),
+            _ => None,
+        };
+        eprintln!("pi {name}: 42-58 s max {:.1} mm", m.hold_42_58_max_mm);
+        if let Some(t) = target_mm {
+            assert!(
+                m.hold_42_58_max_mm < t,
+                "{name}: 42-58 s max {:.1} mm",
+                m.hold_42_58_max_mm
+            );
+        }
+        assert!(m.hold_max_mm <= m.amc_max_mm);
+        check_row(&truth, "pi", name, 10);
+    }
+}
+
+/// The limit case: the `pi` controller with no integral (T_i = 0 on every axis) is the
+/// spec's, bit for bit, over the main job's first 30 s (AMC entry and the approach).
+#[test]
+fn the_pi_controller_without_its_integral_is_the_spec_bit_for_bit() {
+    let truth = Truth::new();
+    let mut model = truth.model.clone();
+    model.control.pi.integral_time_s = [0.0; 3];
+    let short = |text: &str| text.replace("duration_s = 165.0", "duration_s = 30.0");
+    let spec = short(shipped("operation-normal"));
+    let pi = short(&with_plc("operation-normal", "controller = \"pi\""));
+    let (_, _, a) = trace(&model, "operation-normal", &spec);
+    let (_, _, b) = trace(&model, "operation-normal", &pi);
+    assert_eq!(a.len(), b.len());
+    assert!(a.len() > 14_000, "{} steps", a.len());
+    let bits = |r: &Row| r.q.as_vector().map(f64::to_bits);
+    assert!(a.iter().zip(&b).all(|(x, y)| bits(x) == bits(y)));
+    // And with its integral, it is not.
+    let (_, _, c) = trace(&truth.model, "operation-normal", &pi);
+    assert!(a.iter().zip(&c).any(|(x, y)| bits(x) != bits(y)));
 }
 
 /// Normal waves: the bumper within 4000 ± 1000 N, min and max, from 2 s after contact.

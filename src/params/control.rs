@@ -71,6 +71,36 @@ pub enum MruRates {
     Differentiated,
 }
 
+/// Which control system runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// The spec's structure (section 3.4, eq. 3.2-3.3): P + rate feed-forward per joint, the
+    /// force loop on ρ, high-passed pressure feedback, with the gains of this file.
+    Spec,
+    /// The spec's, with integral action on the joint loops (`[pi]`).
+    Pi,
+}
+
+impl ControllerKind {
+    pub fn name(&self) -> &'static str {
+        match self {
+            ControllerKind::Spec => "spec",
+            ControllerKind::Pi => "pi",
+        }
+    }
+}
+
+hydraulics::parameters! {
+    /// `[pi]`: the `pi` controller's integral action, u = K_p (e + ∫e dt / T_i) + K_ff q̇_sp
+    /// per joint.
+    pub struct PiParams {
+        /// The integral time T_i per axis (slew, luff, telescope), in s (0: none, the spec's
+        /// P loop on that axis).
+        integral_time_s[3] = "integral_time_s" in Si, Within(0.0, 1e3);
+    }
+}
+
 hydraulics::parameters! {
     /// `[setpoint]`: how fast the operator moves the hover setpoint, and the AMC ramps.
     pub struct SetpointParams {
@@ -200,6 +230,9 @@ hydraulics::parameters! {
     pub struct ControlParams {
         /// The PLC cycle, in s.
         cycle_s = "cycle_s" in Si, Within(1e-4, 0.1);
+        /// Which control system runs: the spec's, or the spec's with integral action.
+        controller = "controller" as ControllerKind;
+        pi: PiParams = "pi";
         link: LinkParams = "link";
         encoders: EncoderParams = "encoders";
         position: PositionParams = "position";

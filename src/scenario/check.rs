@@ -319,6 +319,9 @@ impl Source<'_> {
         if let Some(v) = o.mru_rates {
             control_params.position.mru_rates = v;
         }
+        if let Some(v) = o.controller {
+            control_params.controller = v;
+        }
         control_params.validate(self.file).map_err(|e| match &e {
             // The link's values come from [plc] here (the file's or an override).
             Error::Invalid {

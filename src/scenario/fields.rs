@@ -152,5 +152,7 @@ crate::fields! {
         doc: "The link's jitter, uniform up to this on each delay.", };
     PLC_MRU_RATES = { table: "plc", name: "mru_rates", kind: Kind::Choice(&["measured", "differentiated"]), default: "control.toml's",
         doc: "The MRU's own rates, or its positions differentiated (section 2.3.2).", };
+    PLC_CONTROLLER = { table: "plc", name: "controller", kind: Kind::Choice(&["spec", "pi"]), default: "control.toml's",
+        doc: "Which control system runs: the spec's, or the spec's with integral action (`[pi]`).", };
 
 }

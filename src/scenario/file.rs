@@ -29,6 +29,8 @@ pub struct PlcSection {
     pub jitter_s: Option<f64>,
     /// The MRU's own rates, or its positions differentiated (section 2.3.2).
     pub mru_rates: Option<crate::params::MruRates>,
+    /// Which control system runs (`control.toml`'s `controller`).
+    pub controller: Option<crate::params::ControllerKind>,
 }
 
 #[derive(Debug, Clone, Deserialize)]

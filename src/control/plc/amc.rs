@@ -1,5 +1,6 @@
 //! Active motion compensation: the setpoint in the world, the position loop on the joints
-//! with the rate feed-forward (section 3.4.1, eq. 2.33-2.35, 3.2-3.3).
+//! with the rate feed-forward (section 3.4.1, eq. 2.33-2.35, 3.2-3.3), and for the `pi`
+//! controller the loop's integral.
 
 use nalgebra::Vector3;
 
@@ -11,6 +12,7 @@ use crate::control::status::Mode;
 use crate::control::SensorFrame;
 use crate::model::joints::JointPositions;
 use crate::model::kinematics::{cartesian_to_cylindrical, cylindrical_to_cartesian};
+use crate::params::ControllerKind;
 
 /// What a cycle has reckoned from its frame before the hover loop: the PLC's time and
 /// cycle, the joints, the tip in the gangway frame and in the world, the vessel's frame.
@@ -120,6 +122,15 @@ impl Plc {
             self.following_error[a] = e;
             let part = &mut parts[a];
             part.proportional = gains[a] * e;
+            let t_i = self.p.pi.integral_time_s[k];
+            if self.p.controller == ControllerKind::Pi && t_i > 0.0 {
+                // The position loop's integral (in its proportional part): it stops while
+                // a valve saturates (anti-windup) and grows with the entry ramp's weight.
+                if !self.saturated {
+                    self.integral[a] += w * e * dt;
+                }
+                part.proportional += gains[a] * self.integral[a] / t_i;
+            }
             let q_dot_max = if q_dot_sp[k] >= 0.0 {
                 self.design.max_joint_speed[a]
             } else {

@@ -91,6 +91,8 @@ pub struct Plc {
     mru: MruDifferentiator,
     /// The hover setpoint moved in the last cycle.
     setpoint_moving: bool,
+    /// The `pi` controller's joint-error integrals ∫e dt since AMC began (rad·s, m·s).
+    integral: PerAxis<f64>,
 }
 
 impl Plc {
@@ -130,6 +132,7 @@ impl Plc {
                 p.position.mru_differentiator_timeout_s,
                 p.position.mru_rate_filter_s,
             ),
+            integral: PerAxis::default(),
         }
     }
 

@@ -57,6 +57,7 @@ impl Plc {
                     Ok(_) => {
                         self.setpoint_w = *r_tip_w;
                         self.amc_since_s = t;
+                        self.integral = PerAxis::default();
                         self.mode = Mode::Amc;
                         self.exit_from = None;
                         self.log(t, Mode::Amc, None);
