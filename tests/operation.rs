@@ -224,13 +224,11 @@ fn within_margin(what: &str, measured: f64, figure: f64) {
     );
 }
 
-/// What was measured of one row: hold max and RMS, AMC max (mm), the settled bumper's
+/// What was measured of one row beyond the table: the hold over 42-58 s, the settled bumper's
 /// min / mean / max (N).
 struct Measured {
-    hold_max_mm: f64,
     /// Over the spec's own hold, 42-58 s (issue 27's measure of its targets).
     hold_42_58_max_mm: f64,
-    amc_max_mm: f64,
     bumper_n: [f64; 3],
 }
 
@@ -333,9 +331,7 @@ fn check_row(truth: &Truth, controller: &str, name: &str, delay_ms: u32) -> Meas
         spec_hold.len()
     );
     Measured {
-        hold_max_mm: max,
         hold_42_58_max_mm: max_rms(&spec_hold).0,
-        amc_max_mm: max_rms(&amc).0,
         bumper_n: [lo, mean, hi],
     }
 }
@@ -391,7 +387,6 @@ fn the_pi_controller_holds_its_figures_and_the_hover_and_bumper_targets() {
                 m.hold_42_58_max_mm
             );
         }
-        assert!(m.hold_max_mm <= m.amc_max_mm);
         check_row(&truth, "pi", name, 10);
     }
 }

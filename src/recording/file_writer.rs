@@ -9,7 +9,6 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::mpsc;
-use std::sync::Mutex;
 use std::time::Duration;
 
 use rerun::external::re_build_info::CrateVersion;
@@ -58,8 +57,9 @@ enum Command {
 
 /// A log sink that encodes into one file on a thread of its own.
 pub struct FileWriter {
-    tx: Mutex<Option<mpsc::SyncSender<Command>>>,
-    handle: Mutex<Option<std::thread::JoinHandle<()>>>,
+    /// Taken (closed) on drop, which ends the writer after its footer.
+    tx: Option<mpsc::SyncSender<Command>>,
+    handle: Option<std::thread::JoinHandle<()>>,
     path: PathBuf,
 }
 
@@ -100,8 +100,8 @@ impl FileWriter {
             .name("gangway-file".into())
             .spawn(move || write_all(encoder, rx))?;
         Ok(FileWriter {
-            tx: Mutex::new(Some(tx)),
-            handle: Mutex::new(Some(handle)),
+            tx: Some(tx),
+            handle: Some(handle),
             path: path.to_path_buf(),
         })
     }
@@ -113,19 +113,17 @@ impl FileWriter {
 
 impl LogSink for FileWriter {
     fn send(&self, msg: LogMsg) {
-        if let Ok(tx) = self.tx.lock() {
-            if let Some(tx) = tx.as_ref() {
-                let _ = tx.send(Command::Send(Box::new(msg)));
-            }
+        if let Some(tx) = &self.tx {
+            let _ = tx.send(Command::Send(Box::new(msg)));
         }
     }
 
     fn flush_blocking(&self, timeout: Duration) -> Result<(), SinkFlushError> {
         let (done_tx, done_rx) = mpsc::sync_channel(1);
-        let sent = self.tx.lock().is_ok_and(|tx| {
-            tx.as_ref()
-                .is_some_and(|tx| tx.send(Command::Flush(done_tx)).is_ok())
-        });
+        let sent = self
+            .tx
+            .as_ref()
+            .is_some_and(|tx| tx.send(Command::Flush(done_tx)).is_ok());
         if !sent {
             return Err(self.stopped());
         }
@@ -148,10 +146,8 @@ impl LogSink for FileWriter {
 impl Drop for FileWriter {
     fn drop(&mut self) {
         // Closing the channel ends the writer after its footer; wait for that.
-        if let Ok(mut tx) = self.tx.lock() {
-            tx.take();
-        }
-        if let Some(h) = self.handle.lock().ok().and_then(|mut h| h.take()) {
+        self.tx = None;
+        if let Some(h) = self.handle.take() {
             let _ = h.join();
         }
     }

@@ -27,8 +27,6 @@ use crate::sim::brakes::Holds;
 use crate::sim::contact::{ContactState, TurbineContact};
 use crate::sim::hydraulic_circuits::Circuits;
 use crate::sim::motion_sampler::MotionSampler;
-use crate::sim::plant::equivalent::EquivalentPlant;
-use crate::sim::plant::multibody::MultibodyPlant;
 use crate::sim::plant::{ActuatorEfforts, ActuatorMotions, Backend, JointState, Plant};
 use crate::sim::vessel_motion::{MotionSource, VesselState};
 
@@ -208,12 +206,7 @@ impl Simulation {
             .luff
             .preload(luff.force_from_torque(hold[1], q.luff_angle_rad));
         circuits.telescope.preload(hold[2]);
-        let plant: Box<dyn Plant> = match backend {
-            Backend::Multibody => {
-                Box::new(MultibodyPlant::new(model, q, stepping.solver_iterations)?)
-            }
-            Backend::Equivalent => Box::new(EquivalentPlant::new(model, q)?),
-        };
+        let plant = backend.plant(model, q, stepping.solver_iterations)?;
         let joint_stops = Self::joint_stops(model)?;
         let motions = plant.actuator_motions();
         let joints = plant.joints();

@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
 use hydraulics::mass_load::MassLoad;
 use hydraulics::{ActuatorLoad, ActuatorMotion, Circuit};
@@ -15,7 +15,8 @@ use crate::model::joint_space_dynamics::{gravity_load, mass_matrix, vessel_gravi
 use crate::model::joints::JointPositions;
 use crate::model::Model;
 use crate::sim::hydraulic_circuits::Circuits;
-use crate::sim::plant::{equivalent::EquivalentPlant, multibody::MultibodyPlant, Backend, Plant};
+use crate::sim::motion6::Motion6;
+use crate::sim::plant::Backend;
 use crate::sim::simulation::Stepping;
 use crate::sim::vessel_motion::VesselState;
 
@@ -120,10 +121,7 @@ pub fn hydraulic_steps_per_s(model: &Model) -> Result<f64> {
 pub fn mechanics_steps_per_s(model: &Model, backend: Backend) -> Result<f64> {
     let stepping = Stepping::from_params(&model.params);
     let q = JointPositions::default();
-    let plant: Box<dyn Plant> = match backend {
-        Backend::Multibody => Box::new(MultibodyPlant::new(model, &q, stepping.solver_iterations)?),
-        Backend::Equivalent => Box::new(EquivalentPlant::new(model, &q)?),
-    };
+    let plant = backend.plant(model, &q, stepping.solver_iterations)?;
     let tau = gravity_load(&model.mechanism, &q, &vessel_gravity(0.0, 0.0, 9.81));
     let holding = |effort: f64| ActuatorLoad {
         pressure_effort: effort,
@@ -136,15 +134,7 @@ pub fn mechanics_steps_per_s(model: &Model, backend: Backend) -> Result<f64> {
         holding(model.luff_geometry().force_from_torque(tau[1], 0.0)),
         holding(tau[2]),
     );
-    let vessel = VesselState {
-        position_m: Vector3::zeros(),
-        attitude: UnitQuaternion::identity(),
-        velocity_m_s: Vector3::zeros(),
-        acceleration_m_s2: Vector3::zeros(),
-        angular_velocity_rad_s: Vector3::zeros(),
-        angular_acceleration_rad_s2: Vector3::zeros(),
-        dofs: [0.0; 6],
-    };
+    let vessel = VesselState::from_motion(&Motion6::default());
     const STEPS: usize = 2_000;
     let dt = stepping.mechanics_step_s;
     Ok(best_rate(STEPS, || {

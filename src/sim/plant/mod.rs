@@ -25,6 +25,21 @@ pub enum Backend {
 }
 
 impl Backend {
+    /// This backend's plant at joint positions `q`, with `solver_iterations` for rapier.
+    pub fn plant(
+        &self,
+        model: &crate::model::Model,
+        q: &JointPositions,
+        solver_iterations: usize,
+    ) -> crate::base::error::Result<Box<dyn Plant>> {
+        Ok(match self {
+            Backend::Multibody => {
+                Box::new(multibody::MultibodyPlant::new(model, q, solver_iterations)?)
+            }
+            Backend::Equivalent => Box::new(equivalent::EquivalentPlant::new(model, q)?),
+        })
+    }
+
     pub fn name(&self) -> &'static str {
         match self {
             Backend::Multibody => "multibody",
