@@ -232,19 +232,30 @@ struct Measured {
     bumper_n: [f64; 3],
 }
 
-/// Checks one row of the tables (`controller` "spec" or "pi") against an independent
-/// measurement of the run; what it measured.
+/// The `pi` controller with its Smith predictor set to the link's round trip, as the tables
+/// name it.
+const PI_PREDICTOR: &str = "pi + predictor";
+
+/// Checks one row of the tables (`controller` "spec", "pi" or [`PI_PREDICTOR`]) against an
+/// independent measurement of the run; what it measured.
 fn check_row(truth: &Truth, controller: &str, name: &str, delay_ms: u32) -> Measured {
+    let s = delay_ms as f64 * 1e-3;
+    let mut model = truth.model.clone();
+    let kind = if controller == PI_PREDICTOR {
+        model.control.pi.predictor_delay_s = 2.0 * s;
+        "pi"
+    } else {
+        controller
+    };
     let text = if delay_ms == 0 && controller == "spec" {
         shipped(name).to_string()
     } else {
-        let s = delay_ms as f64 * 1e-3;
         with_plc(
             name,
-            &format!("controller = \"{controller}\"\nsensor_delay_s = {s}\ncommand_delay_s = {s}"),
+            &format!("controller = \"{kind}\"\nsensor_delay_s = {s}\ncommand_delay_s = {s}"),
         )
     };
-    let (s, summary, rows) = trace(&truth.model, name, &text);
+    let (s, summary, rows) = trace(&model, name, &text);
     let want = stated(controller, name, delay_ms);
     let amc_from = amc_from_s(name);
     let hold: Vec<f64> = rows
@@ -388,6 +399,29 @@ fn the_pi_controller_holds_its_figures_and_the_hover_and_bumper_targets() {
             );
         }
         check_row(&truth, "pi", name, 10);
+    }
+}
+
+/// Issue 27's delay target: with 20 ms each way the `pi` controller's Smith predictor, set
+/// to the 40 ms round trip, holds the tip within 100 mm over the spec's hold (42-58 s) in
+/// severe waves, where the same controller without it does not. Its rows of docs/control.md
+/// at 10 and 20 ms in all three seas, and the row without it.
+#[test]
+fn the_smith_predictor_holds_the_hover_target_with_20_ms_each_way() {
+    let truth = Truth::new();
+    let without = check_row(&truth, "pi", "operation-severe", 20);
+    let with = check_row(&truth, PI_PREDICTOR, "operation-severe", 20);
+    eprintln!(
+        "severe, 20 ms each way, 42-58 s max: {:.1} mm with the predictor, {:.1} mm without",
+        with.hold_42_58_max_mm, without.hold_42_58_max_mm
+    );
+    assert!(with.hold_42_58_max_mm < 100.0);
+    assert!(without.hold_42_58_max_mm > 100.0);
+    check_row(&truth, PI_PREDICTOR, "operation-severe", 10);
+    for name in ["operation-normal", "operation-local"] {
+        for delay in [10, 20] {
+            check_row(&truth, PI_PREDICTOR, name, delay);
+        }
     }
 }
 
@@ -726,4 +760,124 @@ fn the_operational_cycles_end_at_their_initial_pose_without_an_alarm() {
             .collect();
         assert!(plc.is_empty(), "{name} at 20 ms: {plc:?}");
     }
+}
+
+/// Each plant step: its time, the luffing command applied over it (as the loop computed it,
+/// before the deadband compensation, arrived over the link) and the plant's luff angle.
+#[derive(Default)]
+struct Applied {
+    luff: f64,
+    rows: Vec<(f64, f64, f64)>,
+}
+
+impl Sink for Applied {
+    fn observe_control(&mut self, c: &CommandFrame, _: &[ModeEvent]) -> gangway::Result<()> {
+        let parts = c.status.map(|s| s.parts.luff.deadband).unwrap_or(0.0);
+        self.luff = c.valves.luff - parts;
+        Ok(())
+    }
+    fn observe(&mut self, out: &Outputs) -> gangway::Result<Flow> {
+        let q = out.joints.positions.luff_angle_rad;
+        self.rows.push((out.time_s, self.luff, q));
+        Ok(Flow::Continue)
+    }
+}
+
+/// The Smith predictor's model against the plant: over the hold in severe waves with 20 ms
+/// each way, what the commands in flight move the luffing at the valve's nominal joint speed
+/// (u q̇_max, A_a/A_b faster lowering) against what the plant's luffing joint does over the
+/// 40 ms round trip. The model leaves out the valve's lag (2ζ/ω_n = 51 ms: a window's motion
+/// is that of commands T_v earlier) and the pressure compensator's band (up to δ = 9.5 % more
+/// flow), so lifting, its residual stays within δ|P| + q̇_max T_v |Δu| in RMS and under half
+/// the motion. Lowering it does not: the counterbalance valve opens only once the rod side's
+/// pressure has built up to its pilot setting, a dead time the model has not, and the
+/// residual exceeds the motion. docs/control.md states both.
+#[test]
+fn the_smith_predictors_motion_in_flight_is_the_plants_within_the_valves_lag_and_gain() {
+    let truth = Truth::new();
+    let mut model = truth.model.clone();
+    let (d, l) = (0.02, 0.04);
+    model.control.pi.predictor_delay_s = l;
+    let name = "operation-severe";
+    let text = with_plc(
+        name,
+        &format!("controller = \"pi\"\nsensor_delay_s = {d}\ncommand_delay_s = {d}"),
+    )
+    .replace("duration_s = 165.0", "duration_s = 60.0");
+    let s = Scenario::parse(&model, name, &format!("{name}.toml"), &text, None).unwrap();
+    let mut applied = Applied::default();
+    let stop = AtomicBool::new(false);
+    run(
+        &model,
+        &s,
+        RunOptions {
+            realtime: false,
+            sinks: vec![&mut applied],
+            stop: &stop,
+            controller: None,
+        },
+    )
+    .unwrap();
+    let design = gangway::control::PlcDesign::from_model(&model).unwrap();
+    let (up, down) = (
+        design.max_joint_speed.luff,
+        design.max_joint_speed_negative.luff,
+    );
+    let comp = &model.params.luffing.pressure_compensator;
+    let nominal = model
+        .params
+        .luffing
+        .directional_valve
+        .nominal_pressure_drop_pa;
+    let delta = ((comp.setting_pa + comp.spring_band_pa) / nominal).sqrt() - 1.0;
+    let v = &model.params.directional_valve;
+    let lag_s = 2.0 * v.damping_ratio / (std::f64::consts::TAU * v.bandwidth_hz);
+    let step_s = model.params.simulation.mechanics_step_s;
+    let rows = &applied.rows;
+    let steps = (l / step_s).round() as usize;
+    // Sums of squares of the residual, the motion and the bound, lifting and lowering.
+    let mut sums = [[0.0; 4]; 2];
+    for (i, &(t, _, q)) in rows.iter().enumerate() {
+        if !(42.0..58.0).contains(&t) {
+            continue;
+        }
+        // The commands the predictor sums at the cycle that reads this step's sample (sent
+        // over the last L) arrive over [t, t + L): their motion against the plant's.
+        let window = &rows[i + 1..=i + steps];
+        let speed = |u: f64| if u >= 0.0 { up } else { down };
+        let predicted: f64 = window.iter().map(|&(_, u, _)| u * speed(u) * step_s).sum();
+        let actual = window[steps - 1].2 - q;
+        let du = window[steps - 1].1 - window[0].1;
+        let bound = delta * predicted.abs() + up.max(down) * lag_s * du.abs();
+        let s = &mut sums[usize::from(predicted < 0.0)];
+        s[0] += (actual - predicted).powi(2);
+        s[1] += actual.powi(2);
+        s[2] += bound.powi(2);
+        s[3] += 1.0;
+    }
+    let rms = sums.map(|s| [s[0], s[1], s[2]].map(|x| (x / s[3]).sqrt()));
+    for (k, what) in ["lifting", "lowering"].iter().enumerate() {
+        let [r, a, b] = rms[k];
+        eprintln!(
+            "luff over 40 ms, {what} ({} windows): motion {:.3} mrad RMS, residual {:.3}, bound {:.3} (T_v {:.0} ms, δ {:.1} %)",
+            sums[k][3],
+            a * 1e3,
+            r * 1e3,
+            b * 1e3,
+            lag_s * 1e3,
+            delta * 100.0
+        );
+    }
+    assert!(sums[0][3] > 3000.0 && sums[1][3] > 1000.0);
+    let [r, a, b] = rms[0];
+    assert!(r <= b, "lifting: residual {r:.2e} above the bound {b:.2e}");
+    assert!(
+        r < 0.5 * a,
+        "lifting: residual {r:.2e} against the motion {a:.2e}"
+    );
+    let [r, a, _] = rms[1];
+    assert!(
+        r > a,
+        "lowering: residual {r:.2e} within the motion {a:.2e}"
+    );
 }

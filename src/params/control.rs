@@ -98,6 +98,10 @@ hydraulics::parameters! {
         /// The integral time T_i per axis (slew, luff, telescope), in s (0: none, the spec's
         /// P loop on that axis).
         integral_time_s[3] = "integral_time_s" in Si, Within(0.0, 1e3);
+        /// The round trip the joint loops' Smith predictor removes, in s (0: none). The
+        /// joints' motion over it is predicted from the commands sent in it, each at its
+        /// valve's nominal joint speed, and the setpoint moved ahead by its rate.
+        predictor_delay_s = "predictor_delay_s" in Si, Within(0.0, 1.0);
     }
 }
 

@@ -112,6 +112,8 @@ impl Plc {
         );
         let mut parts = PerAxis::<CommandParts>::default();
         let mut u = PerAxis::default();
+        let pi = self.p.controller == ControllerKind::Pi;
+        let moved_in_flight = self.moved_in_flight(dt);
         for a in Axis::ALL {
             let k = a.index();
             let mut e = q_sp.as_vector()[k] - q.as_vector()[k];
@@ -120,10 +122,16 @@ impl Plc {
                     - std::f64::consts::PI;
             }
             self.following_error[a] = e;
+            if pi && self.p.pi.predictor_delay_s > 0.0 {
+                // The Smith predictor: the error when this cycle's command arrives, the
+                // setpoint moved ahead by its rate over the round trip, the joint by what the
+                // commands in flight will have moved it.
+                e += q_dot_sp[k] * self.p.pi.predictor_delay_s - moved_in_flight[a];
+            }
             let part = &mut parts[a];
             part.proportional = gains[a] * e;
             let t_i = self.p.pi.integral_time_s[k];
-            if self.p.controller == ControllerKind::Pi && t_i > 0.0 {
+            if pi && t_i > 0.0 {
                 // The position loop's integral (in its proportional part): it stops while
                 // a valve saturates (anti-windup) and grows with the entry ramp's weight.
                 if !self.saturated {
@@ -140,6 +148,35 @@ impl Plc {
             u[a] = part.proportional + part.feed_forward;
         }
         Ok((u, parts))
+    }
+
+    /// Remembers a cycle's command for the Smith predictor, as long as its round trip.
+    pub(super) fn remember_sent(&mut self, u: &PerAxis<f64>) {
+        let n = (self.p.pi.predictor_delay_s / self.p.cycle_s).round() as usize;
+        if self.p.controller != ControllerKind::Pi || n == 0 {
+            return;
+        }
+        if self.in_flight.len() == n {
+            self.in_flight.pop_front();
+        }
+        self.in_flight.push_back(*u);
+    }
+
+    /// How far the commands sent over the round trip move each joint, each at its valve's
+    /// nominal joint speed (rad, rad, m): what the encoders do not show yet.
+    fn moved_in_flight(&self, dt: f64) -> PerAxis<f64> {
+        let mut moved = PerAxis::default();
+        for u in &self.in_flight {
+            for a in Axis::ALL {
+                let speed = if u[a] >= 0.0 {
+                    self.design.max_joint_speed[a]
+                } else {
+                    self.design.max_joint_speed_negative[a]
+                };
+                moved[a] += u[a] * speed * dt;
+            }
+        }
+        moved
     }
 
     /// The joint setpoint for a local setpoint, or why there is none.

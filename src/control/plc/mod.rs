@@ -93,6 +93,8 @@ pub struct Plc {
     setpoint_moving: bool,
     /// The `pi` controller's joint-error integrals ∫e dt since AMC began (rad·s, m·s).
     integral: PerAxis<f64>,
+    /// The commands sent over the Smith predictor's round trip, oldest first.
+    in_flight: std::collections::VecDeque<PerAxis<f64>>,
 }
 
 impl Plc {
@@ -133,6 +135,7 @@ impl Plc {
                 p.position.mru_rate_filter_s,
             ),
             integral: PerAxis::default(),
+            in_flight: std::collections::VecDeque::new(),
         }
     }
 
@@ -301,6 +304,7 @@ impl Controller for Plc {
         self.saturated = Axis::ALL.iter().any(|&a| u[a].abs() >= 1.0);
         let u = u.map(|_, v| v.clamp(-1.0, 1.0));
         self.last_output = u;
+        self.remember_sent(&u);
         if matches!(self.mode, Mode::Amc | Mode::Bumper | Mode::Disconnect) {
             self.check_motion(t, dt, &u, &q);
             if self.mode == Mode::Safe {
