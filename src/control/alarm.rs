@@ -93,6 +93,9 @@ impl AlarmBoard {
         source: &'static str,
         raise: Option<(Severity, String)>,
     ) {
+        if raise.is_none() && self.raised.is_empty() {
+            return;
+        }
         match (raise, self.raised.contains_key(key)) {
             (Some((severity, message)), false) => {
                 self.raised.insert(key.to_string(), bit);

@@ -90,7 +90,15 @@ impl Supervisor {
         };
         let p = &self.p;
         let (now, before) = (Channel::values(f), self.last_values);
-        for (k, ch) in Channel::ALL.into_iter().enumerate() {
+        // One pass without branches finds whether any channel is suspect (it vectorises);
+        // only then are the channels gone through one by one for their reasons.
+        let mut suspect = false;
+        for k in 0..now.len() {
+            let (v, v0) = (now[k], before[k]);
+            suspect |= !v.is_finite()
+                | ((dt > 0.0) & v0.is_finite() & ((v - v0).abs() > self.rate_limits[k] * dt));
+        }
+        for (k, ch) in Channel::ALL.into_iter().enumerate().filter(|_| suspect) {
             let (v, v0) = (now[k], before[k]);
             let bad = !v.is_finite()
                 || (dt > 0.0 && v0.is_finite() && (v - v0).abs() > self.rate_limits[k] * dt);

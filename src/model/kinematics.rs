@@ -184,25 +184,38 @@ impl DhChain {
         )
     }
 
-    /// Joint velocities for a tip velocity, eq. 2.28. The Jacobian's determinant is
-    /// r·(L3 + d): it is singular only with the tip on the slew axis or the telescope
-    /// retracted past the pivot; the guard refuses |det| below `1e-9` of its scale.
+    /// Joint velocities for a tip velocity, eq. 2.28, J⁻¹ in closed form. The Jacobian's
+    /// determinant is r·(L3 + d): it is singular only with the tip on the slew axis or the
+    /// telescope retracted past the pivot; the guard refuses |det| below `1e-9` of its
+    /// scale.
+    ///
+    /// In the slew's cylindrical frame the tip velocity is (ρ̇, r θ̇₁, ż) with
+    /// ρ̇ = c₁ẋ + s₁ẏ and r θ̇₁ = −s₁ẋ + c₁ẏ; the luff and telescope then solve the 2×2
+    /// block of eq. 2.27, [−h c₂; L3q c₂ − L4 s₂ s₂] (θ̇₂, ḋ) = (ρ̇, ż), whose determinant
+    /// is −(L3 + d).
     pub fn joint_velocity(
         &self,
         q: &JointPositions,
         tip_velocity: &Vector3<f64>,
     ) -> Result<Vector3<f64>> {
-        let j = self.jacobian(q);
+        let t = Trig::of(q);
+        let Trig { s1, c1, s2, c2 } = t;
+        let l3q = self.l3_m + q.telescope_extension_m;
+        let r = self.radius(q, &t);
         let scale = (self.l2_m + self.l3_m + q.telescope_extension_m.abs() + self.l4_m).powi(2);
-        if j.determinant().abs() < 1e-9 * scale {
+        if (r * l3q).abs() < 1e-9 * scale {
             return Err(Error::Domain(format!(
                 "Jacobian is singular at slew {:.4} rad, luff {:.4} rad, telescope {:.4} m",
                 q.slew_angle_rad, q.luff_angle_rad, q.telescope_extension_m
             )));
         }
-        j.lu()
-            .solve(tip_velocity)
-            .ok_or_else(|| Error::Domain("Jacobian is singular".to_string()))
+        let v = tip_velocity;
+        let rho_dot = c1 * v.x + s1 * v.y;
+        let tangential = -s1 * v.x + c1 * v.y;
+        let h = self.l4_m * c2 + l3q * s2;
+        let luff = (c2 * v.z - s2 * rho_dot) / l3q;
+        let telescope = (h * v.z + (l3q * c2 - self.l4_m * s2) * rho_dot) / l3q;
+        Ok(Vector3::new(tangential / r, luff, telescope))
     }
 }
 

@@ -113,7 +113,7 @@ impl Plc {
         let mut parts = PerAxis::<CommandParts>::default();
         let mut u = PerAxis::default();
         let pi = self.p.controller == ControllerKind::Pi;
-        let moved_in_flight = self.moved_in_flight(dt);
+        let moved_in_flight = self.moved_in_flight;
         for a in Axis::ALL {
             let k = a.index();
             let mut e = q_sp.as_vector()[k] - q.as_vector()[k];
@@ -150,33 +150,43 @@ impl Plc {
         Ok((u, parts))
     }
 
-    /// Remembers a cycle's command for the Smith predictor, as long as its round trip.
+    /// Remembers a cycle's command for the Smith predictor, as long as its round trip, and
+    /// keeps the sum of their motions: each cycle adds the newest and drops the oldest, and
+    /// each round trip the sum is taken afresh (no rounding accumulates).
     pub(super) fn remember_sent(&mut self, u: &PerAxis<f64>) {
-        let n = (self.p.pi.predictor_delay_s / self.p.cycle_s).round() as usize;
-        if self.p.controller != ControllerKind::Pi || n == 0 {
+        if self.p.controller != ControllerKind::Pi || self.p.pi.predictor_delay_s <= 0.0 {
             return;
         }
+        let n = (self.p.pi.predictor_delay_s / self.p.cycle_s).round() as usize;
+        let motion = self.motion_of(u);
         if self.in_flight.len() == n {
-            self.in_flight.pop_front();
-        }
-        self.in_flight.push_back(*u);
-    }
-
-    /// How far the commands sent over the round trip move each joint, each at its valve's
-    /// nominal joint speed (rad, rad, m): what the encoders do not show yet.
-    fn moved_in_flight(&self, dt: f64) -> PerAxis<f64> {
-        let mut moved = PerAxis::default();
-        for u in &self.in_flight {
-            for a in Axis::ALL {
-                let speed = if u[a] >= 0.0 {
-                    self.design.max_joint_speed[a]
-                } else {
-                    self.design.max_joint_speed_negative[a]
-                };
-                moved[a] += u[a] * speed * dt;
+            if let Some(oldest) = self.in_flight.pop_front() {
+                self.moved_in_flight = self.moved_in_flight.map(|a, m| m - oldest[a]);
             }
         }
-        moved
+        self.in_flight.push_back(motion);
+        self.moved_in_flight = self.moved_in_flight.map(|a, m| m + motion[a]);
+        self.sent_since_sum += 1;
+        if self.sent_since_sum >= n {
+            self.sent_since_sum = 0;
+            self.moved_in_flight = PerAxis::default();
+            for m in &self.in_flight {
+                self.moved_in_flight = self.moved_in_flight.map(|a, s| s + m[a]);
+            }
+        }
+    }
+
+    /// How far a cycle's command moves each joint at its valve's nominal joint speed over
+    /// the cycle (rad, rad, m).
+    fn motion_of(&self, u: &PerAxis<f64>) -> PerAxis<f64> {
+        u.map(|a, u| {
+            let speed = if u >= 0.0 {
+                self.design.max_joint_speed[a]
+            } else {
+                self.design.max_joint_speed_negative[a]
+            };
+            u * speed * self.p.cycle_s
+        })
     }
 
     /// The joint setpoint for a local setpoint, or why there is none.

@@ -93,8 +93,13 @@ pub struct Plc {
     setpoint_moving: bool,
     /// The `pi` controller's joint-error integrals ∫e dt since AMC began (rad·s, m·s).
     integral: PerAxis<f64>,
-    /// The commands sent over the Smith predictor's round trip, oldest first.
+    /// The motions (at the valves' nominal joint speeds) of the commands sent over the
+    /// Smith predictor's round trip, oldest first, and their sum: what the encoders do not
+    /// show yet (rad, rad, m).
     in_flight: std::collections::VecDeque<PerAxis<f64>>,
+    moved_in_flight: PerAxis<f64>,
+    /// Commands remembered since the sum was last taken afresh.
+    sent_since_sum: usize,
 }
 
 impl Plc {
@@ -136,6 +141,8 @@ impl Plc {
             ),
             integral: PerAxis::default(),
             in_flight: std::collections::VecDeque::new(),
+            moved_in_flight: PerAxis::default(),
+            sent_since_sum: 0,
         }
     }
 
