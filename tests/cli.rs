@@ -391,6 +391,24 @@ fn run_writes_scenario_rrd_here_and_a_summary_with_the_documented_keys() {
 }
 
 #[test]
+fn tune_refuses_bad_arguments_in_one_line() {
+    for (arg, v, range) in [
+        ("--hs-m", "nan", "(0, 20] m"),
+        ("--hs-m", "-1", "(0, 20] m"),
+        ("--tp-s", "0", "(0, 30] s"),
+        ("--duration-s", "inf", "(0, 10800] s"),
+    ] {
+        let e = refused(&["tune", arg, v]);
+        let shown = if v == "nan" { "NaN" } else { v };
+        assert!(
+            e.contains(&format!("{arg} = {shown}")) && e.contains(range),
+            "{e}"
+        );
+    }
+    assert!(refused(&["tune", "--iterations", "0"]).contains("--iterations = 0"));
+}
+
+#[test]
 fn run_refuses_bad_arguments_and_missing_peers_in_one_line() {
     let run = |extra: &[&str]| {
         let mut args = vec!["run", "--scenario", "luff-step", "--no-record"];

@@ -98,6 +98,9 @@ hydraulics::parameters! {
         /// The integral time T_i per axis (slew, luff, telescope), in s (0: none, the spec's
         /// P loop on that axis).
         integral_time_s[3] = "integral_time_s" in Si, Within(0.0, 1e3);
+        /// Its position gains K_p per axis: slew and luff per rad, telescope per m (the
+        /// spec's are `[position]`'s; `gangway tune` searches these).
+        position_gains[3] = "position_gains" in Si, Within(0.0, 1e4);
         /// The round trip the joint loops' Smith predictor removes, in s (0: none). The
         /// joints' motion over it is predicted from the commands sent in it, each at its
         /// valve's nominal joint speed, and the setpoint moved ahead by its rate.

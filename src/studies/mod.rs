@@ -14,3 +14,4 @@ pub mod pressure_feedback;
 pub mod run;
 pub mod sizing;
 pub mod static_report;
+pub mod tune;

@@ -14,6 +14,7 @@ mod progress;
 mod run;
 mod sizing;
 mod static_pose;
+mod tune;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -60,6 +61,9 @@ enum Command {
     PressureFeedback(pressure_feedback::PressureFeedbackArgs),
     /// Fig. 4.4: a position through the link differentiated the naive way and the spec's.
     Differentiation(differentiation::DifferentiationArgs),
+    /// The pi controller's gains by Nelder-Mead over a seeded irregular sea; prints them and
+    /// their score.
+    Tune(tune::TuneArgs),
     /// Write the command line's reference (cli.md) and man pages from these definitions.
     #[command(hide = true)]
     Docs(docs::DocsArgs),
@@ -122,6 +126,7 @@ fn dispatch(cli: Cli) -> Result<()> {
         Command::Hil(a) => hil::main(&model, a),
         Command::Operability(a) => operability::main(&model, a),
         Command::Differentiation(a) => differentiation::main(&model, a),
+        Command::Tune(a) => tune::main(&model, a),
         Command::Docs(_) => unreachable!("handled before the model is loaded"),
     }
 }

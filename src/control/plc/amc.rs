@@ -105,11 +105,15 @@ impl Plc {
             .dh
             .joint_velocity(&q_sp, &v_sp_g)
             .unwrap_or_else(|_| Vector3::zeros());
-        let gains = PerAxis::new(
-            self.p.position.slew_gain_per_rad,
-            self.p.position.luff_gain_per_rad,
-            self.p.position.telescope_gain_per_m,
-        );
+        let gains = if self.p.controller == ControllerKind::Pi {
+            PerAxis::from_fn(|a| self.p.pi.position_gains[a.index()])
+        } else {
+            PerAxis::new(
+                self.p.position.slew_gain_per_rad,
+                self.p.position.luff_gain_per_rad,
+                self.p.position.telescope_gain_per_m,
+            )
+        };
         let mut parts = PerAxis::<CommandParts>::default();
         let mut u = PerAxis::default();
         let pi = self.p.controller == ControllerKind::Pi;
