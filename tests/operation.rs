@@ -881,3 +881,76 @@ fn the_smith_predictors_motion_in_flight_is_the_plants_within_the_valves_lag_and
         "lowering: residual {r:.2e} within the motion {a:.2e}"
     );
 }
+
+/// The largest void in the luffing circuit over a run of `text` (cavitation), in ml.
+fn luff_void_ml(model: &Model, name: &str, text: &str) -> f64 {
+    #[derive(Default)]
+    struct Void(f64);
+    impl Sink for Void {
+        fn observe(&mut self, out: &Outputs) -> gangway::Result<Flow> {
+            let v: f64 = out.circuit(gangway::Axis::Luff).voids_m3.iter().sum();
+            self.0 = self.0.max(v * 1e6);
+            Ok(Flow::Continue)
+        }
+    }
+    let s = Scenario::parse(model, name, &format!("{name}.toml"), text, None).unwrap();
+    let mut void = Void::default();
+    let stop = AtomicBool::new(false);
+    run(
+        model,
+        &s,
+        RunOptions {
+            realtime: false,
+            sinks: vec![&mut void],
+            stop: &stop,
+            controller: None,
+        },
+    )
+    .unwrap();
+    void.0
+}
+
+/// Issue 27's ripple target with the `pi` controller's lead on its pressure feedback
+/// (`[pi] pressure_lead_ratio = 6`, its advance largest at 12 Hz, 0.003 per bar, waiting 5 s
+/// after AMC entry and ramping in over 5 s): the luff A ripple in `operation-normal`'s AMC
+/// (30-60 s, 1 s high-pass) under 2 bar RMS, where the same controller without it rings at
+/// about 6; in severe waves the luffing does not cavitate, and the spec's hold (42-58 s)
+/// stays under 25 mm in severe waves and 35 mm in local waves. The wait is what keeps the
+/// entry from cavitating: the lead at once, through AMC entry's transient in severe waves,
+/// opens a void in the luffing.
+#[test]
+fn the_pressure_lead_holds_the_luffs_ripple_under_2_bar_without_cavitating() {
+    let truth = Truth::new();
+    let mut lead = truth.model.clone();
+    lead.control.pi.pressure_lead_ratio = 6.0;
+    let pi = "controller = \"pi\"";
+    let (rms, _, _, f) = luff_ripple(&lead, &with_plc("operation-normal", pi));
+    let (without, _, _, _) = luff_ripple(&truth.model, &with_plc("operation-normal", pi));
+    eprintln!("ripple with the lead {rms:.2} bar RMS ({f:.2} Hz), without {without:.2}");
+    assert!(rms < 2.0 && without > 5.0, "{rms} against {without} bar");
+    for (name, target_mm) in [("operation-severe", 25.0), ("operation-local", 35.0)] {
+        let text = with_plc(name, pi);
+        let (s, _, rows) = trace(&lead, name, &text);
+        let hold: Vec<f64> = rows
+            .iter()
+            .filter(|r| (42.0..58.0).contains(&r.t))
+            .filter_map(|r| truth.error_mm(&s, r))
+            .collect();
+        let (max, _) = max_rms(&hold);
+        let void = luff_void_ml(&lead, name, &text);
+        eprintln!("{name} with the lead: 42-58 s max {max:.1} mm, largest void {void:.2} ml");
+        assert!(hold.len() > 7_900 && max < target_mm, "{name}: {max:.1} mm");
+        assert_eq!(void, 0.0, "{name}: the luffing cavitates");
+    }
+    let mut at_once = lead.clone();
+    at_once.control.pi.pressure_lead_after_entry_s = 0.0;
+    at_once.control.pi.pressure_lead_ratio = 6.0;
+    at_once.control.pi.pressure_lead_ramp_s = 0.001;
+    let void = luff_void_ml(
+        &at_once,
+        "operation-severe",
+        &with_plc("operation-severe", pi),
+    );
+    eprintln!("severe, the lead at once: largest void {void:.1} ml");
+    assert!(void > 10.0, "{void} ml");
+}

@@ -55,6 +55,29 @@ impl HighPass {
     }
 }
 
+/// A lead, (1 + s a T)/(1 + s T) = a + (1 − a)/(1 + s T): the input times a, less a − 1
+/// times its low-pass (backward Euler, as [`LowPass`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lead {
+    ratio: f64,
+    low: LowPass,
+}
+
+impl Lead {
+    /// Its largest phase advance, asin((a − 1)/(a + 1)), at `frequency_hz` = 1/(2π T √a).
+    pub fn new(ratio: f64, frequency_hz: f64) -> Lead {
+        let t = 1.0 / (std::f64::consts::TAU * frequency_hz * ratio.sqrt());
+        Lead {
+            ratio,
+            low: LowPass::new(t),
+        }
+    }
+
+    pub fn step(&mut self, x: f64, dt_s: f64) -> f64 {
+        self.ratio * x + (1.0 - self.ratio) * self.low.step(x, dt_s)
+    }
+}
+
 /// The differentiator for uncertain sample times (section 2.3.2): a new derivative only
 /// when the input changes, over the time since it last changed; held otherwise, and zero
 /// once the input has not changed for `timeout_s` (the link has stopped).

@@ -101,6 +101,17 @@ hydraulics::parameters! {
         /// Its position gains K_p per axis: slew and luff per rad, telescope per m (the
         /// spec's are `[position]`'s; `gangway tune` searches these).
         position_gains[3] = "position_gains" in Si, Within(0.0, 1e4);
+        /// A lead on its pressure feedback in AMC, (1 + s a T)/(1 + s T): the ratio a (1:
+        /// none, the spec's feedback in every mode).
+        pressure_lead_ratio = "pressure_lead_ratio" in Si, Within(1.0, 100.0);
+        /// Where the lead's phase advance is largest, 1/(2π T √a), in Hz.
+        pressure_lead_frequency_hz = "pressure_lead_frequency_hz" in Si, Within(0.1, 500.0);
+        /// The pressure feedback's gain while the lead acts, valve command per bar.
+        pressure_lead_gain_per_bar = "pressure_lead_gain_per_bar" in Si, Within(0.0, 1.0);
+        /// The lead waits this long after AMC entry (the entry's transient), in s.
+        pressure_lead_after_entry_s = "pressure_lead_after_entry_s" in Si, Within(0.0, 600.0);
+        /// Its share moves between none and all over this time, in and out, in s.
+        pressure_lead_ramp_s = "pressure_lead_ramp_s" in Si, Within(0.001, 600.0);
         /// The round trip the joint loops' Smith predictor removes, in s (0: none). The
         /// joints' motion over it is predicted from the commands sent in it, each at its
         /// valve's nominal joint speed, and the setpoint moved ahead by its rate.

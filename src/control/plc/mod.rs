@@ -30,7 +30,7 @@ use nalgebra::Vector3;
 
 use super::alarm::bits;
 use super::design::PlcDesign;
-use super::filters::{HighPass, MruDifferentiator};
+use super::filters::{HighPass, Lead, MruDifferentiator};
 use super::status::{CommandParts, Mode, ModeEvent, Status};
 use super::supervision::Supervisor;
 use super::{Alarm, AlarmBoard, CommandFrame, Controller, SensorFrame, Severity};
@@ -56,6 +56,10 @@ pub struct Plc {
     /// The command when AMC was left, and when: the output ramps from it.
     exit_from: Option<(PerAxis<f64>, f64)>,
     pressure_filter: HighPass,
+    /// The `pi` controller's lead on the pressure feedback (None: no lead), and its share
+    /// of the feedback now (0 to 1).
+    pressure_lead: Option<Lead>,
+    lead_share: f64,
     /// A valve was saturated last cycle: the setpoint integrators stop (anti-windup).
     saturated: bool,
     last_output: PerAxis<f64>,
@@ -107,6 +111,10 @@ impl Plc {
         Plc {
             checks: Checks::new(p.supervision, &design),
             pressure_filter: HighPass::new(1.0 / design.luff_natural_frequency_rad_s),
+            pressure_lead: (p.controller == crate::params::ControllerKind::Pi
+                && p.pi.pressure_lead_ratio > 1.0)
+                .then(|| Lead::new(p.pi.pressure_lead_ratio, p.pi.pressure_lead_frequency_hz)),
+            lead_share: 0.0,
             p,
             design,
             mode: Mode::Manual,
@@ -298,8 +306,21 @@ impl Controller for Plc {
         } else {
             0.0
         };
+        // The pi controller's lead: its share ramps in after AMC entry's transient and out
+        // on leaving AMC; the feedback blends the spec's and the lead's.
+        let mut feedback = self.p.pressure_feedback.gain_per_bar * hp;
+        if let Some(lead) = &mut self.pressure_lead {
+            let led = lead.step(hp, dt);
+            let pi = &self.p.pi;
+            let hovering = matches!(self.mode, Mode::Amc | Mode::Bumper | Mode::Disconnect)
+                && t - self.amc_since_s >= pi.pressure_lead_after_entry_s;
+            let target = if hovering { 1.0 } else { 0.0 };
+            let step = dt / pi.pressure_lead_ramp_s;
+            self.lead_share += (target - self.lead_share).clamp(-step, step);
+            feedback += self.lead_share * (pi.pressure_lead_gain_per_bar * led - feedback);
+        }
         if self.p.pressure_feedback.enabled {
-            parts.luff.pressure_feedback = -self.p.pressure_feedback.gain_per_bar * hp;
+            parts.luff.pressure_feedback = -feedback;
             u.luff += parts.luff.pressure_feedback;
         }
         // Nothing that is not a number reaches a valve.
