@@ -38,6 +38,16 @@ pub struct PlcDesign {
 }
 
 impl PlcDesign {
+    /// The joint speed at full valve opening in the direction of `v` (a command or a
+    /// speed; the lowering's, A_a/A_b faster on the luffing, for v < 0).
+    pub fn joint_speed(&self, a: crate::base::axis::Axis, v: f64) -> f64 {
+        if v >= 0.0 {
+            self.max_joint_speed[a]
+        } else {
+            self.max_joint_speed_negative[a]
+        }
+    }
+
     pub fn from_model(model: &Model) -> Result<PlcDesign> {
         let p = &model.params;
         let luff = model.luff_geometry();

@@ -143,12 +143,7 @@ impl Plc {
                 }
                 part.proportional += gains[a] * self.integral[a] / t_i;
             }
-            let q_dot_max = if q_dot_sp[k] >= 0.0 {
-                self.design.max_joint_speed[a]
-            } else {
-                self.design.max_joint_speed_negative[a]
-            };
-            part.feed_forward = q_dot_sp[k] / q_dot_max;
+            part.feed_forward = q_dot_sp[k] / self.design.joint_speed(a, q_dot_sp[k]);
             u[a] = part.proportional + part.feed_forward;
         }
         Ok((u, parts))
@@ -183,14 +178,7 @@ impl Plc {
     /// How far a cycle's command moves each joint at its valve's nominal joint speed over
     /// the cycle (rad, rad, m).
     fn motion_of(&self, u: &PerAxis<f64>) -> PerAxis<f64> {
-        u.map(|a, u| {
-            let speed = if u >= 0.0 {
-                self.design.max_joint_speed[a]
-            } else {
-                self.design.max_joint_speed_negative[a]
-            };
-            u * speed * self.p.cycle_s
-        })
+        u.map(|a, u| u * self.design.joint_speed(a, u) * self.p.cycle_s)
     }
 
     /// The joint setpoint for a local setpoint, or why there is none.

@@ -15,9 +15,8 @@ use crate::params::SupervisionParams;
 #[derive(Clone)]
 pub(super) struct Checks {
     sv: SupervisionParams,
-    /// The valves' no-load joint speeds, by the command's sign.
-    max_speed: PerAxis<f64>,
-    max_speed_negative: PerAxis<f64>,
+    /// The design, for the valves' no-load joint speeds by the command's sign.
+    design: PlcDesign,
     /// Since when each axis's following error has been beyond its limit, in s.
     following_since_s: PerAxis<Option<f64>>,
     /// Per axis, the motion check's window: (start s, position, the travel its commands
@@ -29,8 +28,7 @@ impl Checks {
     pub fn new(sv: SupervisionParams, design: &PlcDesign) -> Checks {
         Checks {
             sv,
-            max_speed: design.max_joint_speed,
-            max_speed_negative: design.max_joint_speed_negative,
+            design: *design,
             following_since_s: PerAxis::default(),
             motion_check: PerAxis::default(),
         }
@@ -101,11 +99,7 @@ impl Checks {
             let k = a.index();
             let w = &mut self.motion_check[a];
             let start = *w.get_or_insert((t, q[k], 0.0));
-            let speed = if u[a] >= 0.0 {
-                self.max_speed[a]
-            } else {
-                self.max_speed_negative[a]
-            };
+            let speed = self.design.joint_speed(a, u[a]);
             let (t0, q0, expected) = (start.0, start.1, start.2 + u[a] * speed * dt);
             *w = Some((t0, q0, expected));
             if t - t0 + 1e-12 < sv.stall_window_s {
@@ -115,8 +109,8 @@ impl Checks {
             let moved = (q[k] - q0) * expected.signum();
             // Judged when the net commanded travel is at least that of the smallest
             // command held over the window (commands that cancel out ask for nothing).
-            let judged =
-                expected.abs() >= sv.stall_min_command * self.max_speed[a] * sv.stall_window_s;
+            let judged = expected.abs()
+                >= sv.stall_min_command * self.design.max_joint_speed[a] * sv.stall_window_s;
             if judged && moved < sv.stall_ratio * expected.abs() {
                 let unit = if a == Axis::Telescope { "m" } else { "rad" };
                 let message = format!(
