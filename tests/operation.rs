@@ -65,23 +65,46 @@ impl Sink for Trace {
     }
 }
 
-/// A run of `text` (a scenario file) with its trace.
-fn trace(model: &Model, name: &str, text: &str) -> (Scenario, Summary, Vec<Row>) {
+/// A run of `text` (a scenario file named `name`) into `sink`: the scenario and the summary.
+fn run_into(model: &Model, name: &str, text: &str, sink: &mut dyn Sink) -> (Scenario, Summary) {
     let s = Scenario::parse(model, name, &format!("{name}.toml"), text, None).unwrap();
-    let mut t = Trace::default();
     let stop = AtomicBool::new(false);
     let summary = run(
         model,
         &s,
         RunOptions {
             realtime: false,
-            sinks: vec![&mut t],
+            sinks: vec![sink],
             stop: &stop,
             controller: None,
         },
     )
     .unwrap();
+    (s, summary)
+}
+
+/// A run of `text` (a scenario file) with its trace.
+fn trace(model: &Model, name: &str, text: &str) -> (Scenario, Summary, Vec<Row>) {
+    let mut t = Trace::default();
+    let (s, summary) = run_into(model, name, text, &mut t);
     (s, summary, t.rows)
+}
+
+/// What the feed-forward's joint-speed model leaves out: the pressure compensator's band, up
+/// to δ = √((p* + k_s)/Δp_nom) − 1 more flow than nominal, and the 5 Hz valve's lag 2ζ/ω_n, in s.
+fn feed_forward_omissions(model: &Model) -> (f64, f64) {
+    let comp = &model.params.luffing.pressure_compensator;
+    let nominal = model
+        .params
+        .luffing
+        .directional_valve
+        .nominal_pressure_drop_pa;
+    let delta = ((comp.setting_pa + comp.spring_band_pa) / nominal).sqrt() - 1.0;
+    let v = &model.params.directional_valve;
+    (
+        delta,
+        2.0 * v.damping_ratio / (std::f64::consts::TAU * v.bandwidth_hz),
+    )
 }
 
 fn shipped(name: &str) -> &'static str {
@@ -593,17 +616,9 @@ fn amc_under_pure_heave_leaves_only_the_feed_forwards_residual_in_both_direction
     let (a, w) = (1.0, 0.3);
     let d = gangway::control::PlcDesign::from_model(&model).unwrap();
     let kp = model.control.position.luff_gain_per_rad;
-    let comp = &model.params.luffing.pressure_compensator;
-    let nominal = model
-        .params
-        .luffing
-        .directional_valve
-        .nominal_pressure_drop_pa;
-    let delta = ((comp.setting_pa + comp.spring_band_pa) / nominal).sqrt() - 1.0;
-    let v = &model.params.directional_valve;
-    let lag_s = 2.0 * v.damping_ratio / (std::f64::consts::TAU * v.bandwidth_hz)
-        + 0.5 * model.control.cycle_s
-        + 0.5 * model.params.simulation.mechanics_step_s;
+    let (delta, valve_lag_s) = feed_forward_omissions(&model);
+    let lag_s =
+        valve_lag_s + 0.5 * model.control.cycle_s + 0.5 * model.params.simulation.mechanics_step_s;
     let p_bound_mm = [d.max_joint_speed.luff, d.max_joint_speed_negative.luff]
         .map(|q_max| w * a / (kp * q_max) * 1e3);
     let ff_bound_mm = p_bound_mm.map(|p| (delta + w * lag_s) * p);
@@ -642,20 +657,8 @@ fn luff_ripple(model: &Model, text: &str) -> (f64, f64, f64, f64) {
             Ok(Flow::Continue)
         }
     }
-    let s = Scenario::parse(model, "ripple", "ripple.toml", text, None).unwrap();
     let mut luff = Luff::default();
-    let stop = AtomicBool::new(false);
-    run(
-        model,
-        &s,
-        RunOptions {
-            realtime: false,
-            sinks: vec![&mut luff],
-            stop: &stop,
-            controller: None,
-        },
-    )
-    .unwrap();
+    let (s, _) = run_into(model, "ripple", text, &mut luff);
     let (tau, dt) = (1.0, s.stepping().mechanics_step_s);
     let (mut low, mut out) = (luff.0[0].1, Vec::new());
     for &(t, p) in &luff.0 {
@@ -804,34 +807,14 @@ fn the_smith_predictors_motion_in_flight_is_the_plants_within_the_valves_lag_and
         &format!("controller = \"pi\"\nsensor_delay_s = {d}\ncommand_delay_s = {d}"),
     )
     .replace("duration_s = 165.0", "duration_s = 60.0");
-    let s = Scenario::parse(&model, name, &format!("{name}.toml"), &text, None).unwrap();
     let mut applied = Applied::default();
-    let stop = AtomicBool::new(false);
-    run(
-        &model,
-        &s,
-        RunOptions {
-            realtime: false,
-            sinks: vec![&mut applied],
-            stop: &stop,
-            controller: None,
-        },
-    )
-    .unwrap();
+    run_into(&model, name, &text, &mut applied);
     let design = gangway::control::PlcDesign::from_model(&model).unwrap();
     let (up, down) = (
         design.max_joint_speed.luff,
         design.max_joint_speed_negative.luff,
     );
-    let comp = &model.params.luffing.pressure_compensator;
-    let nominal = model
-        .params
-        .luffing
-        .directional_valve
-        .nominal_pressure_drop_pa;
-    let delta = ((comp.setting_pa + comp.spring_band_pa) / nominal).sqrt() - 1.0;
-    let v = &model.params.directional_valve;
-    let lag_s = 2.0 * v.damping_ratio / (std::f64::consts::TAU * v.bandwidth_hz);
+    let (delta, lag_s) = feed_forward_omissions(&model);
     let step_s = model.params.simulation.mechanics_step_s;
     let rows = &applied.rows;
     let steps = (l / step_s).round() as usize;
@@ -893,20 +876,8 @@ fn luff_void_ml(model: &Model, name: &str, text: &str) -> f64 {
             Ok(Flow::Continue)
         }
     }
-    let s = Scenario::parse(model, name, &format!("{name}.toml"), text, None).unwrap();
     let mut void = Void::default();
-    let stop = AtomicBool::new(false);
-    run(
-        model,
-        &s,
-        RunOptions {
-            realtime: false,
-            sinks: vec![&mut void],
-            stop: &stop,
-            controller: None,
-        },
-    )
-    .unwrap();
+    run_into(model, name, text, &mut void);
     void.0
 }
 
