@@ -810,10 +810,7 @@ fn the_smith_predictors_motion_in_flight_is_the_plants_within_the_valves_lag_and
     let mut applied = Applied::default();
     run_into(&model, name, &text, &mut applied);
     let design = gangway::control::PlcDesign::from_model(&model).unwrap();
-    let (up, down) = (
-        design.max_joint_speed.luff,
-        design.max_joint_speed_negative.luff,
-    );
+    let speed = |u: f64| design.joint_speed(gangway::Axis::Luff, u);
     let (delta, lag_s) = feed_forward_omissions(&model);
     let step_s = model.params.simulation.mechanics_step_s;
     let rows = &applied.rows;
@@ -827,11 +824,10 @@ fn the_smith_predictors_motion_in_flight_is_the_plants_within_the_valves_lag_and
         // The commands the predictor sums at the cycle that reads this step's sample (sent
         // over the last L) arrive over [t, t + L): their motion against the plant's.
         let window = &rows[i + 1..=i + steps];
-        let speed = |u: f64| if u >= 0.0 { up } else { down };
         let predicted: f64 = window.iter().map(|&(_, u, _)| u * speed(u) * step_s).sum();
         let actual = window[steps - 1].2 - q;
         let du = window[steps - 1].1 - window[0].1;
-        let bound = delta * predicted.abs() + up.max(down) * lag_s * du.abs();
+        let bound = delta * predicted.abs() + speed(1.0).max(speed(-1.0)) * lag_s * du.abs();
         let s = &mut sums[usize::from(predicted < 0.0)];
         s[0] += (actual - predicted).powi(2);
         s[1] += actual.powi(2);

@@ -43,6 +43,16 @@ pub const BUMPER_N_PER_MM: f64 = 50.0;
 /// The link's delay each way of the delayed AMC case, in s.
 pub const DELAYED_LINK_S: f64 = 0.01;
 
+/// A hover term's score: the hover error's RMS + max / 4, in mm.
+fn hover_score_mm(rms_mm: f64, max_mm: f64) -> f64 {
+    rms_mm + 0.25 * max_mm
+}
+
+/// A bumper term's score: the force's largest departure from `set_n`, 1 mm per 50 N.
+fn bumper_score_mm(set_n: f64, min_n: f64, max_n: f64) -> f64 {
+    (set_n - min_n).max(max_n - set_n) / BUMPER_N_PER_MM
+}
+
 /// The gains' names, in the order of [`Gains::to_vec`].
 pub const GAIN_NAMES: [&str; 6] = [
     "pi.position_gains[0]",
@@ -177,10 +187,25 @@ struct Problem<'a> {
     heading_deg: f64,
     seed: u64,
     settings: CaseSettings,
+    /// Each set of gains evaluated, by their bits: the search revisits rounded gains, and
+    /// the report asks again for the start and the best.
+    evaluated: std::cell::RefCell<std::collections::HashMap<[u64; 6], Evaluation>>,
 }
 
 impl Problem<'_> {
+    /// The gains' evaluation, run once per set of gains.
     fn evaluate(&self, gains: Gains) -> Result<Evaluation> {
+        let key: [u64; 6] = std::array::from_fn(|k| gains.to_vec()[k].to_bits());
+        if let Some(e) = self.evaluated.borrow().get(&key) {
+            return Ok(e.clone());
+        }
+        let e = self.run(gains)?;
+        self.evaluated.borrow_mut().insert(key, e.clone());
+        Ok(e)
+    }
+
+    /// The four runs under these gains.
+    fn run(&self, gains: Gains) -> Result<Evaluation> {
         let stop = AtomicBool::new(false);
         let mut terms = Vec::new();
         for (name, mode, delay_s) in [
@@ -201,11 +226,12 @@ impl Problem<'_> {
             let r = run_case(&model, &case, &self.settings, &stop)?;
             let penalty = if r.pass { 0.0 } else { FAILURE_PENALTY_MM };
             let measured = match mode {
-                CaseMode::Amc => r.hover_error_rms_mm + 0.25 * r.hover_error_max_mm,
-                CaseMode::Bumper => {
-                    let set = model.control.bumper.force_setpoint_n;
-                    (set - r.bumper_force_min_n).max(r.bumper_force_max_n - set) / BUMPER_N_PER_MM
-                }
+                CaseMode::Amc => hover_score_mm(r.hover_error_rms_mm, r.hover_error_max_mm),
+                CaseMode::Bumper => bumper_score_mm(
+                    model.control.bumper.force_setpoint_n,
+                    r.bumper_force_min_n,
+                    r.bumper_force_max_n,
+                ),
             };
             terms.push(Term {
                 name: name.into(),
@@ -224,9 +250,7 @@ impl Problem<'_> {
             terms,
         })
     }
-}
 
-impl Problem<'_> {
     /// The spec's operational cycle in severe waves under these gains.
     fn operational_cycle(&self, gains: Gains) -> Result<Term> {
         let model = gains.apply(self.spec_model);
@@ -247,8 +271,11 @@ impl Problem<'_> {
             Some(c) => (c.amc_hold.tip_error_mm, c.bumper_settled.bumper_force_n),
             None => Default::default(),
         };
-        let set = model.control.bumper.force_setpoint_n;
-        let departure = (set - bumper.min).max(bumper.max - set);
+        let departure_mm = bumper_score_mm(
+            model.control.bumper.force_setpoint_n,
+            bumper.min,
+            bumper.max,
+        );
         let penalty = if failed.is_empty() && c.is_some() {
             0.0
         } else {
@@ -260,7 +287,7 @@ impl Problem<'_> {
             hover_error_max_mm: hold.max,
             bumper_force_min_n: bumper.min,
             bumper_force_max_n: bumper.max,
-            score_mm: hold.rms() + 0.25 * hold.max + departure / BUMPER_N_PER_MM + penalty,
+            score_mm: hover_score_mm(hold.rms(), hold.max) + departure_mm + penalty,
             failed,
         })
     }
@@ -311,6 +338,7 @@ pub fn tune(model: &Model, o: &TuneOptions) -> Result<Tuned> {
             // Run to the end: a failing case's score still ranks it by its hover error.
             stop_at_first_violation: false,
         },
+        evaluated: Default::default(),
     };
     let first = problem.evaluate(start)?;
     // The simplex: the start and, per gain, the start with that gain 1.5 times larger.
