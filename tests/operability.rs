@@ -1,4 +1,4 @@
-//! The operability study: its bisection against a full sweep, its independence of threads
+//! The operability study: its search on Hs against a full sweep, its independence of threads
 //! and shards (bit for bit), the bumper case's force band about its setpoint, the shipped
 //! scatter diagram against the closed-form distribution it was made from, and bad input.
 
@@ -46,9 +46,9 @@ fn study(hs_m: Vec<f64>, tp_s: Vec<f64>, heading_deg: Vec<f64>, duration_s: f64)
     }
 }
 
-/// Bisection runs ⌈log2(n + 1)⌉ cases where a sweep runs n; it must find the limit the
-/// sweep finds: the highest Hs below the first failure (the sweep also checks the
-/// monotonicity the bisection assumes). A 45 mm hover criterion puts the limit inside the
+/// The search (the highest Hs, then bisection below it) runs at most 1 + ⌈log2 n⌉ cases,
+/// 4 for these 6, where a sweep runs n; it must find the limit the sweep finds: the highest
+/// Hs below the first failure (the sweep also checks the monotonicity the search assumes). A 45 mm hover criterion puts the limit inside the
 /// grid. (At Tp 8 s the hover error falls again from Hs 3.0 to 3.5 m, 61 to 48 mm at 150°:
 /// DNV's γ(Tp/√Hs) rises from 1.5 to 2.3 there and takes energy from the spectrum's
 /// high-frequency tail; with γ held, it rises, 55 to 63 mm. The grid stops at 3.0 m.)
@@ -67,7 +67,9 @@ fn bisection_finds_the_limit_a_full_sweep_finds() {
         .run(&model, Shard::WHOLE, &stop, &|_: Progress| {})
         .unwrap();
     let line = &file.lines[0];
-    assert!(line.cases.len() <= 3, "{} cases", line.cases.len());
+    assert!(line.cases.len() <= 4, "{} cases", line.cases.len());
+    assert_eq!(s.cases_per_line(), 4);
+    assert_eq!(line.cases[0].case.hs_m, 3.0, "the highest Hs runs first");
     let sweep: Vec<bool> = s
         .hs_m
         .iter()
@@ -97,11 +99,29 @@ fn bisection_finds_the_limit_a_full_sweep_finds() {
     };
     assert_eq!(line.limit_hs_m, Some(s.hs_m[i - 1]), "sweep {sweep:?}");
     assert_eq!(line.first_fail_hs_m, Some(s.hs_m[i]));
-    // The cases the bisection ran agree with the sweep's.
+    // The cases the search ran agree with the sweep's.
     for c in &line.cases {
         let k = s.hs_m.iter().position(|h| *h == c.case.hs_m).unwrap();
         assert_eq!(c.pass, sweep[k], "Hs {}", c.case.hs_m);
     }
+}
+
+/// A line whose highest Hs passes is done in that one case (bisection alone ran
+/// ⌈log2(3 + 1)⌉ = 2 passing cases for these 3), and its limit is the grid's top.
+#[test]
+fn a_line_whose_highest_sea_state_passes_runs_one_case() {
+    let model = common::walk_to_work();
+    let s = study(vec![0.25, 0.5, 0.75], vec![8.0], vec![150.0], 20.0);
+    let stop = AtomicBool::new(false);
+    let file = s
+        .run(&model, Shard::WHOLE, &stop, &|_: Progress| {})
+        .unwrap();
+    let line = &file.lines[0];
+    assert_eq!(line.cases.len(), 1, "{:?}", line.cases);
+    assert!(line.cases[0].pass);
+    assert_eq!(line.cases[0].case.hs_m, 0.75);
+    assert_eq!(line.limit_hs_m, Some(0.75));
+    assert_eq!(line.first_fail_hs_m, None);
 }
 
 use common::{assert_same_tables, read, SMALL_STUDY as SMALL};

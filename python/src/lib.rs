@@ -309,7 +309,7 @@ fn sizing(py: Python<'_>, model_dir: Option<std::path::PathBuf>) -> PyResult<Str
 }
 
 /// `gangway operability` on this process's cores: the limiting Hs per (mode, Tp, heading,
-/// seed) line by bisection over `hs_m`, each case `duration_s` measured after its
+/// seed) line over `hs_m` (its highest Hs first, then bisection), each case `duration_s` measured after its
 /// template's warm-up. Returns the study's result as JSON text (the CLI's shard file).
 #[pyfunction]
 #[pyo3(signature = (hs_m, tp_s, heading_deg, duration_s=1200.0, seeds=vec![1], modes=vec!["amc".to_string()], dynamics="multibody", layout="walk-to-work", spreading_s=None, jobs=None, model_dir=None))]

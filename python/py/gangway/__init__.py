@@ -306,7 +306,7 @@ def sizing(*, model_dir: Optional[str] = None) -> dict:
 class OperabilityResult(dict):
     """What :func:`operability` returns: the CLI's ``cases.json`` as a dict (``"study"``, the
     grid and settings; ``"lines"``, each (mode, Tp, heading, seed) line's limiting Hs and its
-    cases in bisection order)."""
+    cases in the order they ran)."""
 
     def limits(self, mode: str = "amc") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The limiting Hs of ``mode`` as an array over (Tp, heading), the lowest over the
@@ -359,7 +359,7 @@ def operability(
     model_dir: Optional[str] = None,
 ) -> OperabilityResult:
     """``gangway operability`` on this machine's cores (``jobs`` threads, default all): the
-    limiting Hs of each (mode, Tp, heading, seed) line by bisection over the ``hs_m`` grid,
+    limiting Hs of each (mode, Tp, heading, seed) line over the ``hs_m`` grid (its highest Hs first, then bisection),
     each case ``duration_s`` measured after its template's warm-up, judged by the shipped
     criteria. The GIL is released while it runs."""
     text = _native.operability(

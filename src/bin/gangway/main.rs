@@ -54,8 +54,8 @@ enum Command {
     Crosscheck(crosscheck::CrosscheckArgs),
     /// Hardware in the loop: a PLC over ADS drives the twin in real time.
     Hil(hil::HilArgs),
-    /// Operability study: the limiting Hs per (Tp, heading) by bisection; `merge` joins
-    /// the shards of a cluster run.
+    /// Operability study: the limiting Hs per (Tp, heading), each line's highest Hs first, then
+    /// bisection; `merge` joins the shards of a cluster run.
     Operability(operability::OperabilityArgs),
     /// Fig. 4.8: the slow luff down with and without pressure feedback, 5 and 15 Hz valves.
     PressureFeedback(pressure_feedback::PressureFeedbackArgs),

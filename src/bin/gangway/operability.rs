@@ -1,4 +1,4 @@
-//! `gangway operability`: the limiting Hs per (Tp, heading) by bisection, on one machine
+//! `gangway operability`: the limiting Hs per (Tp, heading) by a search on Hs, on one machine
 //! (rayon over lines) or as one shard of a cluster job; `gangway operability merge`.
 
 use std::path::{Path, PathBuf};

@@ -4,7 +4,7 @@
 //! - [`grid`]: the `start:stop:step` grid of the command line;
 //! - [`criteria`]: pass or fail of a case (`model/operability/criteria.toml`);
 //! - [`case`]: one case on the twin, from a template scenario;
-//! - [`study`](Study): the lines of cases and their bisection on Hs, run over rayon, whole
+//! - [`study`](Study): the lines of cases and their search on Hs, run over rayon, whole
 //!   or as one shard of N;
 //! - [`report`]: the tables (CSV, JSON, Markdown), merged from shards or not;
 //! - [`scatter`]: percent operability over a wave scatter diagram;
@@ -13,7 +13,8 @@
 //! A *line* is one (mode, Tp, heading, seed): the cases along Hs for it. Failing is taken
 //! as monotonic in Hs for a fixed seed (the record's amplitudes scale with Hs, its phases
 //! and frequencies do not, bar DNV's γ(Tp/√Hs)), so a line's limiting Hs is found by
-//! bisection over the grid's Hs values: ⌈log2(n + 1)⌉ cases for n values, not n.
+//! its highest sea state and, where that fails, bisection over the grid's Hs values below
+//! it: at most 1 + ⌈log2 n⌉ cases for n values, not n, and one where the highest passes.
 
 pub mod case;
 pub mod criteria;

@@ -177,7 +177,7 @@ impl Report {
         let _ = writeln!(md, "# Operability: limiting significant wave height\n");
         let _ = writeln!(
             md,
-            "Layout `{}`. JONSWAP seas through the RAOs `{}`, {} s measured per case after the warm-up, {} seed(s), {} dynamics, model {}, gangway {}. {} cases run by bisection on Hs over {:?} m.\n",
+            "Layout `{}`. JONSWAP seas through the RAOs `{}`, {} s measured per case after the warm-up, {} seed(s), {} dynamics, model {}, gangway {}. {} cases run on Hs over {:?} m (each line its highest sea state first, then bisection below it).\n",
             s.layout,
             s.raos,
             s.duration_s,

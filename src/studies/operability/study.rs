@@ -1,4 +1,4 @@
-//! The study: its settings, its lines, the bisection of each line on Hs, and the shards.
+//! The study: its settings, its lines, the search of each line on Hs, and the shards.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -73,7 +73,7 @@ pub struct LineResult {
     /// The lowest Hs of the grid that fails (None: the highest passes, so the limit is at
     /// least the grid's top).
     pub first_fail_hs_m: Option<f64>,
-    /// The cases run, in bisection order.
+    /// The cases run, in the order they ran (the line's highest sea state first).
     pub cases: Vec<CaseResult>,
     /// The lowest Hs of the grid beyond DNV-RP-C205's steepness limit at the line's Tp
     /// (a breaking sea, not run); None: every grid Hs is a sea state.
@@ -150,13 +150,18 @@ impl Study {
         lines
     }
 
-    /// The most cases a line's bisection runs: ⌈log2(n + 1)⌉.
+    /// The most cases a line's search runs: its highest sea state, then a bisection over
+    /// the n − 1 below it, ⌈log2 n⌉ (n the grid's Hs values; 0 when n is).
     pub fn cases_per_line(&self) -> usize {
+        let n = self.hs_m.len();
+        if n == 0 {
+            return 0;
+        }
         let mut k = 0;
-        while (1usize << k) < self.hs_m.len() + 1 {
+        while (1usize << k) < n {
             k += 1;
         }
-        k
+        1 + k
     }
 
     /// Checks the grid and the sea of every (Tp, heading) against the RAOs, before any
@@ -282,7 +287,7 @@ impl Study {
             .collect();
         let results: Result<Vec<LineResult>> = lines
             .par_iter()
-            .map(|line| self.bisect(model, line, stop, progress))
+            .map(|line| self.search(model, line, stop, progress))
             .collect();
         if stop.load(Ordering::Relaxed) {
             return Err(Error::Domain(
@@ -297,9 +302,17 @@ impl Study {
         })
     }
 
-    /// A line's limiting Hs by bisection over the grid: the Hs below the grid is taken
-    /// to pass and the one above it to fail, and the interval halves until it is one step.
-    fn bisect(
+    /// A line's limiting Hs: its highest sea state first, then bisection below it.
+    ///
+    /// A passing case runs its whole duration; a failing one stops at its first violation,
+    /// which well above a line's limit comes within a minute or two of simulated time
+    /// (54–160 s at Hs 4 m in the default study). So the highest sea state runs first:
+    /// where it passes, the line is done in one case (bisection alone ran ⌈log2(n + 1)⌉
+    /// passing cases there); where it fails, it cost a short case, and bisection over the
+    /// values below it (the one below the grid taken to pass, the top known to fail)
+    /// halves the interval until it is one step. Where failing is monotonic in Hs, which
+    /// bisection assumes too, the limit is bisection's.
+    fn search(
         &self,
         model: &Model,
         line: &Line,
@@ -316,7 +329,11 @@ impl Study {
         let (mut pass, mut fail) = (-1isize, n);
         let mut cases = Vec::new();
         while fail - pass > 1 && !stop.load(Ordering::Relaxed) {
-            let mid = (pass + fail) / 2;
+            let mid = if cases.is_empty() {
+                n - 1
+            } else {
+                (pass + fail) / 2
+            };
             let case = Case {
                 mode: line.mode,
                 hs_m: self.hs_m[mid as usize],
