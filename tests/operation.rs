@@ -259,13 +259,26 @@ struct Measured {
 /// name it.
 const PI_PREDICTOR: &str = "pi + predictor";
 
-/// Checks one row of the tables (`controller` "spec", "pi" or [`PI_PREDICTOR`]) against an
-/// independent measurement of the run; what it measured.
+/// The `pi` controller with the lead on its pressure feedback (`[pi] pressure_lead_ratio =
+/// 6`, the rest of `[pi]` as shipped), as the tables name it; with the predictor as well.
+const PI_LEAD: &str = "pi + lead";
+const PI_LEAD_PREDICTOR: &str = "pi + lead + predictor";
+
+/// The ratio the tables' lead rows set.
+const LEAD_RATIO: f64 = 6.0;
+
+/// Checks one row of the tables (`controller` "spec", "pi", [`PI_PREDICTOR`], [`PI_LEAD`] or
+/// [`PI_LEAD_PREDICTOR`]) against an independent measurement of the run; what it measured.
 fn check_row(truth: &Truth, controller: &str, name: &str, delay_ms: u32) -> Measured {
     let s = delay_ms as f64 * 1e-3;
     let mut model = truth.model.clone();
-    let kind = if controller == PI_PREDICTOR {
+    if [PI_PREDICTOR, PI_LEAD_PREDICTOR].contains(&controller) {
         model.control.pi.predictor_delay_s = 2.0 * s;
+    }
+    if [PI_LEAD, PI_LEAD_PREDICTOR].contains(&controller) {
+        model.control.pi.pressure_lead_ratio = LEAD_RATIO;
+    }
+    let kind = if controller.starts_with("pi") {
         "pi"
     } else {
         controller
@@ -446,6 +459,47 @@ fn the_smith_predictor_holds_the_hover_target_with_20_ms_each_way() {
             check_row(&truth, PI_PREDICTOR, name, delay);
         }
     }
+}
+
+/// Issue 27's targets met together, in one configuration: the `pi` controller with the
+/// lead on its pressure feedback (its ripple under 2 bar is
+/// `the_pressure_lead_holds_the_luffs_ripple_under_2_bar_without_cavitating`'s), and over a
+/// link of 20 ms each way its Smith predictor set to the 40 ms round trip. Over the spec's
+/// hold (42-58 s): under 25 mm in severe waves, under 35 mm in local waves with rotations,
+/// under 100 mm in severe waves with the delay; the bumper within 4000 ± 1000 N from 2 s
+/// after contact in normal, severe and local waves, and with the delay. Each row as
+/// docs/control.md states it, and the lead's row at 20 ms without the predictor.
+#[test]
+fn the_pi_controller_with_its_lead_meets_the_hover_bumper_and_delay_targets_together() {
+    let truth = Truth::new();
+    let within_band = |at: &str, m: &Measured| {
+        let [lo, _, hi] = m.bumper_n;
+        assert!(
+            lo >= 3000.0 && hi <= 5000.0,
+            "{at}: bumper {lo:.0}-{hi:.0} N"
+        );
+    };
+    for (name, target_mm) in [
+        ("operation-normal", 25.0),
+        ("operation-severe", 25.0),
+        ("operation-local", 35.0),
+    ] {
+        let m = check_row(&truth, PI_LEAD, name, 0);
+        assert!(
+            m.hold_42_58_max_mm < target_mm,
+            "{name}: 42-58 s max {:.1} mm",
+            m.hold_42_58_max_mm
+        );
+        within_band(name, &m);
+    }
+    check_row(&truth, PI_LEAD, "operation-severe", 20);
+    let delayed = check_row(&truth, PI_LEAD_PREDICTOR, "operation-severe", 20);
+    eprintln!(
+        "severe with the lead and the predictor, 20 ms each way: 42-58 s max {:.1} mm",
+        delayed.hold_42_58_max_mm
+    );
+    assert!(delayed.hold_42_58_max_mm < 100.0);
+    within_band("severe, 20 ms each way", &delayed);
 }
 
 /// The limit case: the `pi` controller with no integral (T_i = 0 on every axis) is the
