@@ -392,18 +392,41 @@ fn run_writes_scenario_rrd_here_and_a_summary_with_the_documented_keys() {
 
 #[test]
 fn tune_refuses_bad_arguments_in_one_line() {
-    for (arg, v, range) in [
-        ("--hs-m", "nan", "(0, 20] m"),
-        ("--hs-m", "-1", "(0, 20] m"),
-        ("--tp-s", "0", "(0, 30] s"),
-        ("--duration-s", "inf", "(0, 10800] s"),
+    for (arg, v, said) in [
+        (
+            "--sea",
+            "nan:8:150",
+            "--sea = nan:8:150: hs_m = NaN: must be within (0, 20] m",
+        ),
+        (
+            "--sea",
+            "-1:8:150",
+            "--sea = -1:8:150: hs_m = -1: must be within (0, 20] m",
+        ),
+        (
+            "--sea",
+            "2:0:150",
+            "--sea = 2:0:150: tp_s = 0: must be within (0, 30] s",
+        ),
+        (
+            "--sea",
+            "2:8:400",
+            "--sea = 2:8:400: heading_deg = 400: must be within (-360, 360] deg",
+        ),
+        ("--sea", "2:8", "--sea = 2:8: write HS:TP:HEADING"),
+        (
+            "--sea",
+            "2:x:150",
+            "--sea = 2:x:150: tp_s = x is not a number",
+        ),
+        (
+            "--duration-s",
+            "inf",
+            "--duration-s = inf: must be within (0, 10800] s",
+        ),
     ] {
         let e = refused(&["tune", arg, v]);
-        let shown = if v == "nan" { "NaN" } else { v };
-        assert!(
-            e.contains(&format!("{arg} = {shown}")) && e.contains(range),
-            "{e}"
-        );
+        assert!(e.contains(said), "{e}");
     }
     assert!(refused(&["tune", "--iterations", "0"]).contains("--iterations = 0"));
 }

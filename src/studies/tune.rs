@@ -1,20 +1,32 @@
-//! `gangway tune`: the `pi` controller's gains by optimisation over a seeded irregular sea.
+//! `gangway tune`: the `pi` controller's gains by optimisation over seeded irregular seas.
 //!
 //! The gains are `[pi]`'s: its three position gains K_p (eq. 3.2's; the spec's are in
 //! `[position]`) and its three integral times T_i. Nelder–Mead (argmin) searches them in
-//! logarithms, so that they stay positive and a step is a ratio, from the model's
-//! `control.toml` values, each evaluated as `control.toml` would hold it (three digits).
+//! logarithms, so that they stay positive and a step is a ratio, each evaluated as
+//! `control.toml` would hold it (three digits). It starts from the spec's K_p (`[position]`)
+//! with T_i = 1 s on each axis ([`TuneStart::Spec`], the default), so that what it finds
+//! does not depend on the `[pi]` gains it may have written before; [`TuneStart::Pi`] starts
+//! from `[pi]`'s instead. What it finds on its defaults is not shipped (docs/control.md: the
+//! two-minute runs do not see the rare wave groups where faster gains trip in 20 minutes).
 //!
-//! Each evaluation is the sum of four terms, in mm:
-//! - three operability cases (the walk-to-work layout, on the multibody) in the sea the seed
-//!   draws: AMC holding the tip beside the turbine on a direct link and with 10 ms each way
-//!   (the spec measured about 10 ms round trip over ADS before its fixes; 10–20 ms each way
-//!   is what a PLC over a network meets), each scored by its hover error over the measured
-//!   time, RMS + max / 4; and the bumper pressed on the turbine, scored by its force's
-//!   largest departure from the setpoint at 1 mm per 50 N;
-//! - the spec's operational cycle in its severe sinusoid (`operation-severe`, the spec's
-//!   layout): its AMC hold's hover error RMS + max / 4 and its settled bumper's largest
-//!   departure at 1 mm per 50 N.
+//! Each evaluation is a sum of terms, in mm, over the operability cases (the walk-to-work
+//! layout, on the multibody) in the seas the seed draws and the spec's cycle:
+//! - AMC holding the tip beside the turbine on a direct link in each of the options' seas
+//!   ([`TuneOptions::seas`]: by default four (Hs, Tp, heading) cells near the `pi`
+//!   controller's limits in the default operability study, from quartering to beam seas;
+//!   one sea alone overfits, since what the search gains there it pays for in the others),
+//!   each scored by its hover error over the measured time, RMS + max / 4;
+//! - in the first sea, AMC with 10 ms each way (the spec measured about 10 ms round trip
+//!   over ADS before its fixes; 10–20 ms each way is what a PLC over a network meets),
+//!   scored alike, and the bumper pressed on the turbine, scored by its force's largest
+//!   departure from the setpoint at 1 mm per 50 N;
+//! - the spec's operational cycle in its three sinusoid seas ([`CYCLES`]: `operation-normal`,
+//!   `operation-severe`, and `operation-local` with its rotations; the spec's layout): each
+//!   its AMC hold's hover error RMS + max / 4 and its settled bumper's largest departure at
+//!   1 mm per 50 N; a settled bumper outside issue 27's 4000 ± 1000 N fails the cycle.
+//!
+//! The runs of an evaluation are independent, and run in parallel (rayon); their terms are
+//! summed in their fixed order, so the score does not depend on the threads.
 //!
 //! A case that fails its criteria (a valve at full command, a relief valve opening, the mode
 //! left, the hover or force limits), or a cycle that stops, adds 1000. The same seed, sea,
@@ -24,6 +36,7 @@ use std::sync::atomic::AtomicBool;
 
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::base::error::{Error, Result};
@@ -34,11 +47,18 @@ use crate::sim::plant::Backend;
 use crate::studies::operability::case::{run_case, CaseSettings, SeaSettings};
 use crate::studies::operability::{Case, CaseMode, Criteria};
 
+/// The spec's operational cycles the score runs, each in its own sinusoid sea.
+pub const CYCLES: [&str; 3] = ["operation-normal", "operation-severe", "operation-local"];
+
 /// What a failing case adds to its score, in mm.
 pub const FAILURE_PENALTY_MM: f64 = 1000.0;
 
 /// The bumper's force departure that scores as 1 mm of hover error, in N.
 pub const BUMPER_N_PER_MM: f64 = 50.0;
+
+/// Issue 27's bumper target about the setpoint, in N: a spec cycle whose settled bumper
+/// leaves it fails (and adds [`FAILURE_PENALTY_MM`]).
+pub const BUMPER_TARGET_BAND_N: f64 = 1000.0;
 
 /// The link's delay each way of the delayed AMC case, in s.
 pub const DELAYED_LINK_S: f64 = 0.01;
@@ -63,29 +83,89 @@ pub const GAIN_NAMES: [&str; 6] = [
     "pi.integral_time_s[2]",
 ];
 
-/// What `gangway tune` searches over and in.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TuneOptions {
-    /// The sea's seed.
-    pub seed: u64,
+/// One sea of the score: JONSWAP Hs (m), Tp (s) and heading (the direction the waves
+/// travel, degrees; 180 is head seas), as the operability study's cases take them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TuneSea {
     pub hs_m: f64,
     pub tp_s: f64,
     pub heading_deg: f64,
+}
+
+/// The default seas: the first (Hs 2.5 m, Tp 8 s, 150°) where the delayed and bumper cases
+/// run too; beam seas at Tp 8 s and quartering seas at Tp 10 s either side, each at the `pi`
+/// controller's limiting Hs in the default operability study (with the lead); and head seas
+/// at Tp 11 s and bow-quartering seas at Tp 10 s, high enough that gains which trip AMC's
+/// entry or open a relief valve there fail (a score over the first four alone found such
+/// gains: they lost the head and following seas of the operability study).
+pub const DEFAULT_SEAS: [TuneSea; 6] = [
+    TuneSea {
+        hs_m: 2.5,
+        tp_s: 8.0,
+        heading_deg: 150.0,
+    },
+    TuneSea {
+        hs_m: 2.0,
+        tp_s: 8.0,
+        heading_deg: 90.0,
+    },
+    TuneSea {
+        hs_m: 1.5,
+        tp_s: 10.0,
+        heading_deg: 60.0,
+    },
+    TuneSea {
+        hs_m: 1.5,
+        tp_s: 10.0,
+        heading_deg: 120.0,
+    },
+    TuneSea {
+        hs_m: 3.0,
+        tp_s: 11.0,
+        heading_deg: 180.0,
+    },
+    TuneSea {
+        hs_m: 2.0,
+        tp_s: 10.0,
+        heading_deg: 30.0,
+    },
+];
+
+/// Where the search starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum TuneStart {
+    /// The spec's position gains (`[position]`) with [`START_INTEGRAL_TIME_S`].
+    Spec,
+    /// `control.toml`'s `[pi]` gains.
+    Pi,
+}
+
+/// The integral times the search starts from with [`TuneStart::Spec`], in s: the hand
+/// choice of docs/control.md (0.5 s and 2 s were worse in severe waves).
+pub const START_INTEGRAL_TIME_S: [f64; 3] = [1.0; 3];
+
+/// What `gangway tune` searches over and in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TuneOptions {
+    /// The seas' seed.
+    pub seed: u64,
+    /// The seas of the AMC cases; the first also has the delayed and the bumper case.
+    pub seas: Vec<TuneSea>,
     /// Measured time of each evaluation after the case's warm-up, in s.
     pub duration_s: f64,
     /// Nelder–Mead iterations at most (each one to a few evaluations).
     pub iterations: u64,
+    pub start: TuneStart,
 }
 
 impl Default for TuneOptions {
     fn default() -> TuneOptions {
         TuneOptions {
             seed: 1,
-            hs_m: 2.5,
-            tp_s: 8.0,
-            heading_deg: 150.0,
+            seas: DEFAULT_SEAS.to_vec(),
             duration_s: 120.0,
             iterations: 60,
+            start: TuneStart::Spec,
         }
     }
 }
@@ -98,11 +178,27 @@ pub struct Gains {
 }
 
 impl Gains {
-    /// The model's `control.toml` gains.
+    /// The model's `control.toml` `[pi]` gains.
     pub fn of(model: &Model) -> Gains {
         Gains {
             proportional: model.control.pi.position_gains,
             integral_time_s: model.control.pi.integral_time_s,
+        }
+    }
+
+    /// Where a search from `start` begins in `model`.
+    pub fn start(model: &Model, start: TuneStart) -> Gains {
+        let p = &model.control.position;
+        match start {
+            TuneStart::Spec => Gains {
+                proportional: [
+                    p.slew_gain_per_rad,
+                    p.luff_gain_per_rad,
+                    p.telescope_gain_per_m,
+                ],
+                integral_time_s: START_INTEGRAL_TIME_S,
+            },
+            TuneStart::Pi => Gains::of(model),
         }
     }
 
@@ -148,7 +244,8 @@ impl Gains {
 /// One case of an evaluation: what it measured and its share of the score.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Term {
-    /// "amc", "amc, 10 ms each way" or "bumper".
+    /// "amc Hs 2.5 m Tp 8 s 150 deg", the same with ", 10 ms each way", "bumper ..." or
+    /// "operation-severe".
     pub name: String,
     pub hover_error_rms_mm: f64,
     pub hover_error_max_mm: f64,
@@ -182,68 +279,52 @@ struct Problem<'a> {
     model: &'a Model,
     /// The model as given (the spec's layout), for `operation-severe`.
     spec_model: &'a Model,
-    hs_m: f64,
-    tp_s: f64,
-    heading_deg: f64,
+    seas: Vec<TuneSea>,
     seed: u64,
     settings: CaseSettings,
     /// Each set of gains evaluated, by their bits: the search revisits rounded gains, and
     /// the report asks again for the start and the best.
-    evaluated: std::cell::RefCell<std::collections::HashMap<[u64; 6], Evaluation>>,
+    evaluated: std::sync::Mutex<std::collections::HashMap<[u64; 6], Evaluation>>,
 }
 
 impl Problem<'_> {
     /// The gains' evaluation, run once per set of gains.
     fn evaluate(&self, gains: Gains) -> Result<Evaluation> {
         let key: [u64; 6] = std::array::from_fn(|k| gains.to_vec()[k].to_bits());
-        if let Some(e) = self.evaluated.borrow().get(&key) {
+        if let Some(e) = self.evaluated.lock().expect("not poisoned").get(&key) {
             return Ok(e.clone());
         }
         let e = self.run(gains)?;
-        self.evaluated.borrow_mut().insert(key, e.clone());
+        self.evaluated
+            .lock()
+            .expect("not poisoned")
+            .insert(key, e.clone());
         Ok(e)
     }
 
-    /// The four runs under these gains.
+    /// The runs under these gains, in parallel; their terms in a fixed order.
     fn run(&self, gains: Gains) -> Result<Evaluation> {
-        let stop = AtomicBool::new(false);
-        let mut terms = Vec::new();
-        for (name, mode, delay_s) in [
-            ("amc", CaseMode::Amc, 0.0),
-            ("amc, 10 ms each way", CaseMode::Amc, DELAYED_LINK_S),
-            ("bumper", CaseMode::Bumper, 0.0),
-        ] {
-            let mut model = gains.apply(self.model);
-            model.control.link.sensor_delay_s = delay_s;
-            model.control.link.command_delay_s = delay_s;
-            let case = Case {
-                mode,
-                hs_m: self.hs_m,
-                tp_s: self.tp_s,
-                heading_deg: self.heading_deg,
-                seed: self.seed,
-            };
-            let r = run_case(&model, &case, &self.settings, &stop)?;
-            let penalty = if r.pass { 0.0 } else { FAILURE_PENALTY_MM };
-            let measured = match mode {
-                CaseMode::Amc => hover_score_mm(r.hover_error_rms_mm, r.hover_error_max_mm),
-                CaseMode::Bumper => bumper_score_mm(
-                    model.control.bumper.force_setpoint_n,
-                    r.bumper_force_min_n,
-                    r.bumper_force_max_n,
-                ),
-            };
-            terms.push(Term {
-                name: name.into(),
-                hover_error_rms_mm: r.hover_error_rms_mm,
-                hover_error_max_mm: r.hover_error_max_mm,
-                bumper_force_min_n: r.bumper_force_min_n,
-                bumper_force_max_n: r.bumper_force_max_n,
-                failed: r.failed,
-                score_mm: measured + penalty,
-            });
-        }
-        terms.push(self.operational_cycle(gains)?);
+        let first = self.seas[0];
+        let mut cases: Vec<(CaseMode, f64, TuneSea)> = self
+            .seas
+            .iter()
+            .map(|&sea| (CaseMode::Amc, 0.0, sea))
+            .collect();
+        cases.push((CaseMode::Amc, DELAYED_LINK_S, first));
+        cases.push((CaseMode::Bumper, 0.0, first));
+        let runs: Vec<std::result::Result<(CaseMode, f64, TuneSea), &str>> = cases
+            .into_iter()
+            .map(Ok)
+            .chain(CYCLES.iter().map(|&c| Err(c)))
+            .collect();
+        let terms: Result<Vec<Term>> = runs
+            .par_iter()
+            .map(|run| match run {
+                Ok((mode, delay_s, sea)) => self.case(gains, *mode, *delay_s, sea),
+                Err(cycle) => self.operational_cycle(gains, cycle),
+            })
+            .collect();
+        let terms = terms?;
         Ok(Evaluation {
             gains,
             score_mm: terms.iter().map(|t| t.score_mm).sum(),
@@ -251,10 +332,55 @@ impl Problem<'_> {
         })
     }
 
-    /// The spec's operational cycle in severe waves under these gains.
-    fn operational_cycle(&self, gains: Gains) -> Result<Term> {
+    /// One operability case under these gains, as a term.
+    fn case(&self, gains: Gains, mode: CaseMode, delay_s: f64, sea: &TuneSea) -> Result<Term> {
+        let stop = AtomicBool::new(false);
+        let mut model = gains.apply(self.model);
+        model.control.link.sensor_delay_s = delay_s;
+        model.control.link.command_delay_s = delay_s;
+        let case = Case {
+            mode,
+            hs_m: sea.hs_m,
+            tp_s: sea.tp_s,
+            heading_deg: sea.heading_deg,
+            seed: self.seed,
+        };
+        let r = run_case(&model, &case, &self.settings, &stop)?;
+        let penalty = if r.pass { 0.0 } else { FAILURE_PENALTY_MM };
+        let measured = match mode {
+            CaseMode::Amc => hover_score_mm(r.hover_error_rms_mm, r.hover_error_max_mm),
+            CaseMode::Bumper => bumper_score_mm(
+                model.control.bumper.force_setpoint_n,
+                r.bumper_force_min_n,
+                r.bumper_force_max_n,
+            ),
+        };
+        let link = if delay_s > 0.0 {
+            format!(", {} ms each way", delay_s * 1e3)
+        } else {
+            String::new()
+        };
+        Ok(Term {
+            name: format!(
+                "{} Hs {} m Tp {} s {} deg{link}",
+                mode.name(),
+                sea.hs_m,
+                sea.tp_s,
+                sea.heading_deg
+            ),
+            hover_error_rms_mm: r.hover_error_rms_mm,
+            hover_error_max_mm: r.hover_error_max_mm,
+            bumper_force_min_n: r.bumper_force_min_n,
+            bumper_force_max_n: r.bumper_force_max_n,
+            failed: r.failed,
+            score_mm: measured + penalty,
+        })
+    }
+
+    /// One of the spec's operational cycles under these gains.
+    fn operational_cycle(&self, gains: Gains, name: &str) -> Result<Term> {
         let model = gains.apply(self.spec_model);
-        let scenario = crate::scenario::Scenario::load(&model, "operation-severe")?;
+        let scenario = crate::scenario::Scenario::load(&model, name)?;
         let stop = AtomicBool::new(false);
         let opts = crate::studies::run::RunOptions {
             realtime: false,
@@ -262,7 +388,7 @@ impl Problem<'_> {
             stop: &stop,
             controller: None,
         };
-        let (summary, failed) = match crate::studies::run::run(&model, &scenario, opts) {
+        let (summary, mut failed) = match crate::studies::run::run(&model, &scenario, opts) {
             Ok(s) => (Some(s), Vec::new()),
             Err(e) => (None, vec![format!("simulation error: {e}")]),
         };
@@ -271,18 +397,21 @@ impl Problem<'_> {
             Some(c) => (c.amc_hold.tip_error_mm, c.bumper_settled.bumper_force_n),
             None => Default::default(),
         };
-        let departure_mm = bumper_score_mm(
-            model.control.bumper.force_setpoint_n,
-            bumper.min,
-            bumper.max,
-        );
+        let set = model.control.bumper.force_setpoint_n;
+        if c.is_some() && (set - bumper.min).max(bumper.max - set) > BUMPER_TARGET_BAND_N {
+            failed.push(format!(
+                "bumper settled {:.0}-{:.0} N, outside {set:.0} ± {BUMPER_TARGET_BAND_N:.0} N",
+                bumper.min, bumper.max
+            ));
+        }
+        let departure_mm = bumper_score_mm(set, bumper.min, bumper.max);
         let penalty = if failed.is_empty() && c.is_some() {
             0.0
         } else {
             FAILURE_PENALTY_MM
         };
         Ok(Term {
-            name: "operation-severe".into(),
+            name: name.into(),
             hover_error_rms_mm: hold.rms(),
             hover_error_max_mm: hold.max,
             bumper_force_min_n: bumper.min,
@@ -311,8 +440,24 @@ impl CostFunction for Problem<'_> {
 
 /// Tunes the `pi` controller's gains from the model's, over the options' sea.
 pub fn tune(model: &Model, o: &TuneOptions) -> Result<Tuned> {
-    let start = Gains::of(model);
-    if let Some((name, v)) = GAIN_NAMES
+    let start = Gains::start(model, o.start);
+    if o.seas.is_empty() {
+        return Err(Error::Domain(
+            "gangway tune: no sea to score the gains in (give at least one --sea)".into(),
+        ));
+    }
+    let names = match o.start {
+        TuneStart::Spec => [
+            "position.slew_gain_per_rad",
+            "position.luff_gain_per_rad",
+            "position.telescope_gain_per_m",
+            "the start's integral_time_s[0]",
+            "the start's integral_time_s[1]",
+            "the start's integral_time_s[2]",
+        ],
+        TuneStart::Pi => GAIN_NAMES,
+    };
+    if let Some((name, v)) = names
         .iter()
         .zip(start.to_vec())
         .find(|(_, v)| !(*v > 0.0 && v.is_finite()))
@@ -326,9 +471,7 @@ pub fn tune(model: &Model, o: &TuneOptions) -> Result<Tuned> {
     let problem = Problem {
         model: &model,
         spec_model,
-        hs_m: o.hs_m,
-        tp_s: o.tp_s,
-        heading_deg: o.heading_deg,
+        seas: o.seas.clone(),
         seed: o.seed,
         settings: CaseSettings {
             duration_s: o.duration_s,

@@ -1,34 +1,42 @@
-//! `gangway tune`: the `pi` controller's gains by Nelder–Mead over a seeded irregular sea.
+//! `gangway tune`: the `pi` controller's gains by Nelder–Mead over seeded irregular seas.
 
 use clap::Args;
 
 use gangway::base::error::Error;
-use gangway::studies::tune::{tune, Evaluation, TuneOptions, Tuned, GAIN_NAMES};
+use gangway::studies::tune::{
+    tune, Evaluation, TuneOptions, TuneSea, TuneStart, Tuned, DEFAULT_SEAS, GAIN_NAMES,
+};
 use gangway::{Model, Result};
 
 #[derive(Args)]
 pub struct TuneArgs {
-    /// The irregular sea's seed: the same seed gives the same gains.
+    /// The irregular seas' seed: the same seed gives the same gains.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// The sea's significant wave height (JONSWAP), in m.
-    #[arg(long, allow_hyphen_values = true, default_value_t = 2.5)]
-    hs_m: f64,
-    /// Its peak period, in s.
-    #[arg(long, allow_hyphen_values = true, default_value_t = 8.0)]
-    tp_s: f64,
-    /// Where the waves come from, relative to the bow, in degrees.
-    #[arg(long, default_value_t = 150.0, allow_hyphen_values = true)]
-    heading_deg: f64,
+    /// A sea of the score, HS:TP:HEADING (JONSWAP Hs in m, Tp in s, the heading the waves
+    /// travel in degrees, 180 head seas); repeatable, the first also scores the delayed and
+    /// the bumper case [default: 2.5:8:150, 2:8:90, 1.5:10:60, 1.5:10:120, 3:11:180, 2:10:30]
+    #[arg(long = "sea", value_name = "HS:TP:HEADING", allow_hyphen_values = true)]
+    seas: Vec<String>,
     /// Measured time of each evaluation after its 30 s warm-up, in s.
     #[arg(long, allow_hyphen_values = true, default_value_t = 120.0)]
     duration_s: f64,
     /// Nelder–Mead iterations at most.
     #[arg(long, default_value_t = 60)]
     iterations: u64,
+    /// Where the search starts: the spec's K_p (`[position]`) with T_i = 1 s, or
+    /// control.toml's `[pi]` gains.
+    #[arg(long, value_enum, default_value_t = Start::Spec)]
+    start: Start,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum Start {
+    Spec,
+    Pi,
 }
 
 /// One line naming the argument, its value and its range.
@@ -42,6 +50,35 @@ fn within(name: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<f64> {
     }
 }
 
+/// `HS:TP:HEADING`, each within its range; an error names the argument and the field.
+fn sea(text: &str) -> Result<TuneSea> {
+    let fields: Vec<&str> = text.split(':').collect();
+    let [hs, tp, heading] = fields[..] else {
+        return Err(Error::Domain(format!(
+            "--sea = {text}: write HS:TP:HEADING, for example 2.5:8:150"
+        )));
+    };
+    let number = |name: &str, v: &str| {
+        v.trim()
+            .parse::<f64>()
+            .map_err(|_| Error::Domain(format!("--sea = {text}: {name} = {v} is not a number")))
+    };
+    let field = |name: &str, v: &str, lo: f64, hi: f64, unit: &str| {
+        within(
+            &format!("--sea = {text}: {name}"),
+            number(name, v)?,
+            lo,
+            hi,
+            unit,
+        )
+    };
+    Ok(TuneSea {
+        hs_m: field("hs_m", hs, 0.0, 20.0, "m")?,
+        tp_s: field("tp_s", tp, 0.0, 30.0, "s")?,
+        heading_deg: field("heading_deg", heading, -360.0, 360.0, "deg")?,
+    })
+}
+
 pub fn main(model: &Model, a: TuneArgs) -> Result<()> {
     if !(1..=10_000).contains(&a.iterations) {
         return Err(Error::Domain(format!(
@@ -51,11 +88,17 @@ pub fn main(model: &Model, a: TuneArgs) -> Result<()> {
     }
     let o = TuneOptions {
         seed: a.seed,
-        hs_m: within("--hs-m", a.hs_m, 0.0, 20.0, "m")?,
-        tp_s: within("--tp-s", a.tp_s, 0.0, 30.0, "s")?,
-        heading_deg: within("--heading-deg", a.heading_deg, -360.0, 360.0, "deg")?,
+        seas: if a.seas.is_empty() {
+            DEFAULT_SEAS.to_vec()
+        } else {
+            a.seas.iter().map(|t| sea(t)).collect::<Result<_>>()?
+        },
         duration_s: within("--duration-s", a.duration_s, 0.0, 10_800.0, "s")?,
         iterations: a.iterations,
+        start: match a.start {
+            Start::Spec => TuneStart::Spec,
+            Start::Pi => TuneStart::Pi,
+        },
     };
     let t = tune(model, &o)?;
     crate::print_report(&t, a.json, |t| print_tuned(t, &o));
@@ -63,12 +106,19 @@ pub fn main(model: &Model, a: TuneArgs) -> Result<()> {
 }
 
 fn print_tuned(t: &Tuned, o: &TuneOptions) {
+    let seas: Vec<String> = o
+        .seas
+        .iter()
+        .map(|s| format!("Hs {} m Tp {} s {} deg", s.hs_m, s.tp_s, s.heading_deg))
+        .collect();
     println!(
-        "gangway tune: the pi controller over JONSWAP Hs {} m, Tp {} s, heading {} deg, seed {} ({} s measured; AMC, walk-to-work, multibody)",
-        o.hs_m, o.tp_s, o.heading_deg, o.seed, o.duration_s
+        "gangway tune: the pi controller over JONSWAP {}, seed {} ({} s measured; AMC, walk-to-work, multibody)",
+        seas.join("; "),
+        o.seed,
+        o.duration_s
     );
     println!(
-        "  {} evaluations in {} Nelder-Mead iterations; score (mm) = AMC's hover error RMS + max / 4, direct and 10 ms each way, + the bumper's largest departure / 50 N, + operation-severe's hold and bumper alike, + 1000 per failing case",
+        "  {} evaluations in {} Nelder-Mead iterations; score (mm) = AMC's hover error RMS + max / 4 in each sea, and in the first with 10 ms each way, + the bumper's largest departure / 50 N in the first, + operation-normal's, -severe's and -local's hold and bumper alike, + 1000 per failing case",
         t.evaluations, t.iterations
     );
     let (s, n) = (t.start.gains.to_vec(), t.tuned.gains.to_vec());
@@ -79,12 +129,12 @@ fn print_tuned(t: &Tuned, o: &TuneOptions) {
     let line = |what: &str, e: &Evaluation| {
         println!("  {what:6} score {:8.2}", e.score_mm);
         for term in &e.terms {
-            let measured = if term.name == "bumper" {
+            let measured = if term.name.starts_with("bumper") {
                 format!(
                     "bumper force {:.0}-{:.0} N",
                     term.bumper_force_min_n, term.bumper_force_max_n
                 )
-            } else if term.name == "operation-severe" {
+            } else if term.name.starts_with("operation-") {
                 format!(
                     "AMC hold RMS {:.2} mm, max {:.2} mm; bumper settled {:.0}-{:.0} N",
                     term.hover_error_rms_mm,
@@ -104,7 +154,7 @@ fn print_tuned(t: &Tuned, o: &TuneOptions) {
                 format!("; fails: {}", term.failed.join("; "))
             };
             println!(
-                "    {:20} {:8.2}: {measured}{fails}",
+                "    {:44} {:8.2}: {measured}{fails}",
                 term.name, term.score_mm
             );
         }
