@@ -12,9 +12,9 @@
 //! Each evaluation is a sum of terms, in mm, over the operability cases (the walk-to-work
 //! layout, on the multibody) in the seas the seed draws and the spec's cycle:
 //! - AMC holding the tip beside the turbine on a direct link in each of the options' seas
-//!   ([`TuneOptions::seas`]: by default four (Hs, Tp, heading) cells near the `pi`
-//!   controller's limits in the default operability study, from quartering to beam seas;
-//!   one sea alone overfits, since what the search gains there it pays for in the others),
+//!   ([`TuneOptions::seas`]: by default six (Hs, Tp, heading) cells, [`DEFAULT_SEAS`], from
+//!   head to beam seas; one sea alone overfits, since what the search gains there it pays
+//!   for in the others),
 //!   each scored by its hover error over the measured time, RMS + max / 4;
 //! - in the first sea, AMC with 10 ms each way (the spec measured about 10 ms round trip
 //!   over ADS before its fixes; 10–20 ms each way is what a PLC over a network meets),
@@ -244,8 +244,8 @@ impl Gains {
 /// One case of an evaluation: what it measured and its share of the score.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Term {
-    /// "amc Hs 2.5 m Tp 8 s 150 deg", the same with ", 10 ms each way", "bumper ..." or
-    /// "operation-severe".
+    /// "amc Hs 2.5 m Tp 8 s 150 deg", the same with ", 10 ms each way", "bumper ..." or a
+    /// spec cycle's name ([`CYCLES`]).
     pub name: String,
     pub hover_error_rms_mm: f64,
     pub hover_error_max_mm: f64,
@@ -274,7 +274,14 @@ pub struct Tuned {
     pub iterations: u64,
 }
 
-/// The score's cases: the options' sea, the walk-to-work layout; and the spec's cycle.
+/// One run of an evaluation: an operability case (its mode, the link's delay each way in
+/// s, its sea), or one of the spec's cycles by name.
+enum Run {
+    Case(CaseMode, f64, TuneSea),
+    Cycle(&'static str),
+}
+
+/// The score's cases: the options' seas, the walk-to-work layout; and the spec's cycles.
 struct Problem<'a> {
     model: &'a Model,
     /// The model as given (the spec's layout), for `operation-severe`.
@@ -312,16 +319,16 @@ impl Problem<'_> {
             .collect();
         cases.push((CaseMode::Amc, DELAYED_LINK_S, first));
         cases.push((CaseMode::Bumper, 0.0, first));
-        let runs: Vec<std::result::Result<(CaseMode, f64, TuneSea), &str>> = cases
+        let runs: Vec<Run> = cases
             .into_iter()
-            .map(Ok)
-            .chain(CYCLES.iter().map(|&c| Err(c)))
+            .map(|(mode, delay_s, sea)| Run::Case(mode, delay_s, sea))
+            .chain(CYCLES.iter().map(|&c| Run::Cycle(c)))
             .collect();
         let terms: Result<Vec<Term>> = runs
             .par_iter()
             .map(|run| match run {
-                Ok((mode, delay_s, sea)) => self.case(gains, *mode, *delay_s, sea),
-                Err(cycle) => self.operational_cycle(gains, cycle),
+                Run::Case(mode, delay_s, sea) => self.case(gains, *mode, *delay_s, sea),
+                Run::Cycle(name) => self.operational_cycle(gains, name),
             })
             .collect();
         let terms = terms?;
