@@ -48,10 +48,11 @@ fn study(hs_m: Vec<f64>, tp_s: Vec<f64>, heading_deg: Vec<f64>, duration_s: f64)
 
 /// The search (the highest Hs, then bisection below it) runs at most 1 + ⌈log2 n⌉ cases,
 /// 4 for these 6, where a sweep runs n; it must find the limit the sweep finds: the highest
-/// Hs below the first failure (the sweep also checks the monotonicity the search assumes). A 45 mm hover criterion puts the limit inside the
-/// grid. (At Tp 8 s the hover error falls again from Hs 3.0 to 3.5 m, 61 to 48 mm at 150°:
-/// DNV's γ(Tp/√Hs) rises from 1.5 to 2.3 there and takes energy from the spectrum's
-/// high-frequency tail; with γ held, it rises, 55 to 63 mm. The grid stops at 3.0 m.)
+/// Hs below the first failure (the sweep also checks the monotonicity the search assumes).
+/// A 45 mm hover criterion puts the limit inside the grid. (At Tp 8 s the hover error falls
+/// again from Hs 3.0 to 3.5 m, 61 to 48 mm at 150°: DNV's γ(Tp/√Hs) rises from 1.5 to 2.3
+/// there and takes energy from the spectrum's high-frequency tail; with γ held, it rises,
+/// 55 to 63 mm. The grid stops at 3.0 m.)
 #[test]
 fn bisection_finds_the_limit_a_full_sweep_finds() {
     let model = common::walk_to_work();

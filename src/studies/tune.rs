@@ -68,9 +68,14 @@ fn hover_score_mm(rms_mm: f64, max_mm: f64) -> f64 {
     rms_mm + 0.25 * max_mm
 }
 
+/// The bumper force's largest departure from `set_n` over [`min_n`, `max_n`], in N.
+fn bumper_departure_n(set_n: f64, min_n: f64, max_n: f64) -> f64 {
+    (set_n - min_n).max(max_n - set_n)
+}
+
 /// A bumper term's score: the force's largest departure from `set_n`, 1 mm per 50 N.
 fn bumper_score_mm(set_n: f64, min_n: f64, max_n: f64) -> f64 {
-    (set_n - min_n).max(max_n - set_n) / BUMPER_N_PER_MM
+    bumper_departure_n(set_n, min_n, max_n) / BUMPER_N_PER_MM
 }
 
 /// The gains' names, in the order of [`Gains::to_vec`].
@@ -284,9 +289,9 @@ enum Run {
 /// The score's cases: the options' seas, the walk-to-work layout; and the spec's cycles.
 struct Problem<'a> {
     model: &'a Model,
-    /// The model as given (the spec's layout), for `operation-severe`.
+    /// The model as given (the spec's layout), for the spec's cycles.
     spec_model: &'a Model,
-    seas: Vec<TuneSea>,
+    seas: &'a [TuneSea],
     seed: u64,
     settings: CaseSettings,
     /// Each set of gains evaluated, by their bits: the search revisits rounded gains, and
@@ -312,16 +317,14 @@ impl Problem<'_> {
     /// The runs under these gains, in parallel; their terms in a fixed order.
     fn run(&self, gains: Gains) -> Result<Evaluation> {
         let first = self.seas[0];
-        let mut cases: Vec<(CaseMode, f64, TuneSea)> = self
+        let runs: Vec<Run> = self
             .seas
             .iter()
-            .map(|&sea| (CaseMode::Amc, 0.0, sea))
-            .collect();
-        cases.push((CaseMode::Amc, DELAYED_LINK_S, first));
-        cases.push((CaseMode::Bumper, 0.0, first));
-        let runs: Vec<Run> = cases
-            .into_iter()
-            .map(|(mode, delay_s, sea)| Run::Case(mode, delay_s, sea))
+            .map(|&sea| Run::Case(CaseMode::Amc, 0.0, sea))
+            .chain([
+                Run::Case(CaseMode::Amc, DELAYED_LINK_S, first),
+                Run::Case(CaseMode::Bumper, 0.0, first),
+            ])
             .chain(CYCLES.iter().map(|&c| Run::Cycle(c)))
             .collect();
         let terms: Result<Vec<Term>> = runs
@@ -405,7 +408,7 @@ impl Problem<'_> {
             None => Default::default(),
         };
         let set = model.control.bumper.force_setpoint_n;
-        if c.is_some() && (set - bumper.min).max(bumper.max - set) > BUMPER_TARGET_BAND_N {
+        if c.is_some() && bumper_departure_n(set, bumper.min, bumper.max) > BUMPER_TARGET_BAND_N {
             failed.push(format!(
                 "bumper settled {:.0}-{:.0} N, outside {set:.0} ± {BUMPER_TARGET_BAND_N:.0} N",
                 bumper.min, bumper.max
@@ -478,7 +481,7 @@ pub fn tune(model: &Model, o: &TuneOptions) -> Result<Tuned> {
     let problem = Problem {
         model: &model,
         spec_model,
-        seas: o.seas.clone(),
+        seas: &o.seas,
         seed: o.seed,
         settings: CaseSettings {
             duration_s: o.duration_s,

@@ -157,11 +157,7 @@ impl Study {
         if n == 0 {
             return 0;
         }
-        let mut k = 0;
-        while (1usize << k) < n {
-            k += 1;
-        }
-        1 + k
+        1 + n.next_power_of_two().trailing_zeros() as usize
     }
 
     /// Checks the grid and the sea of every (Tp, heading) against the RAOs, before any
@@ -306,7 +302,7 @@ impl Study {
     ///
     /// A passing case runs its whole duration; a failing one stops at its first violation,
     /// which well above a line's limit comes within a minute or two of simulated time
-    /// (54–160 s at Hs 4 m in the default study). So the highest sea state runs first:
+    /// (30–167 s, 64 s on average, for the tops that fail in the default study). So the highest sea state runs first:
     /// where it passes, the line is done in one case (bisection alone ran ⌈log2(n + 1)⌉
     /// passing cases there); where it fails, it cost a short case, and bisection over the
     /// values below it (the one below the grid taken to pass, the top known to fail)
