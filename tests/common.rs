@@ -7,6 +7,21 @@ pub fn model() -> Model {
     Model::embedded().expect("the embedded model loads")
 }
 
+/// The embedded model under the spec's controller (`controller = "spec"`), and `[pi]` with
+/// the hand gains (the spec's K_p with T_i = 1 s, where `gangway tune` starts) without the
+/// lead (`pressure_lead_ratio = 1`): the model the spec's figures are of, and the `spec` and
+/// `pi` rows of docs/control.md's tables, whatever control.toml ships.
+pub fn spec_model() -> Model {
+    use gangway::studies::tune::{Gains, TuneStart};
+    let mut m = model();
+    let hand = Gains::start(&m, TuneStart::Spec);
+    m.control.controller = gangway::params::ControllerKind::Spec;
+    m.control.pi.position_gains = hand.proportional;
+    m.control.pi.integral_time_s = hand.integral_time_s;
+    m.control.pi.pressure_lead_ratio = 1.0;
+    m
+}
+
 /// A grid over the URDF joint limits, `n` points per joint, limits included.
 pub fn joint_grid(model: &Model, n: usize) -> Vec<JointPositions> {
     let m = &model.mechanism;
@@ -132,7 +147,12 @@ pub fn run_with(
 
 /// The embedded model placed by the walk-to-work layout (the operability study's default).
 pub fn walk_to_work() -> Model {
-    model()
+    on_walk_to_work(model())
+}
+
+/// `model` on the walk-to-work layout.
+pub fn on_walk_to_work(model: Model) -> Model {
+    model
         .with_layout(&gangway::model::layout::Layout::load("walk-to-work").unwrap())
         .expect("the walk-to-work layout applies")
 }

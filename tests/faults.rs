@@ -696,7 +696,10 @@ fn a_sea_beyond_the_limits_advises_stowing() {
 
     // Hover: the luff valve stuck in AMC on the spec's normal waves, the following check
     // set out of the way: the measured error passes 70 mm and, a second later, advises.
-    let mut m = common::model();
+    // The spec's controller, whose error passes 70 mm once (under the shipped one the
+    // advisory came 1.2 s after the plant's error first passed 70 mm: the PLC's measure
+    // dipped under it in between, and the 1 s hold started again).
+    let mut m = common::spec_model();
     m.control.supervision.following_error = [1.0, 1.0, 10.0];
     let text = "duration_s = 12.0\ndynamics = \"multibody\"\ncontrol = \"plc\"\n[vessel]\nsea_state = \"normal\"\n[initial]\ntelescope_m = 1.5\n[[operator]]\ntime_s = 1.0\nbuttons = [\"amc\"]\n[[faults]]\nat_s = 5.0\nkind = \"valve_stuck\"\naxis = \"luff\"\n";
     let s = Scenario::parse(&m, "stuck", "stuck.toml", text, None).unwrap();

@@ -52,10 +52,11 @@ fn study(hs_m: Vec<f64>, tp_s: Vec<f64>, heading_deg: Vec<f64>, duration_s: f64)
 /// A 45 mm hover criterion puts the limit inside the grid. (At Tp 8 s the hover error falls
 /// again from Hs 3.0 to 3.5 m, 61 to 48 mm at 150°: DNV's γ(Tp/√Hs) rises from 1.5 to 2.3
 /// there and takes energy from the spectrum's high-frequency tail; with γ held, it rises,
-/// 55 to 63 mm. The grid stops at 3.0 m.)
+/// 55 to 63 mm. The grid stops at 3.0 m.) The spec's controller: the shipped one holds the
+/// whole grid there.
 #[test]
 fn bisection_finds_the_limit_a_full_sweep_finds() {
-    let model = common::walk_to_work();
+    let model = common::on_walk_to_work(common::spec_model());
     let mut s = study(
         vec![0.5, 1.0, 1.5, 2.0, 2.5, 3.0],
         vec![8.0],
@@ -545,10 +546,10 @@ fn the_scatter_diagram_converts_tz_to_tp_with_the_cases_spectrum() {
 
 /// A failing case ends at its first violation (every criterion only gets worse with time):
 /// the same verdicts, limits and first failed criterion as running each case to its end,
-/// with fewer seconds simulated.
+/// with fewer seconds simulated. The spec's controller, which fails two of these three.
 #[test]
 fn a_failing_case_stops_at_its_first_violation_with_the_verdict_of_a_full_run() {
-    let model = common::walk_to_work();
+    let model = common::on_walk_to_work(common::spec_model());
     let mut s = study(vec![1.0, 2.0, 3.0], vec![8.0], vec![180.0], 30.0);
     s.criteria.hover_error_max_mm = 40.0;
     s.dynamics = Backend::Equivalent;

@@ -123,8 +123,9 @@ struct Truth {
 }
 
 impl Truth {
+    /// On the spec's controller and `[pi]` without the lead (what the tables' rows name).
     fn new() -> Truth {
-        let model = common::model();
+        let model = common::spec_model();
         let tip = model.mechanism.link_index("tip").unwrap();
         Truth { model, tip }
     }
@@ -267,18 +268,31 @@ const PI_LEAD_PREDICTOR: &str = "pi + lead + predictor";
 /// The ratio the tables' lead rows set.
 const LEAD_RATIO: f64 = 6.0;
 
-/// Checks one row of the tables (`controller` "spec", "pi", [`PI_PREDICTOR`], [`PI_LEAD`] or
-/// [`PI_LEAD_PREDICTOR`]) against an independent measurement of the run; what it measured.
+/// The shipped controller, control.toml as it is (`pi`, its gains from `gangway tune`, the
+/// lead), as the tables name it; with the predictor as well.
+const SHIPPED: &str = "shipped";
+const SHIPPED_PREDICTOR: &str = "shipped + predictor";
+
+/// Checks one row of the tables (`controller` "spec", "pi", [`PI_PREDICTOR`], [`PI_LEAD`],
+/// [`PI_LEAD_PREDICTOR`], [`SHIPPED`] or [`SHIPPED_PREDICTOR`]) against an independent
+/// measurement of the run; what it measured.
 fn check_row(truth: &Truth, controller: &str, name: &str, delay_ms: u32) -> Measured {
     let s = delay_ms as f64 * 1e-3;
-    let mut model = truth.model.clone();
-    if [PI_PREDICTOR, PI_LEAD_PREDICTOR].contains(&controller) {
+    let shipped_controller = controller.starts_with(SHIPPED);
+    let mut model = if shipped_controller {
+        common::model()
+    } else {
+        truth.model.clone()
+    };
+    if [PI_PREDICTOR, PI_LEAD_PREDICTOR, SHIPPED_PREDICTOR].contains(&controller) {
         model.control.pi.predictor_delay_s = 2.0 * s;
     }
     if [PI_LEAD, PI_LEAD_PREDICTOR].contains(&controller) {
         model.control.pi.pressure_lead_ratio = LEAD_RATIO;
     }
-    let kind = if controller.starts_with("pi") {
+    let kind = if shipped_controller {
+        model.control.controller.name()
+    } else if controller.starts_with("pi") {
         "pi"
     } else {
         controller
@@ -305,20 +319,12 @@ fn check_row(truth: &Truth, controller: &str, name: &str, delay_ms: u32) -> Meas
         .collect();
     assert!(hold.len() > 20_000, "{name}: {} hold steps", hold.len());
     let (max, rms) = max_rms(&hold);
-    let at = format!("{controller} {name} at {delay_ms} ms");
-    within_margin(&format!("{at}: hold max (mm)"), max, want.hold_max_mm);
-    within_margin(&format!("{at}: hold RMS (mm)"), rms, want.hold_rms_mm);
     // All of AMC: from entry + its ramp to AMC off at 140 s, bumper mode included.
     let amc: Vec<f64> = rows
         .iter()
         .filter(|r| r.t >= amc_from + 1.0 && r.t < 140.0)
         .filter_map(|r| truth.error_mm(&s, r))
         .collect();
-    within_margin(
-        &format!("{at}: AMC max (mm)"),
-        max_rms(&amc).0,
-        want.amc_max_mm,
-    );
     // The bumper from 2 s after the first contact after the bumper button (60 s) to its
     // release at 110 s: about the setpoint, the band's deviations within the margin.
     let contact = rows
@@ -340,6 +346,14 @@ fn check_row(truth: &Truth, controller: &str, name: &str, delay_ms: u32) -> Meas
     eprintln!(
         "{controller} {name} {delay_ms} ms: hold max {max:.1} RMS {rms:.1} mm, AMC max {:.1} mm, bumper {lo:.0} / {mean:.0} / {hi:.0} N",
         max_rms(&amc).0
+    );
+    let at = format!("{controller} {name} at {delay_ms} ms");
+    within_margin(&format!("{at}: hold max (mm)"), max, want.hold_max_mm);
+    within_margin(&format!("{at}: hold RMS (mm)"), rms, want.hold_rms_mm);
+    within_margin(
+        &format!("{at}: AMC max (mm)"),
+        max_rms(&amc).0,
+        want.amc_max_mm,
     );
     within_margin(
         &format!("{at}: bumper dip below the setpoint (N)"),
@@ -461,22 +475,19 @@ fn the_smith_predictor_holds_the_hover_target_with_20_ms_each_way() {
     }
 }
 
-/// Issue 27's targets met together, in one configuration: the `pi` controller with the
-/// lead on its pressure feedback (its ripple under 2 bar is
-/// `the_pressure_lead_holds_the_luffs_ripple_under_2_bar_without_cavitating`'s), and over a
-/// link of 20 ms each way its Smith predictor set to the 40 ms round trip. Over the spec's
-/// hold (42-58 s): under 25 mm in severe waves, under 35 mm in local waves with rotations,
-/// under 100 mm in severe waves with the delay; the bumper within 4000 ± 1000 N from 2 s
-/// after contact in normal, severe and local waves, and with the delay. Each row as
-/// docs/control.md states it, and the lead's row at 20 ms without the predictor.
-#[test]
-fn the_pi_controller_with_its_lead_meets_the_hover_bumper_and_delay_targets_together() {
+/// Issue 27's targets met together, in one configuration, for `controller` and the same with
+/// its predictor (`predicted`): over the spec's hold (42-58 s) under 25 mm in severe waves,
+/// under 35 mm in local waves with rotations, under 100 mm in severe waves over a link of
+/// 20 ms each way with the Smith predictor set to the 40 ms round trip; the bumper within
+/// 4000 ± 1000 N from 2 s after contact in normal, severe and local waves, and with the
+/// delay. Each row as docs/control.md states it, and the row at 20 ms without the predictor.
+fn meets_the_targets_together(controller: &str, predicted: &str) {
     let truth = Truth::new();
     let within_band = |at: &str, m: &Measured| {
         let [lo, _, hi] = m.bumper_n;
         assert!(
             lo >= 3000.0 && hi <= 5000.0,
-            "{at}: bumper {lo:.0}-{hi:.0} N"
+            "{controller} {at}: bumper {lo:.0}-{hi:.0} N"
         );
     };
     for (name, target_mm) in [
@@ -484,22 +495,40 @@ fn the_pi_controller_with_its_lead_meets_the_hover_bumper_and_delay_targets_toge
         ("operation-severe", 25.0),
         ("operation-local", 35.0),
     ] {
-        let m = check_row(&truth, PI_LEAD, name, 0);
+        let m = check_row(&truth, controller, name, 0);
+        eprintln!(
+            "{controller} {name}: 42-58 s max {:.1} mm",
+            m.hold_42_58_max_mm
+        );
         assert!(
             m.hold_42_58_max_mm < target_mm,
-            "{name}: 42-58 s max {:.1} mm",
+            "{controller} {name}: 42-58 s max {:.1} mm",
             m.hold_42_58_max_mm
         );
         within_band(name, &m);
     }
-    check_row(&truth, PI_LEAD, "operation-severe", 20);
-    let delayed = check_row(&truth, PI_LEAD_PREDICTOR, "operation-severe", 20);
+    check_row(&truth, controller, "operation-severe", 20);
+    let delayed = check_row(&truth, predicted, "operation-severe", 20);
     eprintln!(
-        "severe with the lead and the predictor, 20 ms each way: 42-58 s max {:.1} mm",
+        "severe, {predicted}, 20 ms each way: 42-58 s max {:.1} mm",
         delayed.hold_42_58_max_mm
     );
     assert!(delayed.hold_42_58_max_mm < 100.0);
     within_band("severe, 20 ms each way", &delayed);
+}
+
+/// The `pi` controller with the hand gains and the lead on its pressure feedback (its ripple
+/// under 2 bar is `the_pressure_lead_holds_the_luffs_ripple_under_2_bar_without_cavitating`'s).
+#[test]
+fn the_pi_controller_with_its_lead_meets_the_hover_bumper_and_delay_targets_together() {
+    meets_the_targets_together(PI_LEAD, PI_LEAD_PREDICTOR);
+}
+
+/// The shipped controller, control.toml as it is: `pi` with the gains `gangway tune` finds
+/// and the lead (its ripple: `the_shipped_controllers_main_job_holds_the_ripple_under_2_bar`).
+#[test]
+fn the_shipped_controller_meets_the_hover_bumper_and_delay_targets_together() {
+    meets_the_targets_together(SHIPPED, SHIPPED_PREDICTOR);
 }
 
 /// The limit case: the `pi` controller with no integral (T_i = 0 on every axis) is the
@@ -666,7 +695,8 @@ buttons = ["amc"]
 /// when lowering (averaged out here over two of its periods; reported beside).
 #[test]
 fn amc_under_pure_heave_leaves_only_the_feed_forwards_residual_in_both_directions() {
-    let model = common::model();
+    // The spec's controller: u = K_p e + q̇_sp/q̇_max, which the bound is derived for.
+    let model = common::spec_model();
     let (a, w) = (1.0, 0.3);
     let d = gangway::control::PlcDesign::from_model(&model).unwrap();
     let kp = model.control.position.luff_gain_per_rad;
@@ -741,16 +771,34 @@ fn luff_ripple(model: &Model, text: &str) -> (f64, f64, f64, f64) {
     (rms, lo, hi, peak)
 }
 
-/// The ripple the main job's luff plot shows in AMC (the README, where it shows the main
-/// job): in operation-normal's hold the luff A pressure rings at 4.25 Hz, 6.0 bar RMS after a
-/// 1 s high-pass (72-102 bar). Converged in the step: the same at a 4× smaller plant step.
-/// It is the spec's marginal 5 Hz valve: 1.4 bar RMS with the 15 Hz valve and no 4 Hz peak;
-/// without the pressure feedback the luff limit-cycles, 116 bar RMS between the floor and
-/// 319 bar.
+/// Issue 27's ripple target on the main job as shipped (`operation-normal` under
+/// control.toml's `pi`, its tuned gains and the lead): the luff A ripple in AMC (30-60 s, 1 s
+/// high-pass) under 2 bar RMS, as the README states it (1.64 bar within 10 %, 78-91 bar
+/// within 5 bar), where the
+/// spec's controller rings at 6 (the next test); in severe waves the luffing does not
+/// cavitate.
+#[test]
+fn the_shipped_controllers_main_job_holds_the_ripple_under_2_bar() {
+    let model = common::model();
+    let (rms, lo, hi, f) = luff_ripple(&model, shipped("operation-normal"));
+    eprintln!("the main job's ripple: {rms:.2} bar RMS ({f:.2} Hz), {lo:.0}-{hi:.0} bar");
+    assert!(rms < 2.0, "{rms} bar");
+    common::assert_rel("the README's ripple (bar RMS)", rms, 1.64, 0.1);
+    assert!(lo > 78.0 - 5.0 && hi < 91.0 + 5.0, "{lo}-{hi} bar");
+    let void = luff_void_ml(&model, "operation-severe", shipped("operation-severe"));
+    assert_eq!(void, 0.0, "the luffing cavitates in severe waves");
+}
+
+/// The ripple the main job's luff plot shows in AMC under the spec's controller (the README,
+/// beside the main job): in operation-normal's hold the luff A pressure rings at 4.25 Hz,
+/// 6.0 bar RMS after a 1 s high-pass (72-102 bar). Converged in the step: the same at a 4×
+/// smaller plant step. It is the spec's marginal 5 Hz valve: 1.4 bar RMS with the 15 Hz
+/// valve and no 4 Hz peak; without the pressure feedback the luff limit-cycles, 116 bar RMS
+/// between the floor and 319 bar.
 #[test]
 fn the_luffs_ripple_in_amc_is_the_5_hz_valves_and_converged_in_the_step() {
     let text = shipped("operation-normal");
-    let (rms, lo, hi, f) = luff_ripple(&common::model(), text);
+    let (rms, lo, hi, f) = luff_ripple(&common::spec_model(), text);
     within_margin("ripple RMS (bar)", rms, 6.0);
     within_margin("ripple frequency (Hz)", f, 4.25);
     assert!(lo > 72.0 - 5.0 && hi < 102.0 + 5.0, "{lo}-{hi} bar");
@@ -758,10 +806,10 @@ fn the_luffs_ripple_in_amc_is_the_5_hz_valves_and_converged_in_the_step() {
         "{}\n[steps]\nmechanics_step_s = 0.0005\nhydraulic_substeps = 2\n",
         text.replace("duration_s = 165.0", "duration_s = 60.0")
     );
-    let (fine_rms, _, _, fine_f) = luff_ripple(&common::model(), &fine);
+    let (fine_rms, _, _, fine_f) = luff_ripple(&common::spec_model(), &fine);
     common::assert_rel("ripple RMS at a 4x smaller step", fine_rms, rms, 0.03);
     common::assert_abs("its frequency", fine_f, f, 0.05, "Hz");
-    let mut fast = common::model();
+    let mut fast = common::spec_model();
     fast.params.directional_valve.bandwidth_hz = 15.0;
     let (fast_rms, _, _, fast_f) = luff_ripple(&fast, text);
     within_margin("ripple RMS with the 15 Hz valve (bar)", fast_rms, 1.4);
@@ -769,7 +817,7 @@ fn the_luffs_ripple_in_amc_is_the_5_hz_valves_and_converged_in_the_step() {
         fast_f < 3.0,
         "no 4 Hz peak with the 15 Hz valve: {fast_f} Hz"
     );
-    let mut off = common::model();
+    let mut off = common::spec_model();
     off.control.pressure_feedback.enabled = false;
     let (off_rms, off_lo, off_hi, _) = luff_ripple(&off, text);
     within_margin("without pressure feedback (bar RMS)", off_rms, 116.0);
@@ -778,44 +826,51 @@ fn the_luffs_ripple_in_amc_is_the_5_hz_valves_and_converged_in_the_step() {
 
 /// The main job, clean: each operational cycle ends where it began (the park button's
 /// return, within its tolerance), with no plant alarm and no stow advisory; and with up to
-/// 20 ms of link delay each way none of the control system's alarms.
+/// 20 ms of link delay each way none of the control system's alarms. Under the shipped
+/// controller and under the spec's.
 #[test]
 fn the_operational_cycles_end_at_their_initial_pose_without_an_alarm() {
-    let truth = Truth::new();
-    let k = truth.model.control.park.tolerance;
-    for name in ["operation-normal", "operation-severe", "operation-local"] {
-        let (s, summary, rows) = trace(&truth.model, name, shipped(name));
+    let shipped_model = common::model();
+    let spec = common::spec_model();
+    let k = shipped_model.control.park.tolerance;
+    let cycles = ["operation-normal", "operation-severe", "operation-local"];
+    for (model, name) in [&shipped_model, &spec]
+        .into_iter()
+        .flat_map(|m| cycles.map(|c| (m, c)))
+    {
+        let (s, summary, rows) = trace(model, name, shipped(name));
+        let label = format!("{name} under {}", model.control.controller.name());
         let lines: Vec<String> = summary.alarms.iter().map(|a| a.line()).collect();
-        assert!(lines.is_empty(), "{name}: {lines:?}");
+        assert!(lines.is_empty(), "{label}: {lines:?}");
         let end = rows.last().unwrap();
         let (q, q0) = (end.q.as_vector(), s.initial().as_vector());
         for a in 0..3 {
             assert!(
                 (q[a] - q0[a]).abs() <= k[a],
-                "{name}: joint {a} ends at {} against {} (tolerance {})",
+                "{label}: joint {a} ends at {} against {} (tolerance {})",
                 q[a],
                 q0[a],
                 k[a]
             );
         }
-        assert_eq!(end.mode, Some(Mode::Manual), "{name}");
+        assert_eq!(end.mode, Some(Mode::Manual), "{label}");
         let c = summary.control.unwrap();
         assert!(
             c.modes
                 .iter()
                 .any(|m| m.reason.as_deref() == Some("parked")),
-            "{name}: {:?}",
+            "{label}: {:?}",
             c.modes
         );
         let delayed = with_plc(name, "sensor_delay_s = 0.02\ncommand_delay_s = 0.02");
-        let (_, summary, _) = trace(&truth.model, name, &delayed);
+        let (_, summary, _) = trace(model, name, &delayed);
         let plc: Vec<String> = summary
             .alarms
             .iter()
             .filter(|a| a.source.starts_with("plc."))
             .map(|a| a.line())
             .collect();
-        assert!(plc.is_empty(), "{name} at 20 ms: {plc:?}");
+        assert!(plc.is_empty(), "{label} at 20 ms: {plc:?}");
     }
 }
 

@@ -130,3 +130,58 @@ fn tune_refuses_a_gain_that_is_not_positive() {
     let e = tune(&common::model(), &none).unwrap_err().to_string();
     assert!(e.contains("no sea"), "{e}");
 }
+
+/// Issue 27: `gangway tune` on its defaults (seed 1, from the spec's K_p with T_i = 1 s, the
+/// lead of the shipped `[pi]` on) prints the gains `model/control.toml` ships in `[pi]`, read
+/// from the file's text, and scores them better than its start. The whole search, about
+/// 4 minutes on two cores.
+#[test]
+fn gangway_tune_on_its_defaults_prints_the_shipped_gains() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args(["tune", "--json"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let t: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let gains = |what: &str| -> Vec<f64> {
+        t["tuned"]["gains"][what]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect()
+    };
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/model/control.toml"))
+        .unwrap();
+    let file: toml::Value = toml::from_str(&text).unwrap();
+    let shipped = |key: &str| -> Vec<f64> {
+        file["pi"][key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_float().unwrap())
+            .collect()
+    };
+    assert_eq!(gains("proportional"), shipped("position_gains"));
+    assert_eq!(gains("integral_time_s"), shipped("integral_time_s"));
+    let score = |which: &str| t[which]["score_mm"].as_f64().unwrap();
+    eprintln!(
+        "start {:.2} mm, tuned {:.2} mm",
+        score("start"),
+        score("tuned")
+    );
+    assert!(score("tuned") < score("start"));
+    // It started from the spec's K_p, control.toml's [position].
+    let spec: Vec<serde_json::Value> = [
+        "slew_gain_per_rad",
+        "luff_gain_per_rad",
+        "telescope_gain_per_m",
+    ]
+    .map(|k| file["position"][k].as_float().unwrap().into())
+    .into();
+    assert_eq!(
+        t["start"]["gains"]["proportional"],
+        serde_json::Value::from(spec)
+    );
+}

@@ -6,13 +6,14 @@
 //! `control.toml` would hold it (three digits). It starts from the spec's K_p (`[position]`)
 //! with T_i = 1 s on each axis ([`TuneStart::Spec`], the default), so that what it finds
 //! does not depend on the `[pi]` gains it may have written before; [`TuneStart::Pi`] starts
-//! from `[pi]`'s instead. What it finds on its defaults is not shipped (docs/control.md: the
-//! two-minute runs do not see the rare wave groups where faster gains trip in 20 minutes).
+//! from `[pi]`'s instead. What it finds on its defaults is what `control.toml` ships in `[pi]`
+//! (`tests/tune.rs` runs it), checked through the default operability study in
+//! docs/control.md.
 //!
 //! Each evaluation is a sum of terms, in mm, over the operability cases (the walk-to-work
 //! layout, on the multibody) in the seas the seed draws and the spec's cycle:
 //! - AMC holding the tip beside the turbine on a direct link in each of the options' seas
-//!   ([`TuneOptions::seas`]: by default six (Hs, Tp, heading) cells, [`DEFAULT_SEAS`], from
+//!   ([`TuneOptions::seas`]: by default eight (Hs, Tp, heading) cells, [`DEFAULT_SEAS`], from
 //!   head to beam seas; one sea alone overfits, since what the search gains there it pays
 //!   for in the others),
 //!   each scored by its hover error over the measured time, RMS + max / 4;
@@ -99,11 +100,13 @@ pub struct TuneSea {
 
 /// The default seas: the first (Hs 2.5 m, Tp 8 s, 150°) where the delayed and bumper cases
 /// run too; beam seas at Tp 8 s and quartering seas at Tp 10 s either side, each at the `pi`
-/// controller's limiting Hs in the default operability study (with the lead); and head seas
-/// at Tp 11 s and bow-quartering seas at Tp 10 s, high enough that gains which trip AMC's
-/// entry or open a relief valve there fail (a score over the first four alone found such
-/// gains: they lost the head and following seas of the operability study).
-pub const DEFAULT_SEAS: [TuneSea; 6] = [
+/// controller's limiting Hs in the default operability study (the hand gains with the lead);
+/// head seas at Tp 11 s and bow-quartering seas at Tp 10 s, high enough that gains which trip
+/// AMC's entry or open a relief valve there fail (a score over the first four alone found
+/// such gains: they lost the head and following seas of the operability study); and Hs 4 m
+/// in following seas at Tp 8 s and head seas at Tp 10 s, the grid's top, where gains tuned
+/// over the first six opened a relief valve 31 s into the case or left AMC at its entry.
+pub const DEFAULT_SEAS: [TuneSea; 8] = [
     TuneSea {
         hs_m: 2.5,
         tp_s: 8.0,
@@ -133,6 +136,16 @@ pub const DEFAULT_SEAS: [TuneSea; 6] = [
         hs_m: 2.0,
         tp_s: 10.0,
         heading_deg: 30.0,
+    },
+    TuneSea {
+        hs_m: 4.0,
+        tp_s: 8.0,
+        heading_deg: 0.0,
+    },
+    TuneSea {
+        hs_m: 4.0,
+        tp_s: 10.0,
+        heading_deg: 180.0,
     },
 ];
 
@@ -169,7 +182,7 @@ impl Default for TuneOptions {
             seed: 1,
             seas: DEFAULT_SEAS.to_vec(),
             duration_s: 120.0,
-            iterations: 60,
+            iterations: 30,
             start: TuneStart::Spec,
         }
     }

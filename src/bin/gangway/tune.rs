@@ -11,18 +11,18 @@ use gangway::{Model, Result};
 #[derive(Args)]
 pub struct TuneArgs {
     /// The irregular seas' seed: the same seed gives the same gains.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = TuneOptions::default().seed)]
     seed: u64,
     /// A sea of the score, HS:TP:HEADING (JONSWAP Hs in m, Tp in s, the heading the waves
     /// travel in degrees, 180 head seas); repeatable, the first also scores the delayed and
-    /// the bumper case [default: 2.5:8:150, 2:8:90, 1.5:10:60, 1.5:10:120, 3:11:180, 2:10:30]
+    /// the bumper case [default: 2.5:8:150, 2:8:90, 1.5:10:60, 1.5:10:120, 3:11:180, 2:10:30, 4:8:0, 4:10:180]
     #[arg(long = "sea", value_name = "HS:TP:HEADING", allow_hyphen_values = true)]
     seas: Vec<String>,
     /// Measured time of each evaluation after its 30 s warm-up, in s.
-    #[arg(long, allow_hyphen_values = true, default_value_t = 120.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = TuneOptions::default().duration_s)]
     duration_s: f64,
     /// Nelder–Mead iterations at most.
-    #[arg(long, default_value_t = 60)]
+    #[arg(long, default_value_t = TuneOptions::default().iterations)]
     iterations: u64,
     /// Where the search starts: the spec's K_p (`[position]`) with T_i = 1 s, or
     /// control.toml's `[pi]` gains.
