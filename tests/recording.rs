@@ -843,3 +843,36 @@ fn a_recording_draws_the_layout() {
     assert_eq!((c[0], c[1]), (ax as f32, ay as f32));
     let _ = std::fs::remove_file(&out);
 }
+
+/// Issue 27's ripple, before (the spec's controller) and after (the shipped `pi` with its
+/// lead), from a recording of the main job read back through rerun's decoder: luff A over
+/// 30-60 s of `operation-normal`'s AMC hold, through a first-order high-pass of 1 s run over
+/// the recorded samples from the start, its RMS; the README's 6.0 and 1.64 bar within 10 %.
+#[test]
+fn the_main_jobs_recording_shows_the_luffs_ripple_before_and_after_the_lead() {
+    for (model, readme_bar) in [(common::spec_model(), 6.0), (common::model(), 1.64)] {
+        let name = model.control.controller.name();
+        let s = with_duration(&model, "operation-normal", 61.0);
+        let out = temp(&format!("ripple-{name}.rrd"));
+        readback::record(&model, &s, &out);
+        let p = luff_pressures(&out);
+        let _ = std::fs::remove_file(&out);
+        let (mut low, mut last_t, mut sum, mut n) = (p[0].1, p[0].0, 0.0, 0usize);
+        for &(t, bar) in &p {
+            let dt = t - last_t;
+            low += dt / (1.0 + dt) * (bar - low);
+            last_t = t;
+            if (30.0..60.0).contains(&t) {
+                sum += (bar - low).powi(2);
+                n += 1;
+            }
+        }
+        assert!(
+            n > 14_000,
+            "{name}: {n} samples in 30-60 s (a plot point each 2 ms plant step)"
+        );
+        let rms = (sum / n as f64).sqrt();
+        eprintln!("{name}: the recording's ripple {rms:.2} bar RMS over {n} samples");
+        common::assert_rel(&format!("{name}'s ripple (bar RMS)"), rms, readme_bar, 0.1);
+    }
+}
