@@ -1030,3 +1030,37 @@ fn the_pressure_lead_holds_the_luffs_ripple_under_2_bar_without_cavitating() {
     eprintln!("severe, the lead at once: largest void {void:.1} ml");
     assert!(void > 10.0, "{void} ml");
 }
+
+/// The `spec` controller's results unchanged, bit for bit (issue 27): `operation-severe`
+/// under `controller = "spec"`, its whole summary (every number at full precision, the mode
+/// log and the alarms; the wall-clock fields aside, they time the machine) against the one
+/// committed in `tests/data/spec-operation-severe-summary.json`, written when the default
+/// became `pi` (2026-12-24). A change that means to move the spec's results writes it anew
+/// with `GANGWAY_WRITE_GOLDEN=1` and says so.
+#[test]
+fn the_spec_controllers_results_are_unchanged_bit_for_bit() {
+    let name = "operation-severe";
+    let whole = |model: &Model| {
+        let (_, summary) = run_into(model, name, shipped(name), &mut Trace::default());
+        let mut v = serde_json::to_value(&summary).unwrap();
+        for wall in ["wall_time_s", "real_time_factor", "controller_wall_time_s"] {
+            v.as_object_mut().unwrap().remove(wall);
+        }
+        serde_json::to_string_pretty(&v).unwrap() + "\n"
+    };
+    let got = whole(&common::spec_model());
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/spec-operation-severe-summary.json"
+    );
+    if std::env::var_os("GANGWAY_WRITE_GOLDEN").is_some() {
+        std::fs::write(path, &got).unwrap();
+    }
+    let want = std::fs::read_to_string(path).unwrap();
+    assert!(
+        got == want,
+        "the spec controller's {name} summary moved from {path}"
+    );
+    // The shipped controller's is another run: the file holds the spec's.
+    assert_ne!(whole(&common::model()), want);
+}
