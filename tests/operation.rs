@@ -123,7 +123,8 @@ struct Truth {
 }
 
 impl Truth {
-    /// On the spec's controller and `[pi]` without the lead (what the tables' rows name).
+    /// On the spec's controller, `[pi]` the hand gains without the lead (what the tables' rows
+    /// name; `SHIPPED` rows take control.toml as it is).
     fn new() -> Truth {
         let model = common::spec_model();
         let tip = model.mechanism.link_index("tip").unwrap();
